@@ -1,0 +1,21 @@
+# Example-based tests. spec/*.cpp: the paper's definitions on its own examples (label spec);
+# spec/unit/*.cpp: components (label unit). Files are globbed: add a file, no CMake edit.
+function(funsheet_test_suite target label)
+  file(GLOB _src CONFIGURE_DEPENDS ${ARGN})
+  if(NOT _src)
+    return()
+  endif()
+  add_executable(${target} ${_src})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/spec ${PROJECT_SOURCE_DIR}/properties)
+  target_compile_definitions(${target} PRIVATE
+    FUNSHEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FUNSHEET_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    FUNSHEET_BIN="$<TARGET_FILE:funsheet>")
+  target_link_libraries(${target} PRIVATE funsheet_generate GTest::gtest GTest::gtest_main
+    nlohmann_json::nlohmann_json ${FUNSHEET_EXTRA_TEST_LIBS})
+  add_dependencies(${target} funsheet)
+  gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+funsheet_test_suite(spec_tests spec ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+funsheet_test_suite(unit_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)

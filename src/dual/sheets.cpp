@@ -1,0 +1,147 @@
+#include "dual/sheets.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "mesh/reference_hex.hpp"
+
+namespace funsheet {
+
+namespace {
+
+struct UnionFind {
+  std::vector<Index> p;
+  explicit UnionFind(size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
+  Index find(Index i) {
+    while (p[i] != i) i = p[i] = p[p[i]];
+    return i;
+  }
+  void join(Index a, Index b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) p[std::max(a, b)] = std::min(a, b);  // root = smallest id
+  }
+};
+
+/// Relabel union-find roots to 0..k-1 in order of first appearance (= smallest member).
+std::vector<Index> compact_classes(UnionFind& uf, Index n, Index& classes) {
+  std::vector<Index> id(n, kNone), out(n);
+  classes = 0;
+  for (Index i = 0; i < n; ++i) {
+    Index r = uf.find(i);
+    if (id[r] == kNone) id[r] = classes++;
+    out[i] = id[r];
+  }
+  return out;
+}
+
+/// CSR of (class -> hexes), each hex once per class, ascending.
+Csr group_hexes(const std::vector<std::array<Index, 3>>& hex_class, Index classes) {
+  Csr c;
+  c.offsets.assign(classes + 1, 0);
+  auto distinct = [](const std::array<Index, 3>& a, int g) {
+    for (int k = 0; k < g; ++k)
+      if (a[k] == a[g]) return false;
+    return true;
+  };
+  for (const auto& a : hex_class)
+    for (int g = 0; g < 3; ++g)
+      if (distinct(a, g)) ++c.offsets[a[g] + 1];
+  for (size_t i = 1; i < c.offsets.size(); ++i) c.offsets[i] += c.offsets[i - 1];
+  c.items.resize(c.offsets.back());
+  std::vector<Index> fill(c.offsets.begin(), c.offsets.end() - 1);
+  for (Index h = 0; h < static_cast<Index>(hex_class.size()); ++h)
+    for (int g = 0; g < 3; ++g)
+      if (distinct(hex_class[h], g)) c.items[fill[hex_class[h][g]]++] = h;
+  return c;
+}
+
+}  // namespace
+
+Sheets primal_sheets(const HexMesh& m, const Topology& t) {
+  Sheets s;
+  const Index ne = t.num_edges(), nh = m.num_hexes();
+  UnionFind uf(ne);
+  for (Index h = 0; h < nh; ++h)
+    for (int g = 0; g < 3; ++g)
+      for (int k = 1; k < 4; ++k) {
+        Index a = t.hex_edges[h][4 * g], b = t.hex_edges[h][4 * g + k];
+        if (a != kNone && b != kNone) uf.join(a, b);
+      }
+  Index count = 0;
+  s.edge_sheet = compact_classes(uf, ne, count);
+  s.hex_sheet.resize(nh);
+  for (Index h = 0; h < nh; ++h)
+    for (int g = 0; g < 3; ++g) {
+      Index e = t.hex_edges[h][4 * g];
+      s.hex_sheet[h][g] = e == kNone ? kNone : s.edge_sheet[e];
+    }
+  s.sheet_hexes = group_hexes(s.hex_sheet, count);
+
+  // Edges per sheet.
+  s.sheet_edges.offsets.assign(count + 1, 0);
+  for (Index e = 0; e < ne; ++e) ++s.sheet_edges.offsets[s.edge_sheet[e] + 1];
+  for (Index i = 1; i <= count; ++i) s.sheet_edges.offsets[i] += s.sheet_edges.offsets[i - 1];
+  s.sheet_edges.items.resize(ne);
+  {
+    std::vector<Index> fill(s.sheet_edges.offsets.begin(), s.sheet_edges.offsets.end() - 1);
+    for (Index e = 0; e < ne; ++e) s.sheet_edges.items[fill[s.edge_sheet[e]]++] = e;
+  }
+
+  s.self_intersecting.assign(count, 0);
+  for (Index h = 0; h < nh; ++h) {
+    const auto& a = s.hex_sheet[h];
+    if (a[0] == a[1] || a[0] == a[2]) s.self_intersecting[a[0]] = 1;
+    if (a[1] == a[2]) s.self_intersecting[a[1]] = 1;
+  }
+
+  // Self-touching: a node that is an end of >= 2 edges of one sheet. Per node, sort the
+  // sheets of its incident edges; a repeat is a touch (or an intersection).
+  s.self_touching.assign(count, 0);
+  {
+    std::vector<std::vector<Index>> node_sheets(m.nodes.size());
+    for (Index e = 0; e < ne; ++e)
+      for (Index n : t.edges[e]) node_sheets[n].push_back(s.edge_sheet[e]);
+    for (auto& v : node_sheets) {
+      std::sort(v.begin(), v.end());
+      for (size_t i = 1; i < v.size(); ++i)
+        if (v[i] == v[i - 1] && !s.self_intersecting[v[i]]) s.self_touching[v[i]] = 1;
+    }
+  }
+
+  s.closed.assign(count, 1);
+  for (Index e = 0; e < ne; ++e)
+    if (t.is_boundary_edge[e]) s.closed[s.edge_sheet[e]] = 0;
+  return s;
+}
+
+Chords primal_chords(const HexMesh& m, const Topology& t, const Sheets& s) {
+  Chords c;
+  const Index nf = t.num_faces(), nh = m.num_hexes();
+  UnionFind uf(nf);
+  for (Index h = 0; h < nh; ++h)
+    for (int a = 0; a < 3; ++a) {
+      Index f0 = t.hex_faces[h][2 * a], f1 = t.hex_faces[h][2 * a + 1];
+      if (f0 != kNone && f1 != kNone) uf.join(f0, f1);
+    }
+  Index count = 0;
+  c.face_chord = compact_classes(uf, nf, count);
+  c.hex_chord.resize(nh);
+  for (Index h = 0; h < nh; ++h)
+    for (int a = 0; a < 3; ++a) {
+      Index f = t.hex_faces[h][2 * a];
+      c.hex_chord[h][a] = f == kNone ? kNone : c.face_chord[f];
+    }
+  c.chord_hexes = group_hexes(c.hex_chord, count);
+  c.chord_sheets.assign(count, {kNone, kNone});
+  for (Index h = 0; h < nh; ++h)
+    for (int a = 0; a < 3; ++a) {
+      Index k = c.hex_chord[h][a];
+      if (k == kNone || c.chord_sheets[k][0] != kNone) continue;
+      Index p = s.hex_sheet[h][(a + 1) % 3], q = s.hex_sheet[h][(a + 2) % 3];
+      c.chord_sheets[k] = {std::min(p, q), std::max(p, q)};
+    }
+  return c;
+}
+
+}  // namespace funsheet

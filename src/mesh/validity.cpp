@@ -1,0 +1,173 @@
+#include "mesh/validity.hpp"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+
+#include "mesh/reference_hex.hpp"
+
+namespace funsheet {
+
+const char* to_string(Problem p) {
+  switch (p) {
+    case Problem::RepeatedNode: return "repeated_node";
+    case Problem::DuplicateHex: return "duplicate_hex";
+    case Problem::FaceInThreeHexes: return "face_in_three_hexes";
+    case Problem::InconsistentOrientation: return "inconsistent_orientation";
+    case Problem::NonManifoldBoundaryEdge: return "non_manifold_boundary_edge";
+    case Problem::PinchedBoundaryVertex: return "pinched_boundary_vertex";
+    case Problem::NonPositiveJacobian: return "non_positive_jacobian";
+  }
+  return "?";
+}
+
+bool is_combinatorial(Problem p) { return p != Problem::NonPositiveJacobian; }
+
+namespace {
+
+struct Frame {
+  Vec3 a, b, c;
+};
+
+Frame corner_frame(const HexMesh& m, Index h, int c) {
+  const Hex& x = m.hexes[h];
+  if (c < 8) {
+    const Vec3& p = m.nodes[x[c]];
+    const auto& f = ref::kJacobianFrame[c];
+    return {m.nodes[x[f[0]]] - p, m.nodes[x[f[1]]] - p, m.nodes[x[f[2]]] - p};
+  }
+  // Centre: the three principal axes (Verdict's node 8).
+  auto P = [&](int i) { return m.nodes[x[i]]; };
+  Vec3 ax = (P(1) - P(0)) + (P(2) - P(3)) + (P(5) - P(4)) + (P(6) - P(7));
+  Vec3 ay = (P(3) - P(0)) + (P(2) - P(1)) + (P(7) - P(4)) + (P(6) - P(5));
+  Vec3 az = (P(4) - P(0)) + (P(5) - P(1)) + (P(6) - P(2)) + (P(7) - P(3));
+  return {ax, ay, az};
+}
+
+}  // namespace
+
+double corner_jacobian(const HexMesh& m, Index h, int c) {
+  Frame f = corner_frame(m, h, c);
+  return dot(f.a, cross(f.b, f.c));
+}
+
+double corner_scaled_jacobian(const HexMesh& m, Index h, int c) {
+  Frame f = corner_frame(m, h, c);
+  double l = norm(f.a) * norm(f.b) * norm(f.c);
+  if (!(l > 0)) return 0.0;
+  return dot(f.a, cross(f.b, f.c)) / l;
+}
+
+double scaled_jacobian(const HexMesh& m, Index h) {
+  double s = 1.0;
+  for (int c = 0; c <= 8; ++c) s = std::min(s, corner_scaled_jacobian(m, h, c));
+  return s;
+}
+
+std::vector<Diagnostic> validate(const HexMesh& m, const Topology& t, size_t cap) {
+  std::vector<Diagnostic> out;
+  std::map<Problem, size_t> count;
+  auto add = [&](Problem p, Index e, Index o, std::string msg) {
+    if (count[p]++ < cap) out.push_back({p, e, o, std::move(msg)});
+  };
+
+  // Repeated nodes and duplicate hexes (same sorted node set).
+  std::vector<std::pair<Hex, Index>> keys;
+  keys.reserve(m.hexes.size());
+  for (Index h = 0; h < m.num_hexes(); ++h) {
+    Hex s = m.hexes[h];
+    std::sort(s.begin(), s.end());
+    if (std::adjacent_find(s.begin(), s.end()) != s.end())
+      add(Problem::RepeatedNode, h, kNone,
+          "hex " + std::to_string(h) + " lists node " +
+              std::to_string(*std::adjacent_find(s.begin(), s.end())) + " twice");
+    keys.emplace_back(s, h);
+  }
+  std::sort(keys.begin(), keys.end());
+  for (size_t i = 1; i < keys.size(); ++i)
+    if (keys[i].first == keys[i - 1].first)
+      add(Problem::DuplicateHex, keys[i].second, keys[i - 1].second,
+          "hex " + std::to_string(keys[i].second) + " has the same nodes as hex " +
+              std::to_string(keys[i - 1].second));
+
+  // Faces: valence and orientation. Two hexes sharing a face must traverse it in opposite
+  // cyclic directions (both lists are outward for their own hex).
+  for (Index f = 0; f < t.num_faces(); ++f) {
+    if (t.face_valence[f] > 2) {
+      add(Problem::FaceInThreeHexes, f, kNone,
+          "face " + std::to_string(f) + " is shared by " + std::to_string(t.face_valence[f]) +
+              " hexes");
+      continue;
+    }
+    if (t.face_valence[f] != 2) continue;
+    auto q = [&](const HexFace& hf) {
+      std::array<Index, 4> r;
+      for (int k = 0; k < 4; ++k) r[k] = m.hexes[hf.hex][ref::kFaces[hf.local][k]];
+      return canonical_face(r);
+    };
+    auto a = q(t.face_hexes[f][0]), b = q(t.face_hexes[f][1]);
+    // Opposite orientation: b is a reversed: a0 a3 a2 a1.
+    if (!(a[0] == b[0] && a[1] == b[3] && a[2] == b[2] && a[3] == b[1]))
+      add(Problem::InconsistentOrientation, t.face_hexes[f][0].hex, t.face_hexes[f][1].hex,
+          "hexes " + std::to_string(t.face_hexes[f][0].hex) + " and " +
+              std::to_string(t.face_hexes[f][1].hex) + " traverse their shared face " +
+              std::to_string(f) + " in the same direction");
+  }
+
+  // Boundary manifoldness: each boundary edge in exactly 2 boundary quads; the boundary
+  // quads around a boundary node form a single cycle (no pinch).
+  std::vector<Index> edge_bcount(t.edges.size(), 0);
+  std::vector<std::vector<std::array<Index, 2>>> node_links(m.nodes.size());
+  for (Index f : t.boundary_faces) {
+    auto [h, lf] = t.face_hexes[f][0];
+    for (int k = 0; k < 4; ++k) {
+      Index e = t.hex_edges[h][ref::face_edges(lf)[k]];
+      if (e != kNone) ++edge_bcount[e];
+    }
+    const auto& q = t.faces[f];
+    for (int k = 0; k < 4; ++k) node_links[q[k]].push_back({q[(k + 3) % 4], q[(k + 1) % 4]});
+  }
+  for (Index e = 0; e < t.num_edges(); ++e)
+    if (t.is_boundary_edge[e] && edge_bcount[e] != 2)
+      add(Problem::NonManifoldBoundaryEdge, e, kNone,
+          "boundary edge " + std::to_string(e) + " (nodes " + std::to_string(t.edges[e][0]) +
+              ", " + std::to_string(t.edges[e][1]) + ") lies in " +
+              std::to_string(edge_bcount[e]) + " boundary quads instead of 2");
+  for (Index n = 0; n < m.num_nodes(); ++n) {
+    auto& L = node_links[n];
+    if (L.size() < 2) continue;
+    // Count connected components of the link graph (quads around n glued by shared edges).
+    std::vector<Index> parent(L.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](Index i) {
+      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    for (size_t i = 0; i < L.size(); ++i)
+      for (size_t j = i + 1; j < L.size(); ++j)
+        if (L[i][0] == L[j][0] || L[i][0] == L[j][1] || L[i][1] == L[j][0] ||
+            L[i][1] == L[j][1])
+          parent[find(i)] = find(j);
+    size_t comps = 0;
+    for (size_t i = 0; i < L.size(); ++i) comps += (find(i) == static_cast<Index>(i));
+    if (comps > 1)
+      add(Problem::PinchedBoundaryVertex, n, kNone,
+          "boundary node " + std::to_string(n) + " is pinched: its boundary quads form " +
+              std::to_string(comps) + " separate fans");
+  }
+
+  // Geometry: corner Jacobians.
+  for (Index h = 0; h < m.num_hexes(); ++h)
+    for (int c = 0; c <= 8; ++c) {
+      double j = corner_jacobian(m, h, c);
+      if (!(j > 0)) {
+        add(Problem::NonPositiveJacobian, h, c,
+            "hex " + std::to_string(h) + " has a non-positive Jacobian at " +
+                (c < 8 ? "corner " + std::to_string(c) : std::string("its centre")));
+        break;
+      }
+    }
+  return out;
+}
+
+}  // namespace funsheet

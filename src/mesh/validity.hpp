@@ -1,0 +1,47 @@
+#pragma once
+// Validity diagnostics: paper Defs. 1-2 made checkable. Combinatorial problems (a repeated
+// node, duplicate hexes, a face in 3 hexes, orientation, non-manifold boundary) make the
+// mesh unusable for the dual; geometric ones (non-positive corner Jacobian) are reported
+// separately since the dual does not depend on them.
+#include <string>
+#include <vector>
+
+#include "mesh/hex_mesh.hpp"
+#include "mesh/topology.hpp"
+
+namespace funsheet {
+
+enum class Problem {
+  RepeatedNode,           // a hex lists a node twice (entity: hex)
+  DuplicateHex,           // two hexes on the same 8 nodes (entity: hex, other: hex)
+  FaceInThreeHexes,       // a face shared by more than two hexes (entity: face)
+  InconsistentOrientation,// two hexes traverse their shared face in the same direction
+  NonManifoldBoundaryEdge,// a boundary edge in != 2 boundary quads (entity: edge)
+  PinchedBoundaryVertex,  // boundary quads around a node form > 1 fan (entity: node)
+  NonPositiveJacobian,    // a corner or centre Jacobian <= 0 (entity: hex) — geometric
+};
+
+struct Diagnostic {
+  Problem problem;
+  Index entity = kNone;  // hex, face, edge or node id, per problem
+  Index other = kNone;   // second entity where there is one
+  std::string message;   // one line, names the entity
+};
+
+const char* to_string(Problem p);
+bool is_combinatorial(Problem p);
+
+/// All problems found (combinatorial and geometric), capped at `max_per_kind` per kind.
+std::vector<Diagnostic> validate(const HexMesh& mesh, const Topology& topo,
+                                 size_t max_per_kind = 100);
+
+/// Determinant of the corner frame at local corner c of hex h (Verdict's convention; see
+/// ref::kJacobianFrame), and at the centre (c = 8).
+double corner_jacobian(const HexMesh& mesh, Index h, int c);
+/// Scaled Jacobian at corner c: the determinant over the product of the 3 edge lengths
+/// (for c = 8, of the 3 principal axes). 0 when a length is 0.
+double corner_scaled_jacobian(const HexMesh& mesh, Index h, int c);
+/// Verdict's hex scaled Jacobian: the minimum over the 8 corners and the centre.
+double scaled_jacobian(const HexMesh& mesh, Index h);
+
+}  // namespace funsheet
