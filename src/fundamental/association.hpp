@@ -3,6 +3,7 @@
 // boundary faces discretize which surface, which edges which curve, which nodes which vertex.
 // Ids of faces/edges are those of the Topology the association was built on.
 #include <array>
+#include <string>
 #include <vector>
 
 #include "mesh/hex_mesh.hpp"
@@ -20,6 +21,10 @@ struct Association {
   std::vector<int> face_surface;  // per face: surface id, or -1 (interior / unassociated)
   std::vector<int> edge_curve;    // per edge: curve id, or -1
   std::vector<int> node_vertex;   // per node: vertex id, or -1
+  /// Boundary faces that no surface took (model association only; a Def. 8 failure).
+  std::vector<Index> unassociated_faces;
+  /// Non-fatal findings, one line each (e.g. a model surface with no mesh face).
+  std::vector<std::string> warnings;
 
   int num_curves() const { return static_cast<int>(curve_surfaces.size()); }
 };
@@ -42,5 +47,24 @@ Association association_from_labels(const HexMesh& mesh, const Topology& topo,
 /// lie on within `tolerance` (absolute; <= 0 picks 1e-3 of the model's bounding box).
 Association associate_with_model(const HexMesh& mesh, const Topology& topo,
                                  const BRep& model, double tolerance = 0);
+
+/// The curves and vertices implied by a surface id per face (shared by the constructions
+/// above): a curve is a maximal chain of boundary edges whose two boundary quads lie on
+/// two different surfaces, split at vertices; a vertex is a node where >= 3 surfaces meet,
+/// or where curve edges end or branch. Closed curves without vertices are allowed.
+Association derive_curves_and_vertices(const HexMesh& mesh, const Topology& topo,
+                                       std::vector<int> face_surface, int num_surfaces);
+
+/// The geometric entity a node lies on: dim 0 (vertex), 1 (curve), 2 (surface), 3 (the
+/// volume), and its id (-1 for the volume). Used for VTK point data.
+struct NodeEntity {
+  int dim = 3;
+  int id = -1;
+};
+std::vector<NodeEntity> node_entities(const HexMesh& mesh, const Topology& topo,
+                                      const Association& assoc);
+
+/// Outward unit normal of face f (from its node order; bilinear quad: diagonals' cross).
+Vec3 face_normal(const HexMesh& mesh, const Topology& topo, Index f);
 
 }  // namespace funsheet

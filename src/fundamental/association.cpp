@@ -1,0 +1,368 @@
+// Geometric association (paper Def. 8): inferred from the boundary by a feature angle, taken
+// from face labels, or computed by distance to a polyhedral BRep (Def. 7).
+#include "fundamental/association.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "mesh/reference_hex.hpp"
+#include "model/brep.hpp"
+
+namespace funsheet {
+
+namespace {
+
+struct UnionFind {
+  std::vector<Index> p;
+  explicit UnionFind(size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
+  Index find(Index i) {
+    while (p[i] != i) i = p[i] = p[p[i]];
+    return i;
+  }
+  void join(Index a, Index b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) p[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+/// The 4 edge ids of face f (through the first hex that has it).
+std::array<Index, 4> face_edge_ids(const Topology& t, Index f) {
+  const HexFace& hf = t.face_hexes[f][0];
+  auto le = ref::face_edges(hf.local);
+  return {t.hex_edges[hf.hex][le[0]], t.hex_edges[hf.hex][le[1]], t.hex_edges[hf.hex][le[2]],
+          t.hex_edges[hf.hex][le[3]]};
+}
+
+/// Per edge, the boundary faces containing it (CSR over all edges).
+Csr boundary_faces_of_edges(const Topology& t) {
+  Csr c;
+  c.offsets.assign(t.num_edges() + 1, 0);
+  for (Index f : t.boundary_faces)
+    for (Index e : face_edge_ids(t, f)) ++c.offsets[e + 1];
+  for (size_t i = 1; i < c.offsets.size(); ++i) c.offsets[i] += c.offsets[i - 1];
+  c.items.resize(c.offsets.back());
+  std::vector<Index> fill(c.offsets.begin(), c.offsets.end() - 1);
+  for (Index f : t.boundary_faces)
+    for (Index e : face_edge_ids(t, f)) c.items[fill[e]++] = f;
+  return c;
+}
+
+}  // namespace
+
+Vec3 face_normal(const HexMesh& m, const Topology& t, Index f) {
+  const auto& q = t.faces[f];
+  Vec3 d1 = m.nodes[q[2]] - m.nodes[q[0]], d2 = m.nodes[q[3]] - m.nodes[q[1]];
+  return normalized(cross(d1, d2));
+}
+
+Association derive_curves_and_vertices(const HexMesh& m, const Topology& t,
+                                       std::vector<int> face_surface, int num_surfaces) {
+  Association a;
+  a.num_surfaces = num_surfaces;
+  a.face_surface = std::move(face_surface);
+  const Index ne = t.num_edges(), nn = m.num_nodes();
+  Csr ef = boundary_faces_of_edges(t);
+
+  // Curve edges: boundary edges whose boundary quads lie on >= 2 different surfaces. The key
+  // is the sorted surface pair (for a non-manifold edge, its two smallest surfaces).
+  std::vector<std::array<int, 2>> edge_pair(ne, {-1, -1});
+  std::vector<char> is_curve_edge(ne, 0);
+  for (Index e = 0; e < ne; ++e) {
+    std::vector<int> s;
+    for (Index f : ef[e])
+      if (a.face_surface[f] >= 0) s.push_back(a.face_surface[f]);
+    std::sort(s.begin(), s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+    if (s.size() >= 2) {
+      is_curve_edge[e] = 1;
+      edge_pair[e] = {s[0], s[1]};
+    }
+  }
+
+  // Vertices: >= 3 surfaces at the node, or curve edges ending/branching there, or two curve
+  // edges of different surface pairs meeting there.
+  std::vector<std::vector<int>> node_surfaces(nn);
+  for (Index f : t.boundary_faces)
+    if (a.face_surface[f] >= 0)
+      for (Index n : t.faces[f]) node_surfaces[n].push_back(a.face_surface[f]);
+  std::vector<std::vector<Index>> node_curve_edges(nn);
+  for (Index e = 0; e < ne; ++e)
+    if (is_curve_edge[e])
+      for (Index n : t.edges[e]) node_curve_edges[n].push_back(e);
+  a.node_vertex.assign(nn, -1);
+  for (Index n = 0; n < nn; ++n) {
+    auto& s = node_surfaces[n];
+    std::sort(s.begin(), s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+    const auto& ce = node_curve_edges[n];
+    bool vertex = s.size() >= 3 || (!ce.empty() && ce.size() != 2) ||
+                  (ce.size() == 2 && edge_pair[ce[0]] != edge_pair[ce[1]]);
+    if (vertex) a.node_vertex[n] = a.num_vertices++;
+  }
+
+  // Curves: curve edges joined through non-vertex nodes (exactly two curve edges there).
+  UnionFind uf(ne);
+  for (Index n = 0; n < nn; ++n) {
+    const auto& ce = node_curve_edges[n];
+    if (a.node_vertex[n] < 0 && ce.size() == 2) uf.join(ce[0], ce[1]);
+  }
+  a.edge_curve.assign(ne, -1);
+  std::vector<int> root_curve(ne, -1);
+  for (Index e = 0; e < ne; ++e) {
+    if (!is_curve_edge[e]) continue;
+    Index r = uf.find(e);
+    if (root_curve[r] < 0) {
+      root_curve[r] = a.num_curves();
+      a.curve_surfaces.push_back(edge_pair[e]);
+    }
+    a.edge_curve[e] = root_curve[r];
+  }
+  return a;
+}
+
+Association infer_association(const HexMesh& m, const Topology& t, double feature_angle_deg) {
+  if (!(feature_angle_deg > 0 && feature_angle_deg <= 180))
+    throw Error("feature angle " + std::to_string(feature_angle_deg) +
+                " is out of range: it must be in (0, 180] degrees");
+  const double cos_limit = std::cos(feature_angle_deg * M_PI / 180.0);
+  const Index nf = t.num_faces();
+  std::vector<Vec3> normal(nf);
+  for (Index f : t.boundary_faces) normal[f] = face_normal(m, t, f);
+  Csr ef = boundary_faces_of_edges(t);
+  UnionFind uf(nf);
+  for (Index e = 0; e < t.num_edges(); ++e) {
+    auto fs = ef[e];
+    // Join across a manifold boundary edge when the normals differ by less than the angle
+    // (strictly: a 90-degree box edge with feature angle 90 stays a curve).
+    if (fs.size() == 2 && dot(normal[fs[0]], normal[fs[1]]) > cos_limit) uf.join(fs[0], fs[1]);
+  }
+  std::vector<int> face_surface(nf, -1), root_id(nf, -1);
+  int ns = 0;
+  for (Index f : t.boundary_faces) {  // boundary_faces ascending: ids by smallest face
+    Index r = uf.find(f);
+    if (root_id[r] < 0) root_id[r] = ns++;
+    face_surface[f] = root_id[r];
+  }
+  return derive_curves_and_vertices(m, t, std::move(face_surface), ns);
+}
+
+Association association_from_labels(const HexMesh& m, const Topology& t, const FaceLabels& labels) {
+  if (labels.size() != m.hexes.size())
+    throw Error("face labels: " + std::to_string(labels.size()) + " rows for " +
+                std::to_string(m.hexes.size()) + " hexes");
+  std::vector<int> face_surface(t.num_faces(), -1);
+  int ns = 0;
+  std::vector<Index> unlabelled;
+  for (Index f : t.boundary_faces) {
+    const HexFace& hf = t.face_hexes[f][0];
+    int l = labels[hf.hex][hf.local];
+    // Cut labels (>= kCutLabelBase) mark interior cut surfaces; on the boundary they are not
+    // model surfaces, so they do not take part in the association.
+    if (l >= 0 && l < kCutLabelBase) {
+      face_surface[f] = l;
+      ns = std::max(ns, l + 1);
+    } else {
+      unlabelled.push_back(f);
+    }
+  }
+  Association a = derive_curves_and_vertices(m, t, std::move(face_surface), ns);
+  a.unassociated_faces = std::move(unlabelled);
+  if (!a.unassociated_faces.empty())
+    a.warnings.push_back(std::to_string(a.unassociated_faces.size()) +
+                         " boundary faces carry no surface label (first: face " +
+                         std::to_string(a.unassociated_faces[0]) + ")");
+  return a;
+}
+
+// ---- (b) association by distance to a polyhedral model ----
+
+namespace {
+
+struct Polygon3 {
+  std::vector<Vec3> p;
+  Vec3 n;        // unit normal (Newell)
+  Vec3 lo, hi;   // bounding box
+};
+
+Polygon3 make_polygon(const BRep& g, const std::vector<Index>& ids) {
+  Polygon3 q;
+  for (Index i : ids) q.p.push_back(g.points[i]);
+  Vec3 n{0, 0, 0};
+  for (size_t i = 0; i < q.p.size(); ++i) n += cross(q.p[i], q.p[(i + 1) % q.p.size()]);
+  q.n = normalized(n);
+  q.lo = q.hi = q.p[0];
+  for (const Vec3& x : q.p) {
+    q.lo = {std::min(q.lo.x, x.x), std::min(q.lo.y, x.y), std::min(q.lo.z, x.z)};
+    q.hi = {std::max(q.hi.x, x.x), std::max(q.hi.y, x.y), std::max(q.hi.z, x.z)};
+  }
+  return q;
+}
+
+double segment_distance(const Vec3& x, const Vec3& a, const Vec3& b) {
+  Vec3 d = b - a;
+  double l2 = dot(d, d);
+  double s = l2 > 0 ? std::clamp(dot(x - a, d) / l2, 0.0, 1.0) : 0.0;
+  return norm(x - (a + d * s));
+}
+
+/// Distance from x to a planar polygon: to its plane when the projection falls inside
+/// (even-odd rule in the plane), else to its border.
+double polygon_distance(const Vec3& x, const Polygon3& q) {
+  double border = 1e300;
+  for (size_t i = 0; i < q.p.size(); ++i)
+    border = std::min(border, segment_distance(x, q.p[i], q.p[(i + 1) % q.p.size()]));
+  // 2D projection dropping the dominant normal axis.
+  int ax = 0;
+  double best = std::abs(q.n.x);
+  if (std::abs(q.n.y) > best) { ax = 1; best = std::abs(q.n.y); }
+  if (std::abs(q.n.z) > best) ax = 2;
+  auto uv = [&](const Vec3& v) {
+    return ax == 0 ? std::array{v.y, v.z} : ax == 1 ? std::array{v.z, v.x} : std::array{v.x, v.y};
+  };
+  auto X = uv(x);
+  bool inside = false;
+  for (size_t i = 0, j = q.p.size() - 1; i < q.p.size(); j = i++) {
+    auto A = uv(q.p[i]), B = uv(q.p[j]);
+    if ((A[1] > X[1]) != (B[1] > X[1]) &&
+        X[0] < (B[0] - A[0]) * (X[1] - A[1]) / (B[1] - A[1]) + A[0])
+      inside = !inside;
+  }
+  if (inside) return std::min(border, std::abs(dot(x - q.p[0], q.n)));
+  return border;
+}
+
+bool near_box(const Vec3& x, const Polygon3& q, double tol) {
+  return x.x >= q.lo.x - tol && x.x <= q.hi.x + tol && x.y >= q.lo.y - tol &&
+         x.y <= q.hi.y + tol && x.z >= q.lo.z - tol && x.z <= q.hi.z + tol;
+}
+
+}  // namespace
+
+Association associate_with_model(const HexMesh& m, const Topology& t, const BRep& g,
+                                 double tol) {
+  const std::string src = g.source.empty() ? "model" : g.source;
+  if (g.surfaces.empty()) throw Error(src + ": the model has no surfaces");
+  if (tol <= 0) {
+    Vec3 lo = g.points.at(0), hi = lo;
+    for (const Vec3& x : g.points) {
+      lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+      hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
+    }
+    tol = 1e-3 * norm(hi - lo);
+  }
+  std::vector<Polygon3> poly;
+  for (const auto& ids : g.polygons) poly.push_back(make_polygon(g, ids));
+  const int ns = static_cast<int>(g.surfaces.size());
+  auto surface_distance = [&](const Vec3& x, int s) {
+    double d = 1e300;
+    for (Index p : g.surfaces[s].polygons)
+      if (near_box(x, poly[p], tol)) d = std::min(d, polygon_distance(x, poly[p]));
+    return d;
+  };
+
+  // Faces: the surface nearest to the face's centroid among those within tol of all four
+  // nodes and the centroid.
+  std::vector<int> face_surface(t.num_faces(), -1);
+  std::vector<Index> lost;
+  std::vector<char> surface_used(ns, 0);
+  for (Index f : t.boundary_faces) {
+    const auto& q = t.faces[f];
+    Vec3 c = (m.nodes[q[0]] + m.nodes[q[1]] + m.nodes[q[2]] + m.nodes[q[3]]) / 4.0;
+    int best = -1;
+    double best_d = 1e300;
+    for (int s = 0; s < ns; ++s) {
+      double d = surface_distance(c, s);
+      if (d > tol || d >= best_d) continue;
+      bool all = true;
+      for (Index n : q) all = all && surface_distance(m.nodes[n], s) <= tol;
+      if (all) best = s, best_d = d;
+    }
+    face_surface[f] = best;
+    if (best < 0) lost.push_back(f);
+    else surface_used[best] = 1;
+  }
+
+  Association a;
+  a.num_surfaces = ns;
+  a.face_surface = std::move(face_surface);
+  a.unassociated_faces = std::move(lost);
+  for (const auto& c : g.curves) a.curve_surfaces.push_back(c.surfaces);
+  a.num_vertices = static_cast<int>(g.vertices.size());
+
+  // Edges: a boundary edge between faces of the curve's two surfaces, lying on the curve's
+  // polyline within tol (its two nodes and its midpoint).
+  Csr ef = boundary_faces_of_edges(t);
+  a.edge_curve.assign(t.num_edges(), -1);
+  std::vector<char> curve_used(g.curves.size(), 0);
+  for (Index e = 0; e < t.num_edges(); ++e) {
+    if (!t.is_boundary_edge[e]) continue;
+    std::vector<int> s;
+    for (Index f : ef[e]) s.push_back(a.face_surface[f]);
+    const Vec3 &p = m.nodes[t.edges[e][0]], &q = m.nodes[t.edges[e][1]];
+    Vec3 mid = (p + q) / 2.0;
+    for (size_t c = 0; c < g.curves.size(); ++c) {
+      const auto& k = g.curves[c];
+      auto on = [&](const Vec3& x) {
+        double d = 1e300;
+        for (size_t i = 0; i + 1 < k.points.size(); ++i)
+          d = std::min(d, segment_distance(x, g.points[k.points[i]], g.points[k.points[i + 1]]));
+        return d <= tol;
+      };
+      bool sides = std::find(s.begin(), s.end(), k.surfaces[0]) != s.end() &&
+                   std::find(s.begin(), s.end(), k.surfaces[1]) != s.end();
+      if (sides && on(p) && on(q) && on(mid)) {
+        a.edge_curve[e] = static_cast<int>(c);
+        curve_used[c] = 1;
+        break;
+      }
+    }
+  }
+  // Nodes: a boundary node within tol of a model vertex.
+  a.node_vertex.assign(m.num_nodes(), -1);
+  std::vector<char> vertex_used(g.vertices.size(), 0);
+  for (Index n = 0; n < m.num_nodes(); ++n) {
+    if (!t.is_boundary_node[n]) continue;
+    for (size_t v = 0; v < g.vertices.size(); ++v)
+      if (norm(m.nodes[n] - g.points[g.vertices[v].point]) <= tol) {
+        if (vertex_used[v])
+          a.warnings.push_back(src + ": vertex " + std::to_string(v) +
+                               " is matched by more than one mesh node (also node " +
+                               std::to_string(n) + ")");
+        a.node_vertex[n] = static_cast<int>(v);
+        vertex_used[v] = 1;
+        break;
+      }
+  }
+  if (!a.unassociated_faces.empty())
+    a.warnings.push_back(src + ": " + std::to_string(a.unassociated_faces.size()) +
+                         " boundary faces lie on no model surface within " + std::to_string(tol) +
+                         " (first: face " + std::to_string(a.unassociated_faces[0]) + ")");
+  for (int s = 0; s < ns; ++s)
+    if (!surface_used[s])
+      a.warnings.push_back(src + ": surface " + std::to_string(s) + " has no mesh face on it");
+  for (size_t c = 0; c < g.curves.size(); ++c)
+    if (!curve_used[c])
+      a.warnings.push_back(src + ": curve " + std::to_string(c) + " has no mesh edge on it");
+  for (size_t v = 0; v < g.vertices.size(); ++v)
+    if (!vertex_used[v])
+      a.warnings.push_back(src + ": vertex " + std::to_string(v) + " has no mesh node on it");
+  return a;
+}
+
+std::vector<NodeEntity> node_entities(const HexMesh& m, const Topology& t, const Association& a) {
+  std::vector<NodeEntity> out(m.num_nodes());
+  for (Index f : t.boundary_faces)
+    if (a.face_surface[f] >= 0)
+      for (Index n : t.faces[f]) out[n] = {2, a.face_surface[f]};
+  for (Index e = 0; e < t.num_edges(); ++e)
+    if (a.edge_curve[e] >= 0)
+      for (Index n : t.edges[e]) out[n] = {1, a.edge_curve[e]};
+  for (Index n = 0; n < m.num_nodes(); ++n)
+    if (a.node_vertex[n] >= 0) out[n] = {0, a.node_vertex[n]};
+  return out;
+}
+
+}  // namespace funsheet
