@@ -6,6 +6,7 @@
 #include <functional>
 #include <iosfwd>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mesh/hex_mesh.hpp"
@@ -36,6 +37,32 @@ struct Fields {
 
 void write_hex_mesh(const std::string& path, const HexMesh& mesh, const Fields& fields = {});
 void write_tet_mesh(const std::string& path, const TetMesh& mesh, const Fields& fields = {});
+
+// ---- Additions to the declared interface ----
+
+/// Reads a hex mesh and, from a VTK file, its numeric point and cell arrays (other formats
+/// leave `fields` empty).
+HexMesh read_hex_mesh(const std::string& path, Warnings* warnings, Fields* fields);
+
+/// The same readers on a file held in memory (`bytes` is the whole file, `name` names it in
+/// messages). The file readers map the file and call these; the fuzz targets call them.
+HexMesh parse_hex_mesh(std::string_view bytes, Format format, const std::string& name,
+                       Warnings* warnings = nullptr, Fields* fields = nullptr);
+TetMesh parse_tet_mesh(std::string_view bytes, Format format, const std::string& name,
+                       Warnings* warnings = nullptr);
+
+struct WriteOptions {
+  bool binary = false;    // VTK: BINARY (big-endian) instead of ASCII
+  int msh_version = 41;   // MSH: 41 (4.1) or 22 (2.2)
+};
+/// Fields are written to VTK only (cell and point data); MSH and Medit ignore them.
+void write_hex_mesh(const std::string& path, const HexMesh& mesh, const Fields& fields,
+                    const WriteOptions& options);
+/// VTK: tets (type 10) then tagged triangles (type 5) with an int cell array "surface_tag"
+/// (-1 on tets); a cell field has one value per tet, triangles get -1 (int) or NaN (double).
+/// MSH: each distinct triangle tag is a surface entity. Medit: triangle refs.
+void write_tet_mesh(const std::string& path, const TetMesh& mesh, const Fields& fields,
+                    const WriteOptions& options);
 
 /// Writes `path` through `body` into a temporary file in the same folder, then renames it;
 /// on any exception the temporary file is removed and the exception rethrown.

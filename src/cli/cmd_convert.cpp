@@ -1,0 +1,44 @@
+// funsheet convert IN -o OUT: hex (or, with --tet, tet) mesh format conversion, the formats
+// chosen by the extensions (.vtk, .msh, .mesh). Reader warnings go to stderr; on any error
+// nothing is written (io::atomic_write).
+#include <iostream>
+
+#include "cli/command.hpp"
+#include "io/mesh_io.hpp"
+
+namespace {
+struct ConvertArgs {
+  std::string in, out;
+  bool binary = false, msh22 = false, tet = false;
+};
+
+funsheet::cli::Command reg{
+    "convert", "Convert a mesh between VTK, Gmsh MSH and Medit formats (by extension)", [](CLI::App& app) {
+      auto a = std::make_shared<ConvertArgs>();
+      app.add_option("IN", a->in, "input mesh (.vtk, .msh, .mesh)")->required();
+      app.add_option("-o,--output", a->out, "output mesh (.vtk, .msh, .mesh)")->required();
+      app.add_flag("--binary", a->binary, "write binary VTK (big-endian) instead of ASCII");
+      app.add_flag("--msh22", a->msh22, "write MSH 2.2 instead of 4.1");
+      app.add_flag("--tet", a->tet, "the mesh is tetrahedral (keeps tagged surface triangles)");
+      app.callback([a] {
+        using namespace funsheet;
+        io::Warnings warnings;
+        io::WriteOptions opt;
+        opt.binary = a->binary;
+        opt.msh_version = a->msh22 ? 22 : 41;
+        io::format_from_path(a->out);  // fail on a bad output name before reading
+        if (a->tet) {
+          TetMesh m = io::read_tet_mesh(a->in, &warnings);
+          for (const auto& w : warnings) std::cerr << "funsheet: warning: " << w << "\n";
+          io::write_tet_mesh(a->out, m, {}, opt);
+          std::cerr << a->out << ": " << m.nodes.size() << " nodes, " << m.tets.size() << " tetrahedra, "
+                    << m.tagged_triangles.size() << " tagged triangles\n";
+        } else {
+          HexMesh m = io::read_hex_mesh(a->in, &warnings);
+          for (const auto& w : warnings) std::cerr << "funsheet: warning: " << w << "\n";
+          io::write_hex_mesh(a->out, m, {}, opt);
+          std::cerr << a->out << ": " << m.num_nodes() << " nodes, " << m.num_hexes() << " hexahedra\n";
+        }
+      });
+    }};
+}  // namespace
