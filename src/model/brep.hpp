@@ -1,6 +1,25 @@
 #pragma once
 // A 3D geometric object in BRep form (paper Def. 7): surfaces S, curves C, vertices V, built
 // from a polyhedral solid. Plain arrays; ids are positions in the vectors.
+//
+// Conventions (see README "Models"):
+// - points/polygons are the input file's, index for index (OFF: vertex i of the file is
+//   points[i]; exactly coincident points are welded onto the first one).
+// - polygons are oriented counter-clockwise seen from outside (checked on reading).
+// - a surface is a maximal edge-connected set of polygons whose normals agree within the
+//   coplanarity tolerance (polygon input) or the feature angle (triangle meshes).
+// - a curve is a maximal chain of polygon edges between the same two surfaces, split at
+//   vertices. surfaces[0] is on the LEFT walking points.front() -> points.back() seen from
+//   outside (its polygons contain the directed edges points[k] -> points[k+1]); surfaces[1]
+//   is on the right. For an open curve vertices[0] is at points.front(), and
+//   point(vertices[0]) <= point(vertices[1]). A closed curve (no vertex on it) has
+//   vertices = {-1, -1} and points.front() == points.back().
+// - a vertex is a point where >= 3 surfaces meet (>= 3 curve ends). Its curves are listed
+//   counter-clockwise around the outward normal (right-hand rule), starting at its smallest
+//   curve id; a curve with both ends at one vertex appears twice. For a 4-valent vertex,
+//   curves[k] and curves[(k + 2) % 4] are opposite.
+// - vertices are sorted by input point index; curves by their ends (traced from the
+//   vertices in that order); surfaces by their smallest polygon index.
 #include <array>
 #include <string>
 #include <vector>
@@ -17,9 +36,10 @@ struct BRep {
 
   struct Surface {
     std::vector<Index> polygons;  // input polygons forming it
-    Vec3 normal;                  // outward unit normal (planar surfaces)
+    Vec3 normal;                  // outward unit normal (planar surfaces; else area-weighted mean)
     double offset = 0;            // plane: dot(normal, x) = offset
     std::vector<int> curves;      // bounding curves
+    bool planar = true;           // all its polygons on one plane (within the tolerance)
   };
   struct Curve {
     std::array<int, 2> surfaces{-1, -1};  // left/right surfaces
@@ -31,12 +51,29 @@ struct BRep {
   struct Vertex {
     Index point = kNone;      // input point index
     std::vector<int> curves;  // incident curves, in cyclic order around the outward normal
+    int valence() const { return static_cast<int>(curves.size()); }
   };
   std::vector<Surface> surfaces;
   std::vector<Curve> curves;
   std::vector<Vertex> vertices;
+  std::vector<int> point_vertex;  // vertex id of each input point, -1 if none
   int genus = 0;
   std::string source;  // file it came from (for messages)
+
+  /// The vertex at input point p, or -1.
+  int vertex_at(Index p) const {
+    return p >= 0 && p < static_cast<Index>(point_vertex.size()) ? point_vertex[p] : -1;
+  }
+  /// The curve joining input points p and q (ends), or -1 (first such curve).
+  int curve_between(Index p, Index q) const {
+    for (std::size_t c = 0; c < curves.size(); ++c) {
+      const Curve& k = curves[c];
+      if (k.points.empty() || k.vertices[0] < 0) continue;
+      Index a = k.points.front(), b = k.points.back();
+      if ((a == p && b == q) || (a == q && b == p)) return static_cast<int>(c);
+    }
+    return -1;
+  }
 };
 
 }  // namespace funsheet

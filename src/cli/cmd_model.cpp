@@ -1,0 +1,121 @@
+// funsheet model MODEL [--json]: read a polyhedral solid, validate it, print its BRep
+// (paper Def. 7): surfaces, curves (ends, surfaces, dihedral, convexity), vertices (input
+// index, position, valence, curves in cyclic order), genus.
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/command.hpp"
+#include "model/read_model.hpp"
+
+namespace {
+
+using funsheet::BRep;
+using nlohmann::json;
+
+json vec(const funsheet::Vec3& v) { return json::array({v.x, v.y, v.z}); }
+
+// Paper Sect. 3.1 lists vertex types for valences 3 and 4 only.
+bool in_paper_table(int valence) { return valence == 3 || valence == 4; }
+
+json curve_ends(const BRep& b, const BRep::Curve& c) {
+  if (c.vertices[0] < 0) return nullptr;
+  return json::array({c.points.front(), c.points.back()});
+}
+
+json to_json(const BRep& b) {
+  json j;
+  j["source"] = b.source;
+  j["valid"] = true;
+  j["genus"] = b.genus;
+  j["counts"] = {{"points", b.points.size()}, {"polygons", b.polygons.size()},
+                 {"surfaces", b.surfaces.size()}, {"curves", b.curves.size()},
+                 {"vertices", b.vertices.size()}};
+  j["surfaces"] = json::array();
+  for (std::size_t s = 0; s < b.surfaces.size(); ++s) {
+    const auto& S = b.surfaces[s];
+    j["surfaces"].push_back({{"id", s}, {"normal", vec(S.normal)}, {"offset", S.offset},
+                             {"planar", S.planar}, {"polygons", S.polygons}, {"curves", S.curves}});
+  }
+  j["curves"] = json::array();
+  for (std::size_t c = 0; c < b.curves.size(); ++c) {
+    const auto& C = b.curves[c];
+    j["curves"].push_back({{"id", c}, {"ends", curve_ends(b, C)}, {"closed", C.vertices[0] < 0},
+                           {"points", C.points}, {"surfaces", C.surfaces},
+                           {"dihedral_deg", C.dihedral_deg}, {"convex", C.convex}});
+  }
+  j["vertices"] = json::array();
+  json outside = json::array();
+  for (std::size_t v = 0; v < b.vertices.size(); ++v) {
+    const auto& V = b.vertices[v];
+    j["vertices"].push_back({{"id", v}, {"index", V.point}, {"point", vec(b.points[V.point])},
+                             {"valence", V.valence()}, {"curves", V.curves},
+                             {"in_paper_table", in_paper_table(V.valence())}});
+    if (!in_paper_table(V.valence())) outside.push_back(V.point);
+  }
+  j["outside_paper_table"] = outside;
+  return j;
+}
+
+void print_text(const BRep& b) {
+  std::cout << b.source << ": valid solid (closed, manifold, oriented outward, no self-intersection)\n"
+            << "genus " << b.genus << "; " << b.surfaces.size() << " surfaces, " << b.curves.size()
+            << " curves, " << b.vertices.size() << " vertices (" << b.polygons.size() << " polygons, "
+            << b.points.size() << " points)\n";
+  std::cout << std::setprecision(6);
+  std::cout << "surfaces:\n";
+  for (std::size_t s = 0; s < b.surfaces.size(); ++s) {
+    const auto& S = b.surfaces[s];
+    std::cout << "  S" << s << (S.planar ? " plane" : " curved") << " normal (" << S.normal.x << ", "
+              << S.normal.y << ", " << S.normal.z << ") offset " << S.offset << "; polygons";
+    for (auto f : S.polygons) std::cout << ' ' << f;
+    std::cout << '\n';
+  }
+  std::cout << "curves (ends are input vertex indices):\n";
+  for (std::size_t c = 0; c < b.curves.size(); ++c) {
+    const auto& C = b.curves[c];
+    std::cout << "  C" << c << ' ';
+    if (C.vertices[0] < 0) std::cout << "closed loop through " << C.points.front();
+    else std::cout << '[' << C.points.front() << ", " << C.points.back() << ']';
+    std::cout << " between S" << C.surfaces[0] << " and S" << C.surfaces[1] << ", dihedral "
+              << C.dihedral_deg << (C.convex ? " convex" : " concave") << '\n';
+  }
+  std::cout << "vertices (index = input vertex index; curves counter-clockwise seen from outside):\n";
+  int outside = 0;
+  for (const auto& V : b.vertices) {
+    const auto& p = b.points[V.point];
+    std::cout << "  " << V.point << " (" << p.x << ", " << p.y << ", " << p.z << ") valence "
+              << V.valence() << " curves";
+    for (int c : V.curves) std::cout << " C" << c;
+    if (!in_paper_table(V.valence())) std::cout << "  [outside the paper's table: valence " << V.valence() << ']', ++outside;
+    std::cout << '\n';
+  }
+  if (outside) std::cout << outside << " vertex(es) outside the paper's table (valence not 3 or 4)\n";
+}
+
+funsheet::cli::Command reg{
+    "model", "Read and validate a polyhedral model; print its BRep (surfaces, curves, vertices)",
+    [](CLI::App& app) {
+      auto path = std::make_shared<std::string>();
+      auto as_json = std::make_shared<bool>(false);
+      auto feature = std::make_shared<double>(funsheet::ModelOptions{}.feature_angle_deg);
+      auto seg = std::make_shared<std::string>("auto");
+      app.add_option("MODEL", *path, "model file (.off .obj .stl .ply, or .vtk tet mesh)")->required();
+      app.add_flag("--json", *as_json, "print one JSON object");
+      app.add_option("--feature-angle", *feature, "degrees; triangle meshes: facets whose normals differ more are on different surfaces")
+          ->check(CLI::Range(0.0, 180.0));
+      app.add_option("--segment", *seg, "auto | polygons | feature-angle")
+          ->check(CLI::IsMember({"auto", "polygons", "feature-angle"}));
+      app.callback([=] {
+        funsheet::ModelOptions o;
+        o.feature_angle_deg = *feature;
+        using S = funsheet::ModelOptions::Segmentation;
+        o.segmentation = *seg == "polygons" ? S::polygons : *seg == "feature-angle" ? S::feature_angle : S::automatic;
+        BRep b = funsheet::read_model(*path, o);
+        if (*as_json) std::cout << to_json(b).dump(2) << '\n';
+        else print_text(b);
+      });
+    }};
+
+}  // namespace

@@ -1,0 +1,332 @@
+// Building the BRep (paper Def. 7) of a closed polyhedral solid given as a polygon soup:
+// combinatorial validation (closed, manifold, consistently oriented, one component),
+// polygon geometry (degenerate, non-planar), surfaces (coplanar or feature-angle groups),
+// curves (chains of edges between two surfaces, split at vertices), vertices (>= 3
+// surfaces), cyclic order of curves around each vertex, genus. CGAL checks (self-
+// intersection, volume) are in model_cgal.cpp.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+
+#include "model/read_model.hpp"
+
+namespace funsheet {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string str(Index i) { return std::to_string(i); }
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void join(int a, int b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);  // root = smallest element
+  }
+};
+
+std::uint64_t key(Index a, Index b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
+}
+
+// Newell's normal (length = twice the area) of a polygon.
+Vec3 newell(const std::vector<Vec3>& pts, const std::vector<Index>& poly) {
+  Vec3 n;
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    const Vec3& p = pts[poly[k]];
+    const Vec3& q = pts[poly[(k + 1) % poly.size()]];
+    n.x += (p.y - q.y) * (p.z + q.z);
+    n.y += (p.z - q.z) * (p.x + q.x);
+    n.z += (p.x - q.x) * (p.y + q.y);
+  }
+  return n;
+}
+
+double angle_deg(const Vec3& a, const Vec3& b) {
+  return std::atan2(norm(cross(a, b)), dot(a, b)) * 180 / kPi;
+}
+
+}  // namespace
+
+BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygons,
+                const std::string& source, const ModelOptions& opt, bool triangle_mesh,
+                const std::vector<int>& polygon_tags) {
+  auto fail = [&](const std::string& what) { throw Error(source + ": " + what); };
+  if (polygons.empty()) fail("empty model (no faces)");
+  const Index np = static_cast<Index>(points.size());
+  const Index nf = static_cast<Index>(polygons.size());
+
+  // ---- Weld exactly coincident points onto the first one (keeps file indices otherwise).
+  {
+    std::map<std::array<double, 3>, Index> first;
+    std::vector<Index> to(np);
+    for (Index i = 0; i < np; ++i) {
+      auto [it, fresh] = first.emplace(std::array<double, 3>{points[i].x, points[i].y, points[i].z}, i);
+      to[i] = it->second;
+    }
+    for (auto& poly : polygons)
+      for (Index& v : poly) {
+        if (v < 0 || v >= np) fail("face refers to vertex " + str(v) + " (only " + str(np) + " vertices)");
+        v = to[v];
+      }
+  }
+
+  // ---- Per polygon: size, repeated vertices, area, planarity.
+  Vec3 lo = points.empty() ? Vec3{} : points[polygons[0][0]], hi = lo;
+  for (const auto& poly : polygons)
+    for (Index v : poly) {
+      const Vec3& p = points[v];
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+  const double diag = norm(hi - lo);
+  if (!(diag > 0)) fail("degenerate model (all vertices coincide)");
+  std::vector<Vec3> normal(nf);
+  std::vector<double> area(nf);
+  for (Index f = 0; f < nf; ++f) {
+    const auto& poly = polygons[f];
+    if (poly.size() < 3) fail("degenerate face " + str(f) + " (" + str(static_cast<Index>(poly.size())) + " vertices)");
+    std::vector<Index> sorted = poly;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      fail("degenerate face " + str(f) + " (a vertex repeated)");
+    Vec3 n = newell(points, poly);
+    area[f] = norm(n) / 2;
+    if (!(area[f] > 1e-12 * diag * diag)) fail("degenerate face " + str(f) + " (zero area)");
+    normal[f] = n / (2 * area[f]);
+    if (poly.size() > 3) {
+      Vec3 c;
+      for (Index v : poly) c += points[v];
+      c = c / static_cast<double>(poly.size());
+      for (Index v : poly)
+        if (std::abs(dot(points[v] - c, normal[f])) > opt.planarity_tol * diag)
+          fail("face " + str(f) + " is not planar (vertex " + str(v) + " is off its plane)");
+    }
+  }
+
+  // ---- Half-edges: each undirected edge in exactly two polygons, once in each direction.
+  std::unordered_map<std::uint64_t, Index> half;  // directed edge (a,b) -> polygon
+  std::map<std::pair<Index, Index>, int> uses;    // undirected edge -> number of polygons
+  for (Index f = 0; f < nf; ++f) {
+    const auto& poly = polygons[f];
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      Index a = poly[k], b = poly[(k + 1) % poly.size()];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  for (const auto& [e, n] : uses)
+    if (n > 2)
+      fail("non-manifold edge (" + str(e.first) + ", " + str(e.second) + ") shared by " +
+           std::to_string(n) + " faces");
+  {
+    int open = 0;
+    std::pair<Index, Index> first{};
+    for (const auto& [e, n] : uses)
+      if (n == 1 && open++ == 0) first = e;
+    if (open)
+      fail("not closed: " + std::to_string(open) + " boundary edge(s), e.g. (" + str(first.first) +
+           ", " + str(first.second) + ")");
+  }
+  for (Index f = 0; f < nf; ++f) {
+    const auto& poly = polygons[f];
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      Index a = poly[k], b = poly[(k + 1) % poly.size()];
+      auto [it, fresh] = half.emplace(key(a, b), f);
+      if (!fresh)
+        fail("inconsistently oriented faces " + str(it->second) + " and " + str(f) +
+             " (both use edge " + str(a) + " -> " + str(b) + ")");
+    }
+  }
+  auto poly_of = [&](Index a, Index b) { return half.at(key(a, b)); };
+  auto prev_in = [&](Index f, Index v) {  // the vertex before v in polygon f
+    const auto& poly = polygons[f];
+    auto it = std::find(poly.begin(), poly.end(), v);
+    return it == poly.begin() ? poly.back() : *(it - 1);
+  };
+  auto next_in = [&](Index f, Index v) {
+    const auto& poly = polygons[f];
+    auto it = std::find(poly.begin(), poly.end(), v);
+    return it + 1 == poly.end() ? poly.front() : *(it + 1);
+  };
+
+  // ---- Vertex umbrellas: the polygons around each point form one cycle.
+  std::vector<std::vector<Index>> incident(np);
+  for (Index f = 0; f < nf; ++f)
+    for (Index v : polygons[f]) incident[v].push_back(f);
+  // umbrella[v]: polygons counter-clockwise around the outward normal at v.
+  std::vector<std::vector<Index>> umbrella(np);
+  for (Index v = 0; v < np; ++v) {
+    if (incident[v].empty()) continue;
+    Index f = incident[v].front();
+    do {
+      umbrella[v].push_back(f);
+      f = poly_of(v, prev_in(f, v));  // the polygon across the incoming edge
+    } while (f != incident[v].front() && umbrella[v].size() <= incident[v].size());
+    if (umbrella[v].size() != incident[v].size())
+      fail("non-manifold vertex " + str(v) + " (its faces form several fans)");
+  }
+
+  // ---- One connected component.
+  UnionFind comp(nf);
+  for (const auto& [k, f] : half) {
+    Index a = static_cast<Index>(k >> 32), b = static_cast<Index>(k & 0xffffffffu);
+    comp.join(f, poly_of(b, a));
+  }
+  {
+    int n = 0;
+    for (Index f = 0; f < nf; ++f) n += comp.find(f) == f;
+    if (n > 1) fail(std::to_string(n) + " separate components (one connected solid is required)");
+  }
+
+  // ---- CGAL: self-intersection, volume (orientation).
+  double volume = detail::cgal_check_solid(points, polygons, source, opt.check_self_intersection);
+  if (volume < 0) fail("faces are oriented inward (negative volume " + std::to_string(volume) + ")");
+  if (!(volume > 1e-12 * diag * diag * diag)) fail("zero volume");
+
+  BRep b;
+  b.source = source;
+  b.points = points;
+  b.polygons = polygons;
+
+  // ---- Surfaces: edge-adjacent polygons with (nearly) parallel normals.
+  bool by_feature = opt.segmentation == ModelOptions::Segmentation::feature_angle ||
+                    (opt.segmentation == ModelOptions::Segmentation::automatic && triangle_mesh);
+  double join_angle = by_feature ? std::max(opt.feature_angle_deg, opt.coplanar_angle_deg)
+                                 : opt.coplanar_angle_deg;
+  UnionFind surf(nf);
+  for (const auto& [k, f] : half) {
+    Index a = static_cast<Index>(k >> 32), bb = static_cast<Index>(k & 0xffffffffu);
+    Index g = poly_of(bb, a);
+    if (!polygon_tags.empty()) {  // tagged input: a surface is a connected region of one tag
+      if (polygon_tags[f] == polygon_tags[g]) surf.join(f, g);
+    } else if (angle_deg(normal[f], normal[g]) < join_angle) {
+      surf.join(f, g);
+    }
+  }
+  b.polygon_surface.assign(nf, -1);
+  for (Index f = 0; f < nf; ++f) {
+    int r = surf.find(f);
+    if (b.polygon_surface[r] < 0) {
+      b.polygon_surface[r] = static_cast<int>(b.surfaces.size());
+      b.surfaces.emplace_back();
+    }
+    b.polygon_surface[f] = b.polygon_surface[r];
+    b.surfaces[b.polygon_surface[f]].polygons.push_back(f);
+  }
+  for (auto& s : b.surfaces) {
+    Vec3 n, c;
+    double a = 0;
+    for (Index f : s.polygons) {
+      n += normal[f] * area[f];
+      Vec3 cf;
+      for (Index v : polygons[f]) cf += points[v];
+      c += cf / static_cast<double>(polygons[f].size()) * area[f];
+      a += area[f];
+    }
+    s.normal = normalized(n);
+    s.offset = dot(s.normal, c / a);
+    for (Index f : s.polygons) {
+      if (angle_deg(normal[f], s.normal) > std::max(opt.coplanar_angle_deg, 1e-9)) s.planar = false;
+      for (Index v : polygons[f])
+        if (std::abs(dot(points[v], s.normal) - s.offset) > opt.planarity_tol * diag) s.planar = false;
+    }
+  }
+
+  // ---- Feature edges (between two surfaces) and vertices (>= 3 feature edges at a point).
+  auto is_feature = [&](Index a, Index c) {
+    return b.polygon_surface[poly_of(a, c)] != b.polygon_surface[poly_of(c, a)];
+  };
+  // Feature edges at each point, counter-clockwise (outgoing edge of each umbrella polygon).
+  std::vector<std::vector<Index>> feature_nbrs(np);
+  for (Index v = 0; v < np; ++v)
+    for (Index f : umbrella[v]) {
+      Index w = next_in(f, v);
+      if (is_feature(v, w)) feature_nbrs[v].push_back(w);
+    }
+  b.point_vertex.assign(np, -1);
+  for (Index v = 0; v < np; ++v)
+    if (feature_nbrs[v].size() >= 3) {
+      b.point_vertex[v] = static_cast<int>(b.vertices.size());
+      b.vertices.push_back({v, {}});
+    }
+
+  // ---- Curves: walk feature edges from each vertex through 2-valent points.
+  std::map<std::pair<Index, Index>, int> edge_curve;  // undirected feature edge -> curve
+  auto ekey = [](Index a, Index c) { return std::make_pair(std::min(a, c), std::max(a, c)); };
+  auto trace = [&](Index start, Index second) {
+    BRep::Curve k;
+    int id = static_cast<int>(b.curves.size());
+    k.points = {start};
+    Index prev = start, cur = second;
+    while (true) {
+      edge_curve[ekey(prev, cur)] = id;
+      k.points.push_back(cur);
+      if (b.point_vertex[cur] >= 0 || cur == start) break;
+      const auto& nb = feature_nbrs[cur];  // exactly two
+      Index nxt = nb[0] == prev ? nb[1] : nb[0];
+      prev = cur, cur = nxt;
+    }
+    return k;
+  };
+  auto finish = [&](BRep::Curve k) {
+    Index p0 = k.points[0], p1 = k.points[1];
+    k.surfaces = {b.polygon_surface[poly_of(p0, p1)], b.polygon_surface[poly_of(p1, p0)]};
+    double len = 0, sum = 0;
+    for (std::size_t i = 0; i + 1 < k.points.size(); ++i) {
+      Index p = k.points[i], q = k.points[i + 1];
+      Vec3 e = points[q] - points[p];
+      const Vec3& n0 = normal[poly_of(p, q)];  // left
+      const Vec3& n1 = normal[poly_of(q, p)];  // right
+      double l = norm(e);
+      double phi = std::atan2(dot(cross(n0, n1), e / l), dot(n0, n1)) * 180 / kPi;
+      sum += (180 - phi) * l;
+      len += l;
+    }
+    k.dihedral_deg = sum / len;
+    k.convex = k.dihedral_deg < 180;
+    b.curves.push_back(std::move(k));
+  };
+  for (auto& vx : b.vertices)
+    for (Index w : feature_nbrs[vx.point])
+      if (!edge_curve.count(ekey(vx.point, w))) {
+        BRep::Curve k = trace(vx.point, w);
+        k.vertices = {b.point_vertex[k.points.front()], b.point_vertex[k.points.back()]};
+        finish(std::move(k));
+      }
+  for (Index v = 0; v < np; ++v)  // closed curves without a vertex
+    for (Index w : feature_nbrs[v])
+      if (!edge_curve.count(ekey(v, w))) {
+        BRep::Curve k = trace(v, w);
+        k.vertices = {-1, -1};
+        finish(std::move(k));
+      }
+
+  // ---- Vertex curves in cyclic order, surface curves.
+  for (auto& vx : b.vertices) {
+    for (Index w : feature_nbrs[vx.point]) vx.curves.push_back(edge_curve.at(ekey(vx.point, w)));
+    std::rotate(vx.curves.begin(), std::min_element(vx.curves.begin(), vx.curves.end()), vx.curves.end());
+  }
+  for (std::size_t c = 0; c < b.curves.size(); ++c)
+    for (int s : b.curves[c].surfaces) {
+      auto& sc = b.surfaces[s].curves;
+      if (sc.empty() || sc.back() != static_cast<int>(c)) sc.push_back(static_cast<int>(c));
+    }
+
+  // ---- Genus from the Euler characteristic of the closed polygon surface.
+  Index used = 0;
+  for (Index v = 0; v < np; ++v) used += !incident[v].empty();
+  long chi = static_cast<long>(used) - static_cast<long>(uses.size()) + nf;
+  b.genus = static_cast<int>((2 - chi) / 2);
+  return b;
+}
+
+}  // namespace funsheet

@@ -1,0 +1,145 @@
+// Model files: OFF (own parser: vertex indices are the file's, per-vertex/face colours
+// ignored), OBJ/STL/PLY through OpenMesh, VTK legacy tet meshes (model_tets.cpp).
+#include "model/read_model.hpp"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <sstream>
+
+namespace funsheet {
+
+namespace detail {
+// model_tets.cpp
+void read_vtk_tet_boundary(const std::string& path, std::vector<Vec3>& points,
+                           std::vector<std::vector<Index>>& polygons, std::vector<int>& tags);
+}
+
+namespace {
+
+std::string lower_ext(const std::string& path) {
+  auto dot = path.find_last_of('.');
+  auto slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string e = path.substr(dot + 1);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+// OFF: "[C|N|ST...]OFF", then "nv nf ne", nv lines "x y z [...]", nf lines "n i1 .. in [...]".
+// '#' starts a comment. Counts may follow the keyword on its line.
+void read_off(const std::string& path, std::vector<Vec3>& pts, std::vector<std::vector<Index>>& polys) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open");
+  auto fail = [&](const std::string& w) { throw Error(path + ": " + w); };
+  std::vector<std::string> lines;  // non-empty, comment-free lines
+  std::string line;
+  while (std::getline(in, line)) {
+    auto h = line.find('#');
+    if (h != std::string::npos) line.erase(h);
+    if (line.find_first_not_of(" \t\r\n") != std::string::npos) lines.push_back(line);
+  }
+  if (lines.empty()) fail("empty file");
+  std::istringstream head(lines[0]);
+  std::string kw;
+  head >> kw;
+  if (kw.size() < 3 || kw.substr(kw.size() - 3) != "OFF") fail("not an OFF file (no OFF header)");
+  if (kw.find("4") != std::string::npos || kw.find('n') != std::string::npos)
+    fail("unsupported OFF variant " + kw);
+  std::string rest;
+  if (head >> rest && rest == "BINARY") fail("binary OFF is not supported");
+  std::size_t next = 1;
+  std::istringstream counts(rest.empty() ? "" : lines[0].substr(lines[0].find(kw) + kw.size()));
+  long nv = -1, nf = -1;
+  if (!(counts >> nv >> nf)) {
+    if (next >= lines.size()) fail("truncated (no vertex and face counts)");
+    std::istringstream c2(lines[next++]);
+    if (!(c2 >> nv >> nf)) fail("bad counts line");
+  }
+  if (nv < 0 || nf < 0 || nv > 100000000 || nf > 100000000) fail("bad vertex/face counts");
+  if (lines.size() < next + static_cast<std::size_t>(nv))
+    fail("truncated: " + std::to_string(nv) + " vertices declared, " +
+         std::to_string(lines.size() - next) + " lines follow");
+  pts.resize(nv);
+  for (long i = 0; i < nv; ++i) {
+    std::istringstream s(lines[next++]);
+    if (!(s >> pts[i].x >> pts[i].y >> pts[i].z)) fail("bad vertex line " + std::to_string(i));
+    if (!std::isfinite(pts[i].x) || !std::isfinite(pts[i].y) || !std::isfinite(pts[i].z))
+      fail("vertex " + std::to_string(i) + " is not finite");
+  }
+  if (lines.size() < next + static_cast<std::size_t>(nf))
+    fail("truncated: " + std::to_string(nf) + " faces declared, " +
+         std::to_string(lines.size() - next) + " lines follow");
+  polys.resize(nf);
+  for (long f = 0; f < nf; ++f) {
+    std::istringstream s(lines[next++]);
+    long n;
+    if (!(s >> n) || n < 0 || n > 1000000) fail("bad face line " + std::to_string(f));
+    polys[f].resize(n);
+    for (long k = 0; k < n; ++k) {
+      long v;
+      if (!(s >> v)) fail("face " + std::to_string(f) + ": fewer than " + std::to_string(n) + " vertex indices");
+      if (v < 0 || v >= nv)
+        fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + " (only " +
+             std::to_string(nv) + " vertices)");
+      polys[f][k] = static_cast<Index>(v);
+    }
+  }
+}
+
+using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
+
+// OBJ, STL, PLY through OpenMesh. OpenMesh duplicates the vertices of faces it cannot add
+// (non-manifold or inconsistently oriented): welding exactly coincident points in
+// build_brep undoes that, so build_brep sees the file's polygon soup and names the problem.
+void read_openmesh(const std::string& path, std::vector<Vec3>& pts, std::vector<std::vector<Index>>& polys) {
+  {
+    std::ifstream probe(path);
+    if (!probe) throw Error(path + ": cannot open");
+  }
+  PolyMesh mesh;
+  OpenMesh::IO::Options o;
+  omerr().disable();
+  omlog().disable();
+  bool ok = OpenMesh::IO::read_mesh(mesh, path, o);
+  omerr().enable();
+  omlog().enable();
+  if (!ok) throw Error(path + ": cannot read (malformed or truncated " + lower_ext(path) + " file)");
+  pts.resize(mesh.n_vertices());
+  for (auto v : mesh.vertices()) {
+    auto p = mesh.point(v);
+    pts[v.idx()] = {p[0], p[1], p[2]};
+  }
+  for (auto f : mesh.faces()) {
+    std::vector<Index> poly;
+    for (auto v : mesh.fv_range(f)) poly.push_back(v.idx());
+    polys.push_back(std::move(poly));
+  }
+}
+
+}  // namespace
+
+BRep read_model(const std::string& path, const ModelOptions& options) {
+  std::string ext = lower_ext(path);
+  std::vector<Vec3> pts;
+  std::vector<std::vector<Index>> polys;
+  std::vector<int> tags;
+  if (ext == "off") {
+    read_off(path, pts, polys);
+  } else if (ext == "obj" || ext == "stl" || ext == "ply") {
+    read_openmesh(path, pts, polys);
+  } else if (ext == "vtk") {
+    detail::read_vtk_tet_boundary(path, pts, polys, tags);
+  } else {
+    throw Error(path + ": unknown model format '." + ext + "' (expected .off, .obj, .stl, .ply or a .vtk tet mesh)");
+  }
+  bool triangles = std::all_of(polys.begin(), polys.end(), [](auto& p) { return p.size() == 3; });
+  bool tri_mesh = triangles && (ext == "stl" || ext == "vtk");
+  bool has_tags = !tags.empty() && std::any_of(tags.begin(), tags.end(), [&](int t) { return t != tags[0]; });
+  return build_brep(std::move(pts), std::move(polys), path, options, tri_mesh && !has_tags,
+                    has_tags ? tags : std::vector<int>{});
+}
+
+}  // namespace funsheet

@@ -1,0 +1,48 @@
+#pragma once
+// Reading a polyhedral solid and building its BRep (paper Def. 7), with validation.
+#include <string>
+#include <vector>
+
+#include "model/brep.hpp"
+
+namespace funsheet {
+
+struct ModelOptions {
+  /// How polygons are grouped into surfaces.
+  ///  automatic: triangle-only STL files by feature angle, everything else by coplanarity.
+  ///  polygons:  one surface per maximal set of edge-adjacent coplanar polygons.
+  ///  feature_angle: adjacent facets whose normals differ by less than feature_angle_deg
+  ///                 are on one surface (region growing; surfaces may be curved).
+  enum class Segmentation { automatic, polygons, feature_angle };
+  Segmentation segmentation = Segmentation::automatic;
+  double feature_angle_deg = 30;     // triangle meshes (STL, tet mesh boundaries)
+  double coplanar_angle_deg = 0.01;  // normals closer than this: coplanar neighbours, merged
+  double planarity_tol = 1e-6;       // a polygon's vertices within this * bbox diagonal of its plane
+  bool check_self_intersection = true;
+};
+
+/// Reads OFF (own parser, indices kept), OBJ/STL/PLY (OpenMesh), and VTK legacy tet
+/// meshes (their boundary triangles, grouped by surface tag when present). Throws
+/// funsheet::Error "<path>: <problem>" for unreadable files and invalid solids: empty, open,
+/// non-manifold, inconsistently oriented, inward oriented, several components, degenerate or
+/// non-planar polygon, self-intersecting.
+BRep read_model(const std::string& path, const ModelOptions& options = {});
+
+/// Builds and validates the BRep of a polygon soup (points and polygons as in a file).
+/// `triangle_mesh` selects the feature-angle segmentation under Segmentation::automatic.
+/// `polygon_tags` (optional, one per polygon): polygons with different tags are never on
+/// one surface (tagged tet mesh boundaries).
+BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygons,
+                const std::string& source, const ModelOptions& options = {},
+                bool triangle_mesh = false, const std::vector<int>& polygon_tags = {});
+
+namespace detail {
+/// CGAL checks of a closed, manifold, consistently oriented polygon mesh (model_cgal.cpp):
+/// throws Error when it self-intersects (if asked) or a polygon cannot be triangulated;
+/// returns the enclosed volume (positive when oriented outward).
+double cgal_check_solid(const std::vector<Vec3>& points,
+                        const std::vector<std::vector<Index>>& polygons,
+                        const std::string& source, bool check_self_intersection);
+}  // namespace detail
+
+}  // namespace funsheet
