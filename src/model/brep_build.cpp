@@ -65,19 +65,28 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
   const Index np = static_cast<Index>(points.size());
   const Index nf = static_cast<Index>(polygons.size());
 
-  // ---- Weld exactly coincident points onto the first one (keeps file indices otherwise).
+  // ---- Weld coincident points (within weld_tol * bbox diagonal) onto the smallest index:
+  // keeps file indices of distinct points, repairs STL soups and OpenMesh's duplicates.
+  for (const auto& poly : polygons)
+    for (Index v : poly)
+      if (v < 0 || v >= np) fail("face refers to vertex " + str(v) + " (only " + str(np) + " vertices)");
   {
-    std::map<std::array<double, 3>, Index> first;
-    std::vector<Index> to(np);
-    for (Index i = 0; i < np; ++i) {
-      auto [it, fresh] = first.emplace(std::array<double, 3>{points[i].x, points[i].y, points[i].z}, i);
-      to[i] = it->second;
+    Vec3 blo = np ? points[0] : Vec3{}, bhi = blo;
+    for (const Vec3& p : points) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) fail("a vertex is not finite");
+      blo = {std::min(blo.x, p.x), std::min(blo.y, p.y), std::min(blo.z, p.z)};
+      bhi = {std::max(bhi.x, p.x), std::max(bhi.y, p.y), std::max(bhi.z, p.z)};
     }
+    const double eps = opt.weld_tol * norm(bhi - blo);
+    std::vector<Index> order(np);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](Index a, Index c) { return points[a].x < points[c].x; });
+    UnionFind weld(np);
+    for (Index i = 0; i < np; ++i)
+      for (Index j = i + 1; j < np && points[order[j]].x - points[order[i]].x <= eps; ++j)
+        if (norm(points[order[j]] - points[order[i]]) <= eps) weld.join(order[i], order[j]);
     for (auto& poly : polygons)
-      for (Index& v : poly) {
-        if (v < 0 || v >= np) fail("face refers to vertex " + str(v) + " (only " + str(np) + " vertices)");
-        v = to[v];
-      }
+      for (Index& v : poly) v = weld.find(v);
   }
 
   // ---- Per polygon: size, repeated vertices, area, planarity.
@@ -136,6 +145,22 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
       fail("not closed: " + std::to_string(open) + " boundary edge(s), e.g. (" + str(first.first) +
            ", " + str(first.second) + ")");
   }
+  // ---- One connected component (undirected edge adjacency).
+  {
+    UnionFind comp(nf);
+    std::map<std::pair<Index, Index>, Index> first_poly;
+    for (Index f = 0; f < nf; ++f) {
+      const auto& poly = polygons[f];
+      for (std::size_t k = 0; k < poly.size(); ++k) {
+        Index a = poly[k], c = poly[(k + 1) % poly.size()];
+        auto [it, fresh] = first_poly.emplace(std::make_pair(std::min(a, c), std::max(a, c)), f);
+        if (!fresh) comp.join(f, it->second);
+      }
+    }
+    int n = 0;
+    for (Index f = 0; f < nf; ++f) n += comp.find(f) == f;
+    if (n > 1) fail(std::to_string(n) + " separate components (one connected solid is required)");
+  }
   for (Index f = 0; f < nf; ++f) {
     const auto& poly = polygons[f];
     for (std::size_t k = 0; k < poly.size(); ++k) {
@@ -173,18 +198,6 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
     } while (f != incident[v].front() && umbrella[v].size() <= incident[v].size());
     if (umbrella[v].size() != incident[v].size())
       fail("non-manifold vertex " + str(v) + " (its faces form several fans)");
-  }
-
-  // ---- One connected component.
-  UnionFind comp(nf);
-  for (const auto& [k, f] : half) {
-    Index a = static_cast<Index>(k >> 32), b = static_cast<Index>(k & 0xffffffffu);
-    comp.join(f, poly_of(b, a));
-  }
-  {
-    int n = 0;
-    for (Index f = 0; f < nf; ++f) n += comp.find(f) == f;
-    if (n > 1) fail(std::to_string(n) + " separate components (one connected solid is required)");
   }
 
   // ---- CGAL: self-intersection, volume (orientation).

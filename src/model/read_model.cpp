@@ -89,7 +89,11 @@ void read_off(const std::string& path, std::vector<Vec3>& pts, std::vector<std::
   }
 }
 
-using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
+struct DoubleTraits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;  // keep the file's coordinates (default is float)
+  using Normal = OpenMesh::Vec3d;
+};
+using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<DoubleTraits>;
 
 // OBJ, STL, PLY through OpenMesh. OpenMesh duplicates the vertices of faces it cannot add
 // (non-manifold or inconsistently oriented): welding exactly coincident points in
@@ -103,10 +107,29 @@ void read_openmesh(const std::string& path, std::vector<Vec3>& pts, std::vector<
   OpenMesh::IO::Options o;
   omerr().disable();
   omlog().disable();
-  bool ok = OpenMesh::IO::read_mesh(mesh, path, o);
+  omout().disable();
+  bool ok;
+  if (lower_ext(path) == "obj") {
+    // OpenMesh does not join OBJ continuation lines ("\" at the end of a line): do it here.
+    std::ifstream in(path);
+    std::string text, line;
+    while (std::getline(in, line)) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (!line.empty() && line.back() == '\\') {
+        line.back() = ' ';
+        text += line;
+      } else {
+        text += line + '\n';
+      }
+    }
+    std::istringstream is(text);
+    ok = OpenMesh::IO::read_mesh(mesh, is, "obj", o);
+  } else {
+    ok = OpenMesh::IO::read_mesh(mesh, path, o);
+  }
   omerr().enable();
   omlog().enable();
-  if (!ok) throw Error(path + ": cannot read (malformed or truncated " + lower_ext(path) + " file)");
+  omout().enable();
   pts.resize(mesh.n_vertices());
   for (auto v : mesh.vertices()) {
     auto p = mesh.point(v);

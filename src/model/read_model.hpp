@@ -18,6 +18,7 @@ struct ModelOptions {
   double feature_angle_deg = 30;     // triangle meshes (STL, tet mesh boundaries)
   double coplanar_angle_deg = 0.01;  // normals closer than this: coplanar neighbours, merged
   double planarity_tol = 1e-6;       // a polygon's vertices within this * bbox diagonal of its plane
+  double weld_tol = 1e-9;            // points closer than this * bbox diagonal are one point
   bool check_self_intersection = true;
 };
 
