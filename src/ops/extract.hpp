@@ -1,0 +1,68 @@
+#pragma once
+// Sheet extraction / collapse (Borden, Benzley & Shepherd 2002; paper Sect. 3 step 5):
+// every edge of the sheet's class (Def. 3) is collapsed, its two ends merged; the sheet's
+// hexes disappear and the two faces of each (opposite across the collapsed direction) are
+// glued into one.
+//
+// Geometric association is read from FaceLabels only (DESIGN §6): a node's entity is the set
+// of surface labels (0 <= label < kCutLabelBase) of its boundary faces: none = volume,
+// one = surface, two = curve, three or more = vertex. Two ends may merge iff one set
+// contains the other, and not two distinct vertices (equal sets of size >= 3). The merged
+// node keeps the id and position of the end with the larger set (the lower-dimensional
+// entity); the midpoint when the sets are equal. The labels of a collapsed hex's two glued
+// faces are carried to the face they merge into (the boundary face's label when one of them
+// is on the boundary, else the first that has one).
+//
+// Transactional: a refused extraction leaves mesh and labels untouched.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mesh/hex_mesh.hpp"
+#include "mesh/labels.hpp"
+
+namespace funsheet {
+
+enum class ExtractRefusal {
+  None = 0,
+  NoSuchSheet,           // sheet id out of range
+  Protected,             // the caller protects this sheet (e.g. a fun sheet)
+  SelfIntersecting,      // a hex lies in the sheet twice
+  SelfTouching,          // a node is an end of two of the sheet's edges
+  IncompatibleEntities,  // merged ends lie on non-incident geometric entities
+  DegenerateHex,         // a remaining hex would list a node twice
+  DuplicateHex,          // two remaining hexes would have the same nodes
+  InvalidResult,         // a face in 3 hexes, inconsistent orientation, non-manifold or
+                         // pinched boundary
+  LowValenceEdge,        // an interior edge in fewer than 3 hexes
+  SurfaceLost,           // a surface label would lose all its faces
+  MergesSheets,          // two other sheets would merge into one
+  EmptyResult,           // no hex would remain
+};
+const char* to_string(ExtractRefusal r);
+
+struct ExtractOptions {
+  /// Sheets that must not be extracted (ids as primal_sheets numbers them), and/or a
+  /// predicate deciding it.
+  std::vector<Index> protected_sheets;
+  std::function<bool(Index)> is_protected;
+};
+
+struct ExtractResult {
+  ExtractRefusal refusal = ExtractRefusal::None;
+  std::string message;
+  std::vector<Index> node_map;  // old node -> new node (merged ends map to one)
+  std::vector<Index> hex_map;   // old hex -> new hex, kNone for removed hexes
+  Index removed_hexes = 0;
+  bool ok() const { return refusal == ExtractRefusal::None; }
+};
+
+/// Extracts sheet `sheet` (primal_sheets id of the current mesh).
+ExtractResult extract_sheet(HexMesh& mesh, FaceLabels& labels, Index sheet,
+                            const ExtractOptions& opt = {});
+
+/// The entity of every node as DESIGN §6 defines it: the sorted surface labels of its
+/// boundary faces (empty = volume).
+std::vector<std::vector<int>> node_entities(const HexMesh& mesh, const FaceLabels& labels);
+
+}  // namespace funsheet

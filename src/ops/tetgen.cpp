@@ -1,0 +1,241 @@
+#include "ops/tetgen.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <tetgen.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+namespace funsheet {
+
+namespace {
+
+const char* tetgen_error_text(int code) {
+  switch (code) {
+    case 1: return "out of memory";
+    case 2: return "internal error";
+    case 3: return "the input surface self-intersects";
+    case 4: return "a very small input feature (tolerance too large?)";
+    case 5: return "two very close input facets";
+    case 10: return "invalid input";
+  }
+  return "unknown failure";
+}
+
+// Result wire format (child -> parent): int status; then, when status == 0,
+// int np, np*3 doubles, int nt, nt*4 ints, int nf, nf*3 ints, nf ints (markers).
+struct Writer {
+  std::vector<char> buf;
+  template <class T>
+  void put(const T* p, size_t n) {
+    const char* c = reinterpret_cast<const char*>(p);
+    buf.insert(buf.end(), c, c + n * sizeof(T));
+  }
+  void put_int(int v) { put(&v, 1); }
+};
+
+struct Reader {
+  const std::vector<char>& buf;
+  size_t at = 0;
+  template <class T>
+  bool get(T* p, size_t n) {
+    size_t bytes = n * sizeof(T);
+    if (at + bytes > buf.size()) return false;
+    std::memcpy(p, buf.data() + at, bytes);
+    at += bytes;
+    return true;
+  }
+};
+
+void write_all(int fd, const std::vector<char>& b) {
+  size_t done = 0;
+  while (done < b.size()) {
+    ssize_t w = ::write(fd, b.data() + done, b.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return;
+    done += static_cast<size_t>(w);
+  }
+}
+
+void serialize(const tetgenio& out, Writer& w) {
+  w.put_int(0);
+  w.put_int(out.numberofpoints);
+  w.put(out.pointlist, 3 * static_cast<size_t>(out.numberofpoints));
+  w.put_int(out.numberoftetrahedra);
+  for (int t = 0; t < out.numberoftetrahedra; ++t)
+    w.put(out.tetrahedronlist + static_cast<size_t>(t) * out.numberofcorners, 4);
+  int nf = out.trifacelist ? out.numberoftrifaces : 0;
+  w.put_int(nf);
+  w.put(out.trifacelist, 3 * static_cast<size_t>(nf));
+  std::vector<int> markers(nf, 0);
+  if (out.trifacemarkerlist) markers.assign(out.trifacemarkerlist, out.trifacemarkerlist + nf);
+  w.put(markers.data(), markers.size());
+}
+
+/// Runs `fill_and_run` (which fills a tetgenio and calls tetrahedralize) in a child process.
+template <class Run>
+TetMesh run_isolated(const char* what, Run run) {
+  int fds[2];
+  if (::pipe(fds) != 0) throw Error(std::string(what) + ": cannot create a pipe for TetGen");
+  std::FILE* log = std::tmpfile();  // TetGen's own messages (it prints on stdout)
+  std::fflush(stdout);
+  pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    if (log) std::fclose(log);
+    throw Error(std::string(what) + ": cannot fork a process for TetGen");
+  }
+  if (pid == 0) {  // child
+    ::close(fds[0]);
+    if (log) ::dup2(fileno(log), 1);
+    Writer w;
+    try {
+      tetgenio out;
+      run(out);
+      serialize(out, w);
+    } catch (int code) {
+      w.buf.clear();
+      w.put_int(code == 0 ? 2 : code);
+    } catch (...) {
+      w.buf.clear();
+      w.put_int(2);
+    }
+    std::fflush(stdout);
+    write_all(fds[1], w.buf);
+    ::close(fds[1]);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::vector<char> buf;
+  char chunk[1 << 16];
+  for (;;) {
+    ssize_t r = ::read(fds[0], chunk, sizeof chunk);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) break;
+    buf.insert(buf.end(), chunk, chunk + r);
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  std::string message;
+  if (log) {
+    std::rewind(log);
+    char line[512];
+    while (std::fgets(line, sizeof line, log)) {
+      std::string s(line);
+      while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+      if (!s.empty() && message.size() < 300) message += (message.empty() ? "" : " ") + s;
+    }
+    std::fclose(log);
+  }
+  if (WIFSIGNALED(status))
+    throw Error(std::string(what) + ": TetGen crashed (signal " +
+                std::to_string(WTERMSIG(status)) + ") on this input" +
+                (message.empty() ? "" : ": " + message));
+  Reader rd{buf};
+  int code = -1;
+  if (!rd.get(&code, 1)) throw Error(std::string(what) + ": TetGen ended without a result");
+  if (code != 0)
+    throw Error(std::string(what) + ": TetGen failed: " + tetgen_error_text(code) +
+                (message.empty() ? "" : " (" + message + ")"));
+  TetMesh m;
+  int np = 0, nt = 0, nf = 0;
+  bool ok = rd.get(&np, 1) && np >= 0;
+  std::vector<double> xyz(ok ? 3 * static_cast<size_t>(np) : 0);
+  ok = ok && rd.get(xyz.data(), xyz.size()) && rd.get(&nt, 1) && nt >= 0;
+  if (ok) {
+    m.tets.resize(nt);
+    ok = rd.get(m.tets.data()->data(), 4 * static_cast<size_t>(nt)) && rd.get(&nf, 1) && nf >= 0;
+  }
+  if (ok) {
+    m.tagged_triangles.resize(nf);
+    m.triangle_tags.resize(nf);
+    ok = rd.get(m.tagged_triangles.data()->data(), 3 * static_cast<size_t>(nf)) &&
+         rd.get(m.triangle_tags.data(), static_cast<size_t>(nf));
+  }
+  if (!ok) throw Error(std::string(what) + ": truncated result from the TetGen process");
+  m.nodes.resize(np);
+  for (int i = 0; i < np; ++i) m.nodes[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+  return m;
+}
+
+}  // namespace
+
+TetMesh tetrahedralize_points(const std::vector<Vec3>& points, const TetgenOptions& opt) {
+  if (points.size() < 4) throw Error("tetrahedralize: at least 4 points are needed");
+  std::string sw = "Q" + opt.switches;
+  TetMesh m = run_isolated("tetrahedralize", [&](tetgenio& out) {
+    tetgenio in;
+    in.firstnumber = 0;
+    in.numberofpoints = static_cast<int>(points.size());
+    in.pointlist = new REAL[3 * points.size()];
+    for (size_t i = 0; i < points.size(); ++i) {
+      in.pointlist[3 * i] = points[i].x;
+      in.pointlist[3 * i + 1] = points[i].y;
+      in.pointlist[3 * i + 2] = points[i].z;
+    }
+    std::vector<char> s(sw.begin(), sw.end());
+    s.push_back(0);
+    tetrahedralize(s.data(), &in, &out);
+  });
+  // Point sets carry no surface labels: drop TetGen's hull triangles (all marker 0 or 1).
+  m.tagged_triangles.clear();
+  m.triangle_tags.clear();
+  if (m.tets.empty()) throw Error("tetrahedralize: the points are coplanar (no tetrahedra)");
+  return m;
+}
+
+TetMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& opt) {
+  if (plc.points.size() < 4 || plc.facets.size() < 4)
+    throw Error("tetrahedralize: a PLC needs at least 4 points and 4 facets");
+  if (!plc.facet_markers.empty() && plc.facet_markers.size() != plc.facets.size())
+    throw Error("tetrahedralize: facet_markers must have one marker per facet");
+  for (size_t f = 0; f < plc.facets.size(); ++f) {
+    if (plc.facets[f].size() < 3)
+      throw Error("tetrahedralize: facet " + std::to_string(f) + " has fewer than 3 points");
+    for (Index v : plc.facets[f])
+      if (v < 0 || v >= static_cast<Index>(plc.points.size()))
+        throw Error("tetrahedralize: facet " + std::to_string(f) + " refers to point " +
+                    std::to_string(v) + " (out of range)");
+  }
+  std::string sw = "pQ" + opt.switches;
+  TetMesh m = run_isolated("tetrahedralize", [&](tetgenio& out) {
+    tetgenio in;
+    in.firstnumber = 0;
+    in.numberofpoints = static_cast<int>(plc.points.size());
+    in.pointlist = new REAL[3 * plc.points.size()];
+    for (size_t i = 0; i < plc.points.size(); ++i) {
+      in.pointlist[3 * i] = plc.points[i].x;
+      in.pointlist[3 * i + 1] = plc.points[i].y;
+      in.pointlist[3 * i + 2] = plc.points[i].z;
+    }
+    in.numberoffacets = static_cast<int>(plc.facets.size());
+    in.facetlist = new tetgenio::facet[plc.facets.size()];
+    in.facetmarkerlist = new int[plc.facets.size()];
+    for (size_t f = 0; f < plc.facets.size(); ++f) {
+      tetgenio::facet& fc = in.facetlist[f];
+      fc.numberofpolygons = 1;
+      fc.polygonlist = new tetgenio::polygon[1];
+      fc.numberofholes = 0;
+      fc.holelist = nullptr;
+      tetgenio::polygon& p = fc.polygonlist[0];
+      p.numberofvertices = static_cast<int>(plc.facets[f].size());
+      p.vertexlist = new int[plc.facets[f].size()];
+      for (size_t k = 0; k < plc.facets[f].size(); ++k) p.vertexlist[k] = plc.facets[f][k];
+      in.facetmarkerlist[f] = plc.facet_markers.empty() ? 0 : plc.facet_markers[f];
+    }
+    std::vector<char> s(sw.begin(), sw.end());
+    s.push_back(0);
+    tetrahedralize(s.data(), &in, &out);
+  });
+  if (m.tets.empty()) throw Error("tetrahedralize: TetGen produced no tetrahedra");
+  return m;
+}
+
+}  // namespace funsheet

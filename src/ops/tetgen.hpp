@@ -1,0 +1,35 @@
+#pragma once
+// A small TetGen wrapper (paper Sect. 3 step 1: "tetrahedralize"). TetGen reports errors by
+// `throw int` and some bad inputs make it abort or crash, so every call runs TetGen in a
+// forked child process and pipes the result back: no input can take funsheet down, and a
+// failure comes back as one funsheet::Error line.
+#include <string>
+#include <vector>
+
+#include "mesh/hex_mesh.hpp"
+
+namespace funsheet {
+
+/// A piecewise linear complex: points and planar polygonal facets (each one polygon given by
+/// point indices, in order) with a marker per facet. Facets may be internal (e.g. cut
+/// polygons); TetGen then conforms to them and their triangles keep the facet's marker.
+struct Plc {
+  std::vector<Vec3> points;
+  std::vector<std::vector<Index>> facets;
+  std::vector<int> facet_markers;  // empty = all 0
+};
+
+struct TetgenOptions {
+  /// Extra TetGen switches appended to the mandatory ones ("Q" for point sets, "pQ" for a
+  /// PLC), e.g. "Y" (preserve the boundary), "q1.4" (quality), "a0.01" (volume bound).
+  std::string switches;
+};
+
+/// The Delaunay tetrahedralization of a point set (its convex hull). No triangle tags.
+TetMesh tetrahedralize_points(const std::vector<Vec3>& points, const TetgenOptions& opt = {});
+
+/// A constrained tetrahedralization of a PLC: boundary triangles and triangles of internal
+/// facets are listed in tagged_triangles with their facet's marker.
+TetMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& opt = {});
+
+}  // namespace funsheet
