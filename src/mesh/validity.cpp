@@ -48,7 +48,10 @@ Frame corner_frame(const HexMesh& m, Index h, int c) {
 
 double corner_jacobian(const HexMesh& m, Index h, int c) {
   Frame f = corner_frame(m, h, c);
-  return dot(f.a, cross(f.b, f.c));
+  // The principal axes are sums of 4 edge vectors, i.e. 4x the derivative of the trilinear
+  // map at the centre: Verdict divides their determinant by 4^3 = 64 (hex_jacobian).
+  double d = dot(f.a, cross(f.b, f.c));
+  return c < 8 ? d : d / 64.0;
 }
 
 double corner_scaled_jacobian(const HexMesh& m, Index h, int c) {

@@ -36,10 +36,12 @@ std::vector<Diagnostic> validate(const HexMesh& mesh, const Topology& topo,
                                  size_t max_per_kind = 100);
 
 /// Determinant of the corner frame at local corner c of hex h (Verdict's convention; see
-/// ref::kJacobianFrame), and at the centre (c = 8).
+/// ref::kJacobianFrame), and at the centre (c = 8: the determinant of the three principal
+/// axes over 64, the Jacobian of the trilinear map at the centre, as Verdict's hex_jacobian).
 double corner_jacobian(const HexMesh& mesh, Index h, int c);
 /// Scaled Jacobian at corner c: the determinant over the product of the 3 edge lengths
-/// (for c = 8, of the 3 principal axes). 0 when a length is 0.
+/// (for c = 8, of the 3 principal axes). 0 when a length is 0 (Verdict returns DBL_MAX there,
+/// which would call a collapsed hex perfect; we call it degenerate).
 double corner_scaled_jacobian(const HexMesh& mesh, Index h, int c);
 /// Verdict's hex scaled Jacobian: the minimum over the 8 corners and the centre.
 double scaled_jacobian(const HexMesh& mesh, Index h);
