@@ -1,0 +1,208 @@
+// Smoothing: node entities from labels, projection targets, the Laplacian and the
+// optimisation-based untangler/smoother on jittered and tangled grids.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "geom_generators.hpp"
+#include "mesh/grid.hpp"
+#include "mesh/topology.hpp"
+#include "mesh/validity.hpp"
+#include "model/brep.hpp"
+#include "ops/node_entities.hpp"
+#include "ops/projection.hpp"
+#include "ops/quality.hpp"
+#include "ops/smooth.hpp"
+
+using namespace funsheet;
+using funsheet::testing::box_side_labels;
+using funsheet::testing::jittered_grid;
+
+namespace {
+
+// Distance of p to the box side with label s (2a: x_a = 0, 2a+1: x_a = size_a).
+double side_distance(const Vec3& p, int s, const Vec3& size) {
+  int a = s / 2;
+  return std::abs(p[a] - (s % 2 ? size[a] : 0.0));
+}
+
+// Every boundary node lies on every side it is labelled with, and vertices did not move.
+void expect_on_entities(const HexMesh& before, const HexMesh& after, const FaceLabels& labels,
+                        const Vec3& size) {
+  Topology t = build_topology(before);
+  auto ent = node_surface_labels(before, t, labels);
+  for (Index v = 0; v < after.num_nodes(); ++v) {
+    for (int s : ent[v]) EXPECT_LT(side_distance(after.nodes[v], s, size), 1e-9) << "node " << v;
+    if (ent[v].size() >= 3) EXPECT_EQ(after.nodes[v], before.nodes[v]) << "vertex " << v;
+  }
+}
+
+}  // namespace
+
+TEST(NodeEntities, BoxGridVerticesCurvesSurfacesVolume) {
+  // 3 x 4 x 5 grid: 8 vertices; curve nodes: 4 (nx-1) + 4 (ny-1) + 4 (nz-1) = 8 + 12 + 16;
+  // surface nodes: 2[(nx-1)(ny-1) + (ny-1)(nz-1) + (nx-1)(nz-1)] = 2[6 + 12 + 8];
+  // volume nodes: (nx-1)(ny-1)(nz-1) = 24.
+  HexMesh m = box_grid(3, 4, 5);
+  Topology t = build_topology(m);
+  for (const FaceLabels& l : {box_side_labels(m), labels_by_feature_angle(m, t)}) {
+    auto ent = node_surface_labels(m, t, l);
+    std::array<int, 4> count{};
+    for (auto& e : ent) count[entity_dimension(e)]++;
+    EXPECT_EQ(count[0], 8);
+    EXPECT_EQ(count[1], 36);
+    EXPECT_EQ(count[2], 52);
+    EXPECT_EQ(count[3], 24);
+  }
+  // Feature-angle labels find the 6 sides (face labels 0..5, each side one label).
+  FaceLabels l = labels_by_feature_angle(m, t);
+  std::set<int> ids;
+  for (Index f : t.boundary_faces) ids.insert(l[t.face_hexes[f][0].hex][t.face_hexes[f][0].local]);
+  EXPECT_EQ(ids.size(), 6u);
+}
+
+TEST(NodeEntities, UnlabelledBoundaryFaceIsAnError) {
+  HexMesh m = box_grid(1, 1, 1);
+  FaceLabels l = box_side_labels(m);
+  l[0][3] = kNoLabel;
+  EXPECT_THROW(node_surface_labels(m, build_topology(m), l), Error);
+}
+
+TEST(Projection, MeshTargetsProjectOntoSidesAndEdges) {
+  HexMesh m = box_grid(2, 2, 2);
+  FaceLabels l = box_side_labels(m);
+  Projector p = Projector::from_mesh(m, build_topology(m), l);
+  // Side 1 is x = 1: (3, 0.3, 0.6) projects to (1, 0.3, 0.6), normal +-x.
+  Vec3 n;
+  Vec3 q = p.project_to_surface(1, {3, 0.3, 0.6}, &n);
+  EXPECT_NEAR(norm(q - Vec3{1, 0.3, 0.6}), 0, 1e-12);
+  EXPECT_NEAR(std::abs(n.x), 1, 1e-12);
+  // Outside the side's square the closest point is on its border: (3, 2, 0.5) -> (1, 1, 0.5).
+  EXPECT_NEAR(norm(p.project_to_surface(1, {3, 2, 0.5}) - Vec3{1, 1, 0.5}), 0, 1e-12);
+  // The curve between sides 1 (x = 1) and 3 (y = 1) is the segment x = y = 1.
+  EXPECT_TRUE(p.has_curve(1, 3));
+  EXPECT_TRUE(p.has_curve(3, 1));
+  EXPECT_FALSE(p.has_curve(0, 1));  // opposite sides do not meet
+  Vec3 tg;
+  q = p.project_to_curve(3, 1, {2, 3, 0.25}, &tg);
+  EXPECT_NEAR(norm(q - Vec3{1, 1, 0.25}), 0, 1e-12);
+  EXPECT_NEAR(std::abs(tg.z), 1, 1e-12);
+}
+
+TEST(Projection, BrepTargetsOfACube) {
+  // The unit cube as a BRep: 6 square polygons, surfaces = polygons, 12 curves.
+  BRep b;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) b.points.push_back({double(i), double(j), double(k)});
+  auto id = [](int i, int j, int k) { return Index(k * 4 + j * 2 + i); };
+  b.polygons = {{id(0, 0, 0), id(0, 0, 1), id(0, 1, 1), id(0, 1, 0)},   // x = 0
+                {id(1, 0, 0), id(1, 1, 0), id(1, 1, 1), id(1, 0, 1)},   // x = 1
+                {id(0, 0, 0), id(1, 0, 0), id(1, 0, 1), id(0, 0, 1)},   // y = 0
+                {id(0, 1, 0), id(0, 1, 1), id(1, 1, 1), id(1, 1, 0)},   // y = 1
+                {id(0, 0, 0), id(0, 1, 0), id(1, 1, 0), id(1, 0, 0)},   // z = 0
+                {id(0, 0, 1), id(1, 0, 1), id(1, 1, 1), id(0, 1, 1)}};  // z = 1
+  for (int s = 0; s < 6; ++s) {
+    BRep::Surface S;
+    S.polygons = {Index(s)};
+    Vec3 n{0, 0, 0};
+    const_cast<double&>(s / 2 == 0 ? n.x : s / 2 == 1 ? n.y : n.z) = s % 2 ? 1 : -1;
+    S.normal = n;
+    b.surfaces.push_back(S);
+    b.polygon_surface.push_back(s);
+  }
+  BRep::Curve c;  // x = 1, y = 1
+  c.surfaces = {1, 3};
+  c.points = {id(1, 1, 0), id(1, 1, 1)};
+  b.curves.push_back(c);
+  Projector p = Projector::from_brep(b);
+  for (int s = 0; s < 6; ++s) EXPECT_TRUE(p.has_surface(s));
+  EXPECT_NEAR(norm(p.project_to_surface(5, {0.2, 0.7, 4}) - Vec3{0.2, 0.7, 1}), 0, 1e-12);
+  EXPECT_NEAR(norm(p.project_to_curve(1, 3, {5, 5, 0.5}) - Vec3{1, 1, 0.5}), 0, 1e-12);
+  EXPECT_THROW(p.project_to_curve(0, 3, {0, 0, 0}), Error);
+}
+
+TEST(Projection, TriangulatesANonConvexPolygon) {
+  // An L of area 3 (unit squares (0,0), (1,0), (0,1)), counter-clockwise, with a collinear
+  // point (1,0,0) on the bottom side: 7 points, at most n - 2 = 5 triangles covering it.
+  std::vector<Vec3> L = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}};
+  auto tris = triangulate_polygon(L, {0, 0, 1});
+  double area = 0;
+  for (auto [a, b, c] : tris) {
+    double z = cross(L[b] - L[a], L[c] - L[a]).z / 2;
+    EXPECT_GT(z, 0);  // same orientation as the polygon, none degenerate
+    area += z;
+  }
+  EXPECT_NEAR(area, 3.0, 1e-12);
+  EXPECT_LE(tris.size(), 5u);
+  EXPECT_GE(tris.size(), 4u);
+  std::vector<Vec3> bowtie = {{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}};
+  EXPECT_THROW(triangulate_polygon(bowtie, {0, 0, 1}), Error);
+}
+
+TEST(Smooth, LaplacianRestoresAUniformGrid) {
+  // The uniform grid is the fixed point of the Laplacian with boundary nodes sliding on the
+  // box's sides and curves (each node the mean of its neighbours along each axis).
+  std::mt19937 rng(7);
+  Vec3 size{2, 1, 1};
+  HexMesh m = jittered_grid(4, 3, 3, size, 0.3, rng);
+  HexMesh ref = box_grid(4, 3, 3, size);
+  FaceLabels l = box_side_labels(m);
+  Projector p = Projector::from_mesh(m, build_topology(m), l);
+  HexMesh start = m;
+  SmoothReport r = smooth(m, l, p, {SmoothMethod::Laplacian, 400, 0});
+  EXPECT_EQ(r.sweeps, 400);
+  double err = 0;
+  for (Index v = 0; v < m.num_nodes(); ++v) err = std::max(err, norm(m.nodes[v] - ref.nodes[v]));
+  EXPECT_LT(err, 1e-3);
+  expect_on_entities(start, m, l, size);
+}
+
+TEST(Smooth, JitteredGridStaysValidAndItsMinimumDoesNotDecrease) {
+  std::mt19937 rng(11);
+  for (int rep = 0; rep < 3; ++rep) {
+    Vec3 size{1.5, 1, 2};
+    HexMesh m = jittered_grid(4, 4, 5, size, 0.25, rng);
+    FaceLabels l = box_side_labels(m);
+    ASSERT_EQ(summarize_quality(m).inverted, 0) << "the start must be valid";
+    HexMesh start = m;
+    Projector p = Projector::from_mesh(m, build_topology(m), l);
+    SmoothReport r = smooth(m, l, p);
+    EXPECT_GE(r.after.min_scaled_jacobian, r.before.min_scaled_jacobian);
+    EXPECT_GT(r.after.mean_scaled_jacobian, r.before.mean_scaled_jacobian);
+    EXPECT_EQ(r.after.inverted, 0);
+    EXPECT_TRUE(validate(m, build_topology(m)).empty());
+    expect_on_entities(start, m, l, size);
+    std::printf("jittered: min %.3f -> %.3f, mean %.3f -> %.3f, %d sweeps\n",
+                r.before.min_scaled_jacobian, r.after.min_scaled_jacobian,
+                r.before.mean_scaled_jacobian, r.after.mean_scaled_jacobian, r.sweeps);
+  }
+}
+
+TEST(Smooth, UntanglesAGridWithInteriorNodesMovedFar) {
+  std::mt19937 rng(3);
+  Vec3 size{1, 1, 1};
+  HexMesh m = box_grid(5, 5, 5, size);
+  // Move 6 interior nodes by 1.5 to 2.5 cells in random directions: many inverted hexes.
+  std::uniform_int_distribution<int> pick(1, 4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < 6; ++k) {
+    Index v = (pick(rng) * 6 + pick(rng)) * 6 + pick(rng);
+    Vec3 d = normalized(Vec3{u(rng), u(rng), u(rng)}) * (0.2 * (1.5 + (k % 3) * 0.5));
+    m.nodes[v] += d;
+  }
+  FaceLabels l = box_side_labels(m);
+  HexMesh start = m;
+  Projector p = Projector::from_mesh(m, build_topology(m), l);
+  SmoothReport r = smooth(m, l, p);
+  EXPECT_GT(r.before.inverted, 0);
+  EXPECT_EQ(r.after.inverted, 0);
+  EXPECT_GT(r.after.min_scaled_jacobian, 0);
+  EXPECT_GT(r.untangling_sweeps, 0);
+  expect_on_entities(start, m, l, size);
+  std::printf("tangled: inverted %d -> %d, min %.3f -> %.3f, mean %.3f -> %.3f, %d sweeps\n",
+              r.before.inverted, r.after.inverted, r.before.min_scaled_jacobian,
+              r.after.min_scaled_jacobian, r.before.mean_scaled_jacobian,
+              r.after.mean_scaled_jacobian, r.sweeps);
+}

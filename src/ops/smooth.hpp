@@ -1,0 +1,52 @@
+#pragma once
+// Smoothing and untangling (paper step 6, DESIGN §6: positions after pillowing and extraction
+// are poor, so untangling is part of the pipeline). Nodes move within their geometric entity
+// (ops/node_entities.hpp): vertices fixed, curve nodes along their curve, surface nodes on
+// their surface, projected onto the targets of a Projector.
+//
+// Method Optimize (default), per node, Gauss-Seidel sweeps over the nodes:
+//  - a node with an inverted incident frame (a corner or centre frame of Verdict's scaled
+//    Jacobian with det <= 0) is untangled: one Newton step with backtracking on
+//      E(x) = sum over its frames of |S|_F^2 / (3 h(det S)^(2/3)),
+//      h(s) = (s + sqrt(s^2 + 4 delta^2)) / 2,
+//    the mean-ratio energy with the regularised determinant of Escobar et al. ("Simultaneous
+//    untangling and smoothing of tetrahedral meshes", 2003) applied to the hex corner frames;
+//    delta > 0 only while the node's frames are inverted, so E is finite across inversion.
+//  - a node whose frames are all positive is smoothed: a Newton step on E with delta = 0
+//    (a barrier at det = 0), then steps of ascent on a soft minimum of the scaled Jacobians
+//    of its frames; a move is kept only when the minimum scaled Jacobian of the node's
+//    frames does not decrease, so on a valid mesh the mesh minimum never decreases.
+// Method Laplacian: each free node moves to the mean of its edge neighbours in its entity
+// (then projected), all nodes at once; no quality guarantee (the paper's smoother).
+#include "mesh/hex_mesh.hpp"
+#include "mesh/labels.hpp"
+#include "ops/projection.hpp"
+#include "ops/quality.hpp"
+
+namespace funsheet {
+
+enum class SmoothMethod { Optimize, Laplacian };
+
+struct SmoothOptions {
+  SmoothMethod method = SmoothMethod::Optimize;
+  int iterations = 100;     // at most this many sweeps
+  double tolerance = 1e-4;  // Optimize stops when a sweep improves min and mean SJ by less
+};
+
+struct SmoothReport {
+  QualitySummary before, after;
+  int sweeps = 0;             // sweeps done
+  int untangling_sweeps = 0;  // of which with inverted frames present
+  /// Nodes per entity dimension: [0] vertices (fixed), [1] curve, [2] surface, [3] volume.
+  std::array<Index, 4> nodes_by_dimension{};
+  Index fixed_nodes = 0;      // vertices, and nodes on a curve the targets do not have
+};
+
+/// Smooths `mesh` in place. `labels` are the face labels (surface ids on every boundary
+/// face; see node_surface_labels); `targets` the projection targets for them (e.g.
+/// Projector::from_mesh of the unsmoothed mesh, or from_brep). Boundary nodes are first
+/// projected onto their entity. Throws Error when a surface label has no target surface.
+SmoothReport smooth(HexMesh& mesh, const FaceLabels& labels, const Projector& targets,
+                    const SmoothOptions& options = {});
+
+}  // namespace funsheet
