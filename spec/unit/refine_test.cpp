@@ -1,0 +1,122 @@
+// Uniform refinement: counts by construction, conformity (validity), geometry of grids,
+// sheets x k and chords x k^2, labels carried with their areas.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "dual/sheets.hpp"
+#include "geom_generators.hpp"
+#include "mesh/grid.hpp"
+#include "mesh/topology.hpp"
+#include "mesh/validity.hpp"
+#include "ops/quality.hpp"
+#include "ops/refine.hpp"
+
+using namespace funsheet;
+
+namespace {
+double quad_area(const HexMesh& m, const std::array<Index, 4>& q) {
+  return 0.5 * norm(cross(m.nodes[q[2]] - m.nodes[q[0]], m.nodes[q[3]] - m.nodes[q[1]]));
+}
+// Total area and face count per label over unique faces.
+std::map<int, std::pair<double, int>> label_areas(const HexMesh& m, const FaceLabels& l) {
+  Topology t = build_topology(m);
+  std::map<int, std::pair<double, int>> out;
+  for (Index f = 0; f < t.num_faces(); ++f) {
+    auto [h, lf] = t.face_hexes[f][0];
+    auto& e = out[l[h][lf]];
+    e.first += quad_area(m, t.faces[f]);
+    e.second += 1;
+  }
+  return out;
+}
+}  // namespace
+
+TEST(Refine, BoxGridRefinedIsTheFinerGrid) {
+  for (int k : {1, 2, 3}) {
+    HexMesh m = box_grid(2, 3, 1, {2, 3, 1});
+    Refined r = refine(m, {}, k);
+    HexMesh fine = box_grid(2 * k, 3 * k, k, {2, 3, 1});
+    ASSERT_EQ(r.mesh.num_nodes(), fine.num_nodes());
+    ASSERT_EQ(r.mesh.num_hexes(), fine.num_hexes());
+    Topology t = build_topology(r.mesh);
+    EXPECT_TRUE(validate(r.mesh, t).empty());
+    // Same node positions as a set (refinement keeps input node ids; new ones follow).
+    auto key = [](const Vec3& p) { return std::array<long, 3>{std::lround(p.x * 1e9), std::lround(p.y * 1e9), std::lround(p.z * 1e9)}; };
+    std::set<std::array<long, 3>> a, b;
+    for (auto& p : r.mesh.nodes) a.insert(key(p));
+    for (auto& p : fine.nodes) b.insert(key(p));
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(a.size(), r.mesh.nodes.size());  // no duplicated node: conforming
+    for (Index v = 0; v < m.num_nodes(); ++v) EXPECT_EQ(r.mesh.nodes[v], m.nodes[v]);
+    auto q = summarize_quality(r.mesh);
+    EXPECT_DOUBLE_EQ(q.min_scaled_jacobian, 1.0);
+  }
+}
+
+TEST(Refine, CountsOnAnLShapeFollowTheEntityCounts) {
+  // Each edge gets k-1 new nodes, each face (k-1)^2, each hex (k-1)^3; hexes x k^3;
+  // boundary faces x k^2.
+  HexMesh m = voxel_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}});
+  Topology t = build_topology(m);
+  ASSERT_TRUE(validate(m, t).empty());
+  for (int k : {2, 3, 4}) {
+    Refined r = refine(m, {}, k);
+    Index expect = m.num_nodes() + t.num_edges() * (k - 1) + t.num_faces() * (k - 1) * (k - 1) +
+                   m.num_hexes() * (k - 1) * (k - 1) * (k - 1);
+    EXPECT_EQ(r.mesh.num_nodes(), expect);
+    EXPECT_EQ(r.mesh.num_hexes(), m.num_hexes() * k * k * k);
+    Topology rt = build_topology(r.mesh);
+    EXPECT_EQ(rt.boundary_faces.size(), t.boundary_faces.size() * k * k);
+    EXPECT_TRUE(validate(r.mesh, rt).empty());
+    for (Index h = 0; h < r.mesh.num_hexes(); ++h) ASSERT_LT(r.parent[h], m.num_hexes());
+  }
+}
+
+TEST(Refine, GridSheetsTimesKChordsTimesKSquared) {
+  // An nx x ny x nz grid has nx+ny+nz sheets and nx ny + ny nz + nz nx chords (DESIGN §3).
+  HexMesh m = box_grid(3, 2, 4);
+  for (int k : {2, 3}) {
+    Refined r = refine(m, {}, k);
+    Topology t = build_topology(r.mesh);
+    Sheets s = primal_sheets(r.mesh, t);
+    Chords c = primal_chords(r.mesh, t, s);
+    EXPECT_EQ(s.count(), k * (3 + 2 + 4));
+    EXPECT_EQ(c.count(), k * k * (3 * 2 + 2 * 4 + 4 * 3));
+  }
+}
+
+TEST(Refine, LabelsAreCarriedWithTheirAreas) {
+  // Box sides 0..5 on the boundary and a cut label on the interior faces x = 1 of a
+  // 2 x 2 x 2 grid of [0,2]^3 (local face 1 of the hexes with i = 0, face 0 of i = 1).
+  HexMesh m = box_grid(2, 2, 2, {2, 2, 2});
+  FaceLabels l = funsheet::testing::box_side_labels(m);
+  const int cut = kCutLabelBase + 7;
+  for (Index h = 0; h < m.num_hexes(); ++h) l[h][(h % 2 == 0) ? 1 : 0] = cut;
+  auto before = label_areas(m, l);
+  for (int k : {2, 3}) {
+    Refined r = refine(m, l, k);
+    ASSERT_EQ(r.labels.size(), r.mesh.hexes.size());
+    auto after = label_areas(r.mesh, r.labels);
+    for (auto [label, v] : before) {
+      if (label == kNoLabel) continue;
+      EXPECT_NEAR(after[label].first, v.first, 1e-12) << label;  // same area
+      EXPECT_EQ(after[label].second, v.second * k * k) << label;  // k^2 sub-faces each
+    }
+    // Each side has area 4, the cut 4; 6 sides + cut = 28 of labelled area.
+    EXPECT_NEAR(after[cut].first, 4.0, 1e-12);
+    // Both hexes at a labelled interior face carry its label.
+    Topology t = build_topology(r.mesh);
+    for (Index f = 0; f < t.num_faces(); ++f)
+      if (t.face_valence[f] == 2) {
+        auto a = t.face_hexes[f][0], b = t.face_hexes[f][1];
+        EXPECT_EQ(r.labels[a.hex][a.local], r.labels[b.hex][b.local]);
+      }
+  }
+}
+
+TEST(Refine, RefusesBadArguments) {
+  HexMesh m = box_grid(1, 1, 1);
+  EXPECT_THROW(refine(m, {}, 0), Error);
+  EXPECT_THROW(refine(m, FaceLabels(3), 2), Error);
+}
