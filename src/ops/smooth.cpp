@@ -56,11 +56,13 @@ Frame frame(const HexMesh& m, const Hex& x, int f) {
   if (f < 8) {
     const Vec3& p = m.nodes[x[f]];
     for (int j = 0; j < 3; ++j) F.s[j] = m.nodes[x[ref::kJacobianFrame[f][j]]] - p;
-  } else {
-    for (int j = 0; j < 3; ++j) F.s[j] = Vec3{0, 0, 0};
-    const auto& W = weights();
-    for (int i = 0; i < 8; ++i)
-      for (int j = 0; j < 3; ++j) F.s[j] += m.nodes[x[i]] * W.w[i][8][j];
+  } else {  // the principal axes over 4 (weights[i][8])
+    const Vec3 &p0 = m.nodes[x[0]], &p1 = m.nodes[x[1]], &p2 = m.nodes[x[2]], &p3 = m.nodes[x[3]],
+               &p4 = m.nodes[x[4]], &p5 = m.nodes[x[5]], &p6 = m.nodes[x[6]], &p7 = m.nodes[x[7]];
+    Vec3 a = p6 - p0, b = p5 - p3, c = p2 - p4, d = p1 - p7;  // the 4 main diagonals
+    F.s[0] = (a + b + c + d) * 0.25;  // + for x = 1: nodes 1, 2, 5, 6
+    F.s[1] = (a - b + c - d) * 0.25;  // + for y = 1: nodes 2, 3, 6, 7
+    F.s[2] = (a + b - c - d) * 0.25;  // + for z = 1: nodes 4, 5, 6, 7
   }
   return F;
 }
@@ -271,9 +273,9 @@ class Smoother {
     Vec3 D{0, 0, 0};
     for (int a = 0; a < k; ++a) D += B[a] * d[a];
     double dn = norm(D);
-    if (!(dn > 1e-12 * length)) return false;
+    if (!(dn > 1e-7 * length)) return false;  // converged
     if (dn > length) D *= length / dn;  // never jump further than a local edge length
-    for (double t = 1; t > 1e-4; t *= 0.5) {
+    for (double t = 1; t > 1e-3; t *= 0.5) {
       m_.nodes[v] = constrain(v, x0 + D * t);
       double E = energy(v, delta, nullptr);
       if (E < E0 && (!monotone || local(v).min_sj >= sj0)) return true;
@@ -296,7 +298,7 @@ class Smoother {
     double dn = norm(D);
     if (!(dn > 0)) return false;
     D *= 0.2 * length / dn;
-    for (int it = 0; it < 8; ++it, D *= 0.5) {
+    for (int it = 0; it < 5; ++it, D *= 0.5) {
       m_.nodes[v] = constrain(v, x0 + D);
       if (local(v).min_sj > s0 + 1e-12) return true;
     }
@@ -304,12 +306,31 @@ class Smoother {
     return false;
   }
 
-  // One Gauss-Seidel sweep of the optimisation smoother.
-  void optimize_sweep() {
+  // One Gauss-Seidel sweep of the optimisation smoother over the active nodes: those whose
+  // hexes changed in the previous sweep (all at first). Returns how many nodes moved.
+  Index optimize_sweep() {
+    if (active_.empty()) active_.assign(m_.nodes.size(), 1);
+    std::vector<char> next(m_.nodes.size(), 0);
+    Index moved = 0;
     for (Index v = 0; v < m_.num_nodes(); ++v) {
-      if (kind_[v] == 0) continue;
-      Local L = local(v);
-      if (!(L.length > 0)) continue;
+      if (kind_[v] == 0 || !active_[v]) continue;
+      const Vec3 x0 = m_.nodes[v];
+      const double length = optimize_node(v);
+      // Moves below 1e-6 of the local edge length do not reactivate the neighbourhood.
+      if (!(norm(m_.nodes[v] - x0) > 1e-6 * length)) continue;
+      ++moved;
+      for (auto [h, i] : inc_[v])
+        for (Index u : m_.hexes[h]) next[u] = 1;
+    }
+    active_ = std::move(next);
+    return moved;
+  }
+
+  // Moves node v (untangling or smoothing); returns its local edge length.
+  double optimize_node(Index v) {
+    Local L = local(v);
+    {
+      if (!(L.length > 0)) return 0;
       if (L.min_det <= 0) {
         // Untangle: regularise the determinant (Escobar et al. 2003: delta^2 = eps (eps -
         // sigma_min) for sigma_min < eps), eps relative to the local frame volume.
@@ -326,6 +347,7 @@ class Smoother {
           if (!max_min_step(v, L.length)) break;
       }
     }
+    return L.length;
   }
 
   void laplacian_sweep() {
@@ -348,6 +370,7 @@ class Smoother {
   std::vector<std::vector<Index>> nbrs_;
   mutable std::vector<double> sj_;
   mutable std::vector<Vec3> sjg_;
+  std::vector<char> active_;
 };
 
 }  // namespace
@@ -366,17 +389,18 @@ SmoothReport smooth(HexMesh& mesh, const FaceLabels& labels, const Projector& ta
   QualitySummary q = summarize_quality(mesh);
   for (int it = 0; it < options.iterations; ++it) {
     bool tangled = q.min_jacobian <= 0;
+    Index moved = 1;
     if (options.method == SmoothMethod::Laplacian) {
       s.laplacian_sweep();
     } else {
-      s.optimize_sweep();
+      moved = s.optimize_sweep();
     }
     ++rep.sweeps;
     rep.untangling_sweeps += tangled;
     QualitySummary n = summarize_quality(mesh);
-    bool converged = n.min_jacobian > 0 &&
+    bool converged = moved == 0 || (n.min_jacobian > 0 &&
                      n.min_scaled_jacobian - q.min_scaled_jacobian < options.tolerance &&
-                     n.mean_scaled_jacobian - q.mean_scaled_jacobian < options.tolerance;
+                     n.mean_scaled_jacobian - q.mean_scaled_jacobian < options.tolerance);
     q = n;
     if (options.method == SmoothMethod::Optimize && converged) break;
   }

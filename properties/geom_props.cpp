@@ -1,0 +1,137 @@
+// Properties of refinement and smoothing (issue 3): refine(k) multiplies a grid's sheets by
+// k and its chords by k^2 and carries every label; smoothing a valid jittered grid keeps it
+// valid, never lowers the minimum scaled Jacobian and keeps boundary nodes on their
+// surfaces (vertices fixed); a grid with displaced interior nodes is untangled.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <random>
+
+#include "dual/sheets.hpp"
+#include "geom_generators.hpp"
+#include "mesh/topology.hpp"
+#include "mesh/validity.hpp"
+#include "ops/node_entities.hpp"
+#include "ops/projection.hpp"
+#include "ops/quality.hpp"
+#include "ops/refine.hpp"
+#include "ops/smooth.hpp"
+
+using namespace funsheet;
+
+namespace {
+
+// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5),
+// written independently of CGAL to check the projection.
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  Vec3 ab = b - a, ac = c - a, ap = p - a;
+  double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  Vec3 bp = p - b;
+  double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+  Vec3 cp = p - c;
+  double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+  double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  double den = 1 / (va + vb + vc);
+  return a + ab * (vb * den) + ac * (vc * den);
+}
+
+// Distance from p to the quads of surface s of mesh m (each quad as triangles 012, 023).
+double distance_to_label(const HexMesh& m, const Topology& t, const FaceLabels& l, int s,
+                         const Vec3& p) {
+  double best = 1e300;
+  for (Index f : t.boundary_faces) {
+    auto [h, lf] = t.face_hexes[f][0];
+    if (l[h][lf] != s) continue;
+    const auto& q = t.faces[f];
+    for (auto [i, j, k] : {std::array{0, 1, 2}, std::array{0, 2, 3}})
+      best = std::min(best, norm(p - closest_on_triangle(p, m.nodes[q[i]], m.nodes[q[j]],
+                                                          m.nodes[q[k]])));
+  }
+  return best;
+}
+
+// A box grid of random size, sheared and scaled by a random affine map (sides stay planar
+// surfaces; corners stay the only vertices) and jittered within each entity.
+HexMesh random_grid(int nx, int ny, int nz, double jitter, double shear, unsigned seed) {
+  std::mt19937 rng(seed);
+  HexMesh m = funsheet::testing::jittered_grid(nx, ny, nz, {double(nx), double(ny), double(nz)},
+                                               jitter, rng);
+  for (auto& p : m.nodes) p = Vec3{p.x + shear * p.y, p.y + 0.5 * shear * p.z, p.z};
+  return m;
+}
+
+}  // namespace
+
+RC_GTEST_PROP(GeomProps, RefineMultipliesSheetsByKAndChordsByKSquared, ()) {
+  const int nx = *rc::gen::inRange(1, 5), ny = *rc::gen::inRange(1, 5),
+            nz = *rc::gen::inRange(1, 4), k = *rc::gen::inRange(1, 4);
+  const double jitter = *rc::gen::inRange(0, 20) / 100.0;
+  HexMesh m = random_grid(nx, ny, nz, jitter, 0.2, *rc::gen::arbitrary<unsigned>());
+  FaceLabels l = funsheet::testing::box_side_labels(m);
+  Refined r = refine(m, l, k);
+  Topology t = build_topology(r.mesh);
+  for (const auto& d : validate(r.mesh, t)) RC_ASSERT(!is_combinatorial(d.problem));
+  Sheets s = primal_sheets(r.mesh, t);
+  Chords c = primal_chords(r.mesh, t, s);
+  RC_ASSERT(s.count() == k * (nx + ny + nz));
+  RC_ASSERT(c.count() == k * k * (nx * ny + ny * nz + nz * nx));
+  RC_ASSERT(r.mesh.num_hexes() == m.num_hexes() * k * k * k);
+  // Every boundary face is labelled with a side, each side with k^2 times its faces.
+  std::array<int, 6> before{}, after{};
+  Topology t0 = build_topology(m);
+  for (Index f : t0.boundary_faces) before[l[t0.face_hexes[f][0].hex][t0.face_hexes[f][0].local]]++;
+  for (Index f : t.boundary_faces) {
+    int lab = r.labels[t.face_hexes[f][0].hex][t.face_hexes[f][0].local];
+    RC_ASSERT(lab >= 0 && lab < 6);
+    after[lab]++;
+  }
+  for (int side = 0; side < 6; ++side) RC_ASSERT(after[side] == before[side] * k * k);
+}
+
+RC_GTEST_PROP(GeomProps, SmoothingKeepsValidGridsValidAndOnTheirSurfaces, ()) {
+  const int nx = *rc::gen::inRange(1, 5), ny = *rc::gen::inRange(1, 5),
+            nz = *rc::gen::inRange(1, 4);
+  const double jitter = *rc::gen::inRange(0, 30) / 100.0;
+  const double shear = *rc::gen::inRange(-60, 61) / 100.0;
+  HexMesh m = random_grid(nx, ny, nz, jitter, shear, *rc::gen::arbitrary<unsigned>());
+  RC_PRE(summarize_quality(m).inverted == 0);
+  FaceLabels l = funsheet::testing::box_side_labels(m);
+  const HexMesh start = m;
+  const Topology t = build_topology(start);
+  Projector p = Projector::from_mesh(start, t, l);
+  SmoothReport r = smooth(m, l, p, {SmoothMethod::Optimize, 30, 1e-4});
+  RC_ASSERT(r.after.min_scaled_jacobian >= r.before.min_scaled_jacobian);
+  RC_ASSERT(r.after.inverted == 0);
+  auto ent = node_surface_labels(start, t, l);
+  for (Index v = 0; v < m.num_nodes(); ++v) {
+    for (int s : ent[v]) RC_ASSERT(distance_to_label(start, t, l, s, m.nodes[v]) < 1e-9);
+    if (ent[v].size() >= 3) RC_ASSERT(m.nodes[v] == start.nodes[v]);
+  }
+}
+
+RC_GTEST_PROP(GeomProps, SmoothingUntanglesDisplacedInteriorNodes, ()) {
+  const int n = *rc::gen::inRange(3, 5);
+  std::mt19937 rng0(1);
+  HexMesh m = funsheet::testing::jittered_grid(n, n, n, {1, 1, 1}, 0.0, rng0);
+  std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
+  std::uniform_int_distribution<int> pick(1, n - 1);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int moves = *rc::gen::inRange(1, n + 3);
+  for (int k = 0; k < moves; ++k) {  // displace interior nodes by up to 1.5 cells per axis
+    Index v = (pick(rng) * (n + 1) + pick(rng)) * (n + 1) + pick(rng);
+    m.nodes[v] += Vec3{u(rng), u(rng), u(rng)} * (1.5 / n);
+  }
+  FaceLabels l = funsheet::testing::box_side_labels(m);
+  Projector p = Projector::from_mesh(m, build_topology(m), l);
+  SmoothReport r = smooth(m, l, p);
+  RC_ASSERT(r.after.inverted == 0);
+}
