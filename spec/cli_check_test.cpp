@@ -191,3 +191,31 @@ TEST(CliCheck, BadInput) {
   // --allow-invalid checks it anyway.
   EXPECT_EQ(run("check " + p + " --allow-invalid --json").code, 0);
 }
+
+// --model: the unit cube as an OFF file (6 quads, outward). A 2x2x2 grid of the unit cube
+// associates with its 6 surfaces, 12 curves, 8 vertices, and is fundamental as with the
+// inferred association. A grid of [0, 2]^3 lies mostly off the model: Def. 8 violations.
+TEST(CliCheck, ModelFileAssociation) {
+  fs::path dir = fs::temp_directory_path() / "funsheet_cli_check";
+  fs::create_directories(dir);
+  std::string off = (dir / "cube.off").string();
+  {
+    std::ofstream o(off);
+    o << "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+      << "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n";
+  }
+  std::string mesh = write_tmp("unit222.vtk", box_grid(2, 2, 2));
+  Proc r = run("check " + mesh + " --model " + off + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  json j = json::parse(r.out);
+  EXPECT_EQ(j["model"]["surfaces"], 6);
+  EXPECT_EQ(j["model"]["curves"], 12);
+  EXPECT_EQ(j["model"]["vertices"], 8);
+  EXPECT_EQ(j["fundamental"], true) << j["violations"].dump();
+  std::string big = write_tmp("big222.vtk", box_grid(2, 2, 2, {2, 2, 2}));
+  json b = json::parse(run("check " + big + " --model " + off + " --json").out);
+  EXPECT_EQ(b["fundamental"], false);
+  bool def8 = false;
+  for (const auto& v : b["violations"]) def8 |= v["definition"] == "Def. 8";
+  EXPECT_TRUE(def8);
+}
