@@ -192,7 +192,12 @@ class Scanner {
     const char* b = p_;
     const char* e = b;
     while (e < end_ && !is_space(*e)) ++e;
-    fail(std::string("expected ") + what + ", found " + quoted({b, static_cast<size_t>(e - b)}));
+    std::string_view tok{b, static_cast<size_t>(e - b)};
+    // A section keyword where a number was due (CELL_TYPES, $EndNodes, Hexahedra...).
+    bool keyword = tok[0] == '$' || (tok.size() >= 3 && tok[0] >= 'A' && tok[0] <= 'Z' && !iequals(tok, "nan") &&
+                                     !iequals(tok, "inf") && !iequals(tok, "infinity"));
+    fail(std::string("expected ") + what + ", found " + quoted(tok) +
+         (keyword ? " (a count is wrong or the file is truncated)" : ""));
   }
 
   const Text& t_;

@@ -257,7 +257,8 @@ void read_attributes(Scanner& sc, bool binary, int64_t n, std::vector<Field>& ou
     } else if (iequals(kw, "METADATA")) {
       skip_metadata(sc);
     } else {
-      sc.fail("unexpected keyword " + quoted(kw) + " in point or cell data");
+      sc.fail("unexpected keyword " + quoted(kw) + " in point or cell data" +
+              (sc.remaining() == 0 ? " at the end of the file: truncated file" : ""));
     }
   }
 }
@@ -415,7 +416,7 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
     } else if (iequals(kw, "METADATA")) {
       skip_metadata(sc);
     } else {
-      sc.fail("unexpected keyword " + quoted(kw));
+      sc.fail("unexpected keyword " + quoted(kw) + (sc.remaining() == 0 ? " at the end of the file: truncated file" : ""));
     }
   }
   if (!have_points) text.fail("no POINTS section (truncated file?)");
