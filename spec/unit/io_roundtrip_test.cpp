@@ -168,3 +168,33 @@ TEST(IoRoundTrip, ParseFromMemoryMatchesTheFileReader) {
   EXPECT_EQ(r.nodes, m.nodes);
   EXPECT_EQ(r.hexes, m.hexes);
 }
+
+TEST(IoWrite, NonFiniteFieldValueIsRefusedInAsciiVtkOnly) {
+  TempDir dir;
+  const HexMesh m = box_grid(1, 1, 2);
+  io::Fields f;
+  f.cell = {{"quality", {0.5, std::nan("")}, 1, false}};
+  std::string path = dir.file("a.vtk");
+  std::string msg = test::error_of([&] { io::write_hex_mesh(path, m, f); });
+  EXPECT_NE(msg.find("not finite"), std::string::npos) << msg;
+  EXPECT_TRUE(dir.entries().empty());
+  io::write_hex_mesh(path, m, f, {true, 41});
+  io::Fields r;
+  io::read_hex_mesh(path, nullptr, &r);
+  ASSERT_EQ(r.cell.size(), 1u);
+  EXPECT_EQ(r.cell[0].values[0], 0.5);
+  EXPECT_TRUE(std::isnan(r.cell[0].values[1]));
+}
+
+TEST(IoWrite, InvalidMeshIsRefusedBeforeAnyFileIsCreated) {
+  TempDir dir;
+  HexMesh m = box_grid(1, 1, 1);
+  m.hexes[0][3] = 8;  // one past the last node
+  std::string msg = test::error_of([&] { io::write_hex_mesh(dir.file("a.msh"), m); });
+  EXPECT_NE(msg.find("hex 0 has node 8 out of range"), std::string::npos) << msg;
+  m = box_grid(1, 1, 1);
+  m.nodes[2].y = INFINITY;
+  msg = test::error_of([&] { io::write_hex_mesh(dir.file("a.mesh"), m); });
+  EXPECT_NE(msg.find("node 2 has a non-finite coordinate"), std::string::npos) << msg;
+  EXPECT_TRUE(dir.entries().empty());
+}

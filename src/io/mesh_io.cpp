@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -158,8 +159,23 @@ void atomic_write(const std::string& path, const std::function<void(std::ostream
   }
 }
 
+/// A writer refuses what no reader would accept back: node indices out of range, non-finite
+/// coordinates (checked before the output file is created).
+template <class Cells>
+void check_writable(const std::string& path, const std::vector<Vec3>& nodes, const Cells& cells, const char* kind) {
+  for (size_t i = 0; i < nodes.size(); ++i)
+    if (!std::isfinite(nodes[i].x) || !std::isfinite(nodes[i].y) || !std::isfinite(nodes[i].z))
+      throw Error(path + ": cannot write: node " + std::to_string(i) + " has a non-finite coordinate");
+  for (size_t c = 0; c < cells.size(); ++c)
+    for (Index v : cells[c])
+      if (v < 0 || static_cast<size_t>(v) >= nodes.size())
+        throw Error(path + ": cannot write: " + kind + " " + std::to_string(c) + " has node " + std::to_string(v) +
+                    " out of range (" + std::to_string(nodes.size()) + " nodes)");
+}
+
 void write_hex_mesh(const std::string& path, const HexMesh& mesh, const Fields& fields, const WriteOptions& o) {
   Format f = format_from_path(path);
+  check_writable(path, mesh.nodes, mesh.hexes, "hex");
   atomic_write(path, [&](std::ostream& os) {
     switch (f) {
       case Format::Vtk: detail::write_vtk(os, &mesh, nullptr, fields, o.binary); break;
@@ -171,6 +187,11 @@ void write_hex_mesh(const std::string& path, const HexMesh& mesh, const Fields& 
 
 void write_tet_mesh(const std::string& path, const TetMesh& mesh, const Fields& fields, const WriteOptions& o) {
   Format f = format_from_path(path);
+  check_writable(path, mesh.nodes, mesh.tets, "tet");
+  check_writable(path, mesh.nodes, mesh.tagged_triangles, "tagged triangle");
+  if (mesh.triangle_tags.size() != mesh.tagged_triangles.size())
+    throw Error(path + ": cannot write: " + std::to_string(mesh.triangle_tags.size()) + " triangle tags for " +
+                std::to_string(mesh.tagged_triangles.size()) + " tagged triangles");
   atomic_write(path, [&](std::ostream& os) {
     switch (f) {
       case Format::Vtk: detail::write_vtk(os, nullptr, &mesh, fields, o.binary); break;

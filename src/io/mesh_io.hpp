@@ -59,7 +59,8 @@ struct WriteOptions {
 void write_hex_mesh(const std::string& path, const HexMesh& mesh, const Fields& fields,
                     const WriteOptions& options);
 /// VTK: tets (type 10) then tagged triangles (type 5) with an int cell array "surface_tag"
-/// (-1 on tets); a cell field has one value per tet, triangles get -1 (int) or NaN (double).
+/// (-1 on tets); a cell field has one value per tet, triangles get -1. Non-finite field
+/// values are refused in ASCII VTK (VTK's reader cannot read them): use binary.
 /// MSH: each distinct triangle tag is a surface entity. Medit: triangle refs.
 void write_tet_mesh(const std::string& path, const TetMesh& mesh, const Fields& fields,
                     const WriteOptions& options);

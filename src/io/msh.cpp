@@ -272,6 +272,13 @@ struct MshParser {
         int64_t k = sc.integer("number of elements in block");
         sc.check_count(k, 4, "elements in a block");
         if (seen + k > n) sc.fail("element blocks hold more than the " + std::to_string(n) + " elements declared (wrong count)");
+        if (is_hex(type)) {
+          raw.hexes.reserve(raw.hexes.size() + static_cast<size_t>(k));
+          raw.hex_ids.reserve(raw.hex_ids.size() + static_cast<size_t>(k));
+        } else if (is_tet(type)) {
+          raw.tets.reserve(raw.tets.size() + static_cast<size_t>(k));
+          raw.tet_ids.reserve(raw.tet_ids.size() + static_cast<size_t>(k));
+        }
         for (int64_t e = 0; e < k; ++e) element(sc.integer("element tag"), type, entity);
         seen += k;
       }

@@ -165,6 +165,20 @@ class Scanner {
   bool parse_int(int64_t& v) {
     const char* b = p_;
     if (b < end_ && *b == '+') ++b;
+    // Fast path: up to 18 decimal digits (no overflow possible), then a delimiter.
+    {
+      const char* q = b;
+      bool neg = q < end_ && *q == '-';
+      q += neg;
+      const char* d = q;
+      uint64_t x = 0;
+      while (q < end_ && q - d < 18 && static_cast<unsigned char>(*q - '0') < 10) x = 10 * x + uint64_t(*q++ - '0');
+      if (q > d && (q == end_ || is_space(*q) || (comment && *q == comment))) {
+        v = neg ? -static_cast<int64_t>(x) : static_cast<int64_t>(x);
+        p_ = q;
+        return true;
+      }
+    }
     auto [q, ec] = std::from_chars(b, end_, v);
     if (ec != std::errc() || (q < end_ && !is_space(*q) && !(comment && *q == comment))) return false;
     p_ = q;

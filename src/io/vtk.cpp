@@ -558,16 +558,22 @@ class Out {
   std::string buf_;
 };
 
-void write_field(Out& out, const Field& f, size_t count, size_t written_count) {
-  // One value per entity for `count` entities, padded to `written_count` entities with
-  // -1 (int) or NaN (double) (the tet writer's triangles).
+void write_field(Out& out, const Field& f, size_t count, size_t written_count, bool binary) {
+  // One value per entity for `count` entities, padded to `written_count` entities with -1
+  // (the tet writer's triangles). VTK's ASCII reader cannot read nan or inf (checked with
+  // VTK 9.1): a non-finite value is refused in ASCII, binary stores it.
+  if (!binary)
+    for (size_t i = 0; i < f.values.size(); ++i)
+      if (!std::isfinite(f.values[i]))
+        throw Error("field '" + f.name + "': value " + std::to_string(i) +
+                    " is not finite, which VTK's ASCII reader cannot read: write binary VTK");
   const int comps = f.components;
   out.text("SCALARS " + vtk_name(f.name) + (f.integer ? " int " : " double ") + std::to_string(comps) +
            "\nLOOKUP_TABLE default\n");
   for (size_t e = 0; e < written_count; ++e)
     for (int c = 0; c < comps; ++c) {
       bool last = c + 1 == comps;
-      double v = e < count ? f.values[e * comps + c] : (f.integer ? -1.0 : std::nan(""));
+      double v = e < count ? f.values[e * comps + c] : -1.0;
       if (f.integer) out.int_value(static_cast<int64_t>(std::llround(v)), last);
       else out.real_value(v, last);
     }
@@ -627,11 +633,11 @@ void write_vtk(std::ostream& os, const HexMesh* hex, const TetMesh* tet, const F
       for (size_t c = 0; c < ncells; ++c) out.int_value(c < ncells_main ? -1 : tet->triangle_tags[c - ncells_main], true);
       out.end_block();
     }
-    for (const Field& f : fields.cell) write_field(out, f, ncells_main, ncells);
+    for (const Field& f : fields.cell) write_field(out, f, ncells_main, ncells, binary);
   }
   if (!fields.point.empty()) {
     out.text("POINT_DATA " + std::to_string(nodes.size()) + "\n");
-    for (const Field& f : fields.point) write_field(out, f, nodes.size(), nodes.size());
+    for (const Field& f : fields.point) write_field(out, f, nodes.size(), nodes.size(), binary);
   }
   out.finish();
 }
