@@ -225,6 +225,33 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
       surf.join(f, g);
     }
   }
+  if (!polygon_tags.empty()) {
+    // Tagged regions that are planar and coplanar with an adjacent one are one surface
+    // (e.g. a tet mesh whose feature edges split a plane into patches).
+    std::vector<Vec3> rn(nf);
+    std::vector<double> ra(nf, 0);
+    std::vector<bool> planar(nf, true);
+    for (Index f = 0; f < nf; ++f) rn[surf.find(f)] += normal[f] * area[f], ra[surf.find(f)] += area[f];
+    for (Index f = 0; f < nf; ++f) {
+      int r = surf.find(f);
+      if (angle_deg(normal[f], rn[r]) > std::max(opt.coplanar_angle_deg, 1e-9)) planar[r] = false;
+    }
+    std::vector<double> off(nf, 0);
+    for (Index f = 0; f < nf; ++f) {
+      int r = surf.find(f);
+      off[r] += dot(normalized(rn[r]), points[polygons[f][0]]) * area[f];
+    }
+    std::vector<std::pair<int, int>> merge;
+    for (const auto& [k, f] : half) {
+      Index a = static_cast<Index>(k >> 32), bb = static_cast<Index>(k & 0xffffffffu);
+      int r = surf.find(f), q = surf.find(poly_of(bb, a));
+      if (r == q || !planar[r] || !planar[q]) continue;
+      if (angle_deg(rn[r], rn[q]) < opt.coplanar_angle_deg &&
+          std::abs(off[r] / ra[r] - off[q] / ra[q]) <= opt.planarity_tol * diag)
+        merge.push_back({r, q});
+    }
+    for (auto [r, q] : merge) surf.join(r, q);
+  }
   b.polygon_surface.assign(nf, -1);
   for (Index f = 0; f < nf; ++f) {
     int r = surf.find(f);

@@ -15,6 +15,11 @@
 
 namespace funsheet::detail {
 
+void tet_boundary_model(const std::string& path, const std::vector<Vec3>& points,
+                        const std::vector<std::array<Index, 4>>& tets,
+                        const std::vector<std::pair<Index, Index>>& feature_edges,
+                        std::vector<std::vector<Index>>& polygons, std::vector<int>& tags);
+
 void read_vtk_tet_boundary(const std::string& path, std::vector<Vec3>& points,
                            std::vector<std::vector<Index>>& polygons, std::vector<int>& tags) {
   std::ifstream in(path);
@@ -64,19 +69,34 @@ void read_vtk_tet_boundary(const std::string& path, std::vector<Vec3>& points,
     }
   }
   if (types.size() != cells.size()) fail("missing CELL_TYPES");
+  std::vector<std::array<Index, 4>> tets;
+  std::vector<std::pair<Index, Index>> feature;
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const auto& t = cells[c];
+    if (types[c] == 3 && t.size() == 2) feature.push_back({t[0], t[1]});
+    if (types[c] != 10) continue;
+    if (t.size() != 4) fail("tetra cell " + std::to_string(c) + " has " + std::to_string(t.size()) + " points");
+    tets.push_back({t[0], t[1], t[2], t[3]});
+  }
+  tet_boundary_model(path, points, tets, feature, polygons, tags);
+}
+
+void tet_boundary_model(const std::string& path, const std::vector<Vec3>& points,
+                        const std::vector<std::array<Index, 4>>& tets,
+                        const std::vector<std::pair<Index, Index>>& feature_edges,
+                        std::vector<std::vector<Index>>& polygons, std::vector<int>& tags) {
+  auto fail = [&](const std::string& w) { throw Error(path + ": " + w); };
   // Boundary faces: faces of exactly one tet, oriented outward.
   std::map<std::array<Index, 3>, std::pair<std::array<Index, 3>, int>> faces;  // sorted -> (oriented, count)
   std::set<std::pair<Index, Index>> feature;
+  for (auto [a, b] : feature_edges) feature.insert({std::min(a, b), std::max(a, b)});
   long ntets = 0;
-  for (std::size_t c = 0; c < cells.size(); ++c) {
-    const auto& t = cells[c];
-    if (types[c] == 3 && t.size() == 2) feature.insert({std::min(t[0], t[1]), std::max(t[0], t[1])});
-    if (types[c] != 10) continue;
-    if (t.size() != 4) fail("tetra cell " + std::to_string(c) + " has " + std::to_string(t.size()) + " points");
+  for (std::size_t c = 0; c < tets.size(); ++c) {
+    const auto& t = tets[c];
     ++ntets;
     const Vec3 &p0 = points[t[0]], &p1 = points[t[1]], &p2 = points[t[2]], &p3 = points[t[3]];
     double vol = dot(cross(p1 - p0, p2 - p0), p3 - p0);
-    if (vol == 0) fail("tetra cell " + std::to_string(c) + " is flat");
+    if (vol == 0) fail("tetrahedron " + std::to_string(c) + " is flat");
     std::array<std::array<Index, 3>, 4> fs{{{t[1], t[2], t[3]}, {t[0], t[3], t[2]}, {t[0], t[1], t[3]}, {t[0], t[2], t[1]}}};
     for (auto f : fs) {
       if (vol < 0) std::swap(f[1], f[2]);
@@ -94,7 +114,7 @@ void read_vtk_tet_boundary(const std::string& path, std::vector<Vec3>& points,
   }
   // Order the boundary triangles deterministically (as read: by sorted vertex triple).
   for (const auto& t : tris) polygons.push_back({t[0], t[1], t[2]});
-  if (feature.empty()) return;
+  if (feature.empty()) return;  // no feature edges given: build_brep segments by feature angle
   // Regions between feature segments: flood fill across non-feature edges.
   std::map<std::pair<Index, Index>, std::vector<int>> edge_tris;
   for (std::size_t f = 0; f < tris.size(); ++f)
@@ -121,6 +141,64 @@ void read_vtk_tet_boundary(const std::string& path, std::vector<Vec3>& points,
     }
     ++next;
   }
+}
+
+// Medit .mesh (ASCII) tetrahedral mesh: Vertices, Tetrahedra, and optional Edges (feature
+// edges, e.g. robustPolycube's). Indices are 1-based in the file, 0-based here.
+void read_medit_tet_boundary(const std::string& path, std::vector<Vec3>& points,
+                             std::vector<std::vector<Index>>& polygons, std::vector<int>& tags) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open");
+  auto fail = [&](const std::string& w) { throw Error(path + ": " + w); };
+  std::string tok;
+  std::vector<std::array<Index, 4>> tets;
+  std::vector<std::pair<Index, Index>> edges;
+  auto index = [&](long v, const char* what) {
+    if (v < 1 || v > static_cast<long>(points.size()))
+      fail(std::string(what) + " refers to vertex " + std::to_string(v) + " (1-based, " +
+           std::to_string(points.size()) + " vertices)");
+    return static_cast<Index>(v - 1);
+  };
+  bool header = false;
+  while (in >> tok) {
+    if (tok == "MeshVersionFormatted") {
+      header = true;
+      in >> tok;
+    } else if (tok == "Dimension") {
+      int d;
+      if (!(in >> d) || d != 3) fail("only 3D Medit meshes are supported");
+    } else if (tok == "Vertices") {
+      long n;
+      if (!(in >> n) || n < 0) fail("bad Vertices count");
+      points.resize(n);
+      for (long i = 0; i < n; ++i) {
+        long ref;
+        if (!(in >> points[i].x >> points[i].y >> points[i].z >> ref)) fail("truncated Vertices");
+      }
+    } else if (tok == "Edges" || tok == "Triangles" || tok == "Tetrahedra" || tok == "Quadrilaterals" ||
+               tok == "Hexahedra") {
+      int k = tok == "Edges" ? 2 : tok == "Triangles" ? 3 : (tok == "Tetrahedra" || tok == "Quadrilaterals") ? 4 : 8;
+      long n;
+      if (!(in >> n) || n < 0) fail("bad " + tok + " count");
+      for (long e = 0; e < n; ++e) {
+        std::array<long, 8> v{};
+        for (int j = 0; j < k; ++j)
+          if (!(in >> v[j])) fail("truncated " + tok);
+        long ref;
+        if (!(in >> ref)) fail("truncated " + tok);
+        if (tok == "Edges") edges.push_back({index(v[0], "an edge"), index(v[1], "an edge")});
+        if (tok == "Tetrahedra")
+          tets.push_back({index(v[0], "a tetrahedron"), index(v[1], "a tetrahedron"),
+                          index(v[2], "a tetrahedron"), index(v[3], "a tetrahedron")});
+      }
+    } else if (tok == "End") {
+      break;
+    } else if (!header) {
+      fail("not a Medit .mesh file");
+    }
+  }
+  if (tets.empty()) fail("no tetrahedra (a model .mesh must be a tetrahedral mesh)");
+  tet_boundary_model(path, points, tets, edges, polygons, tags);
 }
 
 }  // namespace funsheet::detail

@@ -15,6 +15,8 @@ namespace detail {
 // model_tets.cpp
 void read_vtk_tet_boundary(const std::string& path, std::vector<Vec3>& points,
                            std::vector<std::vector<Index>>& polygons, std::vector<int>& tags);
+void read_medit_tet_boundary(const std::string& path, std::vector<Vec3>& points,
+                             std::vector<std::vector<Index>>& polygons, std::vector<int>& tags);
 }
 
 namespace {
@@ -155,11 +157,13 @@ BRep read_model(const std::string& path, const ModelOptions& options) {
     read_openmesh(path, pts, polys);
   } else if (ext == "vtk") {
     detail::read_vtk_tet_boundary(path, pts, polys, tags);
+  } else if (ext == "mesh") {
+    detail::read_medit_tet_boundary(path, pts, polys, tags);
   } else {
-    throw Error(path + ": unknown model format '." + ext + "' (expected .off, .obj, .stl, .ply or a .vtk tet mesh)");
+    throw Error(path + ": unknown model format '." + ext + "' (expected .off, .obj, .stl, .ply, or a tetrahedral .vtk / .mesh)");
   }
   bool triangles = std::all_of(polys.begin(), polys.end(), [](auto& p) { return p.size() == 3; });
-  bool tri_mesh = triangles && (ext == "stl" || ext == "vtk");
+  bool tri_mesh = triangles && (ext == "stl" || ext == "vtk" || ext == "mesh");
   bool has_tags = !tags.empty() && std::any_of(tags.begin(), tags.end(), [&](int t) { return t != tags[0]; });
   return build_brep(std::move(pts), std::move(polys), path, options, tri_mesh && !has_tags,
                     has_tags ? tags : std::vector<int>{});
