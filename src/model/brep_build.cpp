@@ -145,20 +145,15 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
       fail("not closed: " + std::to_string(open) + " boundary edge(s), e.g. (" + str(first.first) +
            ", " + str(first.second) + ")");
   }
-  // ---- One connected component (undirected edge adjacency).
+  // ---- One connected component (polygons connected through shared vertices: solids
+  // touching at a vertex are one component with a non-manifold vertex, reported below).
   {
-    UnionFind comp(nf);
-    std::map<std::pair<Index, Index>, Index> first_poly;
-    for (Index f = 0; f < nf; ++f) {
-      const auto& poly = polygons[f];
-      for (std::size_t k = 0; k < poly.size(); ++k) {
-        Index a = poly[k], c = poly[(k + 1) % poly.size()];
-        auto [it, fresh] = first_poly.emplace(std::make_pair(std::min(a, c), std::max(a, c)), f);
-        if (!fresh) comp.join(f, it->second);
-      }
-    }
+    UnionFind comp(np);
+    std::vector<bool> used(np, false);
+    for (const auto& poly : polygons)
+      for (std::size_t k = 0; k < poly.size(); ++k) used[poly[k]] = true, comp.join(poly[k], poly[(k + 1) % poly.size()]);
     int n = 0;
-    for (Index f = 0; f < nf; ++f) n += comp.find(f) == f;
+    for (Index v = 0; v < np; ++v) n += used[v] && comp.find(v) == v;
     if (n > 1) fail(std::to_string(n) + " separate components (one connected solid is required)");
   }
   for (Index f = 0; f < nf; ++f) {

@@ -6,7 +6,9 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace funsheet {
@@ -97,13 +99,36 @@ struct DoubleTraits : OpenMesh::DefaultTraits {
 };
 using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<DoubleTraits>;
 
+// OpenMesh reads a truncated STL without complaint: check the size of a binary STL against
+// its triangle count, and that an ASCII STL ends with "endsolid".
+void check_stl_complete(const std::string& path, std::ifstream& in) {
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto fail = [&](const std::string& w) { throw Error(path + ": " + w); };
+  // Binary STL headers may start with "solid" too: ASCII also needs a "facet" keyword.
+  bool ascii_start = data.compare(0, 5, "solid") == 0 && data.find("facet", 5) != std::string::npos;
+  if (data.size() >= 84) {
+    std::uint32_t n = static_cast<unsigned char>(data[80]) | static_cast<unsigned char>(data[81]) << 8 |
+                      static_cast<unsigned char>(data[82]) << 16 |
+                      static_cast<std::uint32_t>(static_cast<unsigned char>(data[83])) << 24;
+    std::uint64_t need = 84 + 50ull * n;
+    if (data.size() == need) return;  // a complete binary STL (even if it starts with "solid")
+    if (!ascii_start)
+      fail("truncated binary STL: " + std::to_string(n) + " triangles declared (" + std::to_string(need) +
+           " bytes), the file has " + std::to_string(data.size()) + " bytes");
+  } else if (!ascii_start) {
+    fail("truncated binary STL (shorter than its 84-byte header)");
+  }
+  if (data.rfind("endsolid") == std::string::npos) fail("truncated ASCII STL (no endsolid)");
+}
+
 // OBJ, STL, PLY through OpenMesh. OpenMesh duplicates the vertices of faces it cannot add
 // (non-manifold or inconsistently oriented): welding exactly coincident points in
 // build_brep undoes that, so build_brep sees the file's polygon soup and names the problem.
 void read_openmesh(const std::string& path, std::vector<Vec3>& pts, std::vector<std::vector<Index>>& polys) {
   {
-    std::ifstream probe(path);
+    std::ifstream probe(path, std::ios::binary);
     if (!probe) throw Error(path + ": cannot open");
+    if (lower_ext(path) == "stl") check_stl_complete(path, probe);
   }
   PolyMesh mesh;
   OpenMesh::IO::Options o;
@@ -132,6 +157,8 @@ void read_openmesh(const std::string& path, std::vector<Vec3>& pts, std::vector<
   omerr().enable();
   omlog().enable();
   omout().enable();
+  if (!ok || mesh.n_faces() == 0)
+    throw Error(path + ": cannot read a surface (empty, malformed or truncated ." + lower_ext(path) + " file)");
   pts.resize(mesh.n_vertices());
   for (auto v : mesh.vertices()) {
     auto p = mesh.point(v);
