@@ -40,7 +40,7 @@ TEST(ModelCli, HouseJson) {
   CliRun r = run("model " + kCorpus + "house.off --json");
   ASSERT_EQ(r.code, 0) << r.err;
   json j = json::parse(r.out);
-  EXPECT_TRUE(j["valid"].get<bool>());
+  EXPECT_NE(j["validation"].get<std::string>().find("closed, manifold"), std::string::npos);
   EXPECT_EQ(j["genus"], 0);
   EXPECT_EQ(j["surfaces"].size(), 9u);
   EXPECT_EQ(j["curves"].size(), 16u);

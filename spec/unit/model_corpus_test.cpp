@@ -90,8 +90,11 @@ TEST_P(Corpus, CountsGenusValencesConvexityMatchTheHandDerivation) {
 TEST_P(Corpus, OppositeCurvesOfFourValentVertices) {
   const std::string name = GetParam();
   json x = expectation(name);
-  if (!x.contains("opposite_curves")) GTEST_SKIP() << "no 4-valent vertex listed";
   BRep b = funsheet::read_model((kCorpus / (name + ".off")).string());
+  if (!x.contains("opposite_curves")) {  // then the model has no 4-valent vertex
+    for (const auto& v : b.vertices) EXPECT_NE(v.valence(), 4) << name << " vertex " << v.point;
+    return;
+  }
   for (auto& [idx, pairs] : x["opposite_curves"].items()) {
     int v = b.vertex_at(std::stoi(idx));
     ASSERT_GE(v, 0);

@@ -263,6 +263,55 @@ TEST(ModelRead, FeatureAngleSegmentsTriangleMeshes) {
   EXPECT_GE(ridge, 0) << "the ridge is a curve of dihedral 170";
 }
 
+// A curve need not have a vertex: a hexagonal prism (an STL) whose six side facets, 60
+// degrees apart, form one curved surface under a 70-degree feature angle has 3 surfaces,
+// 2 closed curves (the rims) and no vertex; with 30 degrees it is 8 planes, 18 curves, 12
+// vertices.
+TEST(ModelRead, ClosedCurvesWithoutVertices) {
+  std::ostringstream s;
+  s << std::setprecision(17) << "solid prism\n";
+  auto P = [](int k, double z) {
+    return std::array<double, 3>{std::cos(k * M_PI / 3), std::sin(k * M_PI / 3), z};
+  };
+  auto tri = [&](std::array<double, 3> a, std::array<double, 3> b, std::array<double, 3> c) {
+    s << " facet normal 0 0 0\n  outer loop\n";
+    for (auto& p : {a, b, c}) s << "   vertex " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    s << "  endloop\n endfacet\n";
+  };
+  for (int k = 0; k < 6; ++k) {
+    tri(P(k, 0), P(k + 1, 0), P(k + 1, 1));  // side quad k, counter-clockwise from outside
+    tri(P(k, 0), P(k + 1, 1), P(k, 1));
+    if (k > 0 && k < 5) {  // fans of the caps around corner 0
+      tri(P(0, 1), P(k, 1), P(k + 1, 1));
+      tri(P(0, 0), P(k + 1, 0), P(k, 0));
+    }
+  }
+  s << "endsolid prism\n";
+  std::string path = write("prism.stl", s.str());
+  funsheet::ModelOptions smooth;
+  smooth.feature_angle_deg = 70;
+  BRep b = funsheet::read_model(path, smooth);
+  EXPECT_EQ(b.surfaces.size(), 3u);
+  EXPECT_EQ(b.curves.size(), 2u);
+  EXPECT_TRUE(b.vertices.empty());
+  int curved = 0;
+  for (const auto& f : b.surfaces) curved += !f.planar;
+  EXPECT_EQ(curved, 1);
+  for (const auto& k : b.curves) {
+    EXPECT_EQ(k.vertices[0], -1);
+    EXPECT_EQ(k.points.size(), 7u);  // 6 rim points, the first repeated at the end
+    EXPECT_EQ(k.points.front(), k.points.back());
+    EXPECT_TRUE(k.convex);
+    EXPECT_NEAR(k.dihedral_deg, 90, 1e-6);
+  }
+  funsheet::ModelOptions sharp;
+  sharp.feature_angle_deg = 30;
+  BRep c = funsheet::read_model(path, sharp);
+  EXPECT_EQ(c.surfaces.size(), 8u);
+  EXPECT_EQ(c.curves.size(), 18u);
+  EXPECT_EQ(c.vertices.size(), 12u);
+}
+
 // OBJ through OpenMesh, with a continuation line.
 TEST(ModelRead, ObjWithContinuationLines) {
   std::string obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"

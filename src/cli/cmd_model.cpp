@@ -27,7 +27,8 @@ json curve_ends(const BRep& b, const BRep::Curve& c) {
 json to_json(const BRep& b) {
   json j;
   j["source"] = b.source;
-  j["valid"] = true;
+  // read_model refuses invalid solids (exit 2), so a printed BRep passed every check
+  j["validation"] = "closed, manifold, one component, oriented outward, no degenerate or non-planar face, no self-intersection";
   j["genus"] = b.genus;
   j["counts"] = {{"points", b.points.size()}, {"polygons", b.polygons.size()},
                  {"surfaces", b.surfaces.size()}, {"curves", b.curves.size()},
@@ -59,7 +60,9 @@ json to_json(const BRep& b) {
 }
 
 void print_text(const BRep& b) {
-  std::cout << b.source << ": valid solid (closed, manifold, oriented outward, no self-intersection)\n"
+  std::cout << b.source
+            << ": valid solid (closed, manifold, one component, oriented outward, no degenerate or "
+               "non-planar face, no self-intersection)\n"
             << "genus " << b.genus << "; " << b.surfaces.size() << " surfaces, " << b.curves.size()
             << " curves, " << b.vertices.size() << " vertices (" << b.polygons.size() << " polygons, "
             << b.points.size() << " points)\n";
