@@ -371,6 +371,9 @@ RC_GTEST_PROP(ExtractProperties, ExtractingThePillowedSheetsGivesBackTheMesh, ()
   std::vector<std::pair<Index, int>> pending;
   for (size_t i = 0; i < S.F.size(); ++i)
     pending.emplace_back(p.first_new_hex + static_cast<Index>(i), ref::face_axis(S.F[i].local));
+  // cur[n]: where original node n is now (original ids survive the pillow).
+  std::vector<Index> cur(M.mesh.num_nodes());
+  std::iota(cur.begin(), cur.end(), 0);
   while (!pending.empty()) {
     Topology t = build_topology(m);
     Sheets s = primal_sheets(m, t);
@@ -380,12 +383,18 @@ RC_GTEST_PROP(ExtractProperties, ExtractingThePillowedSheetsGivesBackTheMesh, ()
     for (auto [h, a] : pending)
       if (x.hex_map[h] != kNone) next.emplace_back(x.hex_map[h], a);
     pending = std::move(next);
+    for (Index& c : cur) c = x.node_map[c];
   }
-  // Exactly the original mesh: same hexes on the same node ids, same labels, nodes off F
-  // at their place.
-  RC_ASSERT(m.hexes == M.mesh.hexes);
-  RC_ASSERT(L == M.labels);
+  // Isomorphic to the original: cur is a bijection of the nodes, the hexes are the original
+  // hexes (same order) on the mapped nodes, same labels; nodes off F keep their place.
   RC_ASSERT(m.num_nodes() == M.mesh.num_nodes());
-  for (Index n = 0; n < m.num_nodes(); ++n)
-    if (p.twin[n] == kNone) RC_ASSERT(m.nodes[n] == M.mesh.nodes[n]);
+  std::vector<Index> sorted = cur;
+  std::sort(sorted.begin(), sorted.end());
+  for (Index n = 0; n < m.num_nodes(); ++n) RC_ASSERT(sorted[n] == n);
+  RC_ASSERT(m.num_hexes() == M.mesh.num_hexes());
+  for (Index h = 0; h < m.num_hexes(); ++h)
+    for (int k = 0; k < 8; ++k) RC_ASSERT(m.hexes[h][k] == cur[M.mesh.hexes[h][k]]);
+  RC_ASSERT(L == M.labels);
+  for (Index n = 0; n < M.mesh.num_nodes(); ++n)
+    if (p.twin[n] == kNone) RC_ASSERT(m.nodes[cur[n]] == M.mesh.nodes[n]);
 }

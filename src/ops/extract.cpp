@@ -7,6 +7,7 @@
 #include "mesh/reference_hex.hpp"
 #include "mesh/topology.hpp"
 #include "mesh/validity.hpp"
+#include "ops/entity.hpp"
 
 namespace funsheet {
 
@@ -31,25 +32,6 @@ const char* to_string(ExtractRefusal r) {
 
 namespace {
 
-bool is_surface_label(int l) { return l >= 0 && l < kCutLabelBase; }
-
-/// Surface labels of the boundary faces at node n (sorted, unique).
-std::vector<int> entity_of(const HexMesh& m, const Topology& t, const FaceLabels& L, Index n) {
-  std::vector<int> s;
-  for (Index h : t.node_hexes[n]) {
-    int c = static_cast<int>(std::find(m.hexes[h].begin(), m.hexes[h].end(), n) - m.hexes[h].begin());
-    for (int lf = 0; lf < 6; ++lf) {
-      const auto& fc = ref::kFaces[lf];
-      if (std::find(fc.begin(), fc.end(), c) == fc.end()) continue;
-      if (t.face_valence[t.hex_faces[h][lf]] == 1 && is_surface_label(L[h][lf]))
-        s.push_back(L[h][lf]);
-    }
-  }
-  std::sort(s.begin(), s.end());
-  s.erase(std::unique(s.begin(), s.end()), s.end());
-  return s;
-}
-
 std::string set_text(const std::vector<int>& s) {
   if (s.empty()) return "the volume";
   std::string out = s.size() == 1 ? "surface " : (s.size() == 2 ? "curve of surfaces " : "vertex of surfaces ");
@@ -70,7 +52,7 @@ std::vector<std::vector<int>> node_entities(const HexMesh& m, const FaceLabels& 
   Topology t = build_topology(m);
   std::vector<std::vector<int>> out(m.nodes.size());
   for (Index n = 0; n < m.num_nodes(); ++n)
-    if (t.is_boundary_node[n]) out[n] = entity_of(m, t, L, n);
+    if (t.is_boundary_node[n]) out[n] = node_entity(m, t, L, n);
   return out;
 }
 
@@ -102,7 +84,7 @@ ExtractResult extract_sheet(HexMesh& mesh, FaceLabels& labels, Index s, const Ex
   std::vector<std::pair<Index, Vec3>> moved;
   for (Index e : S.sheet_edges[s]) {
     Index a = t.edges[e][0], b = t.edges[e][1];
-    std::vector<int> A = entity_of(mesh, t, labels, a), B = entity_of(mesh, t, labels, b);
+    std::vector<int> A = node_entity(mesh, t, labels, a), B = node_entity(mesh, t, labels, b);
     bool a_in_b = std::includes(B.begin(), B.end(), A.begin(), A.end());
     bool b_in_a = std::includes(A.begin(), A.end(), B.begin(), B.end());
     if ((!a_in_b && !b_in_a) || (A == B && A.size() >= 3))

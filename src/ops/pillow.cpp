@@ -6,6 +6,7 @@
 
 #include "mesh/reference_hex.hpp"
 #include "mesh/validity.hpp"
+#include "ops/entity.hpp"
 
 namespace funsheet {
 
@@ -463,6 +464,15 @@ PillowResult pillow(HexMesh& mesh, FaceLabels& labels, std::span<const HexFace> 
     for (const Diagnostic& d : validate(out, t2, 1))
       if (is_combinatorial(d.problem))
         return refuse(PillowRefusal::InvalidResult, "the result would be invalid: " + d.message);
+    // A twin that ends up on a lower-dimensional entity than its node (e.g. F's border
+    // passes through a model vertex inside a surface: the twin keeps the vertex's other
+    // surfaces) stays at the node's place: the entity keeps its position.
+    for (Index n : A.f_nodes) {
+      if (!t.is_boundary_node[n]) continue;
+      std::vector<int> a = node_entity(out, t2, lab, n), b = node_entity(out, t2, lab, twin[n]);
+      if (b.size() > a.size() && std::includes(b.begin(), b.end(), a.begin(), a.end()))
+        out.nodes[twin[n]] = mesh.nodes[n];
+    }
   }
   PillowResult r;
   r.first_new_hex = first_new;

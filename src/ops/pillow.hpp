@@ -18,6 +18,8 @@
 // edges of F (restricted to boundary edges when n' lies on the boundary: border nodes slide
 // along the boundary), or the mean of (centroid - n) over the side hexes at n when there is
 // no such edge. The fraction is halved (up to 4 times) around nodes of new inverted hexes.
+// A twin that lands on a lower-dimensional entity than its node (ops/entity.hpp: a strictly
+// larger set of surface labels) stays at the node's position instead (zero thickness there).
 #include <span>
 #include <string>
 #include <vector>
