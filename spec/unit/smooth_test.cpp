@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 #include "geom_generators.hpp"
 #include "mesh/grid.hpp"
@@ -36,6 +37,46 @@ void expect_on_entities(const HexMesh& before, const HexMesh& after, const FaceL
     for (int s : ent[v]) EXPECT_LT(side_distance(after.nodes[v], s, size), 1e-9) << "node " << v;
     if (ent[v].size() >= 3) EXPECT_EQ(after.nodes[v], before.nodes[v]) << "vertex " << v;
   }
+}
+
+// The unit cube as a BRep: 6 square polygons, surface s = side s of box_side_labels (2a:
+// x_a = 0, 2a+1: x_a = 1), its 12 curves.
+BRep unit_cube_brep() {
+  BRep b;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) b.points.push_back({double(i), double(j), double(k)});
+  auto id = [](int i, int j, int k) { return Index(k * 4 + j * 2 + i); };
+  b.polygons = {{id(0, 0, 0), id(0, 0, 1), id(0, 1, 1), id(0, 1, 0)},   // x = 0
+                {id(1, 0, 0), id(1, 1, 0), id(1, 1, 1), id(1, 0, 1)},   // x = 1
+                {id(0, 0, 0), id(1, 0, 0), id(1, 0, 1), id(0, 0, 1)},   // y = 0
+                {id(0, 1, 0), id(0, 1, 1), id(1, 1, 1), id(1, 1, 0)},   // y = 1
+                {id(0, 0, 0), id(0, 1, 0), id(1, 1, 0), id(1, 0, 0)},   // z = 0
+                {id(0, 0, 1), id(1, 0, 1), id(1, 1, 1), id(0, 1, 1)}};  // z = 1
+  for (int s = 0; s < 6; ++s) {
+    BRep::Surface S;
+    S.polygons = {Index(s)};
+    Vec3 n{0, 0, 0};
+    const_cast<double&>(s / 2 == 0 ? n.x : s / 2 == 1 ? n.y : n.z) = s % 2 ? 1 : -1;
+    S.normal = n;
+    b.surfaces.push_back(S);
+    b.polygon_surface.push_back(s);
+  }
+  // The 12 edges: for each axis a, the 4 edges along a at the sides of the other two axes.
+  for (int a = 0; a < 3; ++a)
+    for (int s1 = 0; s1 < 2; ++s1)
+      for (int s2 = 0; s2 < 2; ++s2) {
+        int b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+        std::array<int, 3> lo{}, hi{};
+        lo[b1] = hi[b1] = s1;
+        lo[b2] = hi[b2] = s2;
+        hi[a] = 1;
+        BRep::Curve c;
+        c.surfaces = {2 * b1 + s1, 2 * b2 + s2};
+        c.points = {id(lo[0], lo[1], lo[2]), id(hi[0], hi[1], hi[2])};
+        b.curves.push_back(c);
+      }
+  return b;
 }
 
 }  // namespace
@@ -91,36 +132,14 @@ TEST(Projection, MeshTargetsProjectOntoSidesAndEdges) {
 }
 
 TEST(Projection, BrepTargetsOfACube) {
-  // The unit cube as a BRep: 6 square polygons, surfaces = polygons, 12 curves.
-  BRep b;
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 2; ++j)
-      for (int i = 0; i < 2; ++i) b.points.push_back({double(i), double(j), double(k)});
-  auto id = [](int i, int j, int k) { return Index(k * 4 + j * 2 + i); };
-  b.polygons = {{id(0, 0, 0), id(0, 0, 1), id(0, 1, 1), id(0, 1, 0)},   // x = 0
-                {id(1, 0, 0), id(1, 1, 0), id(1, 1, 1), id(1, 0, 1)},   // x = 1
-                {id(0, 0, 0), id(1, 0, 0), id(1, 0, 1), id(0, 0, 1)},   // y = 0
-                {id(0, 1, 0), id(0, 1, 1), id(1, 1, 1), id(1, 1, 0)},   // y = 1
-                {id(0, 0, 0), id(0, 1, 0), id(1, 1, 0), id(1, 0, 0)},   // z = 0
-                {id(0, 0, 1), id(1, 0, 1), id(1, 1, 1), id(0, 1, 1)}};  // z = 1
-  for (int s = 0; s < 6; ++s) {
-    BRep::Surface S;
-    S.polygons = {Index(s)};
-    Vec3 n{0, 0, 0};
-    const_cast<double&>(s / 2 == 0 ? n.x : s / 2 == 1 ? n.y : n.z) = s % 2 ? 1 : -1;
-    S.normal = n;
-    b.surfaces.push_back(S);
-    b.polygon_surface.push_back(s);
-  }
-  BRep::Curve c;  // x = 1, y = 1
-  c.surfaces = {1, 3};
-  c.points = {id(1, 1, 0), id(1, 1, 1)};
-  b.curves.push_back(c);
+  BRep b = unit_cube_brep();
   Projector p = Projector::from_brep(b);
   for (int s = 0; s < 6; ++s) EXPECT_TRUE(p.has_surface(s));
   EXPECT_NEAR(norm(p.project_to_surface(5, {0.2, 0.7, 4}) - Vec3{0.2, 0.7, 1}), 0, 1e-12);
   EXPECT_NEAR(norm(p.project_to_curve(1, 3, {5, 5, 0.5}) - Vec3{1, 1, 0.5}), 0, 1e-12);
-  EXPECT_THROW(p.project_to_curve(0, 3, {0, 0, 0}), Error);
+  EXPECT_TRUE(p.has_curve(0, 3));
+  EXPECT_FALSE(p.has_curve(0, 1));  // opposite sides
+  EXPECT_THROW(p.project_to_curve(0, 1, {0, 0, 0}), Error);
 }
 
 TEST(Projection, TriangulatesANonConvexPolygon) {
@@ -205,4 +224,38 @@ TEST(Smooth, UntanglesAGridWithInteriorNodesMovedFar) {
               r.before.inverted, r.after.inverted, r.before.min_scaled_jacobian,
               r.after.min_scaled_jacobian, r.before.mean_scaled_jacobian,
               r.after.mean_scaled_jacobian, r.sweeps);
+}
+
+TEST(Smooth, ProjectsOffSurfaceNodesOntoTheModelAndUntangles) {
+  // A 4^3 grid of the unit cube whose boundary nodes were pushed off their sides (inwards
+  // and outwards by up to 0.6 of a cell) and interior nodes jittered: smoothing against the
+  // cube's BRep puts every boundary node back on its sides, vertices on the corners, and
+  // leaves no inverted hex.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.6 * 0.25, 0.6 * 0.25);
+  HexMesh m = box_grid(4, 4, 4);
+  FaceLabels l = box_side_labels(m);
+  Topology t = build_topology(m);
+  auto ent = node_surface_labels(m, t, l);
+  HexMesh exact = m;
+  for (Index v = 0; v < m.num_nodes(); ++v)
+    if (ent[v].size() < 3) m.nodes[v] += Vec3{u(rng), u(rng), u(rng)};
+  Projector p = Projector::from_brep(unit_cube_brep());
+  SmoothReport r = smooth(m, l, p);
+  EXPECT_GT(r.before.inverted, 0);
+  EXPECT_EQ(r.after.inverted, 0);
+  expect_on_entities(exact, m, l, {1, 1, 1});
+  std::printf("off-surface: inverted %d -> %d, min %.3f -> %.3f, mean %.3f -> %.3f\n",
+              r.before.inverted, r.after.inverted, r.before.min_scaled_jacobian,
+              r.after.min_scaled_jacobian, r.before.mean_scaled_jacobian,
+              r.after.mean_scaled_jacobian);
+}
+
+TEST(Smooth, SurfaceWithoutTargetIsAnError) {
+  HexMesh m = box_grid(2, 2, 2);
+  FaceLabels l = box_side_labels(m);
+  BRep b = unit_cube_brep();
+  b.surfaces.pop_back();  // no surface 5
+  Projector p = Projector::from_brep(b);
+  EXPECT_THROW(smooth(m, l, p), Error);
 }
