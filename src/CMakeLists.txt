@@ -19,7 +19,7 @@ funsheet_module(io DEPS funsheet_mesh)
 funsheet_module(dual DEPS funsheet_mesh)
 funsheet_module(model DEPS funsheet_mesh CGAL::CGAL OpenMeshCore)
 funsheet_module(fundamental DEPS funsheet_dual funsheet_model)
-funsheet_module(classify DEPS funsheet_model z3::libz3)
+funsheet_module(classify DEPS funsheet_model z3::libz3 nlohmann_json::nlohmann_json)
 funsheet_module(ops DEPS funsheet_fundamental funsheet_io CGAL::CGAL Eigen3::Eigen TetGen::tet)
 funsheet_module(generate DEPS funsheet_ops funsheet_classify funsheet_io TetGen::tet nlohmann_json::nlohmann_json)
 

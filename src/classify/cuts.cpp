@@ -1,0 +1,294 @@
+// Exact planar sections of the solid (CGAL, exact predicates and constructions): the cut
+// polygons of Sect. 3.2/3.3 step 4. All CGAL code of src/classify is in this file.
+//
+// A plane P is given by three points. Every boundary polygon is triangulated; each triangle
+// meets P in nothing, a point, a segment or (coplanar) the whole triangle, whose edges are
+// then kept. Those segments, projected to 2D along P's dominant normal axis (a bijection on
+// P), are the constraints of a constrained triangulation with exact intersections; each of
+// its triangles lies inside the solid, outside, or on its boundary, decided at its centroid
+// (lifted back to P exactly) by Side_of_triangle_mesh. The inside triangles are the section
+// of the interior; the parts asked for are selected from them and returned as boundary loops.
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_face_base_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+
+#include <map>
+#include <set>
+
+#include "classify/cycles.hpp"
+
+namespace funsheet::classify::detail {
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+using P3 = K::Point_3;
+using P2 = K::Point_2;
+using Mesh = CGAL::Surface_mesh<P3>;
+using Fb0 = CGAL::Triangulation_face_base_with_info_2<int, K>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fb0>;
+using Vb = CGAL::Triangulation_vertex_base_2<K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_intersections_tag>;
+
+P3 p3(const Vec3& v) { return {v.x, v.y, v.z}; }
+Vec3 vec(const P3& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+
+// Ear-clipping triangulation of a planar polygon (indices into pts), in its own plane.
+std::vector<std::array<Index, 3>> triangulate(const std::vector<Vec3>& pts, const std::vector<Index>& poly) {
+  std::vector<std::array<Index, 3>> out;
+  Vec3 n;
+  for (std::size_t k = 0; k < poly.size(); ++k) n += cross(pts[poly[k]], pts[poly[(k + 1) % poly.size()]]);
+  int ax = std::abs(n.x) > std::abs(n.y) ? (std::abs(n.x) > std::abs(n.z) ? 0 : 2) : (std::abs(n.y) > std::abs(n.z) ? 1 : 2);
+  const double sgn = n[ax] >= 0 ? 1 : -1;
+  auto xy = [&](Index i) {
+    const Vec3& p = pts[i];
+    return ax == 0 ? K::Point_2(p.y, p.z) : ax == 1 ? K::Point_2(p.z, p.x) : K::Point_2(p.x, p.y);
+  };
+  std::vector<Index> r = poly;
+  while (r.size() > 3) {
+    bool cut = false;
+    for (std::size_t i = 0; i < r.size() && !cut; ++i) {
+      Index a = r[(i + r.size() - 1) % r.size()], b = r[i], c = r[(i + 1) % r.size()];
+      auto o = CGAL::orientation(xy(a), xy(b), xy(c));
+      if ((sgn > 0 && o != CGAL::LEFT_TURN) || (sgn < 0 && o != CGAL::RIGHT_TURN)) continue;
+      K::Triangle_2 tri(xy(a), xy(b), xy(c));
+      bool empty = true;
+      for (Index q : r)
+        if (q != a && q != b && q != c && !tri.has_on_unbounded_side(xy(q)) &&
+            !(xy(q) == xy(a) || xy(q) == xy(b) || xy(q) == xy(c)))
+          empty = false;
+      if (!empty) continue;
+      out.push_back({a, b, c});
+      r.erase(r.begin() + static_cast<long>(i));
+      cut = true;
+    }
+    if (!cut) break;  // degenerate: fall back to a fan for the rest
+  }
+  for (std::size_t i = 1; i + 1 < r.size(); ++i) out.push_back({r[0], r[i], r[i + 1]});
+  return out;
+}
+
+struct Solid {
+  std::vector<std::array<P3, 3>> triangles;
+  Mesh mesh;
+};
+
+Solid make_solid(const BRep& b) {
+  Solid s;
+  std::vector<Mesh::Vertex_index> vi;
+  for (const Vec3& p : b.points) vi.push_back(s.mesh.add_vertex(p3(p)));
+  for (const auto& poly : b.polygons)
+    for (const auto& t : triangulate(b.points, poly)) {
+      s.triangles.push_back({p3(b.points[t[0]]), p3(b.points[t[1]]), p3(b.points[t[2]])});
+      s.mesh.add_face(vi[t[0]], vi[t[1]], vi[t[2]]);
+    }
+  return s;
+}
+
+struct Sectioned {
+  K::Plane_3 plane;
+  int axis = 2;  // dropped coordinate
+  CDT cdt;
+  std::vector<CDT::Face_handle> inside;  // finite faces inside the solid
+};
+
+P2 drop(const P3& p, int ax) {
+  return ax == 0 ? P2(p.y(), p.z()) : ax == 1 ? P2(p.z(), p.x()) : P2(p.x(), p.y());
+}
+P3 lift(const K::Plane_3& pl, const P2& q, int ax) {
+  // a x + b y + c z + d = 0, solved for the dropped coordinate.
+  const auto a = pl.a(), b = pl.b(), c = pl.c(), d = pl.d();
+  if (ax == 0) return {-(b * q.x() + c * q.y() + d) / a, q.x(), q.y()};
+  if (ax == 1) return {q.y(), -(a * q.y() + c * q.x() + d) / b, q.x()};
+  return {q.x(), q.y(), -(a * q.x() + b * q.y() + d) / c};
+}
+
+Sectioned section(const BRep& b, const Solid& solid, const std::array<Vec3, 3>& pts) {
+  Sectioned s;
+  s.plane = K::Plane_3(p3(pts[0]), p3(pts[1]), p3(pts[2]));
+  const auto n = s.plane.orthogonal_vector();
+  const double nx = std::abs(CGAL::to_double(n.x())), ny = std::abs(CGAL::to_double(n.y())),
+               nz = std::abs(CGAL::to_double(n.z()));
+  s.axis = nx >= ny && nx >= nz ? 0 : (ny >= nz ? 1 : 2);
+  auto add = [&](const P3& p, const P3& q) {
+    P2 a = drop(p, s.axis), c = drop(q, s.axis);
+    if (a != c) s.cdt.insert_constraint(a, c);
+  };
+  for (const auto& t : solid.triangles) {
+    auto o0 = s.plane.oriented_side(t[0]), o1 = s.plane.oriented_side(t[1]), o2 = s.plane.oriented_side(t[2]);
+    if (o0 == CGAL::ON_ORIENTED_BOUNDARY && o1 == CGAL::ON_ORIENTED_BOUNDARY && o2 == CGAL::ON_ORIENTED_BOUNDARY) {
+      add(t[0], t[1]), add(t[1], t[2]), add(t[2], t[0]);
+      continue;
+    }
+    if (o0 == o1 && o1 == o2) continue;
+    auto r = CGAL::intersection(K::Triangle_3(t[0], t[1], t[2]), s.plane);
+    if (!r) continue;
+    if (const K::Segment_3* seg = boost::get<K::Segment_3>(&*r)) add(seg->source(), seg->target());
+  }
+  CGAL::Side_of_triangle_mesh<Mesh, K> side(solid.mesh);
+  for (auto f = s.cdt.finite_faces_begin(); f != s.cdt.finite_faces_end(); ++f) {
+    P2 c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    f->info() = side(lift(s.plane, c, s.axis)) == CGAL::ON_BOUNDED_SIDE ? 1 : 0;
+    if (f->info()) s.inside.push_back(f);
+  }
+  return s;
+}
+
+// Boundary loops of a set of faces (counter-clockwise in the projection), lifted to 3D,
+// with collinear points dropped.
+std::vector<std::vector<Vec3>> loops(const Sectioned& s, const std::set<CDT::Face_handle>& faces) {
+  std::map<P2, P2> next;  // directed boundary edge: start -> end
+  for (auto f : faces)
+    for (int i = 0; i < 3; ++i) {
+      auto g = f->neighbor(i);
+      if (faces.count(g)) continue;
+      next[f->vertex(CDT::ccw(i))->point()] = f->vertex(CDT::cw(i))->point();
+    }
+  std::vector<std::vector<Vec3>> out;
+  std::set<P2> done;
+  for (const auto& [start, e] : next) {
+    if (done.count(start)) continue;
+    std::vector<P2> loop;
+    P2 p = start;
+    while (!done.count(p) && next.count(p)) {
+      done.insert(p);
+      loop.push_back(p);
+      p = next[p];
+    }
+    std::vector<P2> simple;
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const P2& a = loop[(k + loop.size() - 1) % loop.size()];
+      const P2& c = loop[(k + 1) % loop.size()];
+      if (!CGAL::collinear(a, loop[k], c)) simple.push_back(loop[k]);
+    }
+    if (simple.size() < 3) continue;
+    // Keep outer boundaries only (counter-clockwise in the projection).
+    CGAL::Polygon_2<K> pg(simple.begin(), simple.end());
+    if (pg.orientation() != CGAL::COUNTERCLOCKWISE) continue;
+    std::vector<Vec3> l3;
+    for (const P2& q : simple) l3.push_back(vec(lift(s.plane, q, s.axis)));
+    // Start at the smallest point, for a stable output.
+    auto it = std::min_element(l3.begin(), l3.end(), [](const Vec3& a, const Vec3& c) {
+      return std::tie(a.x, a.y, a.z) < std::tie(c.x, c.y, c.z);
+    });
+    std::rotate(l3.begin(), it, l3.end());
+    out.push_back(std::move(l3));
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& c) {
+    return std::tie(a[0].x, a[0].y, a[0].z) < std::tie(c[0].x, c[0].y, c[0].z);
+  });
+  return out;
+}
+
+}  // namespace
+
+Section section_inside_polygon(const BRep& b, const std::array<Vec3, 3>& plane,
+                               const std::vector<Vec3>& boundary) {
+  Section out;
+  Solid solid = make_solid(b);
+  Sectioned s = section(b, solid, plane);
+  // The polygon, projected (its points lie on the plane up to rounding).
+  std::vector<P2> q;
+  for (const Vec3& v : boundary) q.push_back(drop(p3(v), s.axis));
+  CGAL::Polygon_2<K> pg(q.begin(), q.end());
+  if (!pg.is_simple()) {
+    out.problem = "the cycle is not a simple polygon in its plane";
+    return out;
+  }
+  std::set<CDT::Face_handle> faces;
+  bool outside = false;
+  for (auto f = s.cdt.finite_faces_begin(); f != s.cdt.finite_faces_end(); ++f) {
+    P2 c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    if (pg.bounded_side(c) != CGAL::ON_BOUNDED_SIDE) continue;
+    if (f->info()) faces.insert(f);
+    else outside = true;
+  }
+  if (outside) out.problem = "the polygon bounded by the cycle leaves the solid";
+  out.polygons = loops(s, faces);
+  return out;
+}
+
+Section section_at_segments(const BRep& b, const std::array<Vec3, 3>& plane,
+                            const std::vector<std::array<Vec3, 2>>& seeds) {
+  Section out;
+  Solid solid = make_solid(b);
+  Sectioned s = section(b, solid, plane);
+  std::vector<K::Segment_2> sg;
+  for (const auto& e : seeds) sg.emplace_back(drop(p3(e[0]), s.axis), drop(p3(e[1]), s.axis));
+  auto on_seed = [&](const P2& a, const P2& c) {
+    for (const auto& g : sg)
+      if (g.has_on(a) && g.has_on(c)) return true;
+    return false;
+  };
+  // Connected inside regions (across unconstrained edges), and those touching a seed.
+  std::set<CDT::Face_handle> chosen;
+  std::set<CDT::Face_handle> visited;
+  for (auto f0 : s.inside) {
+    if (visited.count(f0)) continue;
+    std::vector<CDT::Face_handle> region, stack{f0};
+    visited.insert(f0);
+    bool touches = false;
+    while (!stack.empty()) {
+      auto f = stack.back();
+      stack.pop_back();
+      region.push_back(f);
+      for (int i = 0; i < 3; ++i) {
+        const P2& a = f->vertex(CDT::ccw(i))->point();
+        const P2& c = f->vertex(CDT::cw(i))->point();
+        if (f->is_constrained(i) && on_seed(a, c)) touches = true;
+        auto g = f->neighbor(i);
+        if (f->is_constrained(i) || s.cdt.is_infinite(g) || !g->info() || visited.count(g)) continue;
+        visited.insert(g);
+        stack.push_back(g);
+      }
+    }
+    if (touches) chosen.insert(region.begin(), region.end());
+  }
+  out.polygons = loops(s, chosen);
+  return out;
+}
+
+bool segment_on_surface(const BRep& b, int s, const Vec3& a, const Vec3& c) {
+  const auto& S = b.surfaces[s];
+  const Vec3 n = S.normal;
+  const int ax = std::abs(n.x) >= std::abs(n.y) && std::abs(n.x) >= std::abs(n.z) ? 0 : (std::abs(n.y) >= std::abs(n.z) ? 1 : 2);
+  const P2 A = drop(p3(a), ax), C = drop(p3(c), ax);
+  if (A == C) return false;
+  // Boundary edges of the surface: polygon edges not shared by two of its polygons.
+  std::map<std::pair<Index, Index>, int> uses;
+  for (Index p : S.polygons) {
+    const auto& poly = b.polygons[p];
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      Index u = poly[k], w = poly[(k + 1) % poly.size()];
+      ++uses[{std::min(u, w), std::max(u, w)}];
+    }
+  }
+  K::Segment_2 ac(A, C);
+  for (const auto& [e, k] : uses) {
+    if (k != 1) continue;
+    K::Segment_2 g(drop(p3(b.points[e.first]), ax), drop(p3(b.points[e.second]), ax));
+    auto r = CGAL::intersection(ac, g);
+    if (!r) continue;
+    if (const P2* p = boost::get<P2>(&*r)) {
+      if (*p == A || *p == C) continue;
+    }
+    return false;  // crosses, or runs along, the surface's boundary
+  }
+  // The midpoint in one of its polygons.
+  const P2 m = CGAL::midpoint(A, C);
+  for (Index p : S.polygons) {
+    std::vector<P2> q;
+    for (Index v : b.polygons[p]) q.push_back(drop(p3(b.points[v]), ax));
+    CGAL::Polygon_2<K> pg(q.begin(), q.end());
+    if (pg.is_simple() && pg.bounded_side(m) != CGAL::ON_UNBOUNDED_SIDE) return true;
+  }
+  return false;
+}
+
+}  // namespace funsheet::classify::detail

@@ -1,0 +1,280 @@
+// Cycles of Type 2 curves, virtual curves, cuts and fun sheets (Sect. 3.2, 3.3 step 4).
+#include "classify/cycles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+
+namespace funsheet::classify {
+namespace {
+
+// Position of curve c at vertex v when arriving through end `end` of c.
+int position_at(const BRep& b, int v, int c, int end) {
+  const auto& cs = b.vertices[v].curves;
+  int seen = 0;
+  for (std::size_t k = 0; k < cs.size(); ++k)
+    if (cs[k] == c) {
+      // a curve with both ends at v appears twice: end 0 takes the first, end 1 the second
+      if (b.curves[c].vertices[0] != b.curves[c].vertices[1] || seen == end) return static_cast<int>(k);
+      ++seen;
+    }
+  return -1;
+}
+
+// The Type 2 curve continuing curve c through vertex v (opposite position), or -1.
+int partner(const BRep& b, const CurveTypes& t, int v, int k) {
+  const auto& cs = b.vertices[v].curves;
+  const int n = static_cast<int>(cs.size());
+  if (n % 2) return -1;
+  const int k2 = (k + n / 2) % n;
+  return t[cs[k2]] == 2 ? k2 : -1;
+}
+
+double bbox_diag(const BRep& b) {
+  if (b.points.empty()) return 1;
+  Vec3 lo = b.points[0], hi = lo;
+  for (const Vec3& p : b.points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  return norm(hi - lo);
+}
+
+// Three well-spread points of a point set and whether all lie on their plane (within tol).
+bool fit_plane(const std::vector<Vec3>& pts, double tol, std::array<Vec3, 3>& plane, Vec3& normal) {
+  if (pts.size() < 3) return false;
+  std::size_t i1 = 0, i2 = 0;
+  double best = -1;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (double d = norm(pts[i] - pts[0]); d > best) best = d, i1 = i;
+  best = -1;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (double d = norm(cross(pts[i1] - pts[0], pts[i] - pts[0])); d > best) best = d, i2 = i;
+  Vec3 n = cross(pts[i1] - pts[0], pts[i2] - pts[0]);
+  if (!(norm(n) > tol * norm(pts[i1] - pts[0]))) return false;  // collinear
+  n = normalized(n);
+  for (const Vec3& p : pts)
+    if (std::abs(dot(p - pts[0], n)) > tol) return false;
+  plane = {pts[0], pts[i1], pts[i2]};
+  normal = n;
+  return true;
+}
+
+std::string vname(const BRep& b, int v) { return std::to_string(b.vertices[v].point); }
+
+}  // namespace
+
+std::vector<Cycle> type2_cycles(const BRep& b, const CurveTypes& t) {
+  std::vector<Cycle> out;
+  std::vector<char> used(b.curves.size(), 0);
+  // Walk from vertex v along curve c (leaving v); returns when the chain ends or closes.
+  auto walk = [&](Cycle& cy, int v, int c) {
+    const int start_c = c;
+    for (;;) {
+      used[c] = 1;
+      cy.vertices.push_back(v);
+      cy.curves.push_back(c);
+      const auto& cv = b.curves[c].vertices;
+      const int end = cv[0] == v && cv[1] != v ? 1 : (cv[0] == v ? 1 : 0);
+      const int w = cv[end];
+      const int k = position_at(b, w, c, end);
+      const int k2 = k < 0 ? -1 : partner(b, t, w, k);
+      const int c2 = k2 < 0 ? -1 : b.vertices[w].curves[k2];
+      if (c2 == start_c && k2 >= 0) {  // back to the start: closed
+        cy.closed = true;
+        return;
+      }
+      if (c2 < 0 || used[c2]) {
+        cy.vertices.push_back(w);
+        return;
+      }
+      v = w;
+      c = c2;
+    }
+  };
+  // Open chains first, from their end with the smaller input point index.
+  std::vector<int> order(b.vertices.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](int x, int y) { return b.vertices[x].point < b.vertices[y].point; });
+  for (int v : order) {
+    const auto& cs = b.vertices[v].curves;
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+      const int c = cs[k];
+      if (t[c] != 2 || used[c] || partner(b, t, v, static_cast<int>(k)) >= 0) continue;
+      Cycle cy;
+      walk(cy, v, c);
+      out.push_back(std::move(cy));
+    }
+  }
+  // Closed chains (every vertex on them passes the chain through).
+  for (std::size_t c = 0; c < b.curves.size(); ++c) {
+    if (t[c] != 2 || used[c]) continue;
+    Cycle cy;
+    if (b.curves[c].vertices[0] < 0) {  // a closed curve without vertices
+      used[c] = 1;
+      cy.curves.push_back(static_cast<int>(c));
+      cy.closed = true;
+    } else {
+      walk(cy, b.curves[c].vertices[0], static_cast<int>(c));
+    }
+    out.push_back(std::move(cy));
+  }
+  return out;
+}
+
+Decomposition decompose(const BRep& b, const CurveTypes& t) {
+  Decomposition d;
+  d.cycles = type2_cycles(b, t);
+  const double tol = 1e-7 * bbox_diag(b);
+  auto vsurfaces = [&](int v) {
+    std::set<int> s;
+    for (int c : b.vertices[v].curves)
+      for (int f : b.curves[c].surfaces) s.insert(f);
+    return s;
+  };
+
+  for (std::size_t ci = 0; ci < d.cycles.size(); ++ci) {
+    Cycle& cy = d.cycles[ci];
+    // The cycle's polygon: its curves' polylines, in order.
+    std::vector<Vec3> poly;
+    std::vector<std::array<Vec3, 2>> segs;
+    for (std::size_t k = 0; k < cy.curves.size(); ++k) {
+      const auto& cur = b.curves[cy.curves[k]];
+      std::vector<Index> pts = cur.points;
+      if (!cy.vertices.empty() && b.vertices[cy.vertices[k]].point != pts.front())
+        std::reverse(pts.begin(), pts.end());
+      for (std::size_t j = 0; j + 1 < pts.size(); ++j) {
+        poly.push_back(b.points[pts[j]]);
+        segs.push_back({b.points[pts[j]], b.points[pts[j + 1]]});
+      }
+    }
+    std::string label;
+    for (int v : cy.vertices) label += (label.empty() ? "" : "-") + vname(b, v);
+    if (!cy.closed) {
+      poly.push_back(b.points[b.vertices[cy.vertices.back()].point]);
+      const int u = cy.vertices.front(), w = cy.vertices.back();
+      VirtualCurve vc;
+      vc.cycle = static_cast<int>(ci);
+      vc.vertices = {u, w};
+      vc.kind = "plane";
+      if (u != w) {
+        auto su = vsurfaces(u), sw = vsurfaces(w);
+        for (int s : su)
+          if (sw.count(s) && b.surfaces[s].planar &&
+              detail::segment_on_surface(b, s, b.points[b.vertices[u].point],
+                                         b.points[b.vertices[w].point])) {
+            vc.kind = "surface";
+            vc.surface = s;
+            break;
+          }
+      }
+      cy.virtual_curve = static_cast<int>(d.virtual_curves.size());
+      d.virtual_curves.push_back(vc);
+    }
+    std::array<Vec3, 3> plane;
+    Vec3 n;
+    if (!fit_plane(poly, tol, plane, n)) {
+      d.problems.push_back("cycle " + label + " is not planar: no cut computed");
+      continue;
+    }
+    Cut cut;
+    cut.kind = "cycle";
+    cut.cycle = static_cast<int>(ci);
+    cut.normal = n;
+    cut.offset = dot(n, plane[0]);
+    detail::Section sec;
+    if (cy.closed || d.virtual_curves[cy.virtual_curve].kind == "surface")
+      sec = detail::section_inside_polygon(b, plane, poly);
+    else
+      sec = detail::section_at_segments(b, plane, segs);
+    cut.polygons = std::move(sec.polygons);
+    cut.problem = sec.problem;
+    if (cut.polygons.empty() && cut.problem.empty()) cut.problem = "empty section";
+    if (!cut.problem.empty()) d.problems.push_back("cut of cycle " + label + ": " + cut.problem);
+    cy.cut = static_cast<int>(d.cuts.size());
+    d.cuts.push_back(std::move(cut));
+  }
+
+  // Extension cuts: each surface at a Type 3 curve, continued along its plane.
+  std::vector<std::vector<int>> surface_ext(b.surfaces.size());
+  for (std::size_t c = 0; c < b.curves.size(); ++c) {
+    if (t[c] != 3) continue;
+    for (int s : b.curves[c].surfaces) {
+      const auto& S = b.surfaces[s];
+      if (!S.planar) {
+        d.problems.push_back("surface " + std::to_string(s) + " at Type 3 curve " +
+                             curve_name(b, static_cast<int>(c)) + " is not planar: no extension cut");
+        continue;
+      }
+      std::vector<Vec3> pts;
+      for (Index p : S.polygons)
+        for (Index q : b.polygons[p]) pts.push_back(b.points[q]);
+      std::array<Vec3, 3> plane;
+      Vec3 n;
+      if (!fit_plane(pts, tol, plane, n)) continue;
+      std::vector<std::array<Vec3, 2>> segs;
+      const auto& cp = b.curves[c].points;
+      for (std::size_t j = 0; j + 1 < cp.size(); ++j) segs.push_back({b.points[cp[j]], b.points[cp[j + 1]]});
+      detail::Section sec = detail::section_at_segments(b, plane, segs);
+      Cut cut;
+      cut.kind = "extension";
+      cut.surface = s;
+      cut.curve = static_cast<int>(c);
+      cut.normal = S.normal;
+      cut.offset = dot(S.normal, plane[0]);
+      cut.polygons = std::move(sec.polygons);
+      cut.problem = sec.problem;
+      if (cut.polygons.empty() && cut.problem.empty()) cut.problem = "empty section";
+      bool dup = false;
+      for (int e : surface_ext[s]) dup = dup || d.cuts[e].polygons == cut.polygons;
+      if (dup) continue;
+      if (!cut.problem.empty())
+        d.problems.push_back("extension of surface " + std::to_string(s) + " at " +
+                             curve_name(b, static_cast<int>(c)) + ": " + cut.problem);
+      surface_ext[s].push_back(static_cast<int>(d.cuts.size()));
+      d.cuts.push_back(std::move(cut));
+    }
+  }
+
+  // Level 1/2: surfaces glued across Type 2 curves.
+  std::vector<int> root(b.surfaces.size());
+  std::iota(root.begin(), root.end(), 0);
+  auto find = [&](int x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
+  };
+  for (std::size_t c = 0; c < b.curves.size(); ++c)
+    if (t[c] == 2) {
+      int a = find(b.curves[c].surfaces[0]), e = find(b.curves[c].surfaces[1]);
+      if (a != e) root[std::max(a, e)] = std::min(a, e);
+    }
+  for (std::size_t s = 0; s < b.surfaces.size(); ++s) {
+    if (find(static_cast<int>(s)) != static_cast<int>(s)) continue;
+    FunSheet f;
+    for (std::size_t s2 = 0; s2 < b.surfaces.size(); ++s2)
+      if (find(static_cast<int>(s2)) == static_cast<int>(s)) {
+        f.surfaces.push_back(static_cast<int>(s2));
+        for (int e : surface_ext[s2])
+          if (d.cuts[e].problem.empty()) f.cuts.push_back(e);
+      }
+    f.level = f.cuts.empty() ? 1 : 2;
+    f.side = "inside";
+    d.fun_sheets.push_back(std::move(f));
+  }
+  // Level 3.
+  for (std::size_t k = 0; k < d.cuts.size(); ++k) {
+    const Cut& cut = d.cuts[k];
+    if (!cut.problem.empty()) continue;
+    if (cut.kind == "cycle") {
+      d.fun_sheets.push_back({3, {}, {static_cast<int>(k)}, "+"});
+      d.fun_sheets.push_back({3, {}, {static_cast<int>(k)}, "-"});
+    } else {
+      d.fun_sheets.push_back({3, {}, {static_cast<int>(k)}, "+"});
+    }
+  }
+  return d;
+}
+
+}  // namespace funsheet::classify

@@ -1,0 +1,91 @@
+#pragma once
+// Cycles of Type 2 curves, their closing virtual curves, cut surfaces and the list of fun
+// sheets to insert (paper Sect. 3.2 and Sect. 3.3 step 4).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "classify/classify.hpp"
+
+namespace funsheet::classify {
+
+/// A chain of Type 2 curves through vertices. At a vertex of even valence a Type 2 curve
+/// continues through the opposite curve when that one is Type 2 too (V4A/V4C: the two
+/// opposite Type 2 curves; V4D: two chains cross); otherwise the chain ends there.
+struct Cycle {
+  std::vector<int> vertices;  // BRep vertex ids along the chain (closed: first not repeated)
+  std::vector<int> curves;    // curves[k] joins vertices[k] and vertices[k+1 (mod n)]
+  bool closed = false;        // closed by Type 2 curves alone
+  int virtual_curve = -1;     // the virtual curve closing an open chain, if any
+  int cut = -1;               // its cut surface (cuts index), -1 if none could be computed
+};
+
+/// The closure of an open chain (Sect. 3.3 step 4): a straight segment on a planar surface
+/// holding both ends (kind "surface"), or the section of the chain's plane (kind "plane").
+struct VirtualCurve {
+  int cycle = -1;
+  std::array<int, 2> vertices{-1, -1};  // the chain's ends (BRep vertex ids)
+  std::string kind;                     // "surface" or "plane"
+  int surface = -1;                     // kind "surface": the surface it lies on
+};
+
+/// A planar cut polygon inside the solid.
+struct Cut {
+  std::string kind;   // "cycle": bounded by a closed cycle; "extension": a surface's plane
+                      // continued into the volume beyond a Type 3 curve
+  int cycle = -1;     // kind "cycle"
+  int surface = -1;   // kind "extension": the surface continued
+  int curve = -1;     // kind "extension": the Type 3 curve it starts from
+  Vec3 normal;        // unit normal of its plane ("+" side); extension: the surface's outward normal
+  double offset = 0;  // plane: dot(normal, x) = offset
+  std::vector<std::vector<Vec3>> polygons;  // outer boundaries, in the plane
+  std::string problem;                      // non-empty when the cut is not usable
+};
+
+/// A fun sheet to insert, described by the quad surface it is pillowed from.
+struct FunSheet {
+  int level = 1;
+  std::vector<int> surfaces;  // boundary surfaces (levels 1, 2)
+  std::vector<int> cuts;      // cut polygons (level 2: its extensions; level 3: the one cut)
+  std::string side;           // "inside" (into the solid), or "+"/"-" of the cut's normal
+};
+
+struct Decomposition {
+  std::vector<Cycle> cycles;
+  std::vector<VirtualCurve> virtual_curves;
+  std::vector<Cut> cuts;
+  std::vector<FunSheet> fun_sheets;
+  std::vector<std::string> problems;  // cycles that could not be closed or cut, ...
+};
+
+/// Chains the Type 2 curves of `types` into cycles.
+std::vector<Cycle> type2_cycles(const BRep& brep, const CurveTypes& types);
+
+/// Cycles, virtual curves, cuts (exact CGAL sections) and fun sheets:
+///  level 1: each connected set of surfaces glued across Type 2 curves (side "inside")
+///           that touches no Type 3 curve;
+///  level 2: such a set touching Type 3 curves, with the extension cuts of its surfaces
+///           (side "inside", continued on the "-" side of each extension);
+///  level 3: two per cycle cut (sides "+" and "-"), one per extension cut (side "+").
+Decomposition decompose(const BRep& brep, const CurveTypes& types);
+
+namespace detail {
+// cuts.cpp (CGAL, exact): the parts of a plane's section of the solid.
+struct Section {
+  std::vector<std::vector<Vec3>> polygons;
+  std::string problem;
+};
+/// Plane through the three points. Selects the parts of plane ∩ interior(solid) lying inside
+/// the simple polygon `boundary` (its points on the plane); a problem when a part of that
+/// polygon lies outside the solid.
+Section section_inside_polygon(const BRep& brep, const std::array<Vec3, 3>& plane,
+                               const std::vector<Vec3>& boundary);
+/// Plane through the three points. Selects the connected parts of plane ∩ interior(solid)
+/// adjacent to one of the seed segments.
+Section section_at_segments(const BRep& brep, const std::array<Vec3, 3>& plane,
+                            const std::vector<std::array<Vec3, 2>>& seeds);
+/// Whether the straight segment a-b lies on surface s (inside its polygons).
+bool segment_on_surface(const BRep& brep, int s, const Vec3& a, const Vec3& b);
+}  // namespace detail
+
+}  // namespace funsheet::classify

@@ -1,0 +1,78 @@
+// funsheet classify MODEL: the paper's classification of curves and vertices (Sect. 3.1,
+// 3.3), cycles, cuts and the fun sheets to insert.
+#include <iostream>
+
+#include "classify/report.hpp"
+#include "cli/command.hpp"
+#include "model/read_model.hpp"
+
+namespace {
+using namespace funsheet;
+
+struct Args {
+  std::string model, solver = "greedy", objective = "changes", rules = "paper";
+  bool all = false, json = false, trace = false;
+};
+
+void run(const Args& a) {
+  classify::ClassifyOptions o;
+  o.solver = classify::parse_solver(a.solver);
+  o.objective = classify::parse_objective(a.objective);
+  o.rules = classify::parse_rules(a.rules);
+  o.all = a.all;
+  if (a.all && o.solver != classify::Solver::exact) throw Error("--all needs --solver exact");
+  BRep b = read_model(a.model);
+  classify::Classification c = classify::classify(b, o);
+  if (a.json) {
+    std::cout << classify::report_json(b, c, a.trace).dump(2) << "\n";
+  } else {
+    if (a.trace && o.solver == classify::Solver::greedy) std::cout << classify::trace_text(b, c);
+    for (std::size_t v = 0; v < b.vertices.size(); ++v)
+      std::cout << "vertex " << b.vertices[v].point << ": "
+                << classify::describe_vertex(b, static_cast<int>(v), c.types, o.rules) << "\n";
+    for (std::size_t k = 0; k < b.curves.size(); ++k)
+      std::cout << "curve " << classify::curve_name(b, static_cast<int>(k)) << ": Type " << c.types[k]
+                << (b.curves[k].convex ? " (convex, " : " (concave, ") << b.curves[k].dihedral_deg << " deg)\n";
+    if (!c.valid) {
+      if (o.solver == classify::Solver::greedy) {
+        std::cout << "invalid: " << c.greedy.failure << "\n";
+      } else {
+        std::cout << "no valid assignment; conflicting vertices:";
+        for (int v : c.exact.conflict) std::cout << " " << b.vertices[v].point;
+        std::cout << "\n";
+      }
+    } else {
+      std::cout << "valid, " << classify::count_changes(c.types, c.initial) << " curve(s) changed";
+      if (o.solver == classify::Solver::exact) std::cout << ", cost " << c.exact.cost;
+      std::cout << "\n";
+      for (const auto& cy : c.decomposition.cycles) {
+        std::cout << (cy.closed ? "closed" : "open") << " cycle";
+        for (int v : cy.vertices) std::cout << " " << b.vertices[v].point;
+        std::cout << "\n";
+      }
+      for (const auto& f : c.decomposition.fun_sheets) {
+        std::cout << "fun sheet level " << f.level << ":";
+        for (int s : f.surfaces) std::cout << " surface " << s;
+        for (int k : f.cuts) std::cout << " cut " << k;
+        std::cout << " side " << f.side << "\n";
+      }
+      for (const auto& p : c.decomposition.problems) std::cout << "problem: " << p << "\n";
+      if (o.all) std::cout << c.exact.solutions.size() << " optimal assignment(s)\n";
+    }
+  }
+  if (!c.valid) throw cli::Exit{1};
+}
+
+cli::Command reg{"classify", "Classify a model's curves and vertices (paper Sect. 3.1-3.3)",
+                 [](CLI::App& app) {
+                   auto a = std::make_shared<Args>();
+                   app.add_option("model", a->model, "model file (OFF/OBJ/STL/PLY)")->required();
+                   app.add_option("--solver", a->solver, "greedy (the paper's) or exact (Z3)");
+                   app.add_option("--objective", a->objective, "exact: changes, angles or none");
+                   app.add_flag("--all", a->all, "exact: list every optimal assignment");
+                   app.add_option("--rules", a->rules, "vertex table: paper or derived");
+                   app.add_flag("--json", a->json, "print one JSON object");
+                   app.add_flag("--trace", a->trace, "print the greedy's steps");
+                   app.callback([a] { run(*a); });
+                 }};
+}  // namespace
