@@ -154,6 +154,44 @@ TEST(VertexTypesOnModels, HouseHasV4DV4AV3B) {
   for (Index p : {F, G, H, I}) EXPECT_EQ(type_at(b, p, g.types), "V3B");
 }
 
+TEST(VertexTypesOnModels, HouseOptimumWithType3EavesHasV4BAndV4C) {
+  // The optimum (p,q,r) = (2,1,3) of Fig15Exact below: eaves Type 3, [a,b],[a,d],[b,f],[d,h]
+  // Type 2. At b and d: (2,3,2,3) = V4C; at c and e: (1,3,1,3) = V4B; a: V4A.
+  BRep b = read_model(house_path());
+  CurveTypes t(b.curves.size(), 1);
+  for (auto [x, y] : std::vector<std::pair<Index, Index>>{{A, B}, {A, D}, {B, F}, {D, H}}) t[curve(b, x, y)] = 2;
+  for (auto [x, y] : std::vector<std::pair<Index, Index>>{{B, C}, {C, D}, {D, E}, {B, E}}) t[curve(b, x, y)] = 3;
+  EXPECT_EQ(type_at(b, B, t), "V4C");
+  EXPECT_EQ(type_at(b, D, t), "V4C");
+  EXPECT_EQ(type_at(b, C, t), "V4B");
+  EXPECT_EQ(type_at(b, E, t), "V4B");
+  EXPECT_EQ(type_at(b, A, t), "V4A");
+  EXPECT_TRUE(invalid_vertices(b, t, Rules::paper).empty());
+}
+
+TEST(VertexTypesOnModels, NotchedBoxWithOneConcaveCurveType2HasV3D) {
+  // Re-typing the concave curve [7,9] to 2: the inner corner is (2,3,3) = V3D and the end 9
+  // is (2,1,1) = V3B.
+  BRep b = tmod::notched_box().brep();
+  CurveTypes t = initial_types(b);
+  t[curve(b, 7, 9)] = 2;
+  EXPECT_EQ(type_at(b, 7, t), "V3D");
+  EXPECT_EQ(type_at(b, 9, t), "V3B");
+}
+
+TEST(Greedy, LoopsOnTheNotchedBoxWithThePapersTableWhereTheExactSolverSucceeds) {
+  // The paper's table lacks (3,1,1): fixing the three ends of the concave curves one by one
+  // pushes the conflict around the inner corner (V3D <-> (2,2,3)) and the assignment repeats;
+  // the order-dependence the paper warns about. The exact solver finds a valid assignment.
+  BRep b = tmod::notched_box().brep();
+  GreedyResult g = solve_greedy(b, Rules::paper);
+  EXPECT_FALSE(g.ended);
+  EXPECT_NE(g.failure.find("loops"), std::string::npos) << g.failure;
+  ExactResult ex = solve_exact(b, Rules::paper, Objective::changes);
+  ASSERT_TRUE(ex.satisfiable);
+  EXPECT_TRUE(invalid_vertices(b, ex.types, Rules::paper).empty());
+}
+
 // ---- Fig. 12: propagation along the pyramid's edge ------------------------------------------
 
 TEST(Fig12, ApexConstraintPropagatesToTheBaseCorner) {

@@ -1,0 +1,199 @@
+// Properties of the classification solvers (Sect. 3.3) over random 3-, 4- and higher-valent
+// models: extrusions and frusta of random star-shaped polygons, pyramids and bipyramids,
+// boxes with a random corner notch, U-shaped extrusions.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+
+#include "classify/cycles.hpp"
+#include "classify_models.hpp"
+
+using namespace funsheet;
+using namespace funsheet::classify;
+namespace tmod = funsheet::testmodels;
+
+namespace {
+
+// A star-shaped polygon around the origin: n points at jittered angles (each gap < pi, so
+// the origin is in its kernel) and random radii; counter-clockwise.
+rc::Gen<std::vector<std::array<double, 2>>> star_polygon(int min_n, int max_n) {
+  return rc::gen::mapcat(rc::gen::inRange(min_n, max_n + 1), [](int n) {
+    return rc::gen::map(rc::gen::container<std::vector<std::pair<int, int>>>(
+                            n, rc::gen::pair(rc::gen::inRange(-20, 21), rc::gen::inRange(5, 21))),
+                        [n](const std::vector<std::pair<int, int>>& r) {
+                          std::vector<std::array<double, 2>> p;
+                          for (int k = 0; k < n; ++k) {
+                            double ang = 2 * M_PI * (k + r[k].first / 100.0) / n;
+                            double rad = r[k].second / 10.0;
+                            p.push_back({rad * std::cos(ang), rad * std::sin(ang)});
+                          }
+                          return p;
+                        });
+  });
+}
+
+enum class Kind { extrusion, frustum, pyramid, bipyramid, notch, ushape };
+
+rc::Gen<tmod::Soup> model_of(Kind kind, int max_valence) {
+  switch (kind) {
+    case Kind::extrusion:
+      return rc::gen::map(rc::gen::pair(star_polygon(3, 8), rc::gen::inRange(2, 20)), [](auto a) {
+        return tmod::extrusion(a.first, a.second / 10.0);
+      });
+    case Kind::frustum:
+      return rc::gen::map(rc::gen::tuple(star_polygon(3, 7), rc::gen::inRange(2, 20), rc::gen::inRange(4, 9)),
+                          [](auto a) {
+                            return tmod::extrusion(std::get<0>(a), std::get<1>(a) / 10.0, std::get<2>(a) / 10.0);
+                          });
+    case Kind::pyramid:
+      return rc::gen::map(rc::gen::pair(star_polygon(3, max_valence), rc::gen::inRange(3, 30)), [](auto a) {
+        return tmod::pyramid(a.first, {0, 0, a.second / 10.0});
+      });
+    case Kind::bipyramid:
+      return rc::gen::map(rc::gen::tuple(star_polygon(3, max_valence), rc::gen::inRange(3, 30), rc::gen::inRange(3, 30)),
+                          [](auto a) {
+                            return tmod::pyramid(std::get<0>(a), {0, 0, std::get<1>(a) / 10.0}, true,
+                                                 {0, 0, -std::get<2>(a) / 10.0});
+                          });
+    case Kind::notch:
+      // The notched box of the spec with coordinates 0 / 1 / 2 mapped to 0 / cut / size.
+      return rc::gen::map(rc::gen::container<std::vector<int>>(6, rc::gen::inRange(2, 10)), [](const std::vector<int>& r) {
+        tmod::Soup s = tmod::notched_box();
+        for (Vec3& p : s.points) {
+          double full[3] = {1.0 * (r[0] + r[3]), 1.0 * (r[1] + r[4]), 1.0 * (r[2] + r[5])};
+          double cut[3] = {1.0 * r[0], 1.0 * r[1], 1.0 * r[2]};
+          double* c[3] = {&p.x, &p.y, &p.z};
+          for (int k = 0; k < 3; ++k) *c[k] = *c[k] == 0 ? 0 : (*c[k] == 1 ? cut[k] : full[k]);
+        }
+        return s;
+      });
+    case Kind::ushape:
+    default:
+      return rc::gen::map(rc::gen::container<std::vector<int>>(5, rc::gen::inRange(1, 10)), [](const std::vector<int>& r) {
+        // A rectangle [0, w] x [0, hgt] with a slot [a, a + sw] x [d, hgt] cut from its top.
+        double a = r[0], sw = r[1], w = a + sw + r[2], d = r[3], hgt = d + r[4];
+        return tmod::extrusion({{{0, 0}}, {{w, 0}}, {{w, hgt}}, {{a + sw, hgt}}, {{a + sw, d}}, {{a, d}}, {{a, hgt}}, {{0, hgt}}},
+                               2.5);
+      });
+  }
+}
+
+rc::Gen<tmod::Soup> any_model(int max_valence) {
+  return rc::gen::mapcat(rc::gen::element(Kind::extrusion, Kind::frustum, Kind::pyramid, Kind::bipyramid,
+                                          Kind::notch, Kind::ushape),
+                         [max_valence](Kind k) { return model_of(k, max_valence); });
+}
+
+bool all_valid(const BRep& b, const CurveTypes& t, Rules r) {
+  for (std::size_t c = 0; c < t.size(); ++c) {
+    auto al = allowed_types(b, static_cast<int>(c));
+    if (std::find(al.begin(), al.end(), t[c]) == al.end()) return false;
+  }
+  return invalid_vertices(b, t, r).empty();
+}
+
+// Brute force: is there an assignment of the curves at `vs` making every vertex of vs valid?
+// Returns -1 when there are too many curves to try.
+int satisfiable_by_brute_force(const BRep& b, const std::vector<int>& vs, Rules r) {
+  std::vector<int> cs;
+  for (int v : vs)
+    for (int c : b.vertices[v].curves) cs.push_back(c);
+  std::sort(cs.begin(), cs.end());
+  cs.erase(std::unique(cs.begin(), cs.end()), cs.end());
+  if (cs.size() > 10) return -1;
+  CurveTypes t = initial_types(b);
+  std::vector<std::vector<int>> dom;
+  for (int c : cs) dom.push_back(allowed_types(b, c));
+  std::vector<int> idx(cs.size(), 0);
+  for (;;) {
+    for (std::size_t k = 0; k < cs.size(); ++k) t[cs[k]] = dom[k][idx[k]];
+    bool ok = true;
+    for (int v : vs) ok = ok && vertex_type(b, v, t, r) != nullptr;
+    if (ok) return 1;
+    std::size_t k = 0;
+    while (k < cs.size() && ++idx[k] == static_cast<int>(dom[k].size())) idx[k++] = 0;
+    if (k == cs.size()) return 0;
+  }
+}
+
+void check_solvers(const BRep& b, Rules rules) {
+  ExactResult ex = solve_exact(b, rules, Objective::changes);
+  GreedyResult gr = solve_greedy(b, rules);
+  RC_TAG(ex.satisfiable ? "satisfiable" : "no valid assignment", gr.ended ? "greedy ended" : "greedy stopped");
+  if (gr.ended) RC_ASSERT(all_valid(b, gr.types, rules));  // the greedy's answer is valid
+  if (ex.satisfiable) {
+    RC_ASSERT(all_valid(b, ex.types, rules));
+    RC_ASSERT(ex.cost == count_changes(ex.types, initial_types(b)));
+    if (gr.ended) {
+      RC_ASSERT(ex.cost <= objective_cost(b, gr.types, Objective::changes));
+      ExactResult ea = solve_exact(b, rules, Objective::angles);
+      RC_ASSERT(ea.satisfiable);
+      RC_ASSERT(ea.cost <= objective_cost(b, gr.types, Objective::angles) + 1e-9);
+    }
+  } else {
+    RC_ASSERT(!gr.ended);  // no valid assignment: the greedy cannot have found one
+    RC_ASSERT(!ex.conflict.empty());
+    // The named vertices conflict, and each one is needed.
+    int bf = satisfiable_by_brute_force(b, ex.conflict, rules);
+    if (bf >= 0) RC_ASSERT(bf == 0);
+    for (std::size_t k = 0; k < ex.conflict.size(); ++k) {
+      std::vector<int> rest = ex.conflict;
+      rest.erase(rest.begin() + static_cast<long>(k));
+      int r = satisfiable_by_brute_force(b, rest, rules);
+      if (r >= 0) RC_ASSERT(r == 1);
+    }
+  }
+}
+
+}  // namespace
+
+RC_GTEST_PROP(ClassifyProps, ExactIsValidOrNamesAMinimalConflictPaperRules, ()) {
+  const tmod::Soup s = *any_model(6);
+  check_solvers(s.brep(), Rules::paper);
+}
+
+RC_GTEST_PROP(ClassifyProps, ExactIsValidOrNamesAMinimalConflictDerivedRules, ()) {
+  // Pyramids and bipyramids up to valence 7: valence 6 and 7 are outside the derived table
+  // (kMaxDerivedValence), so those models must report their apexes as the conflict.
+  const tmod::Soup s = *any_model(7);
+  check_solvers(s.brep(), Rules::derived);
+}
+
+RC_GTEST_PROP(ClassifyProps, CyclesCoverEveryType2CurveOnceAndCutsLieOnTheirPlanes, ()) {
+  const tmod::Soup s = *any_model(5);
+  BRep b = s.brep();
+  const Rules rules = *rc::gen::element(Rules::paper, Rules::derived);
+  ExactResult ex = solve_exact(b, rules, Objective::changes);
+  RC_PRE(ex.satisfiable);
+  Decomposition d = decompose(b, ex.types);
+  std::vector<int> seen(b.curves.size(), 0);
+  for (const auto& cy : d.cycles)
+    for (int c : cy.curves) ++seen[c];
+  for (std::size_t c = 0; c < b.curves.size(); ++c) RC_ASSERT(seen[c] == (ex.types[c] == 2 ? 1 : 0));
+  for (const auto& cut : d.cuts)
+    for (const auto& poly : cut.polygons)
+      for (const Vec3& p : poly) RC_ASSERT(std::abs(dot(cut.normal, p) - cut.offset) < 1e-6);
+  // Every level 3 sheet refers to a usable cut.
+  for (const auto& f : d.fun_sheets)
+    if (f.level == 3) RC_ASSERT(f.cuts.size() == 1u && d.cuts[f.cuts[0]].problem.empty());
+}
+
+RC_GTEST_PROP(ClassifyProps, MutatedModelsAreRefused, ()) {
+  tmod::Soup s = *any_model(5);
+  const std::size_t k = *rc::gen::inRange<std::size_t>(0, s.polygons.size());
+  const bool drop = *rc::gen::arbitrary<bool>();
+  if (drop)
+    s.polygons.erase(s.polygons.begin() + static_cast<long>(k));  // a hole: not closed
+  else
+    std::reverse(s.polygons[k].begin(), s.polygons[k].end());  // inconsistent orientation
+  bool refused = false;
+  try {
+    s.brep();
+  } catch (const Error& e) {
+    refused = true;
+    RC_ASSERT(std::string(e.what()).find("test model") == 0);  // names the model
+  }
+  RC_ASSERT(refused);
+}
