@@ -8,10 +8,14 @@
 #include <random>
 
 #include "dual/sheets.hpp"
+#include "failure_dump.hpp"
+#include "fundamental/fundamental.hpp"
+#include "generators.hpp"
 #include "geom_generators.hpp"
 #include "mesh/topology.hpp"
 #include "mesh/validity.hpp"
 #include "ops/node_entities.hpp"
+#include "ops/pillow.hpp"
 #include "ops/projection.hpp"
 #include "ops/quality.hpp"
 #include "ops/refine.hpp"
@@ -134,4 +138,85 @@ RC_GTEST_PROP(GeomProps, SmoothingUntanglesDisplacedInteriorNodes, ()) {
   Projector p = Projector::from_mesh(m, build_topology(m), l);
   SmoothReport r = smooth(m, l, p);
   RC_ASSERT(r.after.inverted == 0);
+}
+
+// ---- With the shared generators (properties/generators.hpp): pillow, fundamentality ----
+
+namespace {
+
+bool fundamental(const HexMesh& m, const FaceLabels& l) {
+  Topology t = build_topology(m);
+  Sheets s = primal_sheets(m, t);
+  Chords c = primal_chords(m, t, s);
+  Association a = association_from_labels(m, t, l);
+  MeshOnModel g(m, t, s, c, a);
+  return is_fundamental(g).fundamental;
+}
+
+}  // namespace
+
+// Pillow sets whose border runs along curves, as the generator pillows them (paper step 4):
+// the whole boundary, a set of whole box sides, or the interface of a hex set (closed, or
+// bordered on the boundary). A boundary patch whose border crosses the inside of a planar
+// side is not among them: the pillow layer along that border has hexes with two adjacent
+// faces on the one plane, whose corner there has scaled Jacobian 0 whatever the smoother
+// does (found by this property; see spec/unit/smooth_test "PatchBorderInsideAPlane").
+rc::Gen<gen::Surface> curve_bordered_surface(const HexMesh& m, const FaceLabels& L) {
+  return rc::gen::exec([m, L] {
+    Topology t = build_topology(m);
+    const int kind = *rc::gen::inRange(0, 3);
+    std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
+    if (kind == 0) return gen::whole_boundary(m, t);
+    if (kind == 1) {
+      std::vector<int> sides;
+      while (sides.empty())
+        for (int s = 0; s < 6; ++s)
+          if (std::uniform_int_distribution<int>(0, 1)(rng)) sides.push_back(s);
+      gen::Surface S{surface_quads(m, t, L, sides), "sides", true};
+      return S;
+    }
+    int size = *rc::gen::inRange(1, std::max(2, m.num_hexes() / 2 + 1));
+    gen::Surface S = gen::hexset_surface(m, t, size, *rc::gen::arbitrary<bool>(), rng);
+    return S.F.empty() ? gen::whole_boundary(m, t) : S;
+  });
+}
+
+RC_GTEST_PROP(GeomProps, PillowThenSmoothKeepsEveryHexPositiveOnGrids, ()) {
+  gen::LabelledMesh M = *gen::box_grid();
+  gen::Surface S = *curve_bordered_surface(M.mesh, M.labels);
+  test::FailureDump dump("pillow_smooth", M.mesh, M.labels, S.F, M.what + " / " + S.kind);
+  RC_TAG(S.kind);
+  HexMesh m = M.mesh;
+  FaceLabels L = M.labels;
+  RC_ASSERT(pillow(m, L, S.F).ok());
+  const HexMesh pillowed = m;
+  const Topology t = build_topology(pillowed);
+  Projector p = Projector::from_mesh(pillowed, t, L);
+  SmoothReport r = smooth(m, L, p);
+  RC_ASSERT(r.after.inverted == 0);
+  RC_ASSERT(r.after.min_jacobian > 0);
+  // Nodes stayed on the (planar) box sides they lie on, vertices fixed.
+  auto ent = node_surface_labels(pillowed, t, L);
+  for (Index v = 0; v < m.num_nodes(); ++v) {
+    for (int s : ent[v]) RC_ASSERT(distance_to_label(pillowed, t, L, s, m.nodes[v]) < 1e-9);
+    if (ent[v].size() >= 3) RC_ASSERT(m.nodes[v] == pillowed.nodes[v]);
+  }
+}
+
+RC_GTEST_PROP(GeomProps, RefineKeepsFundamentality, ()) {
+  // A box grid is fundamental (6 level 1 sheets), and so is the grid with its whole
+  // boundary pillowed (DESIGN §3); refining either by k keeps it fundamental.
+  gen::LabelledMesh M = *gen::box_grid();
+  const bool pillowed = *rc::gen::arbitrary<bool>();
+  const int k = *rc::gen::inRange(1, 4);
+  RC_TAG(pillowed ? "pillowed" : "grid");
+  HexMesh m = M.mesh;
+  FaceLabels L = M.labels;
+  if (pillowed) {
+    Topology t = build_topology(m);
+    RC_ASSERT(pillow(m, L, boundary_quads(m, t)).ok());
+  }
+  RC_ASSERT(fundamental(m, L));
+  Refined r = refine(m, L, k);
+  RC_ASSERT(fundamental(r.mesh, r.labels));
 }

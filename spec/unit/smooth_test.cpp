@@ -11,7 +11,9 @@
 #include "mesh/topology.hpp"
 #include "mesh/validity.hpp"
 #include "model/brep.hpp"
+#include "mesh/reference_hex.hpp"
 #include "ops/node_entities.hpp"
+#include "ops/pillow.hpp"
 #include "ops/projection.hpp"
 #include "ops/quality.hpp"
 #include "ops/smooth.hpp"
@@ -258,4 +260,31 @@ TEST(Smooth, SurfaceWithoutTargetIsAnError) {
   b.surfaces.pop_back();  // no surface 5
   Projector p = Projector::from_brep(b);
   EXPECT_THROW(smooth(m, l, p), Error);
+}
+
+TEST(Smooth, PatchBorderInsideAPlane) {
+  // Pillowing two boundary quads of hex 0 of a 1 x 1 x 2 grid (its y = 0 and x = 0 faces)
+  // puts the patch's border inside the planes x = 0 and y = 0. The new layer then has hexes
+  // with two adjacent faces on one plane: at a corner on their common edge the three frame
+  // edges lie in that plane, so that corner's Jacobian is 0 for every position of the nodes
+  // on their surfaces. Smoothing cannot fix it and must say so (inverted > 0), not hide it.
+  // (Found by GeomProps.PillowThenSmooth...; the generator pillows along curves instead.)
+  HexMesh m = box_grid(1, 1, 2);
+  FaceLabels l = box_side_labels(m);
+  std::vector<HexFace> F{{0, 2}, {0, 0}};
+  ASSERT_TRUE(pillow(m, l, F).ok());
+  Topology t = build_topology(m);
+  // Some hex has two faces sharing an edge both labelled with the same side.
+  bool doublet = false;
+  for (Index h = 0; h < m.num_hexes(); ++h)
+    for (int e = 0; e < 12; ++e) {
+      auto [a, b] = ref::edge_faces(e);
+      Index fa = t.hex_faces[h][a], fb = t.hex_faces[h][b];
+      doublet |= t.is_boundary_face[fa] && t.is_boundary_face[fb] && l[h][a] == l[h][b];
+    }
+  ASSERT_TRUE(doublet);
+  Projector p = Projector::from_mesh(m, t, l);
+  SmoothReport r = smooth(m, l, p);
+  EXPECT_GT(r.after.inverted, 0);
+  EXPECT_LT(std::abs(r.after.min_scaled_jacobian), 1e-9);
 }
