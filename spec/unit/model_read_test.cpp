@@ -176,6 +176,20 @@ TEST(ModelRead, EmptyTruncatedUnknownAndMissingFilesAreRefused) {
   expect_refused(write("empty.obj", ""), "cannot read a surface");
 }
 
+// OFF variants: counts on the header line, per-vertex and per-face colours, comments.
+TEST(ModelRead, OffVariants) {
+  std::string text = "COFF 8 6 0 # counts on the header line\n";
+  std::istringstream pts(kCubePoints);
+  std::string line;
+  while (std::getline(pts, line)) text += line + " 0.5 0.5 0.5 1\n";  // vertex colours
+  for (const auto& f : kCubeFaces) text += f + " 255 0 0\n";        // face colours
+  BRep b = funsheet::read_model(write("coff.off", text));
+  EXPECT_EQ(b.surfaces.size(), 6u);
+  EXPECT_EQ(b.vertices.size(), 8u);
+  EXPECT_EQ(b.points[6].x, 1);
+  EXPECT_EQ(b.points[6].z, 1);
+}
+
 // A polygon face of an OFF is one planar surface, and edge-adjacent coplanar polygons are
 // merged: the cube with its top split into two rectangles still has 6 surfaces, and the
 // points on the split (not where 3 surfaces meet) are not vertices. The splitting edge is
