@@ -81,9 +81,10 @@ rc::Gen<tmod::Soup> model_of(Kind kind, int max_valence) {
 }
 
 rc::Gen<tmod::Soup> any_model(int max_valence) {
-  return rc::gen::mapcat(rc::gen::element(Kind::extrusion, Kind::frustum, Kind::pyramid, Kind::bipyramid,
+  // (resize: rapidcheck scales inRange by the test size, which is 0 at first)
+  return rc::gen::resize(100, rc::gen::mapcat(rc::gen::element(Kind::extrusion, Kind::frustum, Kind::pyramid, Kind::bipyramid,
                                           Kind::notch, Kind::ushape),
-                         [max_valence](Kind k) { return model_of(k, max_valence); });
+                         [max_valence](Kind k) { return model_of(k, max_valence); }));
 }
 
 bool all_valid(const BRep& b, const CurveTypes& t, Rules r) {
