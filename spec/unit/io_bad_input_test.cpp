@@ -378,3 +378,9 @@ TEST(IoBadInput, TetReaderRejectsHexMesh) {
   EXPECT_NE(msg.find(path), std::string::npos);
   EXPECT_NE(msg.find("not a tetrahedral mesh"), std::string::npos) << msg;
 }
+
+TEST(IoBadInput, ZeroPointsFollowedByCoordinates) {
+  TempDir d;
+  // Found by fuzz_vtk: "POINTS 0" used to take the address of an empty array's element.
+  expect_hex_read_error(d.write("a.vtk", edit(kVtk, "POINTS 12", "POINTS 0")), "unexpected keyword '0'");
+}

@@ -81,7 +81,7 @@ class TagMap {
     if (range <= 2 * tags.size() + 1024) {
       dense_.assign(range + 1, kNone);
       for (size_t i = 0; i < tags.size(); ++i) {
-        Index& slot = dense_[static_cast<size_t>(tags[i] - min_)];
+        Index& slot = dense_[static_cast<size_t>(static_cast<uint64_t>(tags[i]) - static_cast<uint64_t>(min_))];
         if (slot != kNone) text.fail("node tag " + std::to_string(tags[i]) + " is defined twice");
         slot = static_cast<Index>(i);
       }
@@ -96,8 +96,9 @@ class TagMap {
   }
   Index find(int64_t tag) const {
     if (!dense_.empty() || sparse_.empty()) {
-      if (tag < min_ || static_cast<uint64_t>(tag - min_) >= dense_.size()) return kNone;
-      return dense_[static_cast<size_t>(tag - min_)];
+      if (tag < min_) return kNone;
+      const uint64_t off = static_cast<uint64_t>(tag) - static_cast<uint64_t>(min_);  // no overflow
+      return off < dense_.size() ? dense_[static_cast<size_t>(off)] : kNone;
     }
     auto it = std::lower_bound(sparse_.begin(), sparse_.end(), std::pair<int64_t, Index>{tag, INT32_MIN});
     return it != sparse_.end() && it->first == tag ? it->second : kNone;
@@ -299,8 +300,10 @@ struct MshParser {
       if (tok[0] != '$') sc.fail("expected a section ($Name), found " + quoted(tok));
       std::string_view name = tok.substr(1);
       if (name == "MeshFormat") mesh_format();
-      else if (name == "Nodes" || name == "NOD") nodes();
-      else if (name == "Elements" || name == "ELM") elements();
+      else if (name == "Nodes") nodes();
+      else if (name == "Elements") elements();
+      else if (name == "NOD" || name == "ELM")
+        sc.fail("MSH 1 is not supported (2.x and 4.1 are): convert it with `gmsh IN -save -format msh41 -o OUT.msh`");
       else {
         if (!major) sc.fail("not a Gmsh MSH file (it must start with $MeshFormat)");
         // Skip an unknown section up to its $End line.

@@ -47,11 +47,10 @@ inline int64_t file_node_number(const RawMesh& raw, Index i) {
 
 /// Node index from a file value: fails (at the scanner's position) unless it fits an Index.
 inline Index to_index(const Scanner& sc, int64_t v, int64_t base) {
-  int64_t i = v - base;
-  if (i < 0 || i > INT32_MAX - 1)
+  if (v < base || v - base > INT32_MAX - 1)
     sc.fail("node index " + std::to_string(v) + " out of range (nodes are numbered from " +
             std::to_string(base) + ")");
-  return static_cast<Index>(i);
+  return static_cast<Index>(v - base);
 }
 
 /// Fails unless the coordinates of a node are finite.

@@ -16,6 +16,14 @@
 
 namespace funsheet::io::detail {
 
+/// a * b for counts read from a file (both >= 0), saturating instead of overflowing: the
+/// result then fails Scanner::check_count.
+inline int64_t count_product(int64_t a, int64_t b) {
+  if (a < 0 || b < 0) return -1;
+  if (b != 0 && a > INT64_MAX / b) return INT64_MAX;
+  return a * b;
+}
+
 /// The bytes of one file and the name used in messages.
 struct Text {
   std::string_view bytes;

@@ -207,7 +207,7 @@ void read_attributes(Scanner& sc, bool binary, int64_t n, std::vector<Field>& ou
         sc.token();
         end_header_line(sc, binary);
       }
-      out.push_back({name, read_array(sc, binary, t, n * comps, "SCALARS " + name), int(comps), is_integral(t)});
+      out.push_back({name, read_array(sc, binary, t, count_product(n, comps), "SCALARS " + name), int(comps), is_integral(t)});
     } else if (iequals(kw, "VECTORS") || iequals(kw, "NORMALS") || iequals(kw, "TENSORS") ||
                iequals(kw, "TENSORS6") || iequals(kw, "GLOBAL_IDS") || iequals(kw, "PEDIGREE_IDS")) {
       std::string name(sc.token());
@@ -215,25 +215,25 @@ void read_attributes(Scanner& sc, bool binary, int64_t n, std::vector<Field>& ou
       int comps = iequals(kw, "TENSORS") ? 9 : iequals(kw, "TENSORS6") ? 6 : (kw.size() > 9 ? 1 : 3);
       if (iequals(kw, "GLOBAL_IDS") || iequals(kw, "PEDIGREE_IDS")) comps = 1;
       end_header_line(sc, binary);
-      out.push_back({name, read_array(sc, binary, t, n * comps, std::string(kw) + " " + name), comps, is_integral(t)});
+      out.push_back({name, read_array(sc, binary, t, count_product(n, comps), std::string(kw) + " " + name), comps, is_integral(t)});
     } else if (iequals(kw, "TEXTURE_COORDINATES")) {
       std::string name(sc.token());
       int64_t dim = sc.integer("texture dimension");
       if (dim < 1 || dim > 3) sc.fail("TEXTURE_COORDINATES dimension " + std::to_string(dim));
       DType t = parse_dtype(sc, sc.token());
       end_header_line(sc, binary);
-      out.push_back({name, read_array(sc, binary, t, n * dim, "TEXTURE_COORDINATES " + name), int(dim), false});
+      out.push_back({name, read_array(sc, binary, t, count_product(n, dim), "TEXTURE_COORDINATES " + name), int(dim), false});
     } else if (iequals(kw, "COLOR_SCALARS")) {
       std::string name(sc.token());
       int64_t k = sc.integer("number of colour values");
       if (k < 1 || k > 4) sc.fail("COLOR_SCALARS with " + std::to_string(k) + " values");
       end_header_line(sc, binary);
-      out.push_back({name, read_array(sc, binary, binary ? DType::U8 : DType::F32, n * k, "COLOR_SCALARS " + name), int(k), false});
+      out.push_back({name, read_array(sc, binary, binary ? DType::U8 : DType::F32, count_product(n, k), "COLOR_SCALARS " + name), int(k), false});
     } else if (iequals(kw, "LOOKUP_TABLE")) {
       sc.token();
       int64_t k = positive_count(sc, "lookup table size");
       end_header_line(sc, binary);
-      read_array(sc, binary, binary ? DType::U8 : DType::F32, 4 * k, "LOOKUP_TABLE");
+      read_array(sc, binary, binary ? DType::U8 : DType::F32, count_product(4, k), "LOOKUP_TABLE");
     } else if (iequals(kw, "FIELD")) {
       sc.token();
       int64_t arrays = positive_count(sc, "number of FIELD arrays");
@@ -251,7 +251,7 @@ void read_attributes(Scanner& sc, bool binary, int64_t n, std::vector<Field>& ou
         end_header_line(sc, binary);
         if (comps == 0 || tuples == 0) continue;
         if (comps > 1 << 20) sc.fail("FIELD array " + quoted(name) + " with " + std::to_string(comps) + " components");
-        std::vector<double> v = read_array(sc, binary, t, comps * tuples, "FIELD array " + name);
+        std::vector<double> v = read_array(sc, binary, t, count_product(comps, tuples), "FIELD array " + name);
         if (tuples == n) out.push_back({name, std::move(v), int(comps), is_integral(t)});
       }
     } else if (iequals(kw, "METADATA")) {
@@ -307,11 +307,12 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
       end_header_line(sc, binary);
       sc.check_count(n, binary ? 3 * dsize(t) : 6, "points");
       raw.nodes.resize(static_cast<size_t>(n));
-      double* xyz = &raw.nodes.data()->x;
-      static_assert(sizeof(Vec3) == 3 * sizeof(double));
-      read_values(sc, binary, t, 3 * n, "point coordinates",
-                  [&](size_t i, int64_t v) { xyz[i] = static_cast<double>(v); },
-                  [&](size_t i, double v) { xyz[i] = v; });
+      auto set = [&](size_t i, double v) {
+        Vec3& p = raw.nodes[i / 3];
+        (i % 3 == 0 ? p.x : i % 3 == 1 ? p.y : p.z) = v;
+      };
+      read_values(sc, binary, t, count_product(3, n), "point coordinates",
+                  [&](size_t i, int64_t v) { set(i, static_cast<double>(v)); }, set);
       for (int64_t i = 0; i < n; ++i) check_finite(sc, raw.nodes[i], i);
       have_points = true;
     } else if (iequals(kw, "CELLS")) {
@@ -357,7 +358,7 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
           int64_t used = 0;
           for (int64_t c = 0; c < n; ++c) {
             int64_t k = sc.integer("node count of a cell");
-            if (k < 0 || used + 1 + k > size)
+            if (k < 0 || k > size - used - 1)
               sc.fail("cell " + std::to_string(c) + " has " + std::to_string(k) +
                       " nodes: more than the CELLS size " + std::to_string(size) + " allows (wrong count)");
             for (int64_t a = 0; a < k; ++a) cells.conn.push_back(to_index(sc, sc.integer("node index"), 0));
@@ -372,7 +373,7 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
           int64_t used = 0;
           for (int64_t c = 0; c < n; ++c) {
             int64_t k = load_be<int32_t>(p + 4 * used);
-            if (k < 0 || used + 1 + k > size)
+            if (k < 0 || k > size - used - 1)
               sc.fail("cell " + std::to_string(c) + " has " + std::to_string(k) +
                       " nodes: more than the CELLS size " + std::to_string(size) + " allows (wrong count)");
             for (int64_t a = 0; a < k; ++a) cells.conn.push_back(to_index(sc, load_be<int32_t>(p + 4 * (used + 1 + a)), 0));
