@@ -1,0 +1,73 @@
+#pragma once
+// The paper's example meshes that need only mesh construction (Figs. 1-5, 10, 11, 13),
+// built by the program, never by hand: structured grids, swept (extruded) quad meshes, and
+// quad meshes dual to a given arrangement of chords (the paper's Sect. 2.1 view of the dual).
+// Used by `funsheet example`, the figures (paper_figures/) and the spec tests.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "mesh/hex_mesh.hpp"
+
+namespace funsheet {
+
+/// A planar quad mesh (z ignored), quads counter-clockwise seen from +z.
+struct QuadMesh2 {
+  std::vector<std::array<double, 2>> nodes;
+  std::vector<std::array<Index, 4>> quads;
+};
+
+/// Sweeps a planar quad mesh along +z into `layers` layers of total height `height`
+/// (the sweeping of the paper's Fig. 2). Counter-clockwise quads give positive hexes.
+HexMesh extrude(const QuadMesh2& q, int layers, double height);
+
+/// A chord of a 2D arrangement: an axis-parallel polyline on integer points of the domain
+/// [0,w] x [0,h], running from boundary to boundary or closed (first point == last).
+using ChordPath = std::vector<std::array<int, 2>>;
+
+/// The quad mesh dual to an arrangement of chords (paper Sect. 2.1: quads are the chords'
+/// crossings, nodes the regions between them, edges the chord pieces between crossings;
+/// a chord's end on the domain boundary is a boundary edge). A chord may cross itself, which
+/// makes a quad traversed twice by one chord (Fig. 5). Node positions: region centroids,
+/// boundary regions on the boundary (at the domain corner they contain), then Laplacian
+/// smoothing of the interior nodes; the domain is scaled to [0,1] x [0, h/w].
+/// Throws Error when the arrangement has no valid dual (a T-junction, a chord along the
+/// boundary, a region met twice by one crossing).
+QuadMesh2 dual_quad_mesh(int w, int h, const std::vector<ChordPath>& chords);
+
+/// An O-grid quad mesh of the unit disc: a core x core square block and `rings` layers of
+/// quads between it and the circle (4*core quads per ring).
+QuadMesh2 ogrid_disc(int core, int rings);
+
+/// A core x core square grid mapped onto the unit disc (its 4 corners on the circle), so the
+/// circle is covered by the four outer rows of the grid (Fig. 4b).
+QuadMesh2 mapped_disc(int n);
+
+namespace examples {
+
+/// A named example with the paper figure it illustrates.
+struct Example {
+  std::string name, figure, description;
+  HexMesh (*build)();
+};
+
+/// Every example, in figure order.
+const std::vector<Example>& all();
+/// The example called `name`; throws Error listing the known names when there is none.
+const Example& find(const std::string& name);
+
+HexMesh single_hex();           // Fig. 1: one hex, its three sets of parallel edges
+HexMesh swept_disc();           // Fig. 2: an O-grid disc swept in 3 layers
+HexMesh chord_grid();           // Fig. 3: a 4 x 3 x 3 grid (two chords, their four sheets)
+HexMesh capture_one_sheet();    // Fig. 4a: O-grid cylinder: one sheet along the curved surface
+HexMesh capture_many_sheets();  // Fig. 4b: mapped cylinder: four sheets share the curved surface
+HexMesh self_intersecting();    // Fig. 5: a self-intersecting sheet along the top surface
+HexMesh corner_grid();          // Fig. 10: a 3 x 3 x 3 grid (corner captured by one hex)
+HexMesh vertex4_two_hexes();    // Fig. 11a: a 4-valent vertex captured by two hexes (V4A)
+HexMesh vertex4_four_hexes();   // Fig. 11b/c: a 4-valent vertex captured by four hexes (V4D)
+HexMesh curve_type1();          // Fig. 13a: convex corner in one hex (cross-section swept)
+HexMesh curve_type2();          // Fig. 13b: convex corner in two hexes (padded square)
+HexMesh curve_type3();          // Fig. 13c: concave corner in three hexes (L cross-section)
+
+}  // namespace examples
+}  // namespace funsheet
