@@ -215,6 +215,48 @@ HexMesh self_intersecting() {
   return extrude(dual_quad_mesh(12, 12, chords), 1, 0.2);
 }
 
+HexMesh level1_three_surfaces() {
+  // A U-shaped chord parallel to the left, top and right sides (a padding layer open at the
+  // bottom), two chords each way across it; swept in 3 layers.
+  std::vector<ChordPath> chords{
+      {{1, 0}, {1, 7}, {7, 7}, {7, 0}},
+      {{3, 0}, {3, 8}}, {{5, 0}, {5, 8}},
+      {{0, 3}, {8, 3}}, {{0, 5}, {8, 5}},
+  };
+  return extrude(dual_quad_mesh(8, 8, chords), 3, 0.75);
+}
+
+namespace {
+/// Unit cells of the rectangle [0,w) x [0,h) minus the given [x0,x1) x [y0,y1) notches,
+/// swept through `layers` cells, scaled by `s`.
+HexMesh notched_block(int w, int h, int layers, const std::vector<std::array<int, 4>>& notches, double s) {
+  std::vector<std::array<int, 3>> cells;
+  for (int k = 0; k < layers; ++k)
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        bool cut = false;
+        for (auto [x0, x1, y0, y1] : notches) cut = cut || (i >= x0 && i < x1 && j >= y0 && j < y1);
+        if (!cut) cells.push_back({i, j, k});
+      }
+  HexMesh m = voxel_mesh(cells);
+  for (Vec3& p : m.nodes) p *= s;
+  return m;
+}
+}  // namespace
+
+HexMesh level2_one_surface() { return notched_block(4, 4, 2, {{2, 4, 2, 4}}, 0.25); }
+
+HexMesh level2_two_surfaces() { return notched_block(10, 4, 2, {{2, 4, 2, 4}, {6, 8, 2, 4}}, 0.2); }
+
+HexMesh level3_two_sheets() {
+  std::vector<ChordPath> chords{
+      {{1, 1}, {7, 1}, {7, 7}, {1, 7}, {1, 1}},
+      {{3, 0}, {3, 8}}, {{5, 0}, {5, 8}},
+      {{0, 3}, {8, 3}}, {{0, 5}, {8, 5}},
+  };
+  return extrude(dual_quad_mesh(8, 8, chords), 3, 0.75);
+}
+
 HexMesh corner_grid() { return box_grid(3, 3, 3); }
 
 HexMesh vertex4_two_hexes() {
@@ -268,7 +310,11 @@ const std::vector<Example>& all() {
       {"capture_one_sheet", "4a", "O-grid cylinder: one sheet captures the curved surface", capture_one_sheet},
       {"capture_many_sheets", "4b", "mapped cylinder: four sheets share the curved surface", capture_many_sheets},
       {"self_intersecting", "5", "a self-intersecting sheet along the top surface", self_intersecting},
-      {"corner_grid", "10", "a 3 x 3 x 3 grid: the corner lies in one hex of three level 1 sheets", corner_grid},
+      {"level1_three_surfaces", "6b", "a level 1 sheet capturing three surfaces (U-shaped padding)", level1_three_surfaces},
+      {"level2_one_surface", "7a", "an L block: a level 2 sheet capturing the inner wall", level2_one_surface},
+      {"level2_two_surfaces", "7b", "a block with two notches: one level 2 sheet under both", level2_two_surfaces},
+      {"level3_two_sheets", "8", "a padded square swept: two level 3 sheets along a Type 2 edge", level3_two_sheets},
+      {"corner_grid", "6a, 10", "a 3 x 3 x 3 grid: level 1 layers; the corner lies in one hex of three", corner_grid},
       {"vertex4_two_hexes", "11a", "a 4-valent vertex captured by two hexes", vertex4_two_hexes},
       {"vertex4_four_hexes", "11bc", "a 4-valent vertex captured by four hexes", vertex4_four_hexes},
       {"curve_type1", "13a", "cross-section: convex curve in one hex (Type 1)", curve_type1},

@@ -62,6 +62,10 @@ HexMesh chord_grid();           // Fig. 3: a 4 x 3 x 3 grid (two chords, their f
 HexMesh capture_one_sheet();    // Fig. 4a: O-grid cylinder: one sheet along the curved surface
 HexMesh capture_many_sheets();  // Fig. 4b: mapped cylinder: four sheets share the curved surface
 HexMesh self_intersecting();    // Fig. 5: a self-intersecting sheet along the top surface
+HexMesh level1_three_surfaces();  // Fig. 6b: a padding sheet around three sides of a block
+HexMesh level2_one_surface();   // Fig. 7 left: the L's inner wall, continued through the volume
+HexMesh level2_two_surfaces();  // Fig. 7 right: one sheet under the bottoms of two notches
+HexMesh level3_two_sheets();    // Fig. 8: two level 3 sheets along a padded (Type 2) edge
 HexMesh corner_grid();          // Fig. 10: a 3 x 3 x 3 grid (corner captured by one hex)
 HexMesh vertex4_two_hexes();    // Fig. 11a: a 4-valent vertex captured by two hexes (V4A)
 HexMesh vertex4_four_hexes();   // Fig. 11b/c: a 4-valent vertex captured by four hexes (V4D)
