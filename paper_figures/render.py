@@ -19,16 +19,20 @@ draws layers read from one VTK file in DIR:
                cross-section, Figs. 5 and 13)
   lines        line cells of a file (model curves), coloured by a cell array (Fig. 15)
   label        a text at a 3D point
+  point_labels names of the file's points, in point order
 A layer with "overlay": true is drawn over the others (for traces inside flat hexes).
 Sheets and chords are selected by what the file says, never by hand-made geometry:
   {"id": n}                        sheet/chord id as funsheet numbered it
   {"at": [x,y,z], "normal": [..]}  the sheet through the hex nearest to `at` whose edge
                                    group is most parallel to `normal` (the layer orthogonal
-                                   to it)
+                                   to it); with "expect_level": L, fail unless funsheet
+                                   wrote that sheet as level L (cell data level_g)
+  {"level": L}                     every sheet funsheet found to be of level L
   {"at": [x,y,z], "dir": [..]}     the chord through that hex along `dir`
   {"field": name, "value": v}      every sheet g of a hex whose cell field name_g (or name)
                                    equals v (e.g. sheet levels)
   {"self_intersecting": true}      sheets through a hex with sheet_multiplicity > 1
+  {"all": true}                    every sheet
 Hex selections: "all", {"sheets": [...]}, {"chords": [...]}, {"not_sheets": [...]},
 {"field": name, "value": v}.
 """
@@ -208,7 +212,18 @@ def select_sheets(m, sel):
             h = m.nearest_hex(item["at"])
             n = unit(item["normal"])
             g = max(range(3), key=lambda g: abs(dot(m.group_dir(h, g), n)))
+            if "expect_level" in item:  # the figure's claim, checked against funsheet's levels
+                mask = m.field("level_%d" % g, h)
+                if not mask & (1 << (int(item["expect_level"]) - 1)):
+                    die("%s: the sheet at %s along %s is not level %s (level mask %d)" % (
+                        m.path, item["at"], item["normal"], item["expect_level"], mask))
             add(m.field("sheet_%d" % g, h))
+        elif "level" in item:  # every sheet with that level (bit mask level_g, Defs. 11-13)
+            bit = 1 << (int(item["level"]) - 1)
+            for h in range(len(m.hexes)):
+                for g in range(3):
+                    if m.field("level_%d" % g, h) & bit:
+                        add(m.field("sheet_%d" % g, h))
         elif "field" in item:
             name, v = item["field"], item["value"]
             for h in range(len(m.hexes)):
@@ -216,6 +231,10 @@ def select_sheets(m, sel):
                     key = "%s_%d" % (name, g) if ("%s_%d" % (name, g)) in m.cell else name
                     if m.field(key, h) == v:
                         add(m.field("sheet_%d" % g, h))
+        elif item.get("all"):
+            for h in range(len(m.hexes)):
+                for x in m.hex_sheets(h):
+                    add(x)
         elif item.get("self_intersecting"):
             for h in range(len(m.hexes)):
                 if m.field("sheet_multiplicity", h) > 1:
@@ -501,10 +520,28 @@ def layer_label(m, layer):
     return [a]
 
 
+def layer_point_labels(m, layer):
+    """Names of the file's points, in point order (e.g. the model vertices a..i of Fig. 15),
+    pushed away from the centre by `offset` (a fraction of the diagonal)."""
+    b = m.bounds
+    centre = ((b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2)
+    off = layer.get("offset", 0.06) * diag(m)
+    out = []
+    for i, name in enumerate(layer["names"]):
+        if i >= len(m.points):
+            break
+        d = unit(sub(m.points[i], centre))
+        p = tuple(m.points[i][k] + off * d[k] for k in range(3))
+        out += layer_label(m, {"text": name, "at": p, "size": layer.get("size", 20),
+                               "color": layer.get("color", (0, 0, 0))})
+    return out
+
+
 LAYERS = {"hexes": layer_hexes, "wireframe": layer_wireframe, "dual_sheets": layer_dual_sheets,
           "sheet_edges": layer_sheet_edges, "dual_chords": layer_dual_chords,
           "sheet_traces": layer_sheet_traces,
-          "lines": layer_lines, "label": layer_label}
+          "lines": layer_lines, "label": layer_label,
+          "point_labels": layer_point_labels}
 
 
 def set_camera(ren, m, cam):

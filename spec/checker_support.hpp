@@ -13,6 +13,7 @@
 #include "dual/sheets.hpp"
 #include "fundamental/association.hpp"
 #include "fundamental/fundamental.hpp"
+#include "mesh/examples.hpp"
 #include "mesh/grid.hpp"
 #include "mesh/labels.hpp"
 #include "mesh/reference_hex.hpp"
@@ -100,16 +101,7 @@ struct GridIds {
 /// k * points.size() + p; hex (q, k) has id k * quads.size() + q.
 inline HexMesh extrude(const std::vector<std::array<double, 2>>& pts,
                        const std::vector<std::array<Index, 4>>& quads, int layers) {
-  HexMesh m;
-  const Index np = static_cast<Index>(pts.size());
-  for (int k = 0; k <= layers; ++k)
-    for (auto [x, y] : pts) m.nodes.push_back({x, y, double(k)});
-  for (int k = 0; k < layers; ++k)
-    for (auto q : quads)
-      m.hexes.push_back({q[0] + k * np, q[1] + k * np, q[2] + k * np, q[3] + k * np,
-                         q[0] + (k + 1) * np, q[1] + (k + 1) * np, q[2] + (k + 1) * np,
-                         q[3] + (k + 1) * np});
-  return m;
+  return funsheet::extrude(QuadMesh2{pts, quads}, layers, layers);  // mesh/examples.hpp
 }
 
 /// Padding: an outward pillow of the boundary faces `faces` (ids of build_topology(m)).

@@ -100,19 +100,20 @@ TEST(Examples, Fig4OneSheetVersusFourSheetsOnTheCurvedSurface) {
 
 TEST(Examples, Fig5SheetAlongTheTopSelfIntersects) {
   Dual d(examples::self_intersecting());
-  // Crossings: chord C with V2, V7 (top run), itself, H6 (twice) and V7 (bottom run): 6;
-  // V2 x H6, V7 x H6, V2 x H1, V7 x H1: 4. One layer: 10 hexes.
-  EXPECT_EQ(d.m.num_hexes(), 10);
-  EXPECT_EQ(d.s.count(), 6);  // 5 chords swept + 1 layer
+  // Six crossings (X, P1, P2, Q1, Q2, Q3), one layer: 6 hexes; the dual curves A, L, H swept
+  // plus the one layer: 4 sheets.
+  EXPECT_EQ(d.m.num_hexes(), 6);
+  EXPECT_EQ(d.s.count(), 4);
   int si = 0;
   Index bad = kNone;
   for (Index s = 0; s < d.s.count(); ++s)
     if (d.s.self_intersecting[s]) ++si, bad = s;
   ASSERT_EQ(si, 1);
-  // Every hex with a face on the top (y = 1) lies in that sheet through the transversal
-  // group, and one of them lies in it twice: Def. 9's local simplicity fails.
-  auto top = [](const Vec3& p) { return std::abs(p.y - 1) < 1e-9; };
+  // Every hex with a face on the top (y = 0.7) lies in that sheet through the transversal
+  // group, and one of them (X) lies in it twice: Def. 9's local simplicity fails.
+  auto top = [](const Vec3& p) { return std::abs(p.y - 0.7) < 1e-9; };
   EXPECT_EQ(transversal_sheets(d, top), std::set<Index>{bad});
+  EXPECT_EQ(d.s.multiplicity(0, bad), 2);  // hex 0 is X
   int twice = 0;
   for (Index h : d.s.sheet_hexes[bad]) twice += d.s.multiplicity(h, bad) == 2;
   EXPECT_EQ(twice, 1);
@@ -120,7 +121,7 @@ TEST(Examples, Fig5SheetAlongTheTopSelfIntersects) {
 
 TEST(Examples, Fig10CornerInOneHexOfThreeBoundaryLayers) {
   Dual d(examples::corner_grid());
-  Index v = node_at(d.m, {1, 1, 1});
+  Index v = node_at(d.m, {3, 3, 3});
   ASSERT_NE(v, kNone);
   ASSERT_EQ(d.t.node_hexes[v].size(), 1u);
   Index h = d.t.node_hexes[v][0];
@@ -150,15 +151,18 @@ TEST(Examples, Fig13CornerCurveInOneTwoThreeHexes) {
     return n == kNone ? -1 : static_cast<int>(d.t.node_hexes[n].size());
   };
   EXPECT_EQ(hexes_at(t1, {1, 1, 0}), 1);
-  EXPECT_EQ(hexes_at(t2, {1, 1, 0}), 2);
-  EXPECT_EQ(hexes_at(t3, {0.5, 0.5, 0}), 3);
-  // The padded square: one sheet (the closed padding chord, swept) is transversal to all
-  // four sides: it runs around the corner (Type 2), through the 8 crossings of the loop.
-  int faces = 0;
-  auto sides_only = [&](const Vec3& p) { return std::abs(p.x) < 1e-9 || std::abs(p.x - 1) < 1e-9; };
-  EXPECT_EQ(transversal_sheets(t2, sides_only, &faces).size(), 1u);
-  EXPECT_EQ(faces, 4);  // a side has one boundary quad per chord ending on it: 2 each
-  for (Index s : transversal_sheets(t2, sides_only)) EXPECT_EQ(t2.s.sheet_hexes[s].size(), 8u);
+  EXPECT_EQ(hexes_at(t2, {3, 3, 0}), 2);  // the pillowed square's corner: right and top quads
+  EXPECT_EQ(hexes_at(t3, {2, 2, 0}), 3);  // the L's concave corner
+  // The pillowed square: one sheet (the closed padding chord, swept) is transversal to both
+  // sides x = 0 and x = 3: it runs around the corners (Type 2), through the 4 outer quads.
+  int left_faces = 0, right_faces = 0;
+  auto left = transversal_sheets(t2, [](const Vec3& p) { return std::abs(p.x) < 1e-9; }, &left_faces);
+  auto right = transversal_sheets(t2, [](const Vec3& p) { return std::abs(p.x - 3) < 1e-9; }, &right_faces);
+  EXPECT_EQ(left_faces, 1);  // one boundary quad on each side
+  EXPECT_EQ(right_faces, 1);
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left, right);
+  EXPECT_EQ(t2.s.sheet_hexes[*left.begin()].size(), 4u);
 }
 
 TEST(DualQuadMesh, GridArrangementGivesTheGrid) {

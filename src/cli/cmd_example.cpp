@@ -6,6 +6,8 @@
 
 #include "cli/command.hpp"
 #include "dual/sheets.hpp"
+#include "fundamental/association.hpp"
+#include "fundamental/fundamental.hpp"
 #include "mesh/examples.hpp"
 #include "mesh/topology.hpp"
 #include "mesh/validity.hpp"
@@ -14,12 +16,24 @@
 namespace funsheet::cli {
 namespace {
 
+/// Bit mask of a sheet's levels (Defs. 11-13): 1 = level 1, 2 = level 2, 4 = level 3;
+/// 0 = secondary (not a fun sheet).
+int level_mask(const SheetLevels& l) {
+  return (l.level1.empty() ? 0 : 1) | (l.level2.empty() ? 0 : 2) | (l.level3.empty() ? 0 : 4);
+}
+
 /// The dual as cell data (ParaView and paper_figures/render.py colour by it):
 /// sheet_g / chord_g = the sheet through the hex's edge group g / the chord through its
-/// opposite faces of axis g; sheet_multiplicity = how often the hex lies in its most
-/// repeated sheet (2 or 3 where a sheet self-intersects, Def. 3).
-io::Fields dual_fields(const HexMesh& m, const Sheets& sheets, const Chords& chords) {
+/// opposite faces of axis g; level_g = level_mask of sheet_g; sheet_multiplicity = how often
+/// the hex lies in its most repeated sheet (2 or 3 where a sheet self-intersects, Def. 3).
+io::Fields dual_fields(const HexMesh& m, const Sheets& sheets, const Chords& chords,
+                       const FunSheetLevels& levels) {
   io::Fields f;
+  for (int g = 0; g < 3; ++g) {
+    io::Field l{"level_" + std::to_string(g), {}, 1, true};
+    for (Index h = 0; h < m.num_hexes(); ++h) l.values.push_back(level_mask(levels.sheets[sheets.hex_sheet[h][g]]));
+    f.cell.push_back(std::move(l));
+  }
   for (int g = 0; g < 3; ++g) {
     io::Field s{"sheet_" + std::to_string(g), {}, 1, true};
     io::Field c{"chord_" + std::to_string(g), {}, 1, true};
@@ -41,7 +55,8 @@ io::Fields dual_fields(const HexMesh& m, const Sheets& sheets, const Chords& cho
 }
 
 nlohmann::json summary(const examples::Example& ex, const HexMesh& m, const Topology& t,
-                       const Sheets& sheets, const Chords& chords) {
+                       const Sheets& sheets, const Chords& chords, const Association& a,
+                       const FundamentalReport& r) {
   nlohmann::json j;
   j["example"] = ex.name;
   j["figure"] = ex.figure;
@@ -57,6 +72,26 @@ nlohmann::json summary(const examples::Example& ex, const HexMesh& m, const Topo
   }
   j["self_intersecting_sheets"] = si;
   j["sheet_sizes"] = sizes;
+  // The association is inferred from the boundary (feature angle 30 deg, Def. 8).
+  j["surfaces"] = a.num_surfaces;
+  j["curves"] = a.num_curves();
+  j["vertices"] = a.num_vertices;
+  nlohmann::json per = nlohmann::json::array();
+  int count[4] = {0, 0, 0, 0};  // level 1, 2, 3, secondary
+  for (Index s = 0; s < sheets.count(); ++s) {
+    const SheetLevels& l = r.levels.sheets[s];
+    per.push_back({{"sheet", s}, {"level1_surfaces", l.level1}, {"level2_surfaces", l.level2},
+                   {"level3_curves", l.level3}});
+    count[0] += !l.level1.empty(), count[1] += !l.level2.empty(), count[2] += !l.level3.empty();
+    count[3] += !l.fun();
+  }
+  j["sheets_per_level"] = {{"level1", count[0]}, {"level2", count[1]}, {"level3", count[2]},
+                           {"secondary", count[3]}};
+  j["sheet_levels"] = per;
+  j["fundamental"] = r.fundamental;
+  nlohmann::json why = nlohmann::json::array();
+  for (const Violation& v : r.violations) why.push_back(v.definition + " " + v.entity + ": " + v.reason);
+  j["violations"] = why;
   auto problems = validate(m, t);
   double q = 1;
   for (Index h = 0; h < m.num_hexes(); ++h) q = std::min(q, scaled_jacobian(m, h));
@@ -85,8 +120,11 @@ Command reg{"example", "Write one of the paper's example meshes with sheets and 
                 Topology t = build_topology(m);
                 Sheets sheets = primal_sheets(m, t);
                 Chords chords = primal_chords(m, t, sheets);
-                if (!out.empty()) io::write_hex_mesh(out, m, dual_fields(m, sheets, chords));
-                if (json) std::cout << summary(ex, m, t, sheets, chords).dump(2) << "\n";
+                Association a = infer_association(m, t);
+                MeshOnModel g(m, t, sheets, chords, a);
+                FundamentalReport r = is_fundamental(g);
+                if (!out.empty()) io::write_hex_mesh(out, m, dual_fields(m, sheets, chords, r.levels));
+                if (json) std::cout << summary(ex, m, t, sheets, chords, a, r).dump(2) << "\n";
                 if (out.empty() && !json) throw Error("example: nothing to do: give -o OUT and/or --json");
               });
             }};

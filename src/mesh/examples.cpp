@@ -200,20 +200,29 @@ HexMesh capture_one_sheet() { return extrude(ogrid_disc(4, 2), 2, 0.8); }
 
 HexMesh capture_many_sheets() { return extrude(mapped_disc(4), 2, 0.8); }
 
-HexMesh self_intersecting() {
-  // The chord along the top runs right, turns down, back left under itself and up again,
-  // crossing itself at (5,10) just below the top and ending on the top: the quad there is
-  // in the chord twice (Fig. 5). Two vertical and two horizontal straight chords complete
-  // the arrangement so that every region is a proper node.
-  std::vector<ChordPath> chords{
-      {{0, 10}, {9, 10}, {9, 3}, {5, 3}, {5, 12}},
-      {{2, 0}, {2, 12}},
-      {{7, 0}, {7, 12}},
-      {{0, 6}, {12, 6}},
-      {{0, 1}, {12, 1}},
-  };
-  return extrude(dual_quad_mesh(12, 12, chords), 1, 0.2);
+HexMesh swept_pillowed_square(int layers) {
+  QuadMesh2 q{{{0, 0}, {3, 0}, {3, 3}, {0, 3}, {1, 1}, {2, 1}, {2, 2}, {1, 2}},
+              {{4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}};
+  return extrude(q, layers, layers);
 }
+
+HexMesh fig5_self_intersecting() {
+  QuadMesh2 q{{{1, .7}, {-.25, .7}, {-1.2, .7}, {-1.2, -1.2}, {1, -1.2}, {1, -.25},
+               {-.75, -.25}, {-.25, -.25}, {-.75, -.75}, {-.25, -.75}},
+              {{0, 1, 7, 5}, {1, 2, 6, 7}, {9, 8, 3, 4}, {6, 2, 3, 8}, {7, 6, 8, 9}, {5, 7, 9, 4}}};
+  return extrude(q, 1, 1);
+}
+
+HexMesh l_shape(int r) {
+  std::vector<std::array<int, 3>> cells;
+  for (int k = 0; k < r; ++k)
+    for (int j = 0; j < 2 * r; ++j)
+      for (int i = 0; i < 2 * r; ++i)
+        if (i < r || j < r) cells.push_back({i, j, k});
+  return voxel_mesh(cells);
+}
+
+HexMesh self_intersecting() { return fig5_self_intersecting(); }
 
 HexMesh level1_three_surfaces() {
   // A U-shaped chord parallel to the left, top and right sides (a padding layer open at the
@@ -244,7 +253,7 @@ HexMesh notched_block(int w, int h, int layers, const std::vector<std::array<int
 }
 }  // namespace
 
-HexMesh level2_one_surface() { return notched_block(4, 4, 2, {{2, 4, 2, 4}}, 0.25); }
+HexMesh level2_one_surface() { return l_shape(2); }
 
 HexMesh level2_two_surfaces() { return notched_block(10, 4, 2, {{2, 4, 2, 4}, {6, 8, 2, 4}}, 0.2); }
 
@@ -257,7 +266,7 @@ HexMesh level3_two_sheets() {
   return extrude(dual_quad_mesh(8, 8, chords), 3, 0.75);
 }
 
-HexMesh corner_grid() { return box_grid(3, 3, 3); }
+HexMesh corner_grid() { return box_grid(3, 3, 3, {3, 3, 3}); }
 
 HexMesh vertex4_two_hexes() {
   // Two hexes side by side; the top becomes a ridge along y over x = 1 and the front a
@@ -282,25 +291,9 @@ HexMesh vertex4_four_hexes() {
 
 HexMesh curve_type1() { return box_grid(4, 4, 1, {1, 1, 0.25}); }
 
-HexMesh curve_type2() {
-  // A closed chord parallel to the boundary (the padding layer) and two chords each way.
-  std::vector<ChordPath> chords{
-      {{1, 1}, {7, 1}, {7, 7}, {1, 7}, {1, 1}},
-      {{3, 0}, {3, 8}}, {{5, 0}, {5, 8}},
-      {{0, 3}, {8, 3}}, {{0, 5}, {8, 5}},
-  };
-  return extrude(dual_quad_mesh(8, 8, chords), 1, 0.25);
-}
+HexMesh curve_type2() { return swept_pillowed_square(1); }
 
-HexMesh curve_type3() {
-  std::vector<std::array<int, 3>> cells;
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i)
-      if (i < 2 || j < 2) cells.push_back({i, j, 0});
-  HexMesh m = voxel_mesh(cells);
-  for (Vec3& p : m.nodes) p *= 0.25;
-  return m;
-}
+HexMesh curve_type3() { return l_shape(2); }
 
 const std::vector<Example>& all() {
   static const std::vector<Example> list{

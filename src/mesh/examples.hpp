@@ -56,22 +56,43 @@ const std::vector<Example>& all();
 /// The example called `name`; throws Error listing the known names when there is none.
 const Example& find(const std::string& name);
 
+/// Fig. 2 kind of swept mesh: the 5-quad "pillowed square" (a centre quad [4,5,6,7] in the
+/// square [0,3]^2 and one quad between each of its sides and the square's side) swept
+/// through `layers` unit layers. 2D quads: 0 centre, 1 bottom, 2 right, 3 top, 4 left.
+/// Its corners lie in two quads each: the cross-section of a Type 2 curve (Fig. 13b).
+HexMesh swept_pillowed_square(int layers);
+
+/// Fig. 5 in 3D: a 2D quad mesh of the rectangle [-1.2, 1] x [-1.2, 0.7] whose dual curve A
+/// enters through the top side, runs down, loops around and crosses itself in the quad X
+/// next to the top, then leaves through the right side; two straight dual curves L
+/// (vertical) and H (horizontal) cross the loop. Swept through one unit layer.
+///   Dual arrangement (crossing = quad): X = A x A, P1 = L x A(loop top), P2 = L x A(loop
+///   bottom), Q1 = H x A(loop left), Q2 = H x L, Q3 = H x A(loop right).
+///   Nodes (regions): 0 R1 (1,.7), 1 R2 (-.25,.7), 2 R3 (-1.2,.7), 3 R4 (-1.2,-1.2),
+///   4 R5 (1,-1.2), 5 R6 (1,-.25), 6 (-.75,-.25), 7 (-.25,-.25), 8 (-.75,-.75), 9 (-.25,-.75).
+///   Hexes: 0 X, 1 P1, 2 P2, 3 Q1, 4 Q2, 5 Q3.
+HexMesh fig5_self_intersecting();
+
+/// The extruded L: unit cells (0,0), (1,0), (0,1) of the plane, one layer, refined `r`
+/// times per unit (r x r cells per unit square, r layers in z; cells of size 1).
+HexMesh l_shape(int r);
+
 HexMesh single_hex();           // Fig. 1: one hex, its three sets of parallel edges
 HexMesh swept_disc();           // Fig. 2: an O-grid disc swept in 3 layers
 HexMesh chord_grid();           // Fig. 3: a 4 x 3 x 3 grid (two chords, their four sheets)
 HexMesh capture_one_sheet();    // Fig. 4a: O-grid cylinder: one sheet along the curved surface
 HexMesh capture_many_sheets();  // Fig. 4b: mapped cylinder: four sheets share the curved surface
-HexMesh self_intersecting();    // Fig. 5: a self-intersecting sheet along the top surface
+HexMesh self_intersecting();    // Fig. 5: fig5_self_intersecting()
 HexMesh level1_three_surfaces();  // Fig. 6b: a padding sheet around three sides of a block
-HexMesh level2_one_surface();   // Fig. 7 left: the L's inner wall, continued through the volume
+HexMesh level2_one_surface();   // Fig. 7 left: l_shape(2): the inner wall, continued inside
 HexMesh level2_two_surfaces();  // Fig. 7 right: one sheet under the bottoms of two notches
 HexMesh level3_two_sheets();    // Fig. 8: two level 3 sheets along a padded (Type 2) edge
 HexMesh corner_grid();          // Fig. 10: a 3 x 3 x 3 grid (corner captured by one hex)
 HexMesh vertex4_two_hexes();    // Fig. 11a: a 4-valent vertex captured by two hexes (V4A)
 HexMesh vertex4_four_hexes();   // Fig. 11b/c: a 4-valent vertex captured by four hexes (V4D)
 HexMesh curve_type1();          // Fig. 13a: convex corner in one hex (cross-section swept)
-HexMesh curve_type2();          // Fig. 13b: convex corner in two hexes (padded square)
-HexMesh curve_type3();          // Fig. 13c: concave corner in three hexes (L cross-section)
+HexMesh curve_type2();          // Fig. 13b: swept_pillowed_square(1): corner in two hexes
+HexMesh curve_type3();          // Fig. 13c: l_shape(2): concave corner in three hexes
 
 }  // namespace examples
 }  // namespace funsheet
