@@ -172,7 +172,12 @@ std::vector<std::vector<Vec3>> loops(const Sectioned& s, const std::set<CDT::Fac
     CGAL::Polygon_2<K> pg(simple.begin(), simple.end());
     if (pg.orientation() != CGAL::COUNTERCLOCKWISE) continue;
     std::vector<Vec3> l3;
-    for (const P2& q : simple) l3.push_back(vec(lift(s.plane, q, s.axis)));
+    for (const P2& q : simple) {
+      Vec3 x = vec(lift(s.plane, q, s.axis));
+      if (l3.empty() || !(l3.back() == x)) l3.push_back(x);
+    }
+    while (l3.size() > 1 && l3.front() == l3.back()) l3.pop_back();
+    if (l3.size() < 3) continue;
     // Start at the smallest point, for a stable output.
     auto it = std::min_element(l3.begin(), l3.end(), [](const Vec3& a, const Vec3& c) {
       return std::tie(a.x, a.y, a.z) < std::tie(c.x, c.y, c.z);

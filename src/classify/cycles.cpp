@@ -175,9 +175,25 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     }
     std::array<Vec3, 3> plane;
     Vec3 n;
+    bool straight = false;
     if (!fit_plane(poly, tol, plane, n)) {
-      d.problems.push_back("cycle " + label + " is not planar: no cut computed");
-      continue;
+      // A straight chain (e.g. one curve): the plane through it bisecting the dihedral
+      // angle of its first curve, so that the cut splits the 2 hexes around it.
+      const Vec3 p0 = poly.front();
+      Vec3 dir;
+      for (const Vec3& q : poly)
+        if (norm(q - p0) > norm(dir)) dir = q - p0;
+      bool collinear = norm(dir) > tol;
+      for (const Vec3& q : poly) collinear = collinear && norm(cross(normalized(dir), q - p0)) <= tol;
+      const auto& cur = b.curves[cy.curves.front()];
+      const Vec3 n1 = b.surfaces[cur.surfaces[0]].normal, n2 = b.surfaces[cur.surfaces[1]].normal;
+      if (!collinear || norm(n1 + n2) < 1e-9 || norm(n1 - n2) < 1e-9) {
+        d.problems.push_back("cycle " + label + " is not planar: no cut computed");
+        continue;
+      }
+      straight = true;
+      plane = {p0, p0 + dir, p0 - (n1 + n2) * norm(dir)};  // exact for axis-aligned normals
+      n = normalized(n1 - n2);
     }
     Cut cut;
     cut.kind = "cycle";
@@ -185,7 +201,7 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     cut.normal = n;
     cut.offset = dot(n, plane[0]);
     detail::Section sec;
-    if (cy.closed || d.virtual_curves[cy.virtual_curve].kind == "surface")
+    if (!straight && (cy.closed || d.virtual_curves[cy.virtual_curve].kind == "surface"))
       sec = detail::section_inside_polygon(b, plane, poly);
     else
       sec = detail::section_at_segments(b, plane, segs);
@@ -218,6 +234,8 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       const auto& cp = b.curves[c].points;
       for (std::size_t j = 0; j + 1 < cp.size(); ++j) segs.push_back({b.points[cp[j]], b.points[cp[j + 1]]});
       detail::Section sec = detail::section_at_segments(b, plane, segs);
+      if (sec.polygons.empty() && b.curves[c].convex)
+        sec.problem = "Type 3 on a convex curve: the surface's plane does not enter the solid";
       Cut cut;
       cut.kind = "extension";
       cut.surface = s;

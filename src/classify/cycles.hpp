@@ -61,7 +61,10 @@ struct Decomposition {
 /// Chains the Type 2 curves of `types` into cycles.
 std::vector<Cycle> type2_cycles(const BRep& brep, const CurveTypes& types);
 
-/// Cycles, virtual curves, cuts (exact CGAL sections) and fun sheets:
+/// Cycles, virtual curves, cuts (exact CGAL sections) and fun sheets. A cycle's cut lies in
+/// the plane of its points: the polygon it bounds (closed, or closed by a virtual curve on a
+/// surface) or the section parts adjacent to its curves (closed by planes); a straight chain
+/// (e.g. a single curve) is cut by the plane through it bisecting its dihedral angle.
 ///  level 1: each connected set of surfaces glued across Type 2 curves (side "inside")
 ///           that touches no Type 3 curve;
 ///  level 2: such a set touching Type 3 curves, with the extension cuts of its surfaces
