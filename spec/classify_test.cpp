@@ -406,6 +406,15 @@ TEST(Rules, ExtrudedLPaperGreedyMakesTheConcaveEdgeType2) {
   EXPECT_EQ(curves_of_type(b, g.types, 2), (std::set<std::pair<Index, Index>>{{3, 9}}));
   EXPECT_EQ(type_at(b, 3, g.types), "V3B");
   EXPECT_EQ(type_at(b, 9, g.types), "V3B");
+  // The chain is the single straight curve: cut by the plane through it bisecting its 270
+  // degree dihedral (walls with normals +x and +y: the plane x = y), which meets the L in
+  // the rectangle from (0,0) to (1,1), height 1: area sqrt(2).
+  Decomposition dec = decompose(b, g.types);
+  ASSERT_EQ(dec.cuts.size(), 1u);
+  ASSERT_EQ(dec.cuts[0].polygons.size(), 1u);
+  EXPECT_EQ(dec.cuts[0].polygons[0].size(), 4u);
+  EXPECT_NEAR(area(dec.cuts[0].polygons[0]), std::sqrt(2.0), 1e-9);
+  for (const Vec3& p : dec.cuts[0].polygons[0]) EXPECT_NEAR(p.x, p.y, 1e-12);
 }
 
 TEST(Rules, ExtrudedLDerivedKeepsType3AndExtendsBothWalls) {
