@@ -1,0 +1,149 @@
+// The PLC builder: cuts embedded as internal facets, split exactly where they cross.
+#include <gtest/gtest.h>
+
+#include "unit/plc_fixtures.hpp"
+
+using namespace funsheet;
+using namespace funsheet::generate;
+using funsheet::testing::area_per_marker;
+using funsheet::testing::box_brep;
+
+namespace {
+
+int count_marker(const Plc& plc, int m) { return static_cast<int>(std::count(plc.markers.begin(), plc.markers.end(), m)); }
+
+Index find_point(const Plc& plc, Vec3 p) {
+  for (size_t i = 0; i < plc.points.size(); ++i)
+    if (norm(plc.points[i] - p) < 1e-12) return static_cast<Index>(i);
+  return kNone;
+}
+
+}  // namespace
+
+TEST(Plc, CubeWithoutCutsIsTwelveTriangles) {
+  Plc plc = build_plc(box_brep(), {});
+  // 6 quads, 2 triangles each; the 8 corners and nothing else.
+  EXPECT_EQ(plc.triangles.size(), 12u);
+  EXPECT_EQ(plc.points.size(), 8u);
+  EXPECT_EQ(plc.intersection_points, 0);
+  EXPECT_TRUE(validate_plc(plc).empty());
+  for (int s = 0; s < 6; ++s) EXPECT_NEAR(area_per_marker(plc)[s], 1.0, 1e-12);
+}
+
+TEST(Plc, HorizontalCutSplitsTheFourWalls) {
+  // The square z = 1/2: its corners lie on the 4 vertical edges, its border on the 4 walls.
+  Plc plc = build_plc(box_brep(), {{{{0, 0, .5}, {1, 0, .5}, {1, 1, .5}, {0, 1, .5}}, 0}});
+  EXPECT_TRUE(validate_plc(plc).empty());
+  EXPECT_EQ(plc.points.size(), 12u);  // 8 corners + 4 cut corners
+  EXPECT_EQ(plc.intersection_points, 0);
+  // cut: 2 triangles; bottom, top: 2 each; each wall = two 1 x 1/2 rectangles = 4 triangles.
+  EXPECT_EQ(count_marker(plc, cut_label(0)), 2);
+  for (int s = 0; s < 4; ++s) EXPECT_EQ(count_marker(plc, s), 4) << "wall " << s;
+  EXPECT_EQ(plc.triangles.size(), 2u + 4u + 16u);
+  EXPECT_NEAR(area_per_marker(plc)[cut_label(0)], 1.0, 1e-12);
+}
+
+TEST(Plc, CrossingDiagonalCutsShareTheirIntersection) {
+  // The two vertical diagonal planes of the unit cube (the house's two cut planes through
+  // the apex, Fig. 15): they cross along x = y = 1/2, whose ends are 2 new points on the
+  // bottom and the top, each the crossing of the two diagonals there.
+  std::vector<CutPolygon> cuts{{{{0, 0, 0}, {1, 1, 0}, {1, 1, 1}, {0, 0, 1}}, 0},
+                               {{{1, 0, 0}, {0, 1, 0}, {0, 1, 1}, {1, 0, 1}}, 1}};
+  Plc plc = build_plc(box_brep(), cuts);
+  EXPECT_TRUE(validate_plc(plc).empty());
+  EXPECT_EQ(plc.intersection_points, 2);
+  EXPECT_EQ(plc.points.size(), 10u);
+  EXPECT_NE(find_point(plc, {.5, .5, 0}), kNone);
+  EXPECT_NE(find_point(plc, {.5, .5, 1}), kNone);
+  // Bottom and top are cut into 4 triangles by the two diagonals; each cut into 2 halves,
+  // each a rectangle = 2 triangles.
+  EXPECT_EQ(count_marker(plc, 4), 4);
+  EXPECT_EQ(count_marker(plc, 5), 4);
+  EXPECT_EQ(count_marker(plc, cut_label(0)), 4);
+  EXPECT_EQ(count_marker(plc, cut_label(1)), 4);
+  EXPECT_NEAR(area_per_marker(plc)[cut_label(0)], std::sqrt(2.0), 1e-12);
+  // The crossing segment is an edge of triangles of both cuts.
+  Index lo = find_point(plc, {.5, .5, 0}), hi = find_point(plc, {.5, .5, 1});
+  std::set<int> markers_on_segment;
+  for (size_t t = 0; t < plc.triangles.size(); ++t) {
+    const auto& v = plc.triangles[t];
+    int hits = (v[0] == lo || v[1] == lo || v[2] == lo) + (v[0] == hi || v[1] == hi || v[2] == hi);
+    if (hits == 2) markers_on_segment.insert(plc.markers[t]);
+  }
+  EXPECT_EQ(markers_on_segment, (std::set<int>{cut_label(0), cut_label(1)}));
+}
+
+TEST(Plc, InteriorCrossingOfTwoCutsIsAnExactNewPoint) {
+  // Two perpendicular squares x = 1/3 and z = 1/3: their crossing segment x = z = 1/3
+  // ends on the walls y = 0 and y = 1; 1/3 is not a double, the point is computed once.
+  double t = 1.0 / 3.0;
+  std::vector<CutPolygon> cuts{{{{t, 0, 0}, {t, 1, 0}, {t, 1, 1}, {t, 0, 1}}, 0},
+                               {{{0, 0, t}, {1, 0, t}, {1, 1, t}, {0, 1, t}}, 1}};
+  Plc plc = build_plc(box_brep(), cuts);
+  EXPECT_TRUE(validate_plc(plc).empty());
+  EXPECT_EQ(plc.intersection_points, 2);
+  // Wall y = 0 (surface 2) is split into 4 rectangles by the two cut borders: 8 triangles.
+  EXPECT_EQ(count_marker(plc, 2), 8);
+  EXPECT_NEAR(area_per_marker(plc)[2], 1.0, 1e-12);
+  EXPECT_NEAR(area_per_marker(plc)[cut_label(0)], 1.0, 1e-12);
+}
+
+TEST(Plc, CutCornersNearTheModelAreSnapped) {
+  double e = 1e-13;
+  Plc plc = build_plc(box_brep(), {{{{e, 0, .5}, {1, -e, .5}, {1, 1, .5 + e}, {0, 1, .5}}, 3}});
+  EXPECT_TRUE(validate_plc(plc).empty());
+  EXPECT_EQ(plc.points.size(), 12u);
+  EXPECT_EQ(count_marker(plc, cut_label(3)), 2);
+}
+
+TEST(Plc, BadCutsAreRejectedWithAMessage) {
+  BRep cube = box_brep();
+  auto message = [&](std::vector<CutPolygon> cuts) {
+    try {
+      build_plc(cube, cuts);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message({{{{0, 0, .5}, {1, 0, .5}}, 0}}).find("cut 0"), std::string::npos);
+  // A bow tie.
+  EXPECT_NE(message({{{{0, 0, .5}, {1, 1, .5}, {1, 0, .5}, {0, 1, .5}}, 1}}).find("self-intersecting"),
+            std::string::npos);
+  // Two overlapping coplanar cuts.
+  std::string m = message({{{{0, 0, .5}, {1, 0, .5}, {1, 1, .5}, {0, 1, .5}}, 0},
+                           {{{.2, .2, .5}, {.8, .2, .5}, {.8, .8, .5}}, 1}});
+  EXPECT_NE(m.find("invalid"), std::string::npos) << m;
+  // A cut poking out of the solid crosses the model's boundary without being split there
+  // (it is not inside the solid): rejected too.
+  EXPECT_NE(message({{{{.5, .5, .5}, {2, .5, .5}, {2, .6, .5}}, 2}}), "");
+}
+
+TEST(Plc, OpenModelIsRejected) {
+  BRep open = box_brep();
+  open.polygons.pop_back();
+  open.polygon_surface.pop_back();
+  try {
+    build_plc(open, {});
+    FAIL() << "an open model was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("closed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("test-model"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Plc, ValidatorFindsCrossingAndRepeatedTriangles) {
+  Plc plc;
+  plc.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {.2, .2, -1}, {.2, .2, 1}, {.3, .1, 1}};
+  plc.triangles = {{0, 1, 2}, {3, 4, 5}};
+  plc.markers = {cut_label(0), cut_label(1)};
+  auto p = validate_plc(plc);
+  bool crossing = false;
+  for (auto& s : p) crossing |= s.find("cross") != std::string::npos;
+  EXPECT_TRUE(crossing);
+  plc.triangles = {{0, 1, 2}, {2, 1, 0}};
+  p = validate_plc(plc);
+  bool repeated = false;
+  for (auto& s : p) repeated |= s.find("same") != std::string::npos;
+  EXPECT_TRUE(repeated);
+}

@@ -1,0 +1,539 @@
+// The PLC builder (see plc.hpp). The one translation unit of src/generate that uses CGAL.
+//
+// Route: (1) facets = model polygons + cut polygons, each with its exact plane; (2) for each
+// pair of non-parallel facets, the exact intersection of the two closed polygons (segments
+// and isolated points on the line of the two planes); (3) all segments (facet borders and
+// intersections) split at every point where they meet; (4) each facet triangulated in its
+// plane (constrained Delaunay) with every sub-segment and point lying in it as constraints;
+// (5) the triangles converted to doubles and checked (validate_plc).
+#include "generate/plc.hpp"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_face_base_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "model/brep.hpp"
+
+namespace funsheet::generate {
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+using P3 = K::Point_3;
+using P2 = K::Point_2;
+using FT = K::FT;
+
+// ---- exact points, one id per distinct point -------------------------------------------
+
+struct Points {
+  std::vector<P3> p;
+  std::vector<Vec3> approx;
+  std::map<P3, Index> id;  // K::Point_3's operator< is lexicographic and exact
+  Index add(const P3& q) {
+    auto [it, inserted] = id.emplace(q, static_cast<Index>(p.size()));
+    if (inserted) {
+      p.push_back(q);
+      approx.push_back({CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())});
+    }
+    return it->second;
+  }
+};
+
+P3 exact(const Vec3& v) { return P3(v.x, v.y, v.z); }
+
+// ---- planar facets ---------------------------------------------------------------------
+
+struct Facet {
+  std::vector<Index> loop;  // corners, in order
+  int marker = 0;
+  K::Plane_3 plane;
+  int drop = 2;         // coordinate dropped to project onto 2D
+  bool ccw = true;      // orientation of the projected loop
+  std::string name;     // for messages
+  std::vector<P2> poly; // projected loop
+  CGAL::Bbox_3 box;
+};
+
+P2 project(const P3& p, int drop) {
+  switch (drop) {
+    case 0: return P2(p.y(), p.z());
+    case 1: return P2(p.z(), p.x());
+    default: return P2(p.x(), p.y());
+  }
+}
+
+int dominant_axis(const K::Vector_3& n) {
+  FT ax = CGAL::abs(n.x()), ay = CGAL::abs(n.y()), az = CGAL::abs(n.z());
+  if (ax >= ay && ax >= az) return 0;
+  if (ay >= az) return 1;
+  return 2;
+}
+
+/// Closed-polygon membership in the facet's plane (p assumed on the plane).
+bool in_closed(const Facet& f, const P3& p) {
+  return CGAL::bounded_side_2(f.poly.begin(), f.poly.end(), project(p, f.drop), K()) !=
+         CGAL::ON_UNBOUNDED_SIDE;
+}
+bool in_open_2d(const Facet& f, const P2& p) {
+  return CGAL::bounded_side_2(f.poly.begin(), f.poly.end(), p, K()) == CGAL::ON_BOUNDED_SIDE;
+}
+
+// Constrained Delaunay triangulation of a facet's plane, vertices carrying PLC point ids.
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<Index, K>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_tag>;
+
+std::vector<Index> dedup_loop(std::vector<Index> loop) {
+  std::vector<Index> out;
+  for (Index v : loop)
+    if (out.empty() || out.back() != v) out.push_back(v);
+  while (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  return out;
+}
+
+/// Makes facets from one input polygon: itself when exactly planar, else the triangles of
+/// its constrained triangulation in its best-fit projection (each one exactly planar).
+void add_polygon(std::vector<Facet>& facets, const Points& pts, std::vector<Index> loop,
+                 int marker, const std::string& name) {
+  loop = dedup_loop(std::move(loop));
+  {
+    std::set<Index> distinct(loop.begin(), loop.end());
+    if (distinct.size() != loop.size() || loop.size() < 3)
+      throw Error(name + ": fewer than 3 distinct corners or a repeated corner");
+  }
+  // Best-fit normal (Newell) picks the projection; exact planarity decides the route.
+  Vec3 nw{0, 0, 0};
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Vec3& a = pts.approx[loop[i]];
+    const Vec3& b = pts.approx[loop[(i + 1) % loop.size()]];
+    nw += Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+  }
+  int drop = dominant_axis(K::Vector_3(nw.x, nw.y, nw.z));
+  std::vector<P2> poly;
+  for (Index v : loop) poly.push_back(project(pts.p[v], drop));
+  if (!CGAL::is_simple_2(poly.begin(), poly.end(), K()))
+    throw Error(name + ": polygon is self-intersecting (or degenerate) in its plane");
+  if (CGAL::polygon_area_2(poly.begin(), poly.end(), K()) == 0)
+    throw Error(name + ": polygon has zero area");
+  // Exact plane through the corners, if there is one.
+  size_t k = 2;
+  while (k < loop.size() && CGAL::collinear(pts.p[loop[0]], pts.p[loop[1]], pts.p[loop[k]])) ++k;
+  bool planar = k < loop.size();
+  K::Plane_3 plane;
+  if (planar) {
+    plane = K::Plane_3(pts.p[loop[0]], pts.p[loop[1]], pts.p[loop[k]]);
+    for (Index v : loop)
+      if (!plane.has_on(pts.p[v])) { planar = false; break; }
+  }
+  auto make = [&](std::vector<Index> l, const K::Plane_3& pl, const std::string& nm) {
+    Facet f;
+    f.loop = std::move(l);
+    f.marker = marker;
+    f.plane = pl;
+    f.drop = dominant_axis(pl.orthogonal_vector());
+    for (Index v : f.loop) f.poly.push_back(project(pts.p[v], f.drop));
+    f.ccw = CGAL::orientation_2(f.poly.begin(), f.poly.end(), K()) == CGAL::COUNTERCLOCKWISE;
+    f.name = nm;
+    f.box = pts.p[f.loop[0]].bbox();
+    for (Index v : f.loop) f.box += pts.p[v].bbox();
+    facets.push_back(std::move(f));
+  };
+  if (planar) {
+    make(loop, plane, name);
+    return;
+  }
+  // Not exactly planar (rounded coordinates): split into planar triangles.
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> vh;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    vh.push_back(cdt.insert(poly[i]));
+    vh.back()->info() = loop[i];
+  }
+  for (size_t i = 0; i < loop.size(); ++i) cdt.insert_constraint(vh[i], vh[(i + 1) % loop.size()]);
+  bool ccw = CGAL::orientation_2(poly.begin(), poly.end(), K()) == CGAL::COUNTERCLOCKWISE;
+  int t = 0;
+  for (auto fit = cdt.finite_faces_begin(); fit != cdt.finite_faces_end(); ++fit) {
+    P2 c = CGAL::centroid(fit->vertex(0)->point(), fit->vertex(1)->point(), fit->vertex(2)->point());
+    if (CGAL::bounded_side_2(poly.begin(), poly.end(), c, K()) != CGAL::ON_BOUNDED_SIDE) continue;
+    std::vector<Index> tri{fit->vertex(0)->info(), fit->vertex(1)->info(), fit->vertex(2)->info()};
+    if (!ccw) std::swap(tri[1], tri[2]);
+    K::Plane_3 tp(pts.p[tri[0]], pts.p[tri[1]], pts.p[tri[2]]);
+    make(tri, tp, name + " (triangle " + std::to_string(t++) + " of a non-planar polygon)");
+  }
+}
+
+// ---- snapping cut corners onto the model ----------------------------------------------
+
+double dist(const Vec3& a, const Vec3& b) { return norm(a - b); }
+
+/// Snaps p onto an existing point, a model edge or a model facet within tol (exactly).
+P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, double tol) {
+  for (size_t i = 0; i < pts.approx.size(); ++i)
+    if (dist(pts.approx[i], p) <= tol) return pts.p[i];
+  P3 q = exact(p);
+  for (const Facet& f : model)
+    for (size_t i = 0; i < f.loop.size(); ++i) {
+      const Vec3& a = pts.approx[f.loop[i]];
+      const Vec3& b = pts.approx[f.loop[(i + 1) % f.loop.size()]];
+      Vec3 d = b - a;
+      double L2 = dot(d, d);
+      if (L2 == 0) continue;
+      double t = dot(p - a, d) / L2;
+      if (t <= 0 || t >= 1) continue;
+      if (dist(a + d * t, p) <= tol)
+        return K::Line_3(pts.p[f.loop[i]], pts.p[f.loop[(i + 1) % f.loop.size()]]).projection(q);
+    }
+  for (const Facet& f : model) {
+    K::Vector_3 n = f.plane.orthogonal_vector();
+    Vec3 na{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
+    double nn = norm(na);
+    if (nn == 0) continue;
+    double d = std::abs(dot(p - pts.approx[f.loop[0]], na)) / nn;
+    if (d > tol || d == 0) continue;
+    P3 onp = f.plane.projection(q);
+    if (in_closed(f, onp)) return onp;
+  }
+  return q;
+}
+
+// ---- pairwise facet intersections -------------------------------------------------------
+
+using Seg = std::pair<Index, Index>;
+Seg seg(Index a, Index b) { return a < b ? Seg{a, b} : Seg{b, a}; }
+
+bool boxes_meet(const CGAL::Bbox_3& a, const CGAL::Bbox_3& b) {
+  return a.xmin() <= b.xmax() && b.xmin() <= a.xmax() && a.ymin() <= b.ymax() &&
+         b.ymin() <= a.ymax() && a.zmin() <= b.zmax() && b.zmin() <= a.zmax();
+}
+
+/// Exact intersection of two closed planar polygons on non-parallel planes: segments and
+/// isolated points along the planes' common line.
+void intersect_facets(const Facet& A, const Facet& B, Points& pts, std::set<Seg>& segments,
+                      std::vector<Index>& points) {
+  if (!boxes_meet(A.box, B.box)) return;
+  auto L = CGAL::intersection(A.plane, B.plane);
+  if (!L) return;
+  const K::Line_3* line = boost::get<K::Line_3>(&*L);
+  if (!line) return;  // coplanar: overlaps are caught by validate_plc
+  std::vector<P3> cand;
+  auto crossings = [&](const Facet& F, const K::Plane_3& other) {
+    for (size_t i = 0; i < F.loop.size(); ++i) {
+      const P3& a = pts.p[F.loop[i]];
+      const P3& b = pts.p[F.loop[(i + 1) % F.loop.size()]];
+      CGAL::Oriented_side sa = other.oriented_side(a), sb = other.oriented_side(b);
+      if (sa == CGAL::ON_ORIENTED_BOUNDARY) cand.push_back(a);
+      if (sa != CGAL::ON_ORIENTED_BOUNDARY && sb != CGAL::ON_ORIENTED_BOUNDARY && sa != sb) {
+        auto x = CGAL::intersection(K::Segment_3(a, b), other);
+        if (x)
+          if (const P3* p = boost::get<P3>(&*x)) cand.push_back(*p);
+      }
+    }
+  };
+  crossings(A, B.plane);
+  crossings(B, A.plane);
+  if (cand.empty()) return;
+  K::Vector_3 d = line->to_vector();
+  P3 o = line->point();
+  std::vector<std::pair<FT, P3>> along;
+  for (const P3& p : cand) along.emplace_back((p - o) * d, p);
+  std::sort(along.begin(), along.end(), [](auto& x, auto& y) { return x.first < y.first; });
+  along.erase(std::unique(along.begin(), along.end(),
+                          [](auto& x, auto& y) { return x.first == y.first; }),
+              along.end());
+  std::vector<char> in_both(along.size());
+  for (size_t i = 0; i < along.size(); ++i)
+    in_both[i] = in_closed(A, along[i].second) && in_closed(B, along[i].second);
+  for (size_t i = 0; i < along.size(); ++i) {
+    if (!in_both[i]) continue;
+    Index pi = pts.add(along[i].second);
+    points.push_back(pi);
+    if (i + 1 < along.size() && in_both[i + 1]) {
+      P3 m = CGAL::midpoint(along[i].second, along[i + 1].second);
+      if (in_closed(A, m) && in_closed(B, m)) segments.insert(seg(pi, pts.add(along[i + 1].second)));
+    }
+  }
+}
+
+// ---- splitting all segments where they meet ---------------------------------------------
+
+std::vector<Seg> split_segments(const std::set<Seg>& input, Points& pts) {
+  std::vector<Seg> segs(input.begin(), input.end());
+  std::vector<std::vector<Index>> splits(segs.size());
+  std::vector<CGAL::Bbox_3> box(segs.size());
+  for (size_t i = 0; i < segs.size(); ++i)
+    box[i] = pts.p[segs[i].first].bbox() + pts.p[segs[i].second].bbox();
+  for (size_t i = 0; i < segs.size(); ++i)
+    for (size_t j = i + 1; j < segs.size(); ++j) {
+      auto [a, b] = segs[i];
+      auto [c, d] = segs[j];
+      if (a == c || a == d || b == c || b == d) continue;  // meet at the shared end (or overlap: below)
+      if (!boxes_meet(box[i], box[j])) continue;
+      K::Segment_3 s(pts.p[a], pts.p[b]), t(pts.p[c], pts.p[d]);
+      if (!CGAL::do_intersect(s, t)) continue;
+      auto x = CGAL::intersection(s, t);
+      if (!x) continue;
+      if (const P3* p = boost::get<P3>(&*x)) {
+        Index q = pts.add(*p);
+        splits[i].push_back(q);
+        splits[j].push_back(q);
+      }  // collinear overlaps: their ends are points, split below
+    }
+  for (size_t i = 0; i < segs.size(); ++i) {
+    K::Segment_3 s(pts.p[segs[i].first], pts.p[segs[i].second]);
+    for (size_t q = 0; q < pts.p.size(); ++q) {
+      Index qi = static_cast<Index>(q);
+      if (qi == segs[i].first || qi == segs[i].second) continue;
+      if (!boxes_meet(box[i], pts.p[q].bbox())) continue;
+      if (s.has_on(pts.p[q])) splits[i].push_back(qi);
+    }
+  }
+  std::set<Seg> out;
+  for (size_t i = 0; i < segs.size(); ++i) {
+    const P3& o = pts.p[segs[i].first];
+    K::Vector_3 d = pts.p[segs[i].second] - o;
+    std::vector<Index> on = splits[i];
+    on.push_back(segs[i].first);
+    on.push_back(segs[i].second);
+    std::sort(on.begin(), on.end());
+    on.erase(std::unique(on.begin(), on.end()), on.end());
+    std::sort(on.begin(), on.end(), [&](Index x, Index y) { return (pts.p[x] - o) * d < (pts.p[y] - o) * d; });
+    for (size_t k = 0; k + 1 < on.size(); ++k) out.insert(seg(on[k], on[k + 1]));
+  }
+  return {out.begin(), out.end()};
+}
+
+}  // namespace
+
+// ---- the builder -----------------------------------------------------------------------
+
+Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double snap_tolerance) {
+  const std::string src = model.source.empty() ? std::string("model") : model.source;
+  if (model.points.empty() || model.polygons.empty()) throw Error(src + ": empty model");
+  Vec3 lo = model.points[0], hi = model.points[0];
+  for (const Vec3& p : model.points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  double tol = snap_tolerance > 0 ? snap_tolerance : 1e-9 * norm(hi - lo);
+
+  Points pts;
+  std::vector<Index> model_ids;
+  for (const Vec3& p : model.points) model_ids.push_back(pts.add(exact(p)));
+  const size_t num_model_points = pts.p.size();
+  std::vector<Facet> facets;
+  for (size_t i = 0; i < model.polygons.size(); ++i) {
+    std::vector<Index> loop;
+    for (Index v : model.polygons[i]) {
+      if (v < 0 || v >= static_cast<Index>(model.points.size()))
+        throw Error(src + ": polygon " + std::to_string(i) + " refers to a missing point");
+      loop.push_back(model_ids[v]);
+    }
+    int marker = i < model.polygon_surface.size() ? model.polygon_surface[i] : 0;
+    if (marker < 0 || marker >= kCutLabelBase)
+      throw Error(src + ": polygon " + std::to_string(i) + " has no valid surface id");
+    add_polygon(facets, pts, loop, marker, src + ": polygon " + std::to_string(i));
+  }
+  const size_t num_model_facets = facets.size();
+  std::vector<Facet> model_facets(facets.begin(), facets.end());
+  std::set<Index> input_points(model_ids.begin(), model_ids.end());
+  for (const CutPolygon& c : cuts) {
+    if (c.id < 0) throw Error(src + ": cut with negative id " + std::to_string(c.id));
+    std::vector<Index> loop;
+    for (const Vec3& p : c.points) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw Error(src + ": cut " + std::to_string(c.id) + " has a non-finite corner");
+      Index id = pts.add(snap(p, pts, model_facets, tol));
+      loop.push_back(id);
+      input_points.insert(id);
+    }
+    add_polygon(facets, pts, loop, cut_label(c.id), src + ": cut " + std::to_string(c.id));
+  }
+  (void)num_model_facets;
+  (void)num_model_points;
+
+  // (2) facet borders and pairwise intersections.
+  std::set<Seg> segments;
+  std::vector<Index> loose;
+  for (const Facet& f : facets)
+    for (size_t i = 0; i < f.loop.size(); ++i)
+      segments.insert(seg(f.loop[i], f.loop[(i + 1) % f.loop.size()]));
+  for (size_t i = 0; i < facets.size(); ++i)
+    for (size_t j = i + 1; j < facets.size(); ++j) {
+      if (!is_cut_label(facets[i].marker) && !is_cut_label(facets[j].marker)) continue;  // model: closed already
+      intersect_facets(facets[i], facets[j], pts, segments, loose);
+    }
+  // (3) split everything where it meets.
+  std::vector<Seg> subs = split_segments(segments, pts);
+
+  // (4) triangulate each facet with everything lying in it.
+  Plc plc;
+  std::vector<Index> used(pts.p.size(), kNone);
+  auto out_id = [&](Index v) {
+    if (used[v] == kNone) {
+      used[v] = static_cast<Index>(plc.points.size());
+      plc.points.push_back(pts.approx[v]);
+      if (!input_points.count(v)) ++plc.intersection_points;
+    }
+    return used[v];
+  };
+  for (const Facet& f : facets) {
+    std::vector<char> inside(pts.p.size(), 0);
+    Cdt cdt;
+    std::map<Index, Cdt::Vertex_handle> vh;
+    for (size_t q = 0; q < pts.p.size(); ++q) {
+      if (!boxes_meet(f.box, pts.p[q].bbox())) continue;
+      if (!f.plane.has_on(pts.p[q]) || !in_closed(f, pts.p[q])) continue;
+      inside[q] = 1;
+      auto h = cdt.insert(project(pts.p[q], f.drop));
+      h->info() = static_cast<Index>(q);
+      vh[static_cast<Index>(q)] = h;
+    }
+    try {
+      for (const Seg& s : subs) {
+        if (!inside[s.first] || !inside[s.second]) continue;
+        if (!in_closed(f, CGAL::midpoint(pts.p[s.first], pts.p[s.second]))) continue;
+        cdt.insert_constraint(vh[s.first], vh[s.second]);
+      }
+    } catch (const std::exception&) {
+      throw Error(f.name + ": internal error: crossing constraints left after splitting");
+    }
+    for (auto fit = cdt.finite_faces_begin(); fit != cdt.finite_faces_end(); ++fit) {
+      const P2 &a = fit->vertex(0)->point(), &b = fit->vertex(1)->point(), &c = fit->vertex(2)->point();
+      if (!in_open_2d(f, CGAL::centroid(a, b, c))) continue;
+      std::array<Index, 3> t{fit->vertex(0)->info(), fit->vertex(1)->info(), fit->vertex(2)->info()};
+      if (!f.ccw) std::swap(t[1], t[2]);
+      plc.triangles.push_back({out_id(t[0]), out_id(t[1]), out_id(t[2])});
+      plc.markers.push_back(f.marker);
+    }
+  }
+  // (5) TetGen must never see a bad PLC.
+  std::vector<std::string> problems = validate_plc(plc, 1);
+  if (!problems.empty()) throw Error(src + ": the PLC for TetGen is invalid: " + problems.front());
+  return plc;
+}
+
+// ---- validation on the double coordinates (exact predicates) ----------------------------
+
+std::vector<std::string> validate_plc(const Plc& plc, size_t max_problems) {
+  using E = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<std::string> out;
+  auto report = [&](const std::string& s) {
+    if (out.size() < max_problems) out.push_back(s);
+  };
+  const Index n = static_cast<Index>(plc.points.size());
+  std::vector<E::Point_3> p;
+  for (const Vec3& v : plc.points) p.emplace_back(v.x, v.y, v.z);
+  if (plc.markers.size() != plc.triangles.size()) report("markers and triangles differ in number");
+  {
+    std::map<std::array<double, 3>, Index> seen;
+    for (Index i = 0; i < n; ++i) {
+      auto [it, ok] = seen.emplace(std::array<double, 3>{plc.points[i].x, plc.points[i].y, plc.points[i].z}, i);
+      if (!ok) report("points " + std::to_string(it->second) + " and " + std::to_string(i) + " coincide");
+    }
+  }
+  const size_t T = plc.triangles.size();
+  std::vector<E::Triangle_3> tri;
+  std::vector<CGAL::Bbox_3> box;
+  std::map<std::array<Index, 3>, size_t> sorted_tris;
+  for (size_t t = 0; t < T; ++t) {
+    auto v = plc.triangles[t];
+    for (Index x : v)
+      if (x < 0 || x >= n) {
+        report("triangle " + std::to_string(t) + " refers to a missing point");
+        return out;
+      }
+    tri.emplace_back(p[v[0]], p[v[1]], p[v[2]]);
+    box.push_back(tri.back().bbox());
+    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2] || CGAL::collinear(p[v[0]], p[v[1]], p[v[2]]))
+      report("triangle " + std::to_string(t) + " is degenerate");
+    std::array<Index, 3> s = v;
+    std::sort(s.begin(), s.end());
+    auto [it, ok] = sorted_tris.emplace(s, t);
+    if (!ok) report("triangles " + std::to_string(it->second) + " and " + std::to_string(t) + " are the same");
+  }
+  if (!out.empty()) return out;
+  // The model's boundary: closed, each edge in two model triangles, in opposite directions.
+  std::map<std::pair<Index, Index>, int> directed;
+  for (size_t t = 0; t < T; ++t) {
+    if (is_cut_label(plc.markers[t])) continue;
+    for (int k = 0; k < 3; ++k) ++directed[{plc.triangles[t][k], plc.triangles[t][(k + 1) % 3]}];
+  }
+  if (directed.empty()) report("no model triangles");
+  for (auto& [e, count] : directed) {
+    auto it = directed.find({e.second, e.first});
+    int back = it == directed.end() ? 0 : it->second;
+    if (count != 1 || back != 1) {
+      std::ostringstream s;
+      s << "model boundary not a closed oriented 2-manifold at edge (" << e.first << "," << e.second
+        << "): " << count << " triangle(s) one way, " << back << " the other";
+      report(s.str());
+      break;
+    }
+  }
+  // Cuts lie inside the solid: the winding number of the model's boundary around each cut
+  // triangle's centroid (a sum of solid angles, Van Oosterom-Strackee) is 1, not 0.
+  if (out.empty())
+    for (size_t t = 0; t < T; ++t) {
+      if (!is_cut_label(plc.markers[t])) continue;
+      const auto& v = plc.triangles[t];
+      Vec3 c = (plc.points[v[0]] + plc.points[v[1]] + plc.points[v[2]]) / 3.0;
+      double omega = 0;
+      for (size_t m = 0; m < T; ++m) {
+        if (is_cut_label(plc.markers[m])) continue;
+        Vec3 a = plc.points[plc.triangles[m][0]] - c, b = plc.points[plc.triangles[m][1]] - c,
+             d = plc.points[plc.triangles[m][2]] - c;
+        double la = norm(a), lb = norm(b), ld = norm(d);
+        omega += 2 * std::atan2(dot(a, cross(b, d)),
+                                la * lb * ld + dot(a, b) * ld + dot(a, d) * lb + dot(b, d) * la);
+      }
+      if (std::abs(omega) < 2 * M_PI) {
+        report("cut triangle " + std::to_string(t) + " (marker " + std::to_string(plc.markers[t]) +
+               ") lies outside the model");
+        break;
+      }
+    }
+  // Triangles meet only in shared vertices or shared edges.
+  for (size_t a = 0; a < T && out.size() < max_problems; ++a)
+    for (size_t b = a + 1; b < T; ++b) {
+      if (!CGAL::do_overlap(box[a], box[b])) continue;
+      const auto &A = plc.triangles[a], &B = plc.triangles[b];
+      std::vector<int> sa, sb;  // local indices of shared vertices
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          if (A[i] == B[j]) { sa.push_back(i); sb.push_back(j); }
+      bool bad = false;
+      if (sa.empty()) {
+        bad = CGAL::do_intersect(tri[a], tri[b]);
+      } else if (sa.size() == 1) {
+        E::Segment_3 oa(p[A[(sa[0] + 1) % 3]], p[A[(sa[0] + 2) % 3]]);
+        E::Segment_3 ob(p[B[(sb[0] + 1) % 3]], p[B[(sb[0] + 2) % 3]]);
+        bad = CGAL::do_intersect(tri[a], ob) || CGAL::do_intersect(tri[b], oa);
+      } else if (sa.size() == 2) {
+        Index u = A[sa[0]], v = A[sa[1]];
+        Index ra = A[3 - sa[0] - sa[1]], rb = B[3 - sb[0] - sb[1]];
+        if (CGAL::coplanar(p[u], p[v], p[ra], p[rb]))
+          bad = CGAL::coplanar_orientation(p[u], p[v], p[ra], p[rb]) != CGAL::NEGATIVE;
+      }
+      if (bad) {
+        std::ostringstream s;
+        s << "triangles " << a << " (marker " << plc.markers[a] << ") and " << b << " (marker "
+          << plc.markers[b] << ") cross or overlap";
+        report(s.str());
+        if (out.size() >= max_problems) break;
+      }
+    }
+  return out;
+}
+
+}  // namespace funsheet::generate
