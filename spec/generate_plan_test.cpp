@@ -1,0 +1,72 @@
+// Steps 2-5 of the generator on hand-made plans (paper Sect. 3, Fig. 10 and Fig. 15-16):
+// the fun sheets are given, as the classification would give them.
+#include <gtest/gtest.h>
+
+#include "generate/generate.hpp"
+#include "model/read_model.hpp"
+#include "unit/plc_fixtures.hpp"
+
+using namespace funsheet;
+using namespace funsheet::generate;
+
+namespace {
+
+FunSheetSpec level1(std::vector<int> surfaces, std::string name) {
+  FunSheetSpec s;
+  s.level = 1;
+  s.surfaces = std::move(surfaces);
+  s.name = std::move(name);
+  return s;
+}
+
+FunSheetSpec level3(int cut, int side, std::string name) {
+  FunSheetSpec s;
+  s.level = 3;
+  s.cuts = {{cut, side}};
+  s.name = std::move(name);
+  return s;
+}
+
+}  // namespace
+
+TEST(GeneratePlan, CubeGivesEightBlocks) {
+  // Fig. 10: a convex 3-valent model, one level 1 fun sheet per surface; each corner is
+  // captured by one hex, the intersection of three level 1 sheets: 2 x 2 x 2 = 8 blocks.
+  BRep cube = funsheet::testing::box_brep();
+  Plan plan;
+  for (int s = 0; s < 6; ++s) plan.sheets.push_back(level1({s}, "surface " + std::to_string(s)));
+  GenerateOptions opt;
+  opt.refine = 2;
+  GenerateResult r = generate_from_plan(cube, plan, opt);
+  EXPECT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_TRUE(r.is_fundamental);
+  EXPECT_EQ(r.fun_levels[0], 6);
+  EXPECT_EQ(r.blocks.num_hexes(), 8);
+  EXPECT_TRUE(r.blocks_fundamental);
+  EXPECT_TRUE(r.kept.empty());
+}
+
+TEST(GeneratePlan, HouseGivesTwentyFourBlocks) {
+  // Fig. 15-16: level 1 sheets roof (surfaces 0-3, joined by the Type 2 curves [a,b..e]),
+  // bottom (4) and walls (5-8, joined by [b,f], [c,g], [d,h], [e,i]); the two closed Type 2
+  // cycles f-b-a-d-h and g-c-a-e-i bound the diagonal cuts, each pillowed from both sides
+  // (4 level 3 sheets). Each quarter of the house is then a triangular prism of 3 x 2 hexes.
+  std::string path = std::string(FUNSHEET_SOURCE_DIR) + "/corpus/house.off";
+  BRep house = read_model(path);
+  ASSERT_EQ(house.surfaces.size(), 9u);
+  Plan plan;
+  plan.cuts = {{{{0, 0, 0}, {0, 0, 1}, {1, 1, 2}, {2, 2, 1}, {2, 2, 0}}, 0},
+               {{{2, 0, 0}, {2, 0, 1}, {1, 1, 2}, {0, 2, 1}, {0, 2, 0}}, 1}};
+  plan.sheets = {level1({0, 1, 2, 3}, "roof"), level1({4}, "bottom"), level1({5, 6, 7, 8}, "walls"),
+                 level3(0, 1, "cut 0 +"),      level3(0, -1, "cut 0 -"),  level3(1, 1, "cut 1 +"),
+                 level3(1, -1, "cut 1 -")};
+  GenerateOptions opt;
+  opt.refine = 2;
+  GenerateResult r = generate_from_plan(house, plan, opt);
+  EXPECT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_TRUE(r.is_fundamental);
+  for (auto& v : r.violations) ADD_FAILURE() << v;
+  EXPECT_EQ(r.blocks.num_hexes(), 24);
+  EXPECT_TRUE(r.blocks_fundamental);
+  for (auto& k : r.kept) ADD_FAILURE() << "kept sheet " << k.sheet << ": " << k.reason;
+}

@@ -1,0 +1,570 @@
+// The generator, paper Sect. 3 steps 2-6 for a given plan (see generate.hpp).
+#include "generate/generate.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <numeric>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "dual/sheets.hpp"
+#include "fundamental/association.hpp"
+#include "fundamental/fundamental.hpp"
+#include "mesh/reference_hex.hpp"
+#include "mesh/topology.hpp"
+#include "mesh/validity.hpp"
+#include "model/brep.hpp"
+#include "ops/extract.hpp"
+#include "ops/pillow.hpp"
+#include "ops/tetgen.hpp"
+#include "ops/thex.hpp"
+
+namespace funsheet::generate {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void say(const GenerateOptions& o, const std::string& s) {
+  if (o.progress) o.progress(s);
+}
+
+// ---- the side of each cut a hex lies on (decided once, on the THex mesh) ---------------
+
+struct CutPlane {
+  Vec3 n;
+  double d = 0;
+};
+
+CutPlane cut_plane(const CutPolygon& c) {
+  Vec3 n{0, 0, 0}, g{0, 0, 0};
+  for (size_t i = 0; i < c.points.size(); ++i) {
+    const Vec3& a = c.points[i];
+    const Vec3& b = c.points[(i + 1) % c.points.size()];
+    n += cross(a, b);
+    g += a;
+  }
+  n = normalized(n);
+  g = g / static_cast<double>(c.points.size());
+  return {n, dot(n, g)};
+}
+
+Vec3 centroid(const HexMesh& m, Index h) {
+  Vec3 c{0, 0, 0};
+  for (Index v : m.hexes[h]) c += m.nodes[v];
+  return c / 8.0;
+}
+
+// ---- stage meshes with their sheets and levels as cell data ------------------------------
+
+io::Field int_field(std::string name, std::vector<double> v) {
+  io::Field f;
+  f.name = std::move(name);
+  f.values = std::move(v);
+  f.integer = true;
+  return f;
+}
+
+StageMesh hex_stage(std::string name, const HexMesh& m, const FaceLabels& labels) {
+  StageMesh s;
+  s.name = std::move(name);
+  s.hexes = m;
+  Topology t = build_topology(m);
+  Sheets sh = primal_sheets(m, t);
+  FundamentalSummary fs = summarize_fundamental(m, labels);
+  for (int g = 0; g < 3; ++g) {
+    std::vector<double> id(m.hexes.size()), lev(m.hexes.size());
+    for (size_t h = 0; h < m.hexes.size(); ++h) {
+      id[h] = sh.hex_sheet[h][g];
+      lev[h] = fs.lowest_level[sh.hex_sheet[h][g]];
+    }
+    s.fields.cell.push_back(int_field("sheet" + std::to_string(g), std::move(id)));
+    s.fields.cell.push_back(int_field("level" + std::to_string(g), std::move(lev)));
+  }
+  std::vector<double> sj(m.hexes.size());
+  for (size_t h = 0; h < m.hexes.size(); ++h) sj[h] = scaled_jacobian(m, static_cast<Index>(h));
+  s.fields.cell.push_back({"scaled_jacobian", std::move(sj), 1, false});
+  return s;
+}
+
+// ---- step 2: TetGen on the PLC ----------------------------------------------------------
+
+TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::string& src) {
+  funsheet::Plc in;
+  in.points = plc.points;
+  for (size_t t = 0; t < plc.triangles.size(); ++t) {
+    in.facets.push_back({plc.triangles[t][0], plc.triangles[t][1], plc.triangles[t][2]});
+    in.facet_markers.push_back(plc.markers[t] + 1);  // TetGen's 0 means "no marker"
+  }
+  TetgenOptions o;
+  o.switches = switches;
+  TetMesh tm;
+  try {
+    tm = tetrahedralize_plc(in, o);
+  } catch (const Error& e) {
+    throw Error(src + ": " + e.what() + " (switches pQ" + switches + ")");
+  }
+  for (int& tag : tm.triangle_tags) {
+    if (tag <= 0) throw Error(src + ": TetGen returned a face on no PLC facet (switches pQ" + switches + ")");
+    tag -= 1;
+  }
+  return tm;
+}
+
+// ---- step 4: one pillow ------------------------------------------------------------------
+
+struct Pillowed {
+  Index hex = kNone;  // a hex of the inserted sheet
+  int group = 0;      // its edge group in that sheet
+};
+
+Pillowed pillow_fun_sheet(HexMesh& m, FaceLabels& labels, std::vector<std::vector<signed char>>& side,
+                          const std::map<int, int>& cut_index, const FunSheetSpec& spec,
+                          const std::string& src) {
+  Topology t = build_topology(m);
+  std::vector<HexFace> F = surface_quads(m, t, labels, spec.surfaces);
+  if (!spec.surfaces.empty() && F.empty())
+    throw Error(src + ": fun sheet " + spec.name + ": its surfaces have no boundary quad");
+  for (const FunSheetSpec::CutSide& cs : spec.cuts) {
+    auto it = cut_index.find(cs.cut);
+    if (it == cut_index.end()) throw Error(src + ": fun sheet " + spec.name + " refers to unknown cut " + std::to_string(cs.cut));
+    const int ci = it->second;
+    int wanted[1] = {cut_label(cs.cut)};
+    std::vector<Index> faces = labelled_faces(m, t, labels, wanted);
+    if (faces.empty()) throw Error(src + ": fun sheet " + spec.name + ": cut " + std::to_string(cs.cut) + " has no quad in the mesh");
+    for (Index f : faces) {
+      const auto& fh = t.face_hexes[f];
+      if (fh[1].hex == kNone)
+        throw Error(src + ": fun sheet " + spec.name + ": cut " + std::to_string(cs.cut) + " has a quad on the boundary");
+      int s0 = side[fh[0].hex][ci], s1 = side[fh[1].hex][ci];
+      if (s0 == s1)
+        throw Error(src + ": fun sheet " + spec.name + ": both hexes at a quad of cut " +
+                    std::to_string(cs.cut) + " lie on one side of it");
+      F.push_back(s0 == cs.side ? fh[0] : fh[1]);
+    }
+  }
+  if (F.empty()) throw Error(src + ": fun sheet " + spec.name + " has no quad to pillow along");
+  PillowResult r = pillow(m, labels, F);
+  if (!r.ok())
+    throw Error(src + ": pillowing fun sheet " + spec.name + " was refused (" + to_string(r.refusal) + "): " + r.message);
+  for (size_t k = 0; k < F.size(); ++k) side.push_back(side[F[k].hex]);
+  return {r.first_new_hex, ref::face_axis(F[0].local)};
+}
+
+// ---- step 5: extraction with fun sheets protected by their role --------------------------
+
+struct Candidate {
+  std::vector<std::pair<Index, int>> where;  // (hex, edge group) of the sheet's hexes
+};
+
+Candidate candidate_of(const Sheets& sh, Index s) {
+  Candidate c;
+  for (Index h : sh.sheet_hexes[s])
+    for (int g = 0; g < 3; ++g)
+      if (sh.hex_sheet[h][g] == s) {
+        c.where.push_back({h, g});
+        break;
+      }
+  return c;
+}
+
+/// The sheet a candidate is now, after hexes moved (hex_map); kNone if all its hexes went.
+Index current_sheet(Candidate& c, const Sheets& sh) {
+  for (auto& [h, g] : c.where)
+    if (h != kNone) return sh.hex_sheet[h][g];
+  return kNone;
+}
+
+struct Extraction {
+  HexMesh mesh;
+  FaceLabels labels;
+  int extracted = 0;
+  int attempts = 0;
+  std::vector<std::string> log;
+  int secondary_left = 0;
+};
+
+bool role_kept(const FundamentalSummary& s, const std::array<int, 3>& required) {
+  if (!s.fundamental) return false;
+  for (int l = 0; l < 3; ++l)
+    if (s.levels[l] < required[l]) return false;
+  return true;
+}
+
+/// Tries to extract sheet s of (m, labels): the result is kept only if the mesh stays
+/// fundamental with the required number of sheets per level. Returns the refusal (empty
+/// when done, then m/labels/hex_map are updated).
+std::string try_extract(HexMesh& m, FaceLabels& labels, Index s, const std::array<int, 3>& required,
+                        std::vector<Index>* hex_map) {
+  HexMesh m2 = m;
+  FaceLabels l2 = labels;
+  ExtractResult r = extract_sheet(m2, l2, s);
+  if (!r.ok()) return std::string(to_string(r.refusal)) + ": " + r.message;
+  FundamentalSummary fs = summarize_fundamental(m2, l2);
+  if (!fs.fundamental)
+    return "def14: the mesh would not be fundamental (" +
+           (fs.violations.empty() ? std::string("?") : fs.violations.front()) + ")";
+  if (!role_kept(fs, required)) {
+    std::ostringstream o;
+    o << "role: fun sheets per level would be " << fs.levels[0] << "/" << fs.levels[1] << "/"
+      << fs.levels[2] << ", need " << required[0] << "/" << required[1] << "/" << required[2];
+    return o.str();
+  }
+  m = std::move(m2);
+  labels = std::move(l2);
+  if (hex_map) *hex_map = std::move(r.hex_map);
+  return "";
+}
+
+/// One greedy run: passes over the secondary sheets (in `order`'s ranking), then, when none
+/// goes, over the fun sheets (a fun sheet may go when a parallel twin takes its role).
+Extraction extract_run(HexMesh m, FaceLabels labels, const std::array<int, 3>& required,
+                       int order, const GenerateOptions& opt) {
+  Extraction ex;
+  std::mt19937 rng(static_cast<unsigned>(order));
+  for (;;) {
+    Topology t = build_topology(m);
+    Sheets sh = primal_sheets(m, t);
+    FundamentalSummary fs = summarize_fundamental(m, labels);
+    std::vector<Index> secondary, fun;
+    for (Index s = 0; s < sh.count(); ++s) (fs.fun[s] ? fun : secondary).push_back(s);
+    ex.secondary_left = static_cast<int>(secondary.size());
+    if (secondary.empty()) break;
+    auto rank = [&](std::vector<Index>& v) {
+      if (order == 0) return;  // id order
+      if (order == 1) {        // largest first
+        std::stable_sort(v.begin(), v.end(), [&](Index a, Index b) {
+          return sh.sheet_hexes[a].size() > sh.sheet_hexes[b].size();
+        });
+        return;
+      }
+      if (order == 2) {  // smallest first
+        std::stable_sort(v.begin(), v.end(), [&](Index a, Index b) {
+          return sh.sheet_hexes[a].size() < sh.sheet_hexes[b].size();
+        });
+        return;
+      }
+      std::shuffle(v.begin(), v.end(), rng);
+    };
+    rank(secondary);
+    rank(fun);
+    bool progress = false;
+    for (const std::vector<Index>* pool : {&secondary, &fun}) {
+      std::vector<Candidate> cands;
+      for (Index s : *pool) cands.push_back(candidate_of(sh, s));
+      Sheets cur = sh;
+      for (Candidate& c : cands) {
+        Index s = current_sheet(c, cur);
+        if (s == kNone) continue;
+        Index size = static_cast<Index>(cur.sheet_hexes[s].size());
+        std::vector<Index> hex_map;
+        ++ex.attempts;
+        if (!try_extract(m, labels, s, required, &hex_map).empty()) continue;
+        ++ex.extracted;
+        progress = true;
+        ex.log.push_back("sheet of " + std::to_string(size) + " hexes" +
+                         (pool == &fun ? " (a fun sheet; a parallel sheet took its role)" : ""));
+        say(opt, "  step 5: extracted a " + std::string(pool == &fun ? "fun " : "secondary ") + "sheet of " +
+                     std::to_string(size) + " hexes (" + std::to_string(m.num_hexes()) + " hexes left)");
+        for (Candidate& o : cands)
+          for (auto& w : o.where)
+            if (w.first != kNone) w.first = hex_map[w.first];
+        Topology t2 = build_topology(m);
+        cur = primal_sheets(m, t2);
+      }
+      if (progress) break;  // back to the secondary sheets of the new mesh
+    }
+    if (!progress) break;
+  }
+  ex.mesh = std::move(m);
+  ex.labels = std::move(labels);
+  return ex;
+}
+
+}  // namespace
+
+// ---- checks ------------------------------------------------------------------------------
+
+FundamentalSummary summarize_fundamental(const HexMesh& mesh, const FaceLabels& labels) {
+  FundamentalSummary out;
+  Topology t = build_topology(mesh);
+  Sheets sh = primal_sheets(mesh, t);
+  Chords ch = primal_chords(mesh, t, sh);
+  Association a = association_from_labels(mesh, t, labels);
+  MeshOnModel g(mesh, t, sh, ch, a);
+  FundamentalReport rep = is_fundamental(g);
+  out.fundamental = rep.fundamental;
+  out.fun.assign(sh.count(), 0);
+  out.lowest_level.assign(sh.count(), 0);
+  for (Index s = 0; s < sh.count(); ++s) {
+    const SheetLevels& l = rep.levels.sheets[s];
+    if (!l.level1.empty()) ++out.levels[0];
+    if (!l.level2.empty()) ++out.levels[1];
+    if (!l.level3.empty()) ++out.levels[2];
+    out.fun[s] = l.fun();
+    out.lowest_level[s] = !l.level1.empty() ? 1 : !l.level2.empty() ? 2 : !l.level3.empty() ? 3 : 0;
+  }
+  for (const Violation& v : rep.violations) out.violations.push_back(v.definition + ", " + v.entity + ": " + v.reason);
+  return out;
+}
+
+std::string tetgen_switches(const GenerateOptions& opt) {
+  // Coarse by default: boundary and cuts preserved (Y), no quality bound. A quality or
+  // volume bound lets TetGen split the facets too (Y would make it ignore the bounds).
+  std::ostringstream s;
+  if (opt.tet_quality <= 0 && opt.max_volume <= 0) return "Y";
+  if (opt.tet_quality > 0) s << "q" << opt.tet_quality;
+  if (opt.max_volume > 0) s << "a" << opt.max_volume;
+  return s.str();
+}
+
+GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const GenerateOptions& opt) {
+  const std::string src = model.source.empty() ? std::string("model") : model.source;
+  if (opt.refine < 1) throw Error(src + ": --refine must be at least 1");
+  GenerateResult R;
+  std::map<int, int> cut_index;
+  std::vector<CutPlane> planes;
+  for (const CutPolygon& c : plan.cuts) {
+    if (!cut_index.emplace(c.id, static_cast<int>(planes.size())).second)
+      throw Error(src + ": two cuts with id " + std::to_string(c.id));
+    planes.push_back(cut_plane(c));
+  }
+
+  // Step 2: PLC and TetGen.
+  auto t0 = Clock::now();
+  R.plc = build_plc(model, plan.cuts);
+  R.tetgen_switches = tetgen_switches(opt);
+  TetMesh tm = tetrahedralize(R.plc, R.tetgen_switches, src);
+  R.tets = static_cast<Index>(tm.tets.size());
+  {
+    std::set<int> seen(tm.triangle_tags.begin(), tm.triangle_tags.end());
+    for (const CutPolygon& c : plan.cuts)
+      if (!seen.count(cut_label(c.id)))
+        throw Error(src + ": cut " + std::to_string(c.id) + " has no triangle in TetGen's mesh");
+  }
+  R.timings_s.push_back({"tetrahedralize", seconds_since(t0)});
+  say(opt, "step 2: PLC of " + std::to_string(R.plc.triangles.size()) + " triangles (" +
+               std::to_string(plan.cuts.size()) + " cuts, " + std::to_string(R.plc.intersection_points) +
+               " intersection points); TetGen -pQ" + R.tetgen_switches + ": " + std::to_string(R.tets) + " tets");
+  if (opt.keep_stages) {
+    StageMesh s;
+    s.name = "01_tets";
+    s.is_tet = true;
+    s.tets = tm;
+    R.stages.push_back(std::move(s));
+  }
+
+  // Step 3: THex with labels.
+  t0 = Clock::now();
+  ThexOptions to;
+  to.default_boundary_label = kNoLabel;
+  ThexResult th = thex(tm, to);
+  HexMesh m = std::move(th.mesh);
+  FaceLabels labels = std::move(th.labels);
+  {
+    Topology t = build_topology(m);
+    for (Index f : t.boundary_faces) {
+      const HexFace& hf = t.face_hexes[f][0];
+      if (labels[hf.hex][hf.local] == kNoLabel || is_cut_label(labels[hf.hex][hf.local]))
+        throw Error(src + ": THex boundary face " + std::to_string(f) + " has no model surface label");
+    }
+  }
+  R.thex_hexes = m.num_hexes();
+  std::vector<std::vector<signed char>> side(m.hexes.size(), std::vector<signed char>(planes.size(), 0));
+  for (Index h = 0; h < m.num_hexes(); ++h) {
+    Vec3 c = centroid(m, h);
+    for (size_t k = 0; k < planes.size(); ++k) side[h][k] = dot(planes[k].n, c) >= planes[k].d ? 1 : -1;
+  }
+  R.timings_s.push_back({"thex", seconds_since(t0)});
+  say(opt, "step 3: THex: " + std::to_string(m.num_hexes()) + " hexes");
+  if (opt.keep_stages) R.stages.push_back(hex_stage("02_thex", m, labels));
+
+  // Step 4: pillow every fun sheet, level 1, then 2, then 3; then Def. 14.
+  t0 = Clock::now();
+  std::vector<size_t> order(plan.sheets.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return plan.sheets[a].level < plan.sheets[b].level; });
+  std::vector<Pillowed> inserted;
+  int step = 0;
+  for (size_t i : order) {
+    const FunSheetSpec& spec = plan.sheets[i];
+    if (spec.level < 1 || spec.level > 3)
+      throw Error(src + ": fun sheet " + spec.name + " has level " + std::to_string(spec.level));
+    inserted.push_back(pillow_fun_sheet(m, labels, side, cut_index, spec, src));
+    ++R.inserted[spec.level - 1];
+    ++step;
+    say(opt, "step 4: pillowed level " + std::to_string(spec.level) + " fun sheet " + spec.name + " (" +
+                 std::to_string(m.num_hexes()) + " hexes)");
+    if (opt.keep_stages) {
+      char nm[32];
+      std::snprintf(nm, sizeof nm, "03_pillow_%02d", step);
+      R.stages.push_back(hex_stage(nm, m, labels));
+    }
+  }
+  FundamentalSummary fs = summarize_fundamental(m, labels);
+  R.fundamental = m;
+  R.fundamental_labels = labels;
+  R.is_fundamental = fs.fundamental;
+  R.violations = fs.violations;
+  R.fun_levels = fs.levels;
+  {  // each inserted sheet has the level it was inserted for
+    Topology t = build_topology(m);
+    Sheets sh = primal_sheets(m, t);
+    Topology t0 = build_topology(m);
+    FunSheetSpec dummy;
+    for (size_t k = 0; k < inserted.size(); ++k) {
+      const FunSheetSpec& spec = plan.sheets[order[k]];
+      Index s = sh.hex_sheet[inserted[k].hex][inserted[k].group];
+      bool has = false;
+      // summarize_fundamental's lowest level is not enough for a sheet with several levels.
+      Chords ch = primal_chords(m, t, sh);
+      Association a = association_from_labels(m, t, labels);
+      MeshOnModel g(m, t, sh, ch, a);
+      SheetLevels lv = fun_sheet_level(g, s);
+      for (int l : lv.levels()) has |= l == spec.level;
+      if (!has) {
+        std::string got;
+        for (int l : lv.levels()) got += (got.empty() ? "" : ", ") + std::to_string(l);
+        R.violations.push_back("inserted fun sheet " + spec.name + " (sheet " + std::to_string(s) +
+                               ") is not level " + std::to_string(spec.level) + " (levels: " +
+                               (got.empty() ? std::string("none") : got) + ")");
+        R.is_fundamental = false;
+      }
+    }
+    (void)t0;
+    (void)dummy;
+  }
+  R.timings_s.push_back({"pillow", seconds_since(t0)});
+  say(opt, std::string("step 4: fundamental mesh of ") + std::to_string(m.num_hexes()) + " hexes: " +
+               (R.is_fundamental ? "Def. 14 holds" : "NOT fundamental (" + std::to_string(R.violations.size()) + " violations)"));
+  if (!R.is_fundamental) {
+    R.failure = "the mesh after step 4 is not fundamental: " +
+                (R.violations.empty() ? std::string("?") : R.violations.front());
+    return R;
+  }
+
+  // Step 5: extraction, with restarts over other orders while secondary sheets stay.
+  t0 = Clock::now();
+  std::array<int, 3> required;
+  for (int l = 0; l < 3; ++l) required[l] = std::min(R.inserted[l], R.fun_levels[l]);
+  Extraction best;
+  bool have = false;
+  for (int run = 0; run <= opt.extraction_restarts; ++run) {
+    if (run > 0) say(opt, "step 5: " + std::to_string(best.secondary_left) + " secondary sheets stay; restart " + std::to_string(run) + " with another order");
+    Extraction ex = extract_run(m, labels, required, run, opt);
+    bool better = !have || ex.secondary_left < best.secondary_left ||
+                  (ex.secondary_left == best.secondary_left && ex.mesh.num_hexes() < best.mesh.num_hexes());
+    int attempts = (have ? best.attempts : 0) + ex.attempts;
+    if (better) {
+      best = std::move(ex);
+      have = true;
+    }
+    best.attempts = attempts;
+    if (best.secondary_left == 0) break;
+  }
+  R.extracted = best.extracted;
+  R.extraction_attempts = best.attempts;
+  R.extraction_log = best.log;
+  R.blocks = std::move(best.mesh);
+  R.block_labels = std::move(best.labels);
+  {  // every sheet that stays secondary, with the reason it cannot go
+    Topology t = build_topology(R.blocks);
+    Sheets sh = primal_sheets(R.blocks, t);
+    FundamentalSummary bs = summarize_fundamental(R.blocks, R.block_labels);
+    R.blocks_fundamental = bs.fundamental;
+    R.block_violations = bs.violations;
+    for (Index s = 0; s < sh.count(); ++s) {
+      if (bs.fun[s]) continue;
+      HexMesh mm = R.blocks;
+      FaceLabels ll = R.block_labels;
+      std::string why = try_extract(mm, ll, s, required, nullptr);
+      if (why.empty()) why = "extractable alone, but every order tried stopped before it";
+      R.kept.push_back({s, static_cast<Index>(sh.sheet_hexes[s].size()), why});
+    }
+  }
+  R.timings_s.push_back({"extract", seconds_since(t0)});
+  say(opt, "step 5: " + std::to_string(R.extracted) + " sheets extracted, " + std::to_string(R.kept.size()) +
+               " secondary sheets kept; block mesh of " + std::to_string(R.blocks.num_hexes()) + " hexes");
+  R.blocks_quality_before_smoothing = summarize_quality(R.blocks);
+  R.blocks_quality = R.blocks_quality_before_smoothing;
+  if (opt.keep_stages) R.stages.push_back(hex_stage("04_extracted", R.blocks, R.block_labels));
+  return R;
+}
+
+// ---- report.json --------------------------------------------------------------------------
+
+namespace {
+nlohmann::json quality_json(const QualitySummary& q) {
+  return {{"hexes", q.hexes},
+          {"min_scaled_jacobian", q.min_scaled_jacobian},
+          {"mean_scaled_jacobian", q.mean_scaled_jacobian},
+          {"max_scaled_jacobian", q.max_scaled_jacobian},
+          {"inverted", q.inverted}};
+}
+}  // namespace
+
+nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const GenerateOptions& opt) {
+  using nlohmann::json;
+  json j;
+  j["classification"] = plan.classification;
+  j["status"] = r.failure.empty() ? "ok" : "not_fundamental";
+  if (!r.failure.empty()) j["failure"] = r.failure;
+  json cuts = json::array();
+  for (const CutPolygon& c : plan.cuts) {
+    json pts = json::array();
+    for (const Vec3& p : c.points) pts.push_back({p.x, p.y, p.z});
+    cuts.push_back({{"id", c.id}, {"label", cut_label(c.id)}, {"points", pts}});
+  }
+  j["cuts"] = cuts;
+  json sheets = json::array();
+  for (const FunSheetSpec& s : plan.sheets) {
+    json cs = json::array();
+    for (auto& c : s.cuts) cs.push_back({{"cut", c.cut}, {"side", c.side}});
+    sheets.push_back({{"name", s.name}, {"level", s.level}, {"surfaces", s.surfaces}, {"cuts", cs}});
+  }
+  j["fun_sheets"] = {{"level1", r.inserted[0]}, {"level2", r.inserted[1]}, {"level3", r.inserted[2]},
+                     {"inserted", sheets}};
+  j["plc"] = {{"triangles", r.plc.triangles.size()},
+              {"points", r.plc.points.size()},
+              {"intersection_points", r.plc.intersection_points}};
+  j["tets"] = {{"count", r.tets}, {"tetgen_switches", "pQ" + r.tetgen_switches}};
+  j["thex"] = {{"hexes", r.thex_hexes}};
+  j["fundamental_mesh"] = {{"hexes", r.fundamental.num_hexes()},
+                           {"fundamental", r.is_fundamental},
+                           {"sheets_per_level", {{"level1", r.fun_levels[0]}, {"level2", r.fun_levels[1]}, {"level3", r.fun_levels[2]}}},
+                           {"violations", r.violations}};
+  if (r.failure.empty()) {
+    json kept = json::array();
+    for (const KeptSheet& k : r.kept) kept.push_back({{"sheet", k.sheet}, {"hexes", k.hexes}, {"reason", k.reason}});
+    j["extraction"] = {{"extracted", r.extracted}, {"attempts", r.extraction_attempts}, {"kept", kept}, {"log", r.extraction_log}};
+    j["blocks"] = r.blocks.num_hexes();
+    j["block_mesh"] = {{"fundamental", r.blocks_fundamental},
+                       {"violations", r.block_violations},
+                       {"min_scaled_jacobian", r.blocks_quality.min_scaled_jacobian},
+                       {"mean_scaled_jacobian", r.blocks_quality.mean_scaled_jacobian},
+                       {"inverted", r.blocks_quality.inverted},
+                       {"before_smoothing", quality_json(r.blocks_quality_before_smoothing)}};
+    j["refined"] = {{"k", opt.refine},
+                    {"hexes", r.refined.num_hexes()},
+                    {"min_scaled_jacobian", r.refined_quality.min_scaled_jacobian},
+                    {"mean_scaled_jacobian", r.refined_quality.mean_scaled_jacobian},
+                    {"inverted", r.refined_quality.inverted},
+                    {"hausdorff", r.hausdorff}};
+  }
+  json t = json::object();
+  double total = 0;
+  for (auto& [k, v] : r.timings_s) {
+    t[k] = v;
+    total += v;
+  }
+  t["total"] = total;
+  j["timings_s"] = t;
+  return j;
+}
+
+}  // namespace funsheet::generate

@@ -1,0 +1,137 @@
+#pragma once
+// The generator (paper Sect. 3, steps 1-6): from a model to a fundamental hex mesh, to a
+// block-structured mesh, to a refined mesh.
+//
+//   1 classify curves/vertices; cut polygons; the fun sheets to insert (S1, S2, S3)
+//   2 PLC (model + cuts as internal facets, plc.hpp) -> TetGen (child process, ops/tetgen)
+//   3 THex, with face labels (model surfaces, cuts)
+//   4 pillow every fun sheet, level 1 then 2 then 3; Def. 14 checked: stop if it fails
+//   5 extract secondary sheets while one can go; fun sheets protected by their role:
+//     an extraction is kept only when the mesh stays fundamental with as many sheets of
+//     each level as were inserted (so a fun sheet may go when a parallel twin takes its
+//     role); restarts with other orders when sheets stay; every kept sheet is reported
+//   6 smooth (untangle) the block mesh with projection onto the model; refine each block;
+//     smooth again.
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "generate/plc.hpp"
+#include "io/mesh_io.hpp"
+#include "mesh/hex_mesh.hpp"
+#include "mesh/labels.hpp"
+#include "ops/quality.hpp"
+
+namespace funsheet {
+struct BRep;
+}
+
+namespace funsheet::generate {
+
+/// One fun sheet to insert (a member of S1, S2 or S3), as the quad surface to pillow along:
+/// the boundary quads of `surfaces` (from inside) and the quads of each cut in `cuts`, from
+/// the given side of it.
+struct FunSheetSpec {
+  int level = 1;              // 1, 2 or 3
+  std::vector<int> surfaces;  // model surface ids (their boundary quads)
+  struct CutSide {
+    int cut = 0;   // CutPolygon::id
+    int side = 1;  // +1: the side the cut's normal points to (right-hand rule on its
+                   // corners), -1: the other side
+  };
+  std::vector<CutSide> cuts;
+  std::string name;           // for messages and the report
+};
+
+/// What step 1 decides: the cuts to embed and the fun sheets to insert.
+struct Plan {
+  std::vector<CutPolygon> cuts;
+  std::vector<FunSheetSpec> sheets;
+  nlohmann::json classification;  // the classification report (classify --json's object)
+};
+
+struct GenerateOptions {
+  int refine = 4;           // step 6: each block split into refine^3 hexes
+  double tet_quality = 0;   // TetGen -q (radius-edge bound), 0 = off
+  double max_volume = 0;    // TetGen -a (volume bound), 0 = off
+  bool keep_stages = false; // keep one mesh per stage (--steps)
+  int extraction_restarts = 6;  // step 5: other orders tried when secondary sheets stay
+  int smooth_iterations = 100;
+  std::function<void(const std::string&)> progress;  // one line per stage
+};
+
+/// A secondary sheet step 5 could not extract, and why.
+struct KeptSheet {
+  Index sheet = kNone;  // primal_sheets id in the block mesh
+  Index hexes = 0;
+  std::string reason;
+};
+
+/// One stage's mesh for --steps, with cell data (sheet ids and levels).
+struct StageMesh {
+  std::string name;    // file stem, e.g. "03_pillow_01"
+  bool is_tet = false;
+  TetMesh tets;
+  HexMesh hexes;
+  io::Fields fields;
+};
+
+struct GenerateResult {
+  Plc plc;
+  std::string tetgen_switches;
+  Index tets = 0;
+  Index thex_hexes = 0;
+  std::array<int, 3> inserted{0, 0, 0};   // fun sheets inserted per level
+  std::array<int, 3> fun_levels{0, 0, 0}; // sheets of each level in the fundamental mesh
+  // Step 4.
+  HexMesh fundamental;
+  FaceLabels fundamental_labels;
+  bool is_fundamental = false;
+  std::vector<std::string> violations;  // Def. 14, one line each
+  std::string failure;                  // non-empty: the pipeline stopped (and why)
+  // Step 5.
+  int extracted = 0;
+  int extraction_attempts = 0;
+  std::vector<std::string> extraction_log;  // "sheet 12 (24 hexes)" per accepted extraction
+  std::vector<KeptSheet> kept;
+  HexMesh blocks;
+  FaceLabels block_labels;
+  bool blocks_fundamental = false;
+  std::vector<std::string> block_violations;
+  QualitySummary blocks_quality_before_smoothing, blocks_quality;
+  // Step 6.
+  HexMesh refined;
+  FaceLabels refined_labels;
+  QualitySummary refined_quality;
+  double hausdorff = 0;
+  std::vector<std::pair<std::string, double>> timings_s;
+  std::vector<StageMesh> stages;
+};
+
+/// Steps 2-6 for a given plan. Throws Error for bad input (invalid PLC, TetGen failure);
+/// a mesh that is not fundamental after step 4 is not an exception: the result says so in
+/// `failure` and `violations`, and steps 5-6 are not run.
+GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const GenerateOptions& opt);
+
+/// The TetGen switches used (besides the wrapper's mandatory "pQ").
+std::string tetgen_switches(const GenerateOptions& opt);
+
+/// report.json (README "generate"): classification, fun sheets per level, the fundamental
+/// mesh, extraction, blocks, block mesh and refined mesh quality, timings.
+nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const GenerateOptions& opt);
+
+/// Counts of sheets per level (a sheet with several levels counts in each), and whether
+/// the mesh is fundamental, with Def. 14's violations: the checks of steps 4 and 5.
+struct FundamentalSummary {
+  bool fundamental = false;
+  std::array<int, 3> levels{0, 0, 0};
+  std::vector<char> fun;             // per sheet: has a level
+  std::vector<int> lowest_level;     // per sheet: 1, 2, 3 or 0 (secondary)
+  std::vector<std::string> violations;
+};
+FundamentalSummary summarize_fundamental(const HexMesh& mesh, const FaceLabels& labels);
+
+}  // namespace funsheet::generate
