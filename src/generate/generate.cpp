@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
@@ -18,6 +19,10 @@
 #include "model/brep.hpp"
 #include "ops/extract.hpp"
 #include "ops/pillow.hpp"
+#include "ops/projection.hpp"
+#include "ops/refine.hpp"
+#include "ops/smooth.hpp"
+#include "classify/report.hpp"
 #include "ops/tetgen.hpp"
 #include "ops/thex.hpp"
 
@@ -48,7 +53,7 @@ CutPlane cut_plane(const CutPolygon& c) {
     n += cross(a, b);
     g += a;
   }
-  n = normalized(n);
+  n = norm(c.normal) > 0 ? normalized(c.normal) : normalized(n);
   g = g / static_cast<double>(c.points.size());
   return {n, dot(n, g)};
 }
@@ -285,6 +290,61 @@ Extraction extract_run(HexMesh m, FaceLabels labels, const std::array<int, 3>& r
   return ex;
 }
 
+/// Two-sided Hausdorff distance between the mesh's boundary and the model's surfaces,
+/// sampled: every boundary node and quad centre to the nearest model surface, and samples
+/// of every model polygon (corners, edge midpoints, a barycentric grid of its triangles) to
+/// the nearest boundary quad.
+double hausdorff_to_model(const HexMesh& m, const FaceLabels& labels, const BRep& model, const Projector& targets) {
+  Topology t = build_topology(m);
+  double d = 0;
+  std::vector<int> surfaces;
+  for (size_t s = 0; s < model.surfaces.size(); ++s)
+    if (targets.has_surface(static_cast<int>(s))) surfaces.push_back(static_cast<int>(s));
+  auto to_model = [&](const Vec3& p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int s : surfaces) best = std::min(best, norm(targets.project_to_surface(s, p) - p));
+    return best;
+  };
+  std::vector<char> seen(m.nodes.size(), 0);
+  std::set<int> mesh_labels;
+  for (Index f : t.boundary_faces) {
+    const HexFace& hf = t.face_hexes[f][0];
+    mesh_labels.insert(labels[hf.hex][hf.local]);
+    Vec3 c{0, 0, 0};
+    for (Index v : t.faces[f]) {
+      c += m.nodes[v] / 4.0;
+      if (!seen[v]) {
+        seen[v] = 1;
+        d = std::max(d, to_model(m.nodes[v]));
+      }
+    }
+    d = std::max(d, to_model(c));
+  }
+  Projector mesh_targets = Projector::from_mesh(m, t, labels);
+  auto to_mesh = [&](const Vec3& p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int l : mesh_labels)
+      if (mesh_targets.has_surface(l)) best = std::min(best, norm(mesh_targets.project_to_surface(l, p) - p));
+    return best;
+  };
+  for (size_t pi = 0; pi < model.polygons.size(); ++pi) {
+    std::vector<Vec3> poly;
+    for (Index v : model.polygons[pi]) poly.push_back(model.points[v]);
+    Vec3 n{0, 0, 0};
+    for (size_t i = 0; i < poly.size(); ++i) n += cross(poly[i], poly[(i + 1) % poly.size()]);
+    for (const auto& tri : triangulate_polygon(poly, n)) {
+      const Vec3 &a = poly[tri[0]], &b = poly[tri[1]], &c = poly[tri[2]];
+      const int N = 4;
+      for (int i = 0; i <= N; ++i)
+        for (int j = 0; i + j <= N; ++j) {
+          double u = double(i) / N, v = double(j) / N;
+          d = std::max(d, to_mesh(a + (b - a) * u + (c - a) * v));
+        }
+    }
+  }
+  return d;
+}
+
 }  // namespace
 
 // ---- checks ------------------------------------------------------------------------------
@@ -328,11 +388,8 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
   GenerateResult R;
   std::map<int, int> cut_index;
   std::vector<CutPlane> planes;
-  for (const CutPolygon& c : plan.cuts) {
-    if (!cut_index.emplace(c.id, static_cast<int>(planes.size())).second)
-      throw Error(src + ": two cuts with id " + std::to_string(c.id));
-    planes.push_back(cut_plane(c));
-  }
+  for (const CutPolygon& c : plan.cuts)  // a cut's side: its first polygon's plane
+    if (cut_index.emplace(c.id, static_cast<int>(planes.size())).second) planes.push_back(cut_plane(c));
 
   // Step 2: PLC and TetGen.
   auto t0 = Clock::now();
@@ -413,19 +470,18 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
   R.violations = fs.violations;
   R.fun_levels = fs.levels;
   {  // each inserted sheet has the level it was inserted for
+    // (summarize_fundamental's lowest level is not enough for a sheet with several levels)
     Topology t = build_topology(m);
     Sheets sh = primal_sheets(m, t);
-    Topology t0 = build_topology(m);
-    FunSheetSpec dummy;
+    Chords ch = primal_chords(m, t, sh);
+    Association a = association_from_labels(m, t, labels);
+    MeshOnModel g(m, t, sh, ch, a);
+    FunSheetLevels levels = fun_sheet_levels(g);
     for (size_t k = 0; k < inserted.size(); ++k) {
       const FunSheetSpec& spec = plan.sheets[order[k]];
       Index s = sh.hex_sheet[inserted[k].hex][inserted[k].group];
       bool has = false;
-      // summarize_fundamental's lowest level is not enough for a sheet with several levels.
-      Chords ch = primal_chords(m, t, sh);
-      Association a = association_from_labels(m, t, labels);
-      MeshOnModel g(m, t, sh, ch, a);
-      SheetLevels lv = fun_sheet_level(g, s);
+      const SheetLevels& lv = levels.sheets[s];
       for (int l : lv.levels()) has |= l == spec.level;
       if (!has) {
         std::string got;
@@ -436,8 +492,6 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
         R.is_fundamental = false;
       }
     }
-    (void)t0;
-    (void)dummy;
   }
   R.timings_s.push_back({"pillow", seconds_since(t0)});
   say(opt, std::string("step 4: fundamental mesh of ") + std::to_string(m.num_hexes()) + " hexes: " +
@@ -491,9 +545,89 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
   say(opt, "step 5: " + std::to_string(R.extracted) + " sheets extracted, " + std::to_string(R.kept.size()) +
                " secondary sheets kept; block mesh of " + std::to_string(R.blocks.num_hexes()) + " hexes");
   R.blocks_quality_before_smoothing = summarize_quality(R.blocks);
-  R.blocks_quality = R.blocks_quality_before_smoothing;
   if (opt.keep_stages) R.stages.push_back(hex_stage("04_extracted", R.blocks, R.block_labels));
+
+  // Step 6: untangle/smooth the blocks on the model, refine each block, smooth again.
+  t0 = Clock::now();
+  Projector targets = Projector::from_brep(model);
+  SmoothOptions so;
+  so.iterations = opt.smooth_iterations;
+  SmoothReport sr = smooth(R.blocks, R.block_labels, targets, so);
+  R.smooth_sweeps_blocks = sr.sweeps;
+  R.blocks_quality = summarize_quality(R.blocks);
+  R.timings_s.push_back({"smooth_blocks", seconds_since(t0)});
+  say(opt, "step 6: block mesh smoothed on the model: min scaled Jacobian " +
+               std::to_string(R.blocks_quality_before_smoothing.min_scaled_jacobian) + " -> " +
+               std::to_string(R.blocks_quality.min_scaled_jacobian) + ", " + std::to_string(R.blocks_quality.inverted) +
+               " inverted");
+  if (opt.keep_stages) R.stages.push_back(hex_stage("05_blocks", R.blocks, R.block_labels));
+  t0 = Clock::now();
+  Refined rf = refine(R.blocks, R.block_labels, opt.refine);
+  R.refined = std::move(rf.mesh);
+  R.refined_labels = std::move(rf.labels);
+  SmoothReport sr2 = smooth(R.refined, R.refined_labels, targets, so);
+  R.smooth_sweeps_refined = sr2.sweeps;
+  R.refined_quality = summarize_quality(R.refined);
+  R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);
+  R.timings_s.push_back({"refine_smooth", seconds_since(t0)});
+  say(opt, "step 6: refined x" + std::to_string(opt.refine) + ": " + std::to_string(R.refined.num_hexes()) +
+               " hexes, min scaled Jacobian " + std::to_string(R.refined_quality.min_scaled_jacobian) + ", mean " +
+               std::to_string(R.refined_quality.mean_scaled_jacobian) + ", Hausdorff " + std::to_string(R.hausdorff));
+  if (opt.keep_stages) R.stages.push_back(hex_stage("06_refined", R.refined, R.refined_labels));
   return R;
+}
+
+// ---- step 1: the classification as a plan --------------------------------------------------
+
+Plan plan_from_classification(const BRep& model, const classify::Classification& c) {
+  const std::string src = model.source.empty() ? std::string("model") : model.source;
+  Plan plan;
+  plan.classification = classify::report_json(model, c, false);
+  if (!c.valid) {
+    std::string why = c.options.solver == classify::Solver::greedy ? c.greedy.failure : "no valid assignment";
+    throw Error(src + ": classification failed: " + (why.empty() ? std::string("invalid vertices remain") : why));
+  }
+  const classify::Decomposition& d = c.decomposition;
+  if (!d.problems.empty()) throw Error(src + ": classification: " + d.problems.front());
+  for (size_t k = 0; k < d.cuts.size(); ++k) {
+    const classify::Cut& cut = d.cuts[k];
+    if (!cut.problem.empty()) throw Error(src + ": cut " + std::to_string(k) + ": " + cut.problem);
+    for (const auto& poly : cut.polygons) plan.cuts.push_back({poly, static_cast<int>(k), cut.normal});
+  }
+  for (size_t i = 0; i < d.fun_sheets.size(); ++i) {
+    const classify::FunSheet& f = d.fun_sheets[i];
+    FunSheetSpec s;
+    s.level = f.level;
+    s.surfaces = f.surfaces;
+    int side = f.side == "-" ? -1 : 1;
+    if (f.side == "inside") side = -1;  // a surface's extension: continued on its "-" side
+    else if (f.side != "+" && f.side != "-")
+      throw Error(src + ": fun sheet " + std::to_string(i) + " has an unknown side '" + f.side + "'");
+    for (int k : f.cuts) s.cuts.push_back({k, side});
+    std::ostringstream nm;
+    nm << "L" << f.level << "#" << i << "{";
+    for (size_t j = 0; j < f.surfaces.size(); ++j) nm << (j ? "," : "") << "s" << f.surfaces[j];
+    for (size_t j = 0; j < f.cuts.size(); ++j) nm << ((j || !f.surfaces.empty()) ? "," : "") << "cut" << f.cuts[j];
+    nm << "}" << (f.side == "inside" ? "" : f.side);
+    s.name = nm.str();
+    plan.sheets.push_back(std::move(s));
+  }
+  return plan;
+}
+
+GenerateResult generate(const BRep& model, const classify::ClassifyOptions& copt, const GenerateOptions& opt,
+                        Plan* plan_out) {
+  auto t0 = Clock::now();
+  classify::Classification c = classify::classify(model, copt);
+  Plan plan = plan_from_classification(model, c);
+  double tc = seconds_since(t0);
+  if (opt.progress)
+    opt.progress("step 1: classified; " + std::to_string(plan.cuts.size()) + " cut polygons, " +
+                 std::to_string(plan.sheets.size()) + " fun sheets to insert");
+  GenerateResult r = generate_from_plan(model, plan, opt);
+  r.timings_s.insert(r.timings_s.begin(), {"classify", tc});
+  if (plan_out) *plan_out = std::move(plan);
+  return r;
 }
 
 // ---- report.json --------------------------------------------------------------------------

@@ -27,6 +27,10 @@
 
 namespace funsheet {
 struct BRep;
+namespace classify {
+struct Classification;
+struct ClassifyOptions;
+}  // namespace classify
 }
 
 namespace funsheet::generate {
@@ -106,10 +110,23 @@ struct GenerateResult {
   HexMesh refined;
   FaceLabels refined_labels;
   QualitySummary refined_quality;
-  double hausdorff = 0;
+  double hausdorff = 0;  // two-sided, sampled: refined boundary vs the model's surfaces
+  int smooth_sweeps_blocks = 0, smooth_sweeps_refined = 0;
   std::vector<std::pair<std::string, double>> timings_s;
   std::vector<StageMesh> stages;
 };
+
+/// Step 1 (classify helper's decomposition) as a plan: its cuts (every polygon of a cut
+/// with the cut's index as id and its normal as "+" side) and fun sheets ("inside" for
+/// surfaces; "+"/"-" of the cut's normal; a level 2 sheet continues on the "-" side of its
+/// extension cuts). Throws Error when the classification is not valid or a cut has a
+/// problem.
+Plan plan_from_classification(const BRep& model, const classify::Classification& c);
+
+/// Steps 1-6: classify (options), plan, generate. The plan is stored in *plan if given.
+/// A failed classification is an Error (one line, with the classifier's reason).
+GenerateResult generate(const BRep& model, const classify::ClassifyOptions& copt,
+                        const GenerateOptions& opt, Plan* plan = nullptr);
 
 /// Steps 2-6 for a given plan. Throws Error for bad input (invalid PLC, TetGen failure);
 /// a mesh that is not fundamental after step 4 is not an exception: the result says so in

@@ -28,9 +28,11 @@ namespace funsheet::generate {
 /// A planar polygon inside the solid along which fun sheets are pillowed (a closed Type-2
 /// cycle's cut, or the extension of a surface at a Type 3 curve). Its facet marker (and the
 /// face label it leaves in the meshes) is kCutLabelBase + id.
+/// A cut may have several polygons (one per part of its plane's section), all with its id.
 struct CutPolygon {
   std::vector<Vec3> points;  // the polygon's corners, in order
   int id = 0;
+  Vec3 normal{0, 0, 0};      // the cut's "+" side; zero: the corners' right-hand-rule normal
 };
 
 inline int cut_label(int cut_id) { return kCutLabelBase + cut_id; }

@@ -1,0 +1,255 @@
+// Acceptance of the generator (issue 5) over the whole corpus and over random members of
+// model families: after step 4 the mesh is fundamental (Def. 14) with the expected fun
+// sheets per level; the block mesh is valid, still fundamental, positive after smoothing,
+// with the expected block count where one is implied; the refined mesh is positive and lies
+// on the model.
+//
+// Expectations come from corpus/*.expect.json (derived by hand, see corpus/README.md) and,
+// for the families, by construction (comments at each family).
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+
+#include "classify/report.hpp"
+#include "generate/generate.hpp"
+#include "mesh/topology.hpp"
+#include "mesh/validity.hpp"
+#include "model/read_model.hpp"
+
+using namespace funsheet;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// rapidcheck with a small default number of cases (each case runs the whole pipeline);
+/// RC_PARAMS="max_success=N" still overrides it.
+template <class Property>
+void check_property(Property p, int cases) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  rc::detail::TestMetadata md;
+  md.id = std::string(info->test_suite_name()) + "/" + info->name();
+  md.description = info->name();
+  rc::detail::TestParams params = rc::detail::configuration().testParams;
+  const char* env = std::getenv("RC_PARAMS");
+  if (!env || !std::strstr(env, "max_success")) params.maxSuccess = cases;
+  auto result = rc::detail::checkTestable(p, md, params);
+  if (!result.template is<rc::detail::SuccessResult>()) {
+    std::ostringstream s;
+    rc::detail::printResultMessage(result, s);
+    FAIL() << s.str();
+  }
+}
+
+struct Outcome {
+  generate::GenerateResult r;
+  std::string error;  // generation threw (bad plan, TetGen, ...)
+};
+
+Outcome run(const BRep& b, classify::Rules rules, int refine = 2) {
+  classify::ClassifyOptions co;
+  co.rules = rules;
+  generate::GenerateOptions go;
+  go.refine = refine;
+  Outcome o;
+  try {
+    o.r = generate::generate(b, co, go);
+  } catch (const Error& e) {
+    o.error = e.what();
+  }
+  return o;
+}
+
+double diagonal(const BRep& b) {
+  Vec3 lo = b.points[0], hi = b.points[0];
+  for (const Vec3& p : b.points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  return norm(hi - lo);
+}
+
+std::string first_combinatorial_problem(const HexMesh& m) {
+  Topology t = build_topology(m);
+  for (const auto& d : validate(m, t, 1))
+    if (is_combinatorial(d.problem)) return d.message;
+  return "";
+}
+
+/// The checks every successful generation must pass (the acceptance list of issue 5).
+/// Returns the first failed one, empty when all hold.
+std::string acceptance(const BRep& b, const generate::GenerateResult& r) {
+  if (!r.failure.empty()) return "stopped: " + r.failure;
+  if (!r.is_fundamental) return "not fundamental after step 4";
+  std::string bad = first_combinatorial_problem(r.blocks);
+  if (!bad.empty()) return "block mesh invalid: " + bad;
+  if (!r.blocks_fundamental) return "block mesh not fundamental: " + (r.block_violations.empty() ? "" : r.block_violations[0]);
+  if (r.blocks_quality.inverted != 0 || !(r.blocks_quality.min_scaled_jacobian > 0))
+    return "block mesh has " + std::to_string(r.blocks_quality.inverted) + " non-positive hexes after smoothing (min " +
+           std::to_string(r.blocks_quality.min_scaled_jacobian) + ")";
+  if (!(r.refined_quality.min_scaled_jacobian > 0))
+    return "refined mesh min scaled Jacobian " + std::to_string(r.refined_quality.min_scaled_jacobian);
+  if (!std::isfinite(r.hausdorff) || r.hausdorff > 1e-3 * diagonal(b))
+    return "refined boundary off the model: Hausdorff " + std::to_string(r.hausdorff);
+  return "";
+}
+
+// ---- the corpus ----------------------------------------------------------------------------
+
+std::vector<std::string> corpus_models() {
+  std::vector<std::string> v;
+  fs::path dir = fs::path(FUNSHEET_SOURCE_DIR) / "corpus";
+  if (!fs::exists(dir)) return v;
+  for (auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".off" && fs::exists(fs::path(e.path()).replace_extension(".expect.json")))
+      v.push_back(e.path().stem().string());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+class CorpusGenerate : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CorpusGenerate, FundamentalThenValidPositiveBlocksOnTheModel) {
+  fs::path dir = fs::path(FUNSHEET_SOURCE_DIR) / "corpus";
+  BRep b = read_model((dir / (GetParam() + ".off")).string());
+  nlohmann::json ex = nlohmann::json::parse(std::ifstream(dir / (GetParam() + ".expect.json")));
+  // The table the expectations are stated for: the derived one where the corpus gives
+  // derived expectations (the extruded L's concave-edge ends are outside the paper's table).
+  nlohmann::json expected;
+  classify::Rules rules = classify::Rules::paper;
+  if (ex.contains("derived_rules") && ex["derived_rules"].contains("fun_sheets")) {
+    rules = classify::Rules::derived;
+    expected = ex["derived_rules"];
+  } else if (ex.contains("expected")) {
+    expected = ex["expected"];
+  }
+  Outcome o = run(b, rules);
+  if (!o.error.empty()) {
+    if (o.error.find("classification failed") != std::string::npos)
+      GTEST_SKIP() << GetParam() << ": classification fails, not a generator case: " << o.error;
+    FAIL() << GetParam() << ": " << o.error;
+  }
+  const generate::GenerateResult& r = o.r;
+  if (expected.contains("fun_sheets")) {
+    EXPECT_EQ(r.inserted[0], expected["fun_sheets"]["level1"].get<int>()) << GetParam();
+    EXPECT_EQ(r.inserted[1], expected["fun_sheets"]["level2"].get<int>()) << GetParam();
+    EXPECT_EQ(r.inserted[2], expected["fun_sheets"]["level3"].get<int>()) << GetParam();
+  }
+  for (const std::string& v : r.violations) ADD_FAILURE() << GetParam() << ": " << v;
+  EXPECT_EQ(acceptance(b, r), "") << GetParam();
+  if (expected.contains("blocks") && r.failure.empty())
+    EXPECT_EQ(r.blocks.num_hexes(), expected["blocks"].get<int>()) << GetParam();
+  for (const auto& k : r.kept)
+    std::cout << "[ kept     ] " << GetParam() << ": sheet " << k.sheet << " (" << k.hexes << " hexes): " << k.reason << "\n";
+  std::cout << "[ outcome  ] " << GetParam() << ": " << r.blocks.num_hexes() << " blocks, refined min SJ "
+            << r.refined_quality.min_scaled_jacobian << ", Hausdorff " << r.hausdorff << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, CorpusGenerate, ::testing::ValuesIn(corpus_models()),
+                         [](const auto& info) { return info.param; });
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CorpusGenerate);
+
+// ---- model families --------------------------------------------------------------------------
+
+double draw(int lo_milli, int hi_milli) { return *rc::gen::inRange(lo_milli, hi_milli) / 1000.0; }
+
+/// A right prism over the convex polygon with corners p (counter-clockwise seen from +z),
+/// between z = 0 and z = h.
+BRep prism(const std::vector<std::array<double, 2>>& p, double h, const std::string& name) {
+  const Index n = static_cast<Index>(p.size());
+  std::vector<Vec3> pts;
+  for (auto& q : p) pts.push_back({q[0], q[1], 0});
+  for (auto& q : p) pts.push_back({q[0], q[1], h});
+  std::vector<std::vector<Index>> polys;
+  std::vector<Index> bottom, top;
+  for (Index i = n - 1; i >= 0; --i) bottom.push_back(i);
+  for (Index i = 0; i < n; ++i) top.push_back(n + i);
+  polys.push_back(bottom);
+  polys.push_back(top);
+  for (Index i = 0; i < n; ++i) polys.push_back({i, (i + 1) % n, n + (i + 1) % n, n + i});
+  return build_brep(pts, polys, name);
+}
+
+}  // namespace
+
+TEST(GenerateFamilies, RandomBoxesGiveEightBlocks) {
+  // A box is the cube's case (Fig. 10): 6 level 1 sheets, one hex per corner, 2 x 2 x 2.
+  check_property([] {
+    double a = draw(300, 3000), b = draw(300, 3000), c = draw(300, 3000);
+    BRep box = prism({{{0, 0}}, {{a, 0}}, {{a, b}}, {{0, b}}}, c, "random box");
+    Outcome o = run(box, classify::Rules::paper);
+    RC_ASSERT(o.error == "");
+    RC_ASSERT(acceptance(box, o.r) == "");
+    RC_ASSERT(o.r.inserted == (std::array<int, 3>{6, 0, 0}));
+    RC_ASSERT(o.r.blocks.num_hexes() == 8);
+  }, 5);
+}
+
+TEST(GenerateFamilies, RandomConvexPrismsGiveOneBlockPerVertex) {
+  // A prism over a convex n-gon: convex, every vertex 3-valent with all curves Type 1
+  // (V3A), so one level 1 sheet per surface (n + 2) and each vertex captured by one hex
+  // (Sect. 3.1): the n-gon split into n quads around its centre, times 2 layers = 2n
+  // blocks, one per vertex.
+  check_property([] {
+    int n = *rc::gen::inRange(3, 7);
+    std::vector<double> ang;
+    for (int i = 0; i < n; ++i) ang.push_back(2 * std::numbers::pi * (i + draw(-250, 250)) / n);
+    std::vector<std::array<double, 2>> p;
+    double r = draw(500, 2000);
+    for (double t : ang) p.push_back({r * std::cos(t), r * std::sin(t)});
+    BRep b = prism(p, draw(300, 2000), "random prism");
+    Outcome o = run(b, classify::Rules::paper);
+    RC_ASSERT(o.error == "");
+    RC_ASSERT(acceptance(b, o.r) == "");
+    RC_ASSERT(o.r.inserted == (std::array<int, 3>{n + 2, 0, 0}));
+    RC_ASSERT(o.r.blocks.num_hexes() == 2 * n);
+  }, 5);
+}
+
+TEST(GenerateFamilies, RandomExtrudedLGivesTwentyFourBlocks) {
+  // The extruded L (DESIGN §5-6) with random arm sizes: under the derived table its initial
+  // types are valid (concave curve Type 3, its ends (3,1,1)): 6 level 1 sheets (the
+  // surfaces away from the concave curve), 2 level 2 (the two surfaces at it, continued
+  // into the volume) and 2 level 3 (the other sides of the two extension cuts); each of
+  // the 3 boxes the cuts make is 2 x 2 x 2: 24 blocks.
+  check_property([] {
+    double a = draw(1200, 3000), b = draw(1200, 3000), ax = draw(400, 1000) * a, by = draw(400, 1000) * b;
+    ax = std::min(ax, a - 0.3);
+    by = std::min(by, b - 0.3);
+    // L in the xy plane: [0,a] x [0,by] union [0,ax] x [0,b], counter-clockwise.
+    BRep L = prism({{{0, 0}}, {{a, 0}}, {{a, by}}, {{ax, by}}, {{ax, b}}, {{0, b}}}, draw(300, 2000), "random L");
+    Outcome o = run(L, classify::Rules::derived);
+    RC_ASSERT(o.error == "");
+    RC_ASSERT(acceptance(L, o.r) == "");
+    RC_ASSERT(o.r.inserted == (std::array<int, 3>{6, 2, 2}));
+    RC_ASSERT(o.r.blocks.num_hexes() == 24);
+  }, 4);
+}
+
+TEST(GenerateFamilies, RandomTruncatedBoxesGiveOneBlockPerVertex) {
+  // A box with one corner cut off by a plane through its three edges at random distances:
+  // convex, 7 surfaces, 10 vertices, all 3-valent and V3A (all curves convex, Type 1), so
+  // one level 1 sheet per surface and one hex per vertex: 10 blocks.
+  check_property([] {
+    double a = draw(800, 2000), b = draw(800, 2000), c = draw(800, 2000);
+    double u = draw(200, 600) * a, v = draw(200, 600) * b, w = draw(200, 600) * c;
+    // corner (a,b,c) cut: points (a-u,b,c), (a,b-v,c), (a,b,c-w).
+    std::vector<Vec3> P{{0, 0, 0}, {a, 0, 0}, {a, b, 0}, {0, b, 0}, {0, 0, c}, {a, 0, c}, {a - u, b, c}, {0, b, c},
+                        {a, b - v, c}, {a, b, c - w}};
+    std::vector<std::vector<Index>> F{{0, 3, 2, 1},       {0, 1, 5, 4},    {0, 4, 7, 3}, {1, 2, 9, 8, 5},
+                                      {3, 7, 6, 9, 2},    {4, 5, 8, 6, 7}, {6, 8, 9}};
+    BRep tb = build_brep(P, F, "truncated box");
+    RC_ASSERT(tb.vertices.size() == 10u);
+    Outcome o = run(tb, classify::Rules::paper);
+    RC_ASSERT(o.error == "");
+    RC_ASSERT(acceptance(tb, o.r) == "");
+    RC_ASSERT(o.r.inserted == (std::array<int, 3>{7, 0, 0}));
+    RC_ASSERT(o.r.blocks.num_hexes() == 10);
+  }, 4);
+}

@@ -1,0 +1,108 @@
+// funsheet generate MODEL -o OUTDIR: the paper's algorithm (Sect. 3, steps 1-6), from a
+// model to a fundamental mesh, a block-structured mesh (blocks.*) and a refined mesh
+// (mesh.*), with report.json. Everything is computed first; files are written at the end,
+// each atomically, so a failure leaves no partial output.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "classify/report.hpp"
+#include "cli/command.hpp"
+#include "generate/generate.hpp"
+#include "io/mesh_io.hpp"
+#include "model/read_model.hpp"
+
+namespace {
+using namespace funsheet;
+namespace fs = std::filesystem;
+
+struct Args {
+  std::string model, outdir, solver = "greedy", rules = "paper", format = "vtk";
+  int refine = 4;
+  bool steps = false, quiet = false;
+  double tet_quality = 0, max_volume = 0;
+};
+
+std::string extension(const std::string& format) {
+  if (format == "vtk") return ".vtk";
+  if (format == "msh") return ".msh";
+  if (format == "mesh") return ".mesh";
+  throw Error("unknown --format '" + format + "' (vtk, msh or mesh)");
+}
+
+void write_json(const std::string& path, const nlohmann::json& j) {
+  io::atomic_write(path, [&](std::ostream& o) { o << j.dump(2) << "\n"; });
+}
+
+void run(const Args& a) {
+  // Options first: an impossible option fails before any work.
+  const std::string ext = extension(a.format);
+  classify::ClassifyOptions co;
+  co.solver = classify::parse_solver(a.solver);
+  co.rules = classify::parse_rules(a.rules);
+  if (a.refine < 1 || a.refine > 64) throw Error("--refine must be between 1 and 64 (got " + std::to_string(a.refine) + ")");
+  if (a.tet_quality < 0 || (a.tet_quality > 0 && a.tet_quality < 1.0))
+    throw Error("--tet-quality must be a radius-edge bound >= 1 (TetGen -q), got " + std::to_string(a.tet_quality));
+  if (a.max_volume < 0) throw Error("--max-volume must be positive");
+  if (fs::exists(a.outdir) && !fs::is_directory(a.outdir))
+    throw Error(a.outdir + ": exists and is not a directory");
+
+  generate::GenerateOptions go;
+  go.refine = a.refine;
+  go.tet_quality = a.tet_quality;
+  go.max_volume = a.max_volume;
+  go.keep_stages = a.steps;
+  if (!a.quiet) go.progress = [](const std::string& s) { std::cerr << "funsheet generate: " << s << "\n"; };
+
+  BRep model = read_model(a.model);
+  generate::Plan plan;
+  generate::GenerateResult r = generate::generate(model, co, go, &plan);
+  nlohmann::json report = generate::make_report(plan, r, go);
+  report["model"] = a.model;
+
+  // Output, at the end.
+  std::error_code ec;
+  fs::create_directories(a.outdir, ec);
+  if (ec) throw Error(a.outdir + ": cannot create the output folder: " + ec.message());
+  const fs::path out(a.outdir);
+  if (a.steps) {
+    fs::create_directories(out / "steps", ec);
+    if (ec) throw Error((out / "steps").string() + ": cannot create: " + ec.message());
+    for (const generate::StageMesh& s : r.stages) {
+      std::string p = (out / "steps" / (s.name + ".vtk")).string();
+      if (s.is_tet) io::write_tet_mesh(p, s.tets, s.fields);
+      else io::write_hex_mesh(p, s.hexes, s.fields);
+    }
+  }
+  if (r.failure.empty()) {
+    io::write_hex_mesh((out / ("blocks" + ext)).string(), r.blocks);
+    io::write_hex_mesh((out / ("mesh" + ext)).string(), r.refined);
+  }
+  write_json((out / "report.json").string(), report);
+  if (!r.failure.empty()) {
+    std::cerr << "funsheet: error: " << a.model << ": " << r.failure << " (report: "
+              << (out / "report.json").string() << ")\n";
+    throw cli::Exit{1};
+  }
+  if (!a.quiet)
+    std::cerr << "funsheet generate: wrote " << (out / ("blocks" + ext)).string() << " (" << r.blocks.num_hexes()
+              << " blocks), " << (out / ("mesh" + ext)).string() << " (" << r.refined.num_hexes()
+              << " hexes), report.json\n";
+}
+
+cli::Command reg{"generate", "Generate a block-structured hex mesh (paper Sect. 3, steps 1-6)",
+                 [](CLI::App& app) {
+                   auto a = std::make_shared<Args>();
+                   app.add_option("model", a->model, "model file (OFF/OBJ/STL/PLY)")->required();
+                   app.add_option("-o,--output", a->outdir, "output folder")->required();
+                   app.add_option("--refine", a->refine, "split each block into K^3 hexes (default 4)");
+                   app.add_option("--solver", a->solver, "classification: greedy (the paper's) or exact (Z3)");
+                   app.add_option("--rules", a->rules, "vertex table: paper or derived");
+                   app.add_flag("--steps", a->steps, "write one VTK per stage into OUTDIR/steps");
+                   app.add_option("--format", a->format, "blocks/mesh format: vtk, msh or mesh");
+                   app.add_flag("--quiet", a->quiet, "no progress lines on stderr");
+                   app.add_option("--tet-quality", a->tet_quality, "TetGen radius-edge bound (-q), e.g. 2");
+                   app.add_option("--max-volume", a->max_volume, "TetGen volume bound (-a)");
+                   app.callback([a] { run(*a); });
+                 }};
+}  // namespace
