@@ -102,13 +102,18 @@ std::string acceptance(const BRep& b, const generate::GenerateResult& r) {
 
 // ---- the corpus ----------------------------------------------------------------------------
 
-std::vector<std::string> corpus_models() {
+/// (model, table) pairs: every corpus model under the paper's table, and under the derived
+/// table where its expect.json says something about it.
+std::vector<std::string> corpus_cases() {
   std::vector<std::string> v;
   fs::path dir = fs::path(FUNSHEET_SOURCE_DIR) / "corpus";
   if (!fs::exists(dir)) return v;
-  for (auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".off" && fs::exists(fs::path(e.path()).replace_extension(".expect.json")))
-      v.push_back(e.path().stem().string());
+  for (auto& e : fs::directory_iterator(dir)) {
+    fs::path ej = fs::path(e.path()).replace_extension(".expect.json");
+    if (e.path().extension() != ".off" || !fs::exists(ej)) continue;
+    v.push_back(e.path().stem().string() + "_paper");
+    if (nlohmann::json::parse(std::ifstream(ej)).contains("derived_rules")) v.push_back(e.path().stem().string() + "_derived");
+  }
   std::sort(v.begin(), v.end());
   return v;
 }
@@ -116,42 +121,39 @@ std::vector<std::string> corpus_models() {
 class CorpusGenerate : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CorpusGenerate, FundamentalThenValidPositiveBlocksOnTheModel) {
+  const std::string param = GetParam();
+  const bool derived = param.ends_with("_derived");
+  const std::string name = param.substr(0, param.rfind('_'));
   fs::path dir = fs::path(FUNSHEET_SOURCE_DIR) / "corpus";
-  BRep b = read_model((dir / (GetParam() + ".off")).string());
-  nlohmann::json ex = nlohmann::json::parse(std::ifstream(dir / (GetParam() + ".expect.json")));
-  // The table the expectations are stated for: the derived one where the corpus gives
-  // derived expectations (the extruded L's concave-edge ends are outside the paper's table).
-  nlohmann::json expected;
-  classify::Rules rules = classify::Rules::paper;
-  if (ex.contains("derived_rules") && ex["derived_rules"].contains("fun_sheets")) {
-    rules = classify::Rules::derived;
-    expected = ex["derived_rules"];
-  } else if (ex.contains("expected")) {
-    expected = ex["expected"];
-  }
-  Outcome o = run(b, rules);
+  BRep b = read_model((dir / (name + ".off")).string());
+  nlohmann::json ex = nlohmann::json::parse(std::ifstream(dir / (name + ".expect.json")));
+  // The expectations stated for this table: "expected" (the paper's outcome, under its
+  // table) or "derived_rules" (e.g. the extruded L, whose concave-edge ends are outside the
+  // paper's table).
+  nlohmann::json expected = derived ? ex["derived_rules"] : ex.value("expected", nlohmann::json::object());
+  Outcome o = run(b, derived ? classify::Rules::derived : classify::Rules::paper);
   if (!o.error.empty()) {
     if (o.error.find("classification failed") != std::string::npos)
-      GTEST_SKIP() << GetParam() << ": classification fails, not a generator case: " << o.error;
-    FAIL() << GetParam() << ": " << o.error;
+      GTEST_SKIP() << param << ": classification fails, not a generator case: " << o.error;
+    FAIL() << param << ": " << o.error;
   }
   const generate::GenerateResult& r = o.r;
   if (expected.contains("fun_sheets")) {
-    EXPECT_EQ(r.inserted[0], expected["fun_sheets"]["level1"].get<int>()) << GetParam();
-    EXPECT_EQ(r.inserted[1], expected["fun_sheets"]["level2"].get<int>()) << GetParam();
-    EXPECT_EQ(r.inserted[2], expected["fun_sheets"]["level3"].get<int>()) << GetParam();
+    EXPECT_EQ(r.inserted[0], expected["fun_sheets"]["level1"].get<int>()) << param;
+    EXPECT_EQ(r.inserted[1], expected["fun_sheets"]["level2"].get<int>()) << param;
+    EXPECT_EQ(r.inserted[2], expected["fun_sheets"]["level3"].get<int>()) << param;
   }
-  for (const std::string& v : r.violations) ADD_FAILURE() << GetParam() << ": " << v;
-  EXPECT_EQ(acceptance(b, r), "") << GetParam();
+  for (const std::string& v : r.violations) ADD_FAILURE() << param << ": " << v;
+  EXPECT_EQ(acceptance(b, r), "") << param;
   if (expected.contains("blocks") && r.failure.empty())
-    EXPECT_EQ(r.blocks.num_hexes(), expected["blocks"].get<int>()) << GetParam();
+    EXPECT_EQ(r.blocks.num_hexes(), expected["blocks"].get<int>()) << param;
   for (const auto& k : r.kept)
-    std::cout << "[ kept     ] " << GetParam() << ": sheet " << k.sheet << " (" << k.hexes << " hexes): " << k.reason << "\n";
-  std::cout << "[ outcome  ] " << GetParam() << ": " << r.blocks.num_hexes() << " blocks, refined min SJ "
+    std::cout << "[ kept     ] " << param << ": sheet " << k.sheet << " (" << k.hexes << " hexes): " << k.reason << "\n";
+  std::cout << "[ outcome  ] " << param << ": " << r.blocks.num_hexes() << " blocks, refined min SJ "
             << r.refined_quality.min_scaled_jacobian << ", Hausdorff " << r.hausdorff << "\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, CorpusGenerate, ::testing::ValuesIn(corpus_models()),
+INSTANTIATE_TEST_SUITE_P(Corpus, CorpusGenerate, ::testing::ValuesIn(corpus_cases()),
                          [](const auto& info) { return info.param; });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CorpusGenerate);
 

@@ -7,18 +7,14 @@
 
 #include "generate/plc.hpp"
 #include "model/brep.hpp"
+#include "model/read_model.hpp"
 
 namespace funsheet::testing {
 
-/// The polyhedral part of a BRep (points, outward polygons, one surface per polygon): all
-/// the PLC builder reads.
+/// The BRep of a polyhedron given by points and outward polygons (here every polygon is
+/// its own surface, surface id = polygon index: no two polygons are coplanar neighbours).
 inline BRep polyhedron(std::vector<Vec3> pts, std::vector<std::vector<Index>> polys) {
-  BRep b;
-  b.points = std::move(pts);
-  b.polygons = std::move(polys);
-  for (size_t i = 0; i < b.polygons.size(); ++i) b.polygon_surface.push_back(static_cast<int>(i));
-  b.source = "test-model";
-  return b;
+  return build_brep(std::move(pts), std::move(polys), "test-model");
 }
 
 /// The box [0,a] x [0,b] x [0,c]; surfaces 0..5 = x=0, x=a, y=0, y=b, z=0, z=a.

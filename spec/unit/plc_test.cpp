@@ -120,7 +120,7 @@ TEST(Plc, BadCutsAreRejectedWithAMessage) {
 }
 
 TEST(Plc, OpenModelIsRejected) {
-  BRep open = box_brep();
+  BRep open = box_brep();  // read_model refuses open models; the PLC builder checks again
   open.polygons.pop_back();
   open.polygon_surface.pop_back();
   try {

@@ -80,7 +80,7 @@ void run(const Args& a) {
   }
   write_json((out / "report.json").string(), report);
   if (!r.failure.empty()) {
-    std::cerr << "funsheet: error: " << a.model << ": " << r.failure << " (report: "
+    std::cerr << "funsheet: error: " << r.failure << " (report: "
               << (out / "report.json").string() << ")\n";
     throw cli::Exit{1};
   }

@@ -273,8 +273,6 @@ Extraction extract_run(HexMesh m, FaceLabels labels, const std::array<int, 3>& r
         progress = true;
         ex.log.push_back("sheet of " + std::to_string(size) + " hexes" +
                          (pool == &fun ? " (a fun sheet; a parallel sheet took its role)" : ""));
-        say(opt, "  step 5: extracted a " + std::string(pool == &fun ? "fun " : "secondary ") + "sheet of " +
-                     std::to_string(size) + " hexes (" + std::to_string(m.num_hexes()) + " hexes left)");
         for (Candidate& o : cands)
           for (auto& w : o.where)
             if (w.first != kNone) w.first = hex_map[w.first];
@@ -452,7 +450,16 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
     const FunSheetSpec& spec = plan.sheets[i];
     if (spec.level < 1 || spec.level > 3)
       throw Error(src + ": fun sheet " + spec.name + " has level " + std::to_string(spec.level));
-    inserted.push_back(pillow_fun_sheet(m, labels, side, cut_index, spec, src));
+    try {
+      inserted.push_back(pillow_fun_sheet(m, labels, side, cut_index, spec, src));
+    } catch (const Error& e) {  // step 4 stops: reported with the mesh so far
+      R.fundamental = m;
+      R.fundamental_labels = labels;
+      R.failure = std::string("step 4 stopped: ") + e.what();
+      R.timings_s.push_back({"pillow", seconds_since(t0)});
+      say(opt, R.failure);
+      return R;
+    }
     ++R.inserted[spec.level - 1];
     ++step;
     say(opt, "step 4: pillowed level " + std::to_string(spec.level) + " fun sheet " + spec.name + " (" +
@@ -506,21 +513,28 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
   t0 = Clock::now();
   std::array<int, 3> required;
   for (int l = 0; l < 3; ++l) required[l] = std::min(R.inserted[l], R.fun_levels[l]);
+  // Orders: 0 sheet id, 1 largest first, 2 smallest first, then seeded shuffles. Restarts
+  // stop at the first run that leaves no secondary sheet, or after two runs in a row that
+  // do not improve on the best.
   Extraction best;
   bool have = false;
-  for (int run = 0; run <= opt.extraction_restarts; ++run) {
-    if (run > 0) say(opt, "step 5: " + std::to_string(best.secondary_left) + " secondary sheets stay; restart " + std::to_string(run) + " with another order");
+  int attempts = 0, stale = 0;
+  for (int run = 0; run <= opt.extraction_restarts && stale < 2; ++run) {
     Extraction ex = extract_run(m, labels, required, run, opt);
+    attempts += ex.attempts;
+    say(opt, "step 5: order " + std::to_string(run) + ": " + std::to_string(ex.extracted) + " extracted, " +
+                 std::to_string(ex.secondary_left) + " secondary sheets stay (" + std::to_string(ex.mesh.num_hexes()) +
+                 " hexes)");
     bool better = !have || ex.secondary_left < best.secondary_left ||
                   (ex.secondary_left == best.secondary_left && ex.mesh.num_hexes() < best.mesh.num_hexes());
-    int attempts = (have ? best.attempts : 0) + ex.attempts;
+    stale = better ? 0 : stale + 1;
     if (better) {
       best = std::move(ex);
       have = true;
     }
-    best.attempts = attempts;
     if (best.secondary_left == 0) break;
   }
+  best.attempts = attempts;
   R.extracted = best.extracted;
   R.extraction_attempts = best.attempts;
   R.extraction_log = best.log;
@@ -588,7 +602,7 @@ Plan plan_from_classification(const BRep& model, const classify::Classification&
     throw Error(src + ": classification failed: " + (why.empty() ? std::string("invalid vertices remain") : why));
   }
   const classify::Decomposition& d = c.decomposition;
-  if (!d.problems.empty()) throw Error(src + ": classification: " + d.problems.front());
+  if (!d.problems.empty()) throw Error(src + ": classification failed: " + d.problems.front());
   for (size_t k = 0; k < d.cuts.size(); ++k) {
     const classify::Cut& cut = d.cuts[k];
     if (!cut.problem.empty()) throw Error(src + ": cut " + std::to_string(k) + ": " + cut.problem);
@@ -646,7 +660,7 @@ nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const Gene
   using nlohmann::json;
   json j;
   j["classification"] = plan.classification;
-  j["status"] = r.failure.empty() ? "ok" : "not_fundamental";
+  j["status"] = r.failure.empty() ? "ok" : r.failure.rfind("step 4 stopped", 0) == 0 ? "pillow_refused" : "not_fundamental";
   if (!r.failure.empty()) j["failure"] = r.failure;
   json cuts = json::array();
   for (const CutPolygon& c : plan.cuts) {

@@ -129,8 +129,8 @@ GenerateResult generate(const BRep& model, const classify::ClassifyOptions& copt
                         const GenerateOptions& opt, Plan* plan = nullptr);
 
 /// Steps 2-6 for a given plan. Throws Error for bad input (invalid PLC, TetGen failure);
-/// a mesh that is not fundamental after step 4 is not an exception: the result says so in
-/// `failure` and `violations`, and steps 5-6 are not run.
+/// a refused pillow or a mesh that is not fundamental after step 4 is not an exception:
+/// the result says so in `failure` (and `violations`), and steps 5-6 are not run.
 GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const GenerateOptions& opt);
 
 /// The TetGen switches used (besides the wrapper's mandatory "pQ").

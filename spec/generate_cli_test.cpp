@@ -1,0 +1,130 @@
+// funsheet generate (issue 5): outputs, report.json's schema, progress lines, bad input.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/mesh_io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CmdResult {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("funsheet_generate_test_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+CmdResult run_funsheet(const std::string& args) {
+  fs::path o = scratch("stdout.txt"), e = scratch("stderr.txt");
+  std::string cmd = std::string(FUNSHEET_BIN) + " " + args + " > " + o.string() + " 2> " + e.string();
+  CmdResult r;
+  int s = std::system(cmd.c_str());
+  r.code = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  r.out = slurp(o);
+  r.err = slurp(e);
+  fs::remove(o);
+  fs::remove(e);
+  return r;
+}
+
+std::string corpus(const std::string& m) { return std::string(FUNSHEET_SOURCE_DIR) + "/corpus/" + m; }
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST(GenerateCli, HouseWritesBlocksMeshReportAndSteps) {
+  fs::path out = scratch("house");
+  CmdResult r = run_funsheet("generate " + corpus("house.off") + " -o " + out.string() + " --refine 2 --steps --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // --quiet
+  ASSERT_TRUE(fs::exists(out / "report.json"));
+  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  // The classification object is classify --json's.
+  CmdResult c = run_funsheet("classify " + corpus("house.off") + " --json");
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_EQ(j["classification"], nlohmann::json::parse(c.out));
+  // Fig. 15/16: 3 level 1 sheets (roof, walls, bottom), two cuts pillowed from both sides.
+  EXPECT_EQ(j["fun_sheets"]["level1"], 3);
+  EXPECT_EQ(j["fun_sheets"]["level2"], 0);
+  EXPECT_EQ(j["fun_sheets"]["level3"], 4);
+  EXPECT_EQ(j["fundamental_mesh"]["fundamental"], true);
+  EXPECT_TRUE(j["fundamental_mesh"]["violations"].empty());
+  EXPECT_GT(j["fundamental_mesh"]["hexes"].get<int>(), 0);
+  EXPECT_TRUE(j["extraction"]["kept"].is_array());
+  EXPECT_GT(j["extraction"]["extracted"].get<int>(), 0);
+  // 4 quarters, each a triangular prism of 3 x 2 hexes.
+  EXPECT_EQ(j["blocks"], 24);
+  EXPECT_EQ(j["block_mesh"]["fundamental"], true);
+  EXPECT_EQ(j["block_mesh"]["inverted"], 0);
+  EXPECT_GT(j["block_mesh"]["min_scaled_jacobian"].get<double>(), 0);
+  // Refined by 2: 8 hexes per block.
+  EXPECT_EQ(j["refined"]["hexes"], 24 * 8);
+  EXPECT_GT(j["refined"]["min_scaled_jacobian"].get<double>(), 0);
+  EXPECT_LE(j["refined"]["min_scaled_jacobian"].get<double>(), j["refined"]["mean_scaled_jacobian"].get<double>());
+  EXPECT_GE(j["refined"]["hausdorff"].get<double>(), 0);
+  for (const char* k : {"classify", "tetrahedralize", "thex", "pillow", "extract", "smooth_blocks", "refine_smooth", "total"})
+    EXPECT_TRUE(j["timings_s"].contains(k)) << k;
+  // The meshes, read back.
+  EXPECT_EQ(funsheet::io::read_hex_mesh((out / "blocks.vtk").string()).num_hexes(), 24);
+  EXPECT_EQ(funsheet::io::read_hex_mesh((out / "mesh.vtk").string()).num_hexes(), 192);
+  // One VTK per stage: tets, THex, 7 pillows, after extraction, blocks, refined.
+  int stages = 0;
+  for (auto& e : fs::directory_iterator(out / "steps")) stages += e.path().extension() == ".vtk";
+  EXPECT_EQ(stages, 1 + 1 + 7 + 1 + 1 + 1);
+  std::string thex = slurp(out / "steps" / "02_thex.vtk");
+  EXPECT_NE(thex.find("sheet0"), std::string::npos);
+  EXPECT_NE(thex.find("level0"), std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(GenerateCli, ProgressLinesAndOtherFormats) {
+  fs::path out = scratch("cube");
+  CmdResult r = run_funsheet("generate " + corpus("cube.off") + " -o " + out.string() + " --refine 1 --format msh");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* s : {"step 1", "step 2", "step 3", "step 4", "step 5", "step 6"})
+    EXPECT_NE(r.err.find(s), std::string::npos) << s;
+  EXPECT_EQ(funsheet::io::read_hex_mesh((out / "blocks.msh").string()).num_hexes(), 8);
+  EXPECT_EQ(funsheet::io::read_hex_mesh((out / "mesh.msh").string()).num_hexes(), 8);
+  fs::remove_all(out);
+}
+
+TEST(GenerateCli, BadInputIsOneLineAndNoOutput) {
+  fs::path out = scratch("bad");
+  fs::path bad = scratch("truncated.off");
+  {
+    std::ofstream f(bad);
+    f << "OFF\n8 6 0\n0 0 0\n1 0 0\n";
+  }
+  for (const std::string& args :
+       {"generate /nonexistent/model.off -o " + out.string(),
+        "generate " + bad.string() + " -o " + out.string(),
+        "generate " + corpus("cube.off") + " -o " + out.string() + " --format xyz",
+        "generate " + corpus("cube.off") + " -o " + out.string() + " --refine 0",
+        "generate " + corpus("cube.off") + " -o " + out.string() + " --solver magic",
+        "generate " + corpus("pentagonal_pyramid.off") + " -o " + out.string() + " --quiet"}) {
+    CmdResult r = run_funsheet(args);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  fs::remove(bad);
+}
