@@ -131,25 +131,35 @@ class Smoother {
       if (kind_[v] == 1 || kind_[v] == 2) m_.nodes[v] = constrain(v, m_.nodes[v]);
   }
 
-  // Local quantities over the frames that depend on node v.
+  // Local quantities of node v: over its incident hexes, the minimum and the sum of their
+  // scaled Jacobians (Verdict's: min over each hex's 9 frames); over the frames that depend
+  // on v, the minimum determinant and the mean edge length.
   struct Local {
-    double min_det = kInf, min_sj = kInf, length = 0;
+    double min_det = kInf, min_sj = kInf, sum_sj = 0, length = 0;
+    /// Lexicographic order of the goal: a higher minimum first, then a higher sum (mean).
+    bool at_least(const Local& o) const {
+      return min_sj > o.min_sj + 1e-12 || (min_sj >= o.min_sj && sum_sj >= o.sum_sj - 1e-12);
+    }
   };
   Local local(Index v) const {
     Local L;
     int n = 0;
     const auto& W = weights();
-    for (auto [h, i] : inc_[v])
+    for (auto [h, i] : inc_[v]) {
+      double hex_sj = kInf;
       for (int f = 0; f < 9; ++f) {
-        if (!W.uses[i][f]) continue;
         Frame F = frame(m_, m_.hexes[h], f);
         double d = det(F), l0 = norm(F.s[0]), l1 = norm(F.s[1]), l2 = norm(F.s[2]);
-        L.min_det = std::min(L.min_det, d);
         double l = l0 * l1 * l2;
-        L.min_sj = std::min(L.min_sj, l > 0 ? d / l : 0.0);
+        hex_sj = std::min(hex_sj, l > 0 ? d / l : 0.0);
+        if (!W.uses[i][f]) continue;
+        L.min_det = std::min(L.min_det, d);
         L.length += l0 + l1 + l2;
         n += 3;
       }
+      L.min_sj = std::min(L.min_sj, hex_sj);
+      L.sum_sj += hex_sj;
+    }
     if (n) L.length /= n;
     return L;
   }
@@ -240,7 +250,7 @@ class Smoother {
     Vec3 g;
     double E0 = energy(v, delta, &g);
     if (!std::isfinite(E0)) return false;
-    double sj0 = monotone ? local(v).min_sj : 0;
+    const Local before = monotone ? local(v) : Local{};
     Vec3 B[3];
     int k = basis(v, B);
     Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
@@ -278,7 +288,7 @@ class Smoother {
     for (double t = 1; t > 1e-3; t *= 0.5) {
       m_.nodes[v] = constrain(v, x0 + D * t);
       double E = energy(v, delta, nullptr);
-      if (E < E0 && (!monotone || local(v).min_sj >= sj0)) return true;
+      if (E < E0 && (!monotone || local(v).at_least(before))) return true;
     }
     m_.nodes[v] = x0;
     return false;
@@ -288,7 +298,7 @@ class Smoother {
   // minimum increases.
   bool max_min_step(Index v, double length) {
     const Vec3 x0 = m_.nodes[v];
-    double s0 = local(v).min_sj;
+    const Local before = local(v);
     Vec3 g;
     soft_min_sj(v, 40.0, &g);
     Vec3 B[3];
@@ -300,7 +310,8 @@ class Smoother {
     D *= 0.2 * length / dn;
     for (int it = 0; it < 5; ++it, D *= 0.5) {
       m_.nodes[v] = constrain(v, x0 + D);
-      if (local(v).min_sj > s0 + 1e-12) return true;
+      Local now = local(v);
+      if (now.min_sj > before.min_sj + 1e-12 && now.at_least(before)) return true;
     }
     m_.nodes[v] = x0;
     return false;

@@ -14,8 +14,10 @@
 //    delta > 0 only while the node's frames are inverted, so E is finite across inversion.
 //  - a node whose frames are all positive is smoothed: a Newton step on E with delta = 0
 //    (a barrier at det = 0), then steps of ascent on a soft minimum of the scaled Jacobians
-//    of its frames; a move is kept only when the minimum scaled Jacobian of the node's
-//    frames does not decrease, so on a valid mesh the mesh minimum never decreases.
+//    of its frames. A move is kept only when it improves, lexicographically, (the minimum,
+//    the sum) of the scaled Jacobians of the node's hexes: the minimum must not decrease,
+//    and the sum may decrease only when the minimum increases. So on a valid mesh the mesh
+//    minimum never decreases, and the mean only decreases to raise a minimum.
 // Method Laplacian: each free node moves to the mean of its edge neighbours in its entity
 // (then projected), all nodes at once; no quality guarantee (the paper's smoother).
 #include "mesh/hex_mesh.hpp"
