@@ -39,7 +39,7 @@ inline void write_vtk(const std::string& path, const HexMesh& m, const FaceLabel
   for (size_t i = 0; i < m.hexes.size(); ++i) o << (i < marked.size() ? marked[i] : 0) << "\n";
   if (labels && labels->size() == m.hexes.size())
     for (int k = 0; k < 6; ++k) {
-      o << "SCALARS label_face" << k << " int 1\nLOOKUP_TABLE default\n";
+      o << "SCALARS face_label_" << k << " int 1\nLOOKUP_TABLE default\n";
       for (auto& row : *labels) o << row[k] << "\n";
     }
 }

@@ -359,9 +359,12 @@ inline rc::Gen<Surface> pillow_surface(const HexMesh& m) {
     }
     int size = *rc::gen::inRange(1, std::max(2, m.num_hexes() / 2 + 1));
     bool inside = *rc::gen::arbitrary<bool>();
-    Surface s = hexset_surface(m, t, size, inside, rng);
-    if (s.F.empty()) return whole_boundary(m, t);
-    return s;
+    // The fix-up may swallow every hex; retry smaller sets from other seeds first.
+    for (int attempt = 0; attempt < 8; ++attempt, size = std::max(1, size / 2)) {
+      Surface s = hexset_surface(m, t, size, inside, rng);
+      if (!s.F.empty()) return s;
+    }
+    return whole_boundary(m, t);
   });
 }
 

@@ -11,6 +11,8 @@
 
 #include "dual/sheets.hpp"
 #include "failure_dump.hpp"
+#include "fundamental/association.hpp"
+#include "fundamental/fundamental.hpp"
 #include "generators.hpp"
 #include "mesh/validity.hpp"
 #include "ops/extract.hpp"
@@ -140,16 +142,30 @@ RC_GTEST_PROP(PillowProperties, ValidHexesPlusFSheetsPlusComponentsNewSheetSimpl
 }
 
 RC_GTEST_PROP(PillowProperties, PillowOfABoundarySurfaceCapturesIt, ()) {
-  // Def 9 checked directly: with Hs the hexes having a face on the pillowed quads (after the
-  // pillow: the boundary quads on F's original nodes), one sheet P holds every hex of Hs
-  // exactly once, through the edge group transversal to its face on the surface.
+  // Pillow the whole boundary, one labelled surface, or a boundary patch. Def 9 is checked
+  // directly (with Hs the hexes having a face on the pillowed quads, i.e. after the pillow
+  // the boundary quads on F's original nodes: one sheet P holds every hex of Hs exactly
+  // once, through the edge group transversal to its face), and, for whole surfaces, with
+  // the checker's captures() on the association carried by the labels.
   gen::LabelledMesh M = *gen::any_mesh();
   Topology t0 = build_topology(M.mesh);
   std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
-  bool whole = *rc::gen::arbitrary<bool>();
-  gen::Surface S = whole ? gen::whole_boundary(M.mesh, t0)
-                         : gen::boundary_patch(M.mesh, t0,
-                                               *rc::gen::inRange(1, static_cast<int>(t0.boundary_faces.size()) + 1), rng);
+  const int mode = *rc::gen::inRange(0, 3);
+  std::vector<int> surfaces;
+  gen::Surface S;
+  if (mode == 0) {
+    S = gen::whole_boundary(M.mesh, t0);
+    for (int l : boundary_surface_labels(M.mesh, t0, M.labels)) surfaces.push_back(l);
+  } else if (mode == 1) {
+    std::set<int> all = boundary_surface_labels(M.mesh, t0, M.labels);
+    int l = *std::next(all.begin(), *rc::gen::inRange<size_t>(0, all.size()));
+    surfaces = {l};
+    S.F = surface_quads(M.mesh, t0, M.labels, surfaces);
+    S.kind = "surface " + std::to_string(l);
+    S.on_boundary = true;
+  } else {
+    S = gen::boundary_patch(M.mesh, t0, *rc::gen::inRange(1, static_cast<int>(t0.boundary_faces.size()) + 1), rng);
+  }
   RC_PRE(gen::quad_components(t0, face_ids(t0, S.F)) == 1);
   FailureDump dump("pillow_capture", M.mesh, M.labels, S.F, M.what + " / " + S.kind);
   std::set<std::array<Index, 4>> quads;
@@ -175,9 +191,17 @@ RC_GTEST_PROP(PillowProperties, PillowOfABoundarySurfaceCapturesIt, ()) {
   for (const HexFace& q : Hs) {
     RC_ASSERT(s.hex_sheet[q.hex][ref::face_axis(q.local)] == P);
     RC_ASSERT(s.multiplicity(q.hex, P) == 1);
+    RC_ASSERT(L[q.hex][q.local] >= 0);  // the quads keep their surface labels
   }
-  // The surface keeps its labels on the quads of F.
-  for (const HexFace& q : Hs) RC_ASSERT(L[q.hex][q.local] >= 0);
+  // Def 9 by the checker (fundamental/fundamental.hpp) for every whole pillowed surface.
+  Chords c = primal_chords(m, t, s);
+  Association assoc = association_from_labels(m, t, L);
+  MeshOnModel g(m, t, s, c, assoc);
+  for (int l : surfaces) {
+    Capture cap = captures(g, P, l);
+    RC_ASSERT(cap.reason() == "");
+    RC_ASSERT(cap.captures);
+  }
 }
 
 RC_GTEST_PROP(PillowProperties, WholeBoundaryOfAJitteredBoxStaysPositive, ()) {
@@ -333,6 +357,17 @@ RC_GTEST_PROP(ExtractProperties, RefusedAndUnchangedOrValidWithOtherSheetsPreser
   FaceLabels L = M.labels;
   ExtractResult r = extract_sheet(m, L, sheet);
   RC_TAG(to_string(r.refusal));
+  // The local validity checks (the default) agree with validating the whole result.
+  {
+    HexMesh mg = M.mesh;
+    FaceLabels Lg = M.labels;
+    ExtractOptions global;
+    global.verify_globally = true;
+    ExtractResult g = extract_sheet(mg, Lg, sheet, global);
+    if (g.ok() != r.ok()) RC_FAIL("local: '" + r.message + "' / global: '" + g.message + "'");
+    RC_ASSERT(mg.hexes == m.hexes);
+    RC_ASSERT(Lg == L);
+  }
   if (!r.ok()) {
     RC_ASSERT(!r.message.empty());
     RC_ASSERT(m.hexes == M.mesh.hexes);

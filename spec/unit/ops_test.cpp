@@ -385,12 +385,12 @@ TEST(Extract, BoxLayers) {
   EXPECT_EQ(counts[0], 4);
   EXPECT_EQ(counts[2], 4);  // y = 0 lost a column
   // A single hex: collapsing it would merge opposite surfaces ({0,2,4} with {1,2,4});
-  // unlabelled, it would leave nothing.
+  // unlabelled, it would flatten the one-hex-thick mesh away.
   HexMesh one = box_grid(1, 1, 1);
   FaceLabels l1 = box_labels(one, {1, 1, 1});
   EXPECT_EQ(extract_sheet(one, l1, 0).refusal, ExtractRefusal::IncompatibleEntities);
   l1 = no_labels(one);
-  EXPECT_EQ(extract_sheet(one, l1, 0).refusal, ExtractRefusal::EmptyResult);
+  EXPECT_EQ(extract_sheet(one, l1, 0).refusal, ExtractRefusal::CollapsesThinPart);
 }
 
 TEST(Extract, RefusalsLeaveTheMeshUntouched) {

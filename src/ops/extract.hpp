@@ -19,7 +19,9 @@
 #include <vector>
 
 #include "mesh/hex_mesh.hpp"
+#include "dual/sheets.hpp"
 #include "mesh/labels.hpp"
+#include "mesh/topology.hpp"
 
 namespace funsheet {
 
@@ -37,6 +39,10 @@ enum class ExtractRefusal {
   LowValenceEdge,        // an interior edge in fewer than 3 hexes
   SurfaceLost,           // a surface label would lose all its faces
   MergesSheets,          // two other sheets would merge into one
+  RemovesOtherSheet,     // another sheet lies entirely in this one's hexes and would vanish
+  CollapsesThinPart,     // a hex of the sheet has both collapsed faces on the boundary (a
+                         // one-hex-thick part would be flattened away)
+  GluesBoundary,         // two boundary faces would become one interior face
   EmptyResult,           // no hex would remain
 };
 const char* to_string(ExtractRefusal r);
@@ -46,6 +52,9 @@ struct ExtractOptions {
   /// predicate deciding it.
   std::vector<Index> protected_sheets;
   std::function<bool(Index)> is_protected;
+  /// Validate the whole result (rebuilding its topology and sheets) instead of the sheet's
+  /// neighbourhood only. Same verdicts, O(mesh); the properties compare the two.
+  bool verify_globally = false;
 };
 
 struct ExtractResult {
@@ -61,8 +70,9 @@ struct ExtractResult {
 ExtractResult extract_sheet(HexMesh& mesh, FaceLabels& labels, Index sheet,
                             const ExtractOptions& opt = {});
 
-/// The entity of every node as DESIGN §6 defines it: the sorted surface labels of its
-/// boundary faces (empty = volume).
-std::vector<std::vector<int>> node_entities(const HexMesh& mesh, const FaceLabels& labels);
+/// The same with the mesh's topology and sheets already built by the caller (they are not
+/// updated: rebuild them for the new mesh).
+ExtractResult extract_sheet(HexMesh& mesh, FaceLabels& labels, const Topology& topo,
+                            const Sheets& sheets, Index sheet, const ExtractOptions& opt = {});
 
 }  // namespace funsheet

@@ -512,7 +512,8 @@ std::vector<Index> labelled_faces(const HexMesh& m, const Topology& t, const Fac
 }
 
 std::vector<HexFace> orient_faces(const HexMesh& m, const Topology& t,
-                                  std::span<const Index> faces, int side) {
+                                  std::span<const Index> faces, int side,
+                                  std::span<const HexFace> seeds) {
   if (side != 0 && side != 1) throw Error("orient_faces: side must be 0 or 1");
   std::vector<Index> in_f(t.num_faces(), -1);
   std::vector<Index> sorted(faces.begin(), faces.end());
@@ -547,6 +548,17 @@ std::vector<HexFace> orient_faces(const HexMesh& m, const Topology& t,
   for (size_t i = 0; i < sorted.size(); ++i)
     if (t.face_valence[sorted[i]] == 1) assign(static_cast<Index>(i), t.face_hexes[sorted[i]][0]);
   propagate();
+  for (const HexFace& q : seeds) {
+    if (q.hex < 0 || q.hex >= m.num_hexes() || q.local < 0 || q.local > 5)
+      throw Error("orient_faces: seed (hex " + std::to_string(q.hex) + ", face " +
+                  std::to_string(q.local) + ") does not exist");
+    Index i = in_f[t.hex_faces[q.hex][q.local]];
+    if (i < 0)
+      throw Error("orient_faces: the seed face of hex " + std::to_string(q.hex) +
+                  " is not in the set");
+    assign(i, q);
+    propagate();
+  }
   for (size_t i = 0; i < sorted.size(); ++i)
     if (out[i].hex == kNone) {
       const auto& fh = t.face_hexes[sorted[i]];

@@ -81,8 +81,10 @@ std::vector<HexFace> surface_quads(const HexMesh& mesh, const Topology& topo,
 /// at `seed`: the side of the seed face (the lowest face id of F that is interior) is
 /// face_hexes[f][side] (side 0 or 1). Where F is not two-sided (non-manifold, pinched), the
 /// first side that reaches a face wins; check_pillow_set / pillow then report why.
+/// `seeds` (faces of the set seen from a chosen hex) fix the side of their components first.
 std::vector<HexFace> orient_faces(const HexMesh& mesh, const Topology& topo,
-                                  std::span<const Index> faces, int side = 0);
+                                  std::span<const Index> faces, int side = 0,
+                                  std::span<const HexFace> seeds = {});
 
 /// The interior faces carrying a label (a cut surface), and boundary faces with it.
 std::vector<Index> labelled_faces(const HexMesh& mesh, const Topology& topo,
