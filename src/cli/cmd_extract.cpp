@@ -39,16 +39,18 @@ funsheet::cli::Command reg{
         const Index hexes_before = m.mesh.num_hexes();
         ExtractOptions opt;
         opt.protected_sheets = a->protect;
-        Index sheet_hexes = 0;
-        {
-          Topology t = build_topology(m.mesh);
-          Sheets s = primal_sheets(m.mesh, t);
-          if (a->sheet >= 0 && a->sheet < s.count())
-            sheet_hexes = static_cast<Index>(s.sheet_hexes[a->sheet].size());
-        }
+        // The mesh's topology and sheets (O(mesh), needed to name the sheet), then the
+        // extraction itself on them (timed separately: it follows the sheet's size).
         auto t0 = std::chrono::steady_clock::now();
-        ExtractResult r = extract_sheet(m.mesh, m.labels, a->sheet, opt);
-        double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        Topology t = build_topology(m.mesh);
+        Sheets s = primal_sheets(m.mesh, t);
+        Index sheet_hexes = a->sheet >= 0 && a->sheet < s.count()
+                                ? static_cast<Index>(s.sheet_hexes[a->sheet].size())
+                                : 0;
+        auto t1 = std::chrono::steady_clock::now();
+        ExtractResult r = extract_sheet(m.mesh, m.labels, t, s, a->sheet, opt);
+        double analysis = std::chrono::duration<double>(t1 - t0).count();
+        double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
         if (r.ok()) cli::write_labelled_mesh(a->out, m.mesh, m.labels, {}, a->binary);
         if (a->json) {
           nlohmann::json j{{"input", a->in},
@@ -59,6 +61,7 @@ funsheet::cli::Command reg{
                            {"refusal", to_string(r.refusal)},
                            {"message", r.message},
                            {"hexes_after", m.mesh.num_hexes()},
+                           {"topology_seconds", analysis},
                            {"extract_seconds", seconds}};
           if (r.ok()) j["output"] = a->out;
           std::cout << j.dump(2) << "\n";
