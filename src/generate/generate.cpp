@@ -579,7 +579,10 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
   Refined rf = refine(R.blocks, R.block_labels, opt.refine);
   R.refined = std::move(rf.mesh);
   R.refined_labels = std::move(rf.labels);
-  SmoothReport sr2 = smooth(R.refined, R.refined_labels, targets, so);
+  // The refined mesh is the trilinear split of smoothed blocks: a few sweeps suffice.
+  SmoothOptions so2 = so;
+  so2.iterations = std::min(so.iterations, opt.smooth_iterations_refined);
+  SmoothReport sr2 = smooth(R.refined, R.refined_labels, targets, so2);
   R.smooth_sweeps_refined = sr2.sweeps;
   R.refined_quality = summarize_quality(R.refined);
   R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);
