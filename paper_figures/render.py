@@ -7,6 +7,7 @@ Run with Debian's VTK, headless:
 
 The spec (JSON) lists figures; a figure is a grid of panels of a fixed pixel size; a panel
 draws layers read from one VTK file in DIR:
+  cells        every cell of the file (any type, e.g. tets), shrunk, one colour
   hexes        selected hexes, shrunk (the paper's "shrinking parameter"), coloured by the
                sheet they lie in (categorical palette, in the order the sheets are selected)
                or by one colour; optionally faint (opacity) for context
@@ -153,7 +154,10 @@ class Mesh:
         self.bounds = g.GetBounds()
 
     def field(self, name, h):
-        """Cell field `name` at hex h (hex index, not cell index)."""
+        """Cell field `name` at hex h (hex index, not cell index). `sheet_0` falls back to
+        `sheet0` (the stage files of funsheet generate --steps)."""
+        if name not in self.cell and name.replace("_", "") in self.cell:
+            name = name.replace("_", "")
         if name not in self.cell:
             die("%s: no cell field '%s' (has: %s)" % (self.path, name, ", ".join(sorted(self.cell))))
         return int(round(self.cell[name][self.hex_cell[h]]))
@@ -351,6 +355,29 @@ def layer_hexes(m, layer):
     return [actor]
 
 
+def layer_cells(m, layer):
+    """Every cell of the file (hexes, tets...) shrunk, in one colour (e.g. Fig. 9a's tets)."""
+    r = vtkUnstructuredGridReader()
+    r.SetFileName(m.path)
+    shrink = vtkShrinkFilter()
+    shrink.SetInputConnection(r.GetOutputPort())
+    shrink.SetShrinkFactor(layer.get("shrink", 0.8))
+    surf = vtkDataSetSurfaceFilter()
+    surf.SetInputConnection(shrink.GetOutputPort())
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(surf.GetOutputPort())
+    mapper.ScalarVisibilityOff()
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    prop = actor.GetProperty()
+    prop.SetColor(*colour(layer.get("color", (0.75, 0.82, 0.95))))
+    prop.SetOpacity(layer.get("opacity", 1.0))
+    if layer.get("edges", True):
+        prop.EdgeVisibilityOn()
+        prop.SetEdgeColor(0.15, 0.15, 0.15)
+    return [actor]
+
+
 def lines_actor(polys_pts, colours, radius, opacity=1.0):
     """Tubes along segments [(p, q)], each with its colour."""
     pd = vtkPolyData()
@@ -537,7 +564,7 @@ def layer_point_labels(m, layer):
     return out
 
 
-LAYERS = {"hexes": layer_hexes, "wireframe": layer_wireframe, "dual_sheets": layer_dual_sheets,
+LAYERS = {"hexes": layer_hexes, "cells": layer_cells, "wireframe": layer_wireframe, "dual_sheets": layer_dual_sheets,
           "sheet_edges": layer_sheet_edges, "dual_chords": layer_dual_chords,
           "sheet_traces": layer_sheet_traces,
           "lines": layer_lines, "label": layer_label,

@@ -134,12 +134,12 @@ TEST(Examples, Fig11FourValentVertexInTwoOrFourHexes) {
   Dual a(examples::vertex4_two_hexes());
   // Two hexes side by side: one x-sheet each, one y-sheet and one z-sheet shared.
   EXPECT_EQ(a.s.count(), 4);
-  Index v = node_at(a.m, {1, -0.3, 1.3});
+  Index v = node_at(a.m, {1, -0.5, 2});
   ASSERT_NE(v, kNone);
   EXPECT_EQ(a.t.node_hexes[v].size(), 2u);
   Dual b(examples::vertex4_four_hexes());
   EXPECT_EQ(b.s.count(), 5);  // 2 + 2 + 1 for a 2 x 2 x 1 grid
-  Index apex = node_at(b.m, {1, 1, 1.6});
+  Index apex = node_at(b.m, {1, 1, 2});
   ASSERT_NE(apex, kNone);
   EXPECT_EQ(b.t.node_hexes[apex].size(), 4u);
 }

@@ -235,27 +235,10 @@ HexMesh level1_three_surfaces() {
   return extrude(dual_quad_mesh(8, 8, chords), 3, 0.75);
 }
 
-namespace {
-/// Unit cells of the rectangle [0,w) x [0,h) minus the given [x0,x1) x [y0,y1) notches,
-/// swept through `layers` cells, scaled by `s`.
-HexMesh notched_block(int w, int h, int layers, const std::vector<std::array<int, 4>>& notches, double s) {
-  std::vector<std::array<int, 3>> cells;
-  for (int k = 0; k < layers; ++k)
-    for (int j = 0; j < h; ++j)
-      for (int i = 0; i < w; ++i) {
-        bool cut = false;
-        for (auto [x0, x1, y0, y1] : notches) cut = cut || (i >= x0 && i < x1 && j >= y0 && j < y1);
-        if (!cut) cells.push_back({i, j, k});
-      }
-  HexMesh m = voxel_mesh(cells);
-  for (Vec3& p : m.nodes) p *= s;
-  return m;
-}
-}  // namespace
 
 HexMesh level2_one_surface() { return l_shape(2); }
 
-HexMesh level2_two_surfaces() { return notched_block(10, 4, 2, {{2, 4, 2, 4}, {6, 8, 2, 4}}, 0.2); }
+HexMesh level2_two_surfaces() { return inverted_t(); }
 
 HexMesh level3_two_sheets() {
   std::vector<ChordPath> chords{
@@ -268,26 +251,32 @@ HexMesh level3_two_sheets() {
 
 HexMesh corner_grid() { return box_grid(3, 3, 3, {3, 3, 3}); }
 
-HexMesh vertex4_two_hexes() {
-  // Two hexes side by side; the top becomes a ridge along y over x = 1 and the front a
-  // ridge along z: the node (1,0,1) is a 4-valent vertex (two ridges, two eaves).
+HexMesh fig11a_vertex_in_two_hexes() {
   HexMesh m = box_grid(2, 1, 1, {2, 1, 1});
-  for (Vec3& p : m.nodes) {
-    double bump = 0.3 * (1 - std::abs(p.x - 1));
-    if (p.z == 1) p.z += bump;
-    if (p.y == 0) p.y -= bump;
-  }
+  auto node = [](int i, int j, int k) { return (k * 2 + j) * 3 + i; };  // box_grid(2,1,1) ids
+  m.nodes[node(1, 0, 0)] = {1, -.5, 0};
+  m.nodes[node(1, 0, 1)] = {1, -.5, 2};
+  m.nodes[node(1, 1, 1)] = {1, 1, 2};
   return m;
 }
 
-HexMesh vertex4_four_hexes() {
-  // A 2 x 2 x 1 block under a four-sided roof z = 1 + 0.3 (2 - |x-1| - |y-1|): its four
-  // planar faces meet along the four top edges from the centre, the apex is 4-valent.
+HexMesh fig11b_vertex_in_four_hexes() {
   HexMesh m = box_grid(2, 2, 1, {2, 2, 1});
-  for (Vec3& p : m.nodes)
-    if (p.z == 1) p.z += 0.3 * (2 - std::abs(p.x - 1) - std::abs(p.y - 1));
+  m.nodes[(1 * 3 + 1) * 3 + 1].z = 2;  // node (1,1,1) of box_grid(2,2,1)
   return m;
 }
+
+HexMesh inverted_t() {
+  std::vector<std::array<int, 3>> cells;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 8; ++i)
+      if (j < 2 || (i >= 2 && i < 6)) cells.push_back({i, j, 0});
+  return voxel_mesh(cells);
+}
+
+HexMesh vertex4_two_hexes() { return fig11a_vertex_in_two_hexes(); }
+
+HexMesh vertex4_four_hexes() { return fig11b_vertex_in_four_hexes(); }
 
 HexMesh curve_type1() { return box_grid(4, 4, 1, {1, 1, 0.25}); }
 
@@ -305,7 +294,7 @@ const std::vector<Example>& all() {
       {"self_intersecting", "5", "a self-intersecting sheet along the top surface", self_intersecting},
       {"level1_three_surfaces", "6b", "a level 1 sheet capturing three surfaces (U-shaped padding)", level1_three_surfaces},
       {"level2_one_surface", "7a", "an L block: a level 2 sheet capturing the inner wall", level2_one_surface},
-      {"level2_two_surfaces", "7b", "a block with two notches: one level 2 sheet under both", level2_two_surfaces},
+      {"level2_two_surfaces", "7b", "an inverted T: one level 2 sheet under both shoulders", level2_two_surfaces},
       {"level3_two_sheets", "8", "a padded square swept: two level 3 sheets along a Type 2 edge", level3_two_sheets},
       {"corner_grid", "6a, 10", "a 3 x 3 x 3 grid: level 1 layers; the corner lies in one hex of three", corner_grid},
       {"vertex4_two_hexes", "11a", "a 4-valent vertex captured by two hexes", vertex4_two_hexes},

@@ -77,6 +77,21 @@ HexMesh fig5_self_intersecting();
 /// times per unit (r x r cells per unit square, r layers in z; cells of size 1).
 HexMesh l_shape(int r);
 
+/// Fig. 11a: a 2x1x1 grid of [0,2]x[0,1]x[0,1] whose middle nodes are moved so that the
+/// node (1,-.5,2) is a 4-valent vertex in 2 hexes: the top becomes two planes z = 1 + x and
+/// z = 3 - x meeting along a ridge (1, y, 2), the front two planes y = -x/2 and
+/// y = -(2-x)/2 meeting along a vertical ridge x = 1. 8 surfaces: 2 roofs, 2 fronts, back,
+/// bottom, left, right.
+HexMesh fig11a_vertex_in_two_hexes();
+
+/// Fig. 11b: a 2x2x1 grid of [0,2]x[0,2]x[0,1] whose top centre node is raised to (1,1,2):
+/// the 4 top quads tilt 48 degrees from each other and meet at a 4-valent vertex in 4 hexes.
+HexMesh fig11b_vertex_in_four_hexes();
+
+/// Fig. 7 right: an inverted T in the plane (4 x 2 unit cells with the middle 2 x 1 on top),
+/// refined by 2 (cells i in 0..7, j in 0..3, kept when j < 2 or 2 <= i < 6), one layer.
+HexMesh inverted_t();
+
 HexMesh single_hex();           // Fig. 1: one hex, its three sets of parallel edges
 HexMesh swept_disc();           // Fig. 2: an O-grid disc swept in 3 layers
 HexMesh chord_grid();           // Fig. 3: a 4 x 3 x 3 grid (two chords, their four sheets)
@@ -85,11 +100,11 @@ HexMesh capture_many_sheets();  // Fig. 4b: mapped cylinder: four sheets share t
 HexMesh self_intersecting();    // Fig. 5: fig5_self_intersecting()
 HexMesh level1_three_surfaces();  // Fig. 6b: a padding sheet around three sides of a block
 HexMesh level2_one_surface();   // Fig. 7 left: l_shape(2): the inner wall, continued inside
-HexMesh level2_two_surfaces();  // Fig. 7 right: one sheet under the bottoms of two notches
+HexMesh level2_two_surfaces();  // Fig. 7 right: inverted_t(): one sheet under both shoulders
 HexMesh level3_two_sheets();    // Fig. 8: two level 3 sheets along a padded (Type 2) edge
 HexMesh corner_grid();          // Fig. 10: a 3 x 3 x 3 grid (corner captured by one hex)
-HexMesh vertex4_two_hexes();    // Fig. 11a: a 4-valent vertex captured by two hexes (V4A)
-HexMesh vertex4_four_hexes();   // Fig. 11b/c: a 4-valent vertex captured by four hexes (V4D)
+HexMesh vertex4_two_hexes();    // Fig. 11a: fig11a_vertex_in_two_hexes() (V4A)
+HexMesh vertex4_four_hexes();   // Fig. 11b/c: fig11b_vertex_in_four_hexes() (V4D)
 HexMesh curve_type1();          // Fig. 13a: convex corner in one hex (cross-section swept)
 HexMesh curve_type2();          // Fig. 13b: swept_pillowed_square(1): corner in two hexes
 HexMesh curve_type3();          // Fig. 13c: l_shape(2): concave corner in three hexes
