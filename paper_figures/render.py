@@ -641,6 +641,12 @@ def render_figure(fig, data_dir, out_dir, panel_size_override=None):
             ren.AddActor2D(t)
         win.AddRenderer(ren)
         win.AddRenderer(over)
+    for i in range(len(panels), rows * cols):  # empty grid cells: white, not black
+        r, c = divmod(i, cols)
+        blank = vtkRenderer()
+        blank.SetViewport(c / cols, 1 - (r + 1) / rows, (c + 1) / cols, 1 - r / rows)
+        blank.SetBackground(1, 1, 1)
+        win.AddRenderer(blank)
     win.Render()
     grab = vtkWindowToImageFilter()
     grab.SetInput(win)
