@@ -11,7 +11,7 @@
 #include <random>
 #include <sstream>
 
-#include "cli/face_labels_field.hpp"
+#include "io/face_labels.hpp"
 #include "geom_generators.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/grid.hpp"
@@ -106,7 +106,7 @@ TEST_F(CliGeom, QualityOfAMissingFileFailsNamingIt) {
 TEST_F(CliGeom, RefineWritesKCubedHexesAndCarriesLabels) {
   HexMesh m = box_grid(2, 1, 1);
   io::Fields f;
-  f.cell = cli::labels_fields(funsheet::testing::box_side_labels(m));
+  f.cell = io::face_label_fields(funsheet::testing::box_side_labels(m));
   io::write_hex_mesh(path("m.vtk"), m, f);
   CmdResult r = run("refine " + path("m.vtk") + " -k 3 -o " + path("r.vtk") + " --json", dir);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -117,7 +117,7 @@ TEST_F(CliGeom, RefineWritesKCubedHexesAndCarriesLabels) {
   io::Fields back;
   HexMesh out = io::read_hex_mesh(path("r.vtk"), nullptr, &back);
   EXPECT_EQ(out.num_hexes(), 54);
-  FaceLabels l = cli::labels_from_fields(back, out, "r.vtk");
+  FaceLabels l = io::labels_from_fields(back, out, "r.vtk");
   ASSERT_EQ(l.size(), 54u);
   // Boundary faces of the 6 x 3 x 3 grid: 2 (18 + 9 + 18) = 90, all labelled 0..5.
   Topology t = build_topology(out);

@@ -1,10 +1,10 @@
 // funsheet refine MESH -k K -o OUT [--json]: every hex into K^3 (ops/refine), conforming;
-// the face label cell arrays (label_face0..5), when present, is carried to the output.
+// the face label cell arrays (face_label_0..5), when present, is carried to the output.
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
-#include "cli/face_labels_field.hpp"
+#include "io/face_labels.hpp"
 #include "io/mesh_io.hpp"
 #include "ops/quality.hpp"
 #include "ops/refine.hpp"
@@ -32,7 +32,7 @@ funsheet::cli::Command reg{
         io::Fields fields;
         HexMesh m = io::read_hex_mesh(a->in, &warnings, &fields);
         for (const auto& w : warnings) std::cerr << "funsheet: warning: " << w << "\n";
-        FaceLabels labels = cli::labels_from_fields(fields, m, a->in);
+        FaceLabels labels = io::labels_from_fields(fields, m, a->in);
         const double total = double(m.num_hexes()) * a->k * a->k * a->k;
         if (total > 2e8)
           throw Error(a->in + ": refining " + std::to_string(m.num_hexes()) + " hexes with k = " +
@@ -40,7 +40,7 @@ funsheet::cli::Command reg{
                       " hexes (limit 2e8)");
         Refined r = refine(m, labels, a->k);
         io::Fields out;
-        if (!r.labels.empty()) out.cell = cli::labels_fields(r.labels);
+        if (!r.labels.empty()) out.cell = io::face_label_fields(r.labels);
         io::write_hex_mesh(a->out, r.mesh, out);
         QualitySummary q = summarize_quality(r.mesh);
         if (a->json) {

@@ -1,7 +1,7 @@
 // funsheet smooth MESH -o OUT [--model FILE] [--iterations N] [--method optimize|laplacian]
 // [--require-valid] [--json]: untangle and smooth (ops/smooth) with nodes kept on their
 // geometric entity. Where the surfaces come from:
-//   - the face label cell arrays (label_face0..5) of MESH when present (labels carried by operations);
+//   - the face label cell arrays (face_label_0..5) of MESH when present (labels carried by operations);
 //   - else with --model, the association of the boundary with the model (Def. 8, by
 //     proximity); else the boundary grouped into surfaces by a feature angle.
 // Projection targets: the model's surfaces and curves with --model, else the mesh's own
@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
-#include "cli/face_labels_field.hpp"
+#include "io/face_labels.hpp"
 #include "fundamental/association.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/topology.hpp"
@@ -73,7 +73,7 @@ funsheet::cli::Command reg{
         HexMesh m = io::read_hex_mesh(a->in, &warnings, &fields);
         for (const auto& w : warnings) std::cerr << "funsheet: warning: " << w << "\n";
         Topology t = build_topology(m);
-        FaceLabels labels = cli::labels_from_fields(fields, m, a->in);
+        FaceLabels labels = io::labels_from_fields(fields, m, a->in);
         std::string source = "face_labels";
         std::optional<BRep> model;
         if (!a->model.empty()) model = read_model(a->model);
@@ -106,7 +106,7 @@ funsheet::cli::Command reg{
         }
         if (valid || !a->require_valid) {
           io::Fields out;
-          out.cell = cli::labels_fields(labels);
+          out.cell = io::face_label_fields(labels);
           io::Field sj{"scaled_jacobian", hex_scaled_jacobians(m), 1, false};
           out.cell.push_back(std::move(sj));
           io::write_hex_mesh(a->out, m, out);

@@ -21,9 +21,6 @@ struct LabelledMesh {
 
 LabelledMesh read_labelled_mesh(const std::string& path, double feature_angle_deg = 30.0);
 
-/// The six face_label_k cell fields of a mesh's labels.
-std::vector<io::Field> face_label_fields(const FaceLabels& labels);
-
 /// Writes the mesh with its labels (VTK keeps them; MSH and Medit drop them).
 void write_labelled_mesh(const std::string& path, const HexMesh& mesh, const FaceLabels& labels,
                          io::Fields extra = {}, bool binary = false);
