@@ -459,8 +459,12 @@ TEST(Rules, NotchedBoxDerivedExtensionsAreLShapes) {
 // ---- CLI -------------------------------------------------------------------------------
 
 namespace {
+// stderr goes to a file named after the running test (ctest runs tests in parallel).
+std::string err_path() {
+  return testing::TempDir() + "cls_err_" + testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
+}
 int run(const std::string& args, std::string* out) {
-  std::string cmd = std::string(FUNSHEET_BIN) + " " + args + " 2>" + testing::TempDir() + "cls_err.txt";
+  std::string cmd = std::string(FUNSHEET_BIN) + " " + args + " 2>" + err_path();
   FILE* p = popen(cmd.c_str(), "r");
   std::string s;
   char buf[4096];
@@ -511,7 +515,7 @@ TEST(ClassifyCli, BadInputIsOneLineAndExit2) {
   std::string bad = testing::TempDir() + "cls_bad.off";
   std::ofstream(bad) << "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n";
   EXPECT_EQ(run("classify " + bad, nullptr), 2);
-  std::ifstream err(testing::TempDir() + "cls_err.txt");
+  std::ifstream err(err_path());
   std::string line, rest;
   std::getline(err, line);
   EXPECT_NE(line.find(bad), std::string::npos) << line;
