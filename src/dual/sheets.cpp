@@ -4,24 +4,12 @@
 #include <numeric>
 
 #include "mesh/reference_hex.hpp"
+#include "mesh/union_find.hpp"
 
 namespace funsheet {
 
 namespace {
 
-struct UnionFind {
-  std::vector<Index> p;
-  explicit UnionFind(size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
-  Index find(Index i) {
-    while (p[i] != i) i = p[i] = p[p[i]];
-    return i;
-  }
-  void join(Index a, Index b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) p[std::max(a, b)] = std::min(a, b);  // root = smallest id
-  }
-};
 
 /// Relabel union-find roots to 0..k-1 in order of first appearance (= smallest member).
 std::vector<Index> compact_classes(UnionFind& uf, Index n, Index& classes) {

@@ -8,25 +8,13 @@
 #include <numeric>
 
 #include "mesh/reference_hex.hpp"
+#include "mesh/union_find.hpp"
 #include "model/brep.hpp"
 
 namespace funsheet {
 
 namespace {
 
-struct UnionFind {
-  std::vector<Index> p;
-  explicit UnionFind(size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
-  Index find(Index i) {
-    while (p[i] != i) i = p[i] = p[p[i]];
-    return i;
-  }
-  void join(Index a, Index b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) p[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 /// The 4 edge ids of face f (through the first hex that has it).
 std::array<Index, 4> face_edge_ids(const Topology& t, Index f) {
