@@ -14,6 +14,7 @@
 #include "classify/classify.hpp"
 #include "classify/cycles.hpp"
 #include "model/read_model.hpp"
+#include "support/corpus.hpp"
 
 namespace fs = std::filesystem;
 using namespace funsheet;
@@ -22,15 +23,8 @@ using nlohmann::json;
 
 namespace {
 
-const fs::path kCorpus = fs::path(FUNSHEET_SOURCE_DIR) / "corpus";
-
-std::vector<std::string> corpus_models() {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(kCorpus))
-    if (e.path().extension() == ".off") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using funsheet::testing::corpus_models;
+using funsheet::testing::kCorpus;
 
 struct Loaded {
   BRep brep;

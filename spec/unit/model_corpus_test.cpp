@@ -10,6 +10,7 @@
 #include <set>
 
 #include "model/read_model.hpp"
+#include "support/corpus.hpp"
 
 namespace fs = std::filesystem;
 using funsheet::BRep;
@@ -17,15 +18,8 @@ using nlohmann::json;
 
 namespace {
 
-const fs::path kCorpus = fs::path(FUNSHEET_SOURCE_DIR) / "corpus";
-
-std::vector<std::string> corpus_models() {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(kCorpus))
-    if (e.path().extension() == ".off") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using funsheet::testing::corpus_models;
+using funsheet::testing::kCorpus;
 
 json expectation(const std::string& name) {
   std::ifstream in(kCorpus / (name + ".expect.json"));
