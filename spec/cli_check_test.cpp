@@ -3,6 +3,8 @@
 // and written with the io writers.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -23,9 +25,16 @@ struct Proc {
   std::string out, err;
 };
 
-Proc run(const std::string& args) {
-  fs::path dir = fs::temp_directory_path() / "funsheet_cli_check";
+// One scratch directory per test process: ctest runs these tests in parallel, and a
+// shared stderr file let one test read another's (CI failure of CliCheck.BadInput).
+fs::path scratch() {
+  fs::path dir = fs::temp_directory_path() / ("funsheet_cli_check_" + std::to_string(::getpid()));
   fs::create_directories(dir);
+  return dir;
+}
+
+Proc run(const std::string& args) {
+  fs::path dir = scratch();
   std::string err = (dir / "stderr.txt").string();
   std::string cmd = std::string(FUNSHEET_BIN) + " " + args + " 2>" + err;
   FILE* p = popen(cmd.c_str(), "r");
@@ -40,8 +49,7 @@ Proc run(const std::string& args) {
 }
 
 std::string write_tmp(const std::string& name, const HexMesh& m) {
-  fs::path dir = fs::temp_directory_path() / "funsheet_cli_check";
-  fs::create_directories(dir);
+  fs::path dir = scratch();
   std::string p = (dir / name).string();
   io::write_hex_mesh(p, m);
   return p;
@@ -144,7 +152,7 @@ TEST(CliSheets, JsonListsSheetsAndChords) {
 // Jacobian) and point data (association); read back with the io reader.
 TEST(CliCheck, VtkOutputCarriesSheetsAndAssociation) {
   std::string mesh = write_tmp("box222.vtk", box_grid(2, 2, 2));
-  std::string out = (fs::temp_directory_path() / "funsheet_cli_check" / "box222_check.vtk").string();
+  std::string out = (scratch() / "box222_check.vtk").string();
   fs::remove(out);
   ASSERT_EQ(run("check " + mesh + " --vtk " + out).code, 0);
   io::Fields f;
@@ -181,7 +189,7 @@ TEST(CliCheck, BadInput) {
   // Two cubes sharing only an edge: that edge is in 4 boundary quads (non-manifold).
   HexMesh two = voxel_mesh({{0, 0, 0}, {1, 1, 0}});
   std::string p = write_tmp("edge_touch.vtk", two);
-  std::string out = (fs::temp_directory_path() / "funsheet_cli_check" / "never.vtk").string();
+  std::string out = (scratch() / "never.vtk").string();
   fs::remove(out);
   Proc nm = run("check " + p + " --vtk " + out);
   EXPECT_EQ(nm.code, 2);
@@ -196,8 +204,7 @@ TEST(CliCheck, BadInput) {
 // associates with its 6 surfaces, 12 curves, 8 vertices, and is fundamental as with the
 // inferred association. A grid of [0, 2]^3 lies mostly off the model: Def. 8 violations.
 TEST(CliCheck, ModelFileAssociation) {
-  fs::path dir = fs::temp_directory_path() / "funsheet_cli_check";
-  fs::create_directories(dir);
+  fs::path dir = scratch();
   std::string off = (dir / "cube.off").string();
   {
     std::ofstream o(off);

@@ -2,6 +2,8 @@
 // file format, refusals that write nothing. Expected counts are derived in the comments.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -30,7 +32,7 @@ class OpsCli : public ::testing::Test {
   fs::path dir;
   void SetUp() override {
     dir = fs::temp_directory_path() /
-          ("funsheet_ops_cli_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+          ("funsheet_ops_cli_" + std::to_string(::getpid()) + "_" +
            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir);
     fs::create_directories(dir);
