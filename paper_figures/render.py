@@ -230,11 +230,20 @@ def select_sheets(m, sel):
                         add(m.field("sheet_%d" % g, h))
         elif "field" in item:
             name, v = item["field"], item["value"]
+            found = False
             for h in range(len(m.hexes)):
                 for g in range(3):
-                    key = "%s_%d" % (name, g) if ("%s_%d" % (name, g)) in m.cell else name
+                    key = next((k for k in ("%s_%d" % (name, g), "%s%d" % (name, g)) if k in m.cell), name)
                     if m.field(key, h) == v:
+                        found = True
+                        if "expect_level" in item:  # the figure's claim, checked
+                            mask = m.field("level_%d" % g, h)
+                            if not mask & (1 << (int(item["expect_level"]) - 1)):
+                                die("%s: the sheet with %s = %s is not level %s (level mask %d)" % (
+                                    m.path, name, v, item["expect_level"], mask))
                         add(m.field("sheet_%d" % g, h))
+            if not found:
+                die("%s: no sheet with %s = %s" % (m.path, name, v))
         elif item.get("all"):
             for h in range(len(m.hexes)):
                 for x in m.hex_sheets(h):

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -93,6 +94,39 @@ TEST(GenerateCli, HouseWritesBlocksMeshReportAndSteps) {
   std::string thex = slurp(out / "steps" / "02_thex.vtk");
   EXPECT_NE(thex.find("sheet0"), std::string::npos);
   EXPECT_NE(thex.find("level0"), std::string::npos);
+  // The last pillow stage is the fundamental mesh (Fig. 16a). Its fields: level_g is the
+  // bit mask of check --vtk; fun_sheet_g the insertion index of the fun sheet (report's
+  // fun_sheets.inserted). Inserted sheets 3 and 4 are cut 0 pillowed from both sides (the
+  // two level 3 sheets along one Type 2 cycle, Fig. 16b): each is a non-empty set of hexes
+  // whose sheet has the level 3 bit; sheets that are no fun sheet have mask 0.
+  funsheet::io::Fields f;
+  funsheet::HexMesh fm = funsheet::io::read_hex_mesh((out / "steps" / "03_pillow_07.vtk").string(), nullptr, &f);
+  EXPECT_EQ(fm.num_hexes(), j["fundamental_mesh"]["hexes"].get<int>());
+  auto field = [&](const std::string& n) -> const std::vector<double>& {
+    for (auto& x : f.cell)
+      if (x.name == n) return x.values;
+    ADD_FAILURE() << "no cell field " << n;
+    static std::vector<double> none;
+    return none;
+  };
+  ASSERT_EQ(j["fun_sheets"]["inserted"][3]["cuts"][0]["cut"], 0);
+  ASSERT_EQ(j["fun_sheets"]["inserted"][4]["cuts"][0]["cut"], 0);
+  std::map<int, int> hexes_of_fun;
+  for (int g = 0; g < 3; ++g) {
+    const auto& fun = field("fun_sheet" + std::to_string(g));
+    const auto& lev = field("level" + std::to_string(g));
+    ASSERT_EQ(fun.size(), static_cast<size_t>(fm.num_hexes()));
+    for (size_t h = 0; h < fun.size(); ++h) {
+      int k = static_cast<int>(fun[h]), mask = static_cast<int>(lev[h]);
+      if (k < 0) continue;
+      ++hexes_of_fun[k];
+      int level = j["fun_sheets"]["inserted"][k]["level"].get<int>();
+      EXPECT_TRUE(mask & (1 << (level - 1))) << "hex " << h << " group " << g << " fun sheet " << k;
+    }
+  }
+  EXPECT_EQ(hexes_of_fun.size(), 7u);  // every inserted fun sheet is a sheet of this mesh
+  EXPECT_GT(hexes_of_fun[3], 0);
+  EXPECT_GT(hexes_of_fun[4], 0);
   fs::remove_all(out);
 }
 

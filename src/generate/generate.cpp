@@ -74,21 +74,32 @@ io::Field int_field(std::string name, std::vector<double> v) {
   return f;
 }
 
-StageMesh hex_stage(std::string name, const HexMesh& m, const FaceLabels& labels) {
+/// `fun`: per inserted fun sheet (in insertion order) a (hex, edge group) of it; the cell
+/// fields fun_sheet0..2 then give, per hex and group, the insertion index of the fun sheet
+/// that sheet is (-1 for other sheets), so a figure can pick "the two level 3 sheets of
+/// cut 0" (Fig. 16b) by what the generator inserted rather than by geometry.
+StageMesh hex_stage(std::string name, const HexMesh& m, const FaceLabels& labels,
+                    const std::vector<std::pair<Index, int>>* fun = nullptr) {
   StageMesh s;
   s.name = std::move(name);
   s.hexes = m;
   Topology t = build_topology(m);
   Sheets sh = primal_sheets(m, t);
   FundamentalSummary fs = summarize_fundamental(m, labels);
+  std::vector<double> fun_of_sheet(sh.count(), -1);
+  if (fun)
+    for (size_t k = 0; k < fun->size(); ++k)
+      fun_of_sheet[sh.hex_sheet[(*fun)[k].first][(*fun)[k].second]] = static_cast<double>(k);
   for (int g = 0; g < 3; ++g) {
-    std::vector<double> id(m.hexes.size()), lev(m.hexes.size());
+    std::vector<double> id(m.hexes.size()), lev(m.hexes.size()), fs_id(m.hexes.size());
     for (size_t h = 0; h < m.hexes.size(); ++h) {
       id[h] = sh.hex_sheet[h][g];
-      lev[h] = fs.lowest_level[sh.hex_sheet[h][g]];
+      lev[h] = fs.level_mask[sh.hex_sheet[h][g]];  // as `check --vtk` writes level_g
+      fs_id[h] = fun_of_sheet[sh.hex_sheet[h][g]];
     }
     s.fields.cell.push_back(int_field("sheet" + std::to_string(g), std::move(id)));
     s.fields.cell.push_back(int_field("level" + std::to_string(g), std::move(lev)));
+    if (fun) s.fields.cell.push_back(int_field("fun_sheet" + std::to_string(g), std::move(fs_id)));
   }
   std::vector<double> sj(m.hexes.size());
   for (size_t h = 0; h < m.hexes.size(); ++h) sj[h] = scaled_jacobian(m, static_cast<Index>(h));
@@ -358,6 +369,7 @@ FundamentalSummary summarize_fundamental(const HexMesh& mesh, const FaceLabels& 
   out.fundamental = rep.fundamental;
   out.fun.assign(sh.count(), 0);
   out.lowest_level.assign(sh.count(), 0);
+  out.level_mask.assign(sh.count(), 0);
   for (Index s = 0; s < sh.count(); ++s) {
     const SheetLevels& l = rep.levels.sheets[s];
     if (!l.level1.empty()) ++out.levels[0];
@@ -365,6 +377,7 @@ FundamentalSummary summarize_fundamental(const HexMesh& mesh, const FaceLabels& 
     if (!l.level3.empty()) ++out.levels[2];
     out.fun[s] = l.fun();
     out.lowest_level[s] = !l.level1.empty() ? 1 : !l.level2.empty() ? 2 : !l.level3.empty() ? 3 : 0;
+    out.level_mask[s] = (l.level1.empty() ? 0 : 1) | (l.level2.empty() ? 0 : 2) | (l.level3.empty() ? 0 : 4);
   }
   for (const Violation& v : rep.violations) out.violations.push_back(v.definition + ", " + v.entity + ": " + v.reason);
   return out;
@@ -467,7 +480,9 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
     if (opt.keep_stages) {
       char nm[32];
       std::snprintf(nm, sizeof nm, "03_pillow_%02d", step);
-      R.stages.push_back(hex_stage(nm, m, labels));
+      std::vector<std::pair<Index, int>> fun;
+      for (const Pillowed& p : inserted) fun.push_back({p.hex, p.group});
+      R.stages.push_back(hex_stage(nm, m, labels, &fun));
     }
   }
   FundamentalSummary fs = summarize_fundamental(m, labels);
