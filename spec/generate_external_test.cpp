@@ -1,0 +1,92 @@
+// funsheet generate on polyhedral models written by others (../shared/external/models,
+// SOURCES.md): the generator's acceptance (issue 5) on inputs we did not design. Skips
+// with a message when ../shared is absent. Each case asserts what the paper's definitions
+// demand of the output (Def. 14 after step 4 and for the blocks, a valid positive block
+// mesh, no kept sheet), and the block count where it follows from the model by hand:
+// a block mesh whose sheets are exactly the fun sheets has one hex per triple of sheets
+// meeting at a point; with one level 1 sheet per surface and no other sheet, that is one
+// block per 3-valent corner (tetrahedron 4, cube 8, dodecahedron 20).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct External {
+  const char* file;    // under external/models
+  const char* rules;   // --rules
+  int level1, level3;  // fun sheets inserted (by hand, see each case)
+  int blocks;          // expected block count, -1 when no hand derivation
+};
+
+void PrintTo(const External& e, std::ostream* os) { *os << e.file << " --rules " << e.rules; }
+
+// Levels by hand: a convex polyhedron whose corners are all 3-valent classifies every curve
+// Type 1 (V3A everywhere) so it gets one level 1 sheet per face and nothing else. cgal/P
+// (an extruded P, genus 1) has concave curves; we assert only the definitions there.
+const External kModels[] = {
+    {"geomview/tetra.off", "paper", 4, 0, 4},
+    {"geomview/cube.off", "paper", 6, 0, 8},
+    {"trimesh/box.obj", "paper", 6, 0, 8},
+    {"trimesh/unit_cube.STL", "paper", 6, 0, 8},
+    {"geomview/dodec.off", "paper", 12, 0, 20},
+    {"cgal/P.off", "paper", -1, -1, -1},
+    {"trimesh/wallhole.obj", "paper", -1, -1, -1},
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class GenerateExternal : public ::testing::TestWithParam<External> {};
+
+TEST_P(GenerateExternal, FundamentalThenValidPositiveBlocks) {
+  const External& m = GetParam();
+  fs::path model = fs::path(FUNSHEET_SHARED_DIR) / "external" / "models" / m.file;
+  if (!fs::exists(model)) GTEST_SKIP() << model << " absent (../shared/external is not here)";
+  fs::path out = fs::temp_directory_path() / ("funsheet_generate_external_" + std::to_string(::getpid()) + "_" +
+                                              fs::path(m.file).stem().string());
+  fs::remove_all(out);
+  fs::path err = out.string() + ".err";
+  std::string cmd = std::string(FUNSHEET_BIN) + " generate " + model.string() + " -o " + out.string() + " --rules " +
+                    m.rules + " --refine 2 --quiet 2> " + err.string();
+  int status = std::system(cmd.c_str());
+  std::string e = slurp(err);
+  fs::remove(err);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << m.file << ": " << e;
+  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["fundamental_mesh"]["fundamental"], true) << j["fundamental_mesh"]["violations"].dump();
+  EXPECT_TRUE(j["extraction"]["kept"].empty()) << j["extraction"]["kept"].dump();
+  EXPECT_EQ(j["block_mesh"]["fundamental"], true);
+  EXPECT_EQ(j["block_mesh"]["inverted"], 0);
+  EXPECT_GT(j["block_mesh"]["min_scaled_jacobian"].get<double>(), 0);
+  EXPECT_GT(j["refined"]["min_scaled_jacobian"].get<double>(), 0);
+  EXPECT_EQ(j["refined"]["hexes"].get<int>(), 8 * j["blocks"].get<int>());
+  if (m.level1 >= 0) {
+    EXPECT_EQ(j["fun_sheets"]["level1"], m.level1);
+    EXPECT_EQ(j["fun_sheets"]["level2"], 0);
+    EXPECT_EQ(j["fun_sheets"]["level3"], m.level3);
+  }
+  if (m.blocks >= 0) EXPECT_EQ(j["blocks"], m.blocks);
+  fs::remove_all(out);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, GenerateExternal, ::testing::ValuesIn(kModels),
+                         [](const ::testing::TestParamInfo<External>& i) {
+                           std::string n = i.param.file;
+                           for (char& c : n)
+                             if (!isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+}  // namespace
