@@ -7,6 +7,7 @@
 // plane (constrained Delaunay) with every sub-segment and point lying in it as constraints;
 // (5) the triangles converted to doubles and checked (validate_plc).
 #include "generate/plc.hpp"
+#include "generate/outline.hpp"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_face_base_2.h>
@@ -327,26 +328,51 @@ Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double sna
   }
   double tol = snap_tolerance > 0 ? snap_tolerance : 1e-9 * norm(hi - lo);
 
-  Points pts;
-  std::vector<Index> model_ids;
-  for (const Vec3& p : model.points) model_ids.push_back(pts.add(exact(p)));
-  const size_t num_model_points = pts.p.size();
-  std::vector<Facet> facets;
   for (size_t i = 0; i < model.polygons.size(); ++i) {
-    std::vector<Index> loop;
-    for (Index v : model.polygons[i]) {
+    for (Index v : model.polygons[i])
       if (v < 0 || v >= static_cast<Index>(model.points.size()))
         throw Error(src + ": polygon " + std::to_string(i) + " refers to a missing point");
-      loop.push_back(model_ids[v]);
-    }
     int marker = i < model.polygon_surface.size() ? model.polygon_surface[i] : 0;
     if (marker < 0 || marker >= kCutLabelBase)
       throw Error(src + ": polygon " + std::to_string(i) + " has no valid surface id");
-    add_polygon(facets, pts, loop, marker, src + ": polygon " + std::to_string(i));
+  }
+  // One facet per planar surface (outline.hpp); only the points the facets use enter the
+  // PLC (a point inside a merged surface would otherwise be inserted into its facet).
+  Points pts;
+  // (The surfaces must partition the polygons as polygon_surface says; a BRep edited by
+  // hand may not, and then its polygons are used as they are.)
+  bool partition = !model.surfaces.empty() && model.polygon_surface.size() == model.polygons.size();
+  {
+    size_t listed = 0;
+    for (size_t sid = 0; sid < model.surfaces.size() && partition; ++sid)
+      for (Index pi : model.surfaces[sid].polygons) {
+        ++listed;
+        if (pi < 0 || pi >= static_cast<Index>(model.polygons.size()) ||
+            model.polygon_surface[pi] != static_cast<int>(sid))
+          partition = false;
+      }
+    partition = partition && listed == model.polygons.size();
+  }
+  std::vector<SurfaceFacet> surface = partition ? surface_facets(model) : std::vector<SurfaceFacet>{};
+  if (surface.empty())
+    for (size_t i = 0; i < model.polygons.size(); ++i)
+      surface.push_back({model.polygons[i], i < model.polygon_surface.size() ? model.polygon_surface[i] : 0});
+  std::vector<Index> model_ids(model.points.size(), kNone);
+  for (const SurfaceFacet& f : surface)
+    for (Index v : f.loop)
+      if (model_ids[v] == kNone) model_ids[v] = pts.add(exact(model.points[v]));
+  const size_t num_model_points = pts.p.size();
+  std::vector<Facet> facets;
+  for (const SurfaceFacet& sf : surface) {
+    std::vector<Index> loop;
+    for (Index v : sf.loop) loop.push_back(model_ids[v]);
+    add_polygon(facets, pts, loop, sf.surface, src + ": surface " + std::to_string(sf.surface));
   }
   const size_t num_model_facets = facets.size();
   std::vector<Facet> model_facets(facets.begin(), facets.end());
-  std::set<Index> input_points(model_ids.begin(), model_ids.end());
+  std::set<Index> input_points;
+  for (Index v : model_ids)
+    if (v != kNone) input_points.insert(v);
   for (const CutPolygon& c : cuts) {
     if (c.id < 0) throw Error(src + ": cut with negative id " + std::to_string(c.id));
     std::vector<Index> loop;
