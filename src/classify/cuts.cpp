@@ -142,7 +142,63 @@ Sectioned section(const BRep& b, const Solid& solid, const std::array<Vec3, 3>& 
 
 // Boundary loops of a set of faces (counter-clockwise in the projection), lifted to 3D,
 // with collinear points dropped.
+std::vector<std::vector<Vec3>> boundary_loops(const Sectioned& s, const std::set<CDT::Face_handle>& faces);
+
+// The polygons of a set of section faces: per connected part, its outer boundary; a part
+// with a hole (e.g. the plane of a pocket's floor continued around the pocket: a ring) is
+// given as its triangles instead, since one polygon cannot describe it and the PLC's
+// facets are simple polygons.
 std::vector<std::vector<Vec3>> loops(const Sectioned& s, const std::set<CDT::Face_handle>& faces) {
+  std::vector<std::vector<Vec3>> out;
+  std::set<CDT::Face_handle> seen;
+  for (auto f0 : faces) {
+    if (seen.count(f0)) continue;
+    std::set<CDT::Face_handle> part{f0};
+    std::vector<CDT::Face_handle> stack{f0};
+    seen.insert(f0);
+    while (!stack.empty()) {
+      auto f = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 3; ++i) {
+        auto g = f->neighbor(i);
+        if (!faces.count(g) || seen.count(g)) continue;
+        seen.insert(g);
+        part.insert(g);
+        stack.push_back(g);
+      }
+    }
+    std::vector<std::vector<Vec3>> outer = boundary_loops(s, part);
+    // Euler characteristic of the part: V - E + F = 1 for a disc, < 1 with holes.
+    std::set<P2> vs;
+    std::set<std::pair<P2, P2>> es;
+    for (auto f : part)
+      for (int i = 0; i < 3; ++i) {
+        P2 a = f->vertex(i)->point(), c = f->vertex(CDT::ccw(i))->point();
+        vs.insert(a);
+        es.insert(a < c ? std::make_pair(a, c) : std::make_pair(c, a));
+      }
+    const long chi = static_cast<long>(vs.size()) - static_cast<long>(es.size()) + static_cast<long>(part.size());
+    if (chi == 1 && outer.size() == 1) {
+      out.push_back(std::move(outer.front()));
+      continue;
+    }
+    for (auto f : part) {
+      std::vector<Vec3> t;
+      for (int i = 0; i < 3; ++i) t.push_back(vec(lift(s.plane, f->vertex(i)->point(), s.axis)));
+      auto it = std::min_element(t.begin(), t.end(), [](const Vec3& a, const Vec3& c) {
+        return std::tie(a.x, a.y, a.z) < std::tie(c.x, c.y, c.z);
+      });
+      std::rotate(t.begin(), it, t.end());
+      out.push_back(std::move(t));
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& c) {
+    return std::tie(a[0].x, a[0].y, a[0].z, a[1].x, a[1].y, a[1].z) < std::tie(c[0].x, c[0].y, c[0].z, c[1].x, c[1].y, c[1].z);
+  });
+  return out;
+}
+
+std::vector<std::vector<Vec3>> boundary_loops(const Sectioned& s, const std::set<CDT::Face_handle>& faces) {
   std::map<P2, P2> next;  // directed boundary edge: start -> end
   for (auto f : faces)
     for (int i = 0; i < 3; ++i) {

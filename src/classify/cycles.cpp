@@ -63,6 +63,32 @@ bool fit_plane(const std::vector<Vec3>& pts, double tol, std::array<Vec3, 3>& pl
 
 std::string vname(const BRep& b, int v) { return std::to_string(b.vertices[v].point); }
 
+
+/// Whether two cuts lie in one plane (either orientation) and have the same polygons, as
+/// sets of corners within tol.
+bool same_cut(const Cut& a, const Cut& b, double tol) {
+  const double c = dot(a.normal, b.normal);
+  if (std::abs(std::abs(c) - 1) > 1e-9 || std::abs(a.offset - (c > 0 ? 1 : -1) * b.offset) > tol) return false;
+  if (a.polygons.size() != b.polygons.size()) return false;
+  auto corners = [](const Cut& k) {
+    std::vector<Vec3> v;
+    for (const auto& poly : k.polygons) v.insert(v.end(), poly.begin(), poly.end());
+    return v;
+  };
+  std::vector<Vec3> pa = corners(a), pb = corners(b);
+  if (pa.size() != pb.size()) return false;
+  for (const Vec3& p : pa) {
+    bool found = false;
+    for (const Vec3& q : pb) found = found || norm(p - q) <= tol;
+    if (!found) return false;
+  }
+  for (const Vec3& q : pb) {
+    bool found = false;
+    for (const Vec3& p : pa) found = found || norm(p - q) <= tol;
+    if (!found) return false;
+  }
+  return true;
+}
 }  // namespace
 
 std::vector<Cycle> type2_cycles(const BRep& b, const CurveTypes& t) {
@@ -209,6 +235,16 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     cut.problem = sec.problem;
     if (cut.polygons.empty() && cut.problem.empty()) cut.problem = "empty section";
     if (!cut.problem.empty()) d.problems.push_back("cut of cycle " + label + ": " + cut.problem);
+    // Two cycles in one plane whose cuts are the same section (e.g. through opposite
+    // corners of a pocket) are split by the same two level 3 sheets: one cut serves both.
+    int same = -1;
+    for (std::size_t k = 0; k < d.cuts.size() && same < 0 && cut.problem.empty(); ++k)
+      if (d.cuts[k].kind == "cycle" && d.cuts[k].problem.empty() && same_cut(d.cuts[k], cut, tol))
+        same = static_cast<int>(k);
+    if (same >= 0) {
+      cy.cut = same;
+      continue;
+    }
     cy.cut = static_cast<int>(d.cuts.size());
     d.cuts.push_back(std::move(cut));
   }

@@ -1,0 +1,75 @@
+// Cuts of a box with a square pocket (trimesh's origin_inside.STL, ../shared/external):
+// the [-0.5, 0.5]^3 box with the pocket [-0.375, -0.125] x [0.125, 0.375] x [0, 0.5].
+// Two facts the decomposition (Sect. 3.2-3.3) must respect there, derived by hand:
+//  - the two diagonal cycles through opposite pocket corners lie in one plane and bound the
+//    same section: one cut (and one pair of level 3 sheets) serves both, never two copies;
+//  - the pocket floor's plane continued into the solid (the extension at its Type 3 edges)
+//    is the ring z = 0 around the pocket: area 1 - 0.25^2, and nothing of it lies on the
+//    floor itself (a cut over the floor would duplicate the model's own facets).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "classify/classify.hpp"
+#include "classify/cycles.hpp"
+#include "generate/plc.hpp"
+#include "model/read_model.hpp"
+
+using namespace funsheet;
+
+namespace {
+
+double area(const std::vector<Vec3>& p) {
+  Vec3 s{0, 0, 0};
+  for (size_t i = 0; i < p.size(); ++i) s += cross(p[i], p[(i + 1) % p.size()]);
+  return 0.5 * norm(s);
+}
+
+}  // namespace
+
+TEST(CutsPocket, SharedCyclePlaneAndFloorRing) {
+  std::filesystem::path f = std::filesystem::path(FUNSHEET_SHARED_DIR) / "external/models/trimesh/origin_inside.STL";
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << f << " absent";
+  BRep b = read_model(f.string());
+  classify::GreedyResult g = classify::solve_greedy(b, classify::Rules::paper);
+  ASSERT_TRUE(g.ended) << g.failure;
+  classify::Decomposition d = classify::decompose(b, g.types);
+  // No two cuts in one plane with the same corners.
+  for (size_t i = 0; i < d.cuts.size(); ++i)
+    for (size_t j = i + 1; j < d.cuts.size(); ++j) {
+      if (d.cuts[i].polygons.empty() || d.cuts[j].polygons.empty()) continue;
+      bool same_plane = std::abs(std::abs(dot(d.cuts[i].normal, d.cuts[j].normal)) - 1) < 1e-9 &&
+                        std::abs(std::abs(d.cuts[i].offset) - std::abs(d.cuts[j].offset)) < 1e-9;
+      double ai = 0, aj = 0;
+      for (auto& p : d.cuts[i].polygons) ai += area(p);
+      for (auto& p : d.cuts[j].polygons) aj += area(p);
+      EXPECT_FALSE(same_plane && std::abs(ai - aj) < 1e-9) << "cuts " << i << " and " << j << " coincide";
+    }
+  // Cycles sharing a cut point to one index.
+  int cycles_with_cut = 0;
+  for (const auto& cy : d.cycles) cycles_with_cut += cy.cut >= 0;
+  int cycle_cuts = 0;
+  for (const auto& c : d.cuts) cycle_cuts += c.kind == "cycle";
+  EXPECT_LT(cycle_cuts, cycles_with_cut);
+  // The floor's extension: the ring.
+  bool found = false;
+  for (const auto& c : d.cuts) {
+    if (c.kind != "extension" || std::abs(c.normal.z) < 0.5) continue;
+    found = true;
+    double a = 0;
+    for (const auto& p : c.polygons) {
+      a += area(p);
+      Vec3 m{0, 0, 0};
+      for (const Vec3& q : p) m += q / static_cast<double>(p.size());
+      EXPECT_FALSE(m.x > -0.375 && m.x < -0.125 && m.y > 0.125 && m.y < 0.375) << "a cut polygon on the pocket floor";
+    }
+    EXPECT_NEAR(a, 1.0 - 0.25 * 0.25, 1e-12);
+  }
+  EXPECT_TRUE(found) << "no extension of the pocket floor";
+  // And TetGen's input is valid (no triangle twice).
+  std::vector<generate::CutPolygon> cuts;
+  for (size_t k = 0; k < d.cuts.size(); ++k)
+    for (const auto& p : d.cuts[k].polygons)
+      if (d.cuts[k].problem.empty()) cuts.push_back({p, static_cast<int>(k), d.cuts[k].normal});
+  EXPECT_NO_THROW(generate::build_plc(b, cuts));
+}
