@@ -176,9 +176,21 @@ RC_GTEST_PROP(ClassifyProps, CyclesCoverEveryType2CurveOnceAndCutsLieOnTheirPlan
   for (const auto& cut : d.cuts)
     for (const auto& poly : cut.polygons)
       for (const Vec3& p : poly) RC_ASSERT(std::abs(dot(cut.normal, p) - cut.offset) < 1e-6);
-  // Every level 3 sheet refers to a usable cut.
-  for (const auto& f : d.fun_sheets)
-    if (f.level == 3) RC_ASSERT(f.cuts.size() == 1u && d.cuts[f.cuts[0]].problem.empty());
+  // Every level 3 sheet refers to usable cuts: one cycle cut, or extension cuts (several
+  // when extensions of one glued set meet, as around a pocket); each extension cut is in
+  // exactly one level 3 sheet.
+  std::vector<int> in_level3(d.cuts.size(), 0);
+  for (const auto& f : d.fun_sheets) {
+    if (f.level != 3) continue;
+    RC_ASSERT(!f.cuts.empty());
+    for (int k : f.cuts) {
+      RC_ASSERT(d.cuts[k].problem.empty());
+      ++in_level3[k];
+      if (f.cuts.size() > 1) RC_ASSERT(d.cuts[k].kind == std::string("extension"));
+    }
+  }
+  for (std::size_t k = 0; k < d.cuts.size(); ++k)
+    if (d.cuts[k].kind == "extension" && d.cuts[k].problem.empty()) RC_ASSERT(in_level3[k] == 1);
 }
 
 RC_GTEST_PROP(ClassifyProps, MutatedModelsAreRefused, ()) {

@@ -16,6 +16,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -109,7 +110,8 @@ P3 lift(const K::Plane_3& pl, const P2& q, int ax) {
   return {q.x(), q.y(), -(a * q.x() + b * q.y() + d) / c};
 }
 
-Sectioned section(const BRep& b, const Solid& solid, const std::array<Vec3, 3>& pts) {
+Sectioned section(const BRep& b, const Solid& solid, const std::array<Vec3, 3>& pts,
+                    const std::vector<std::array<Vec3, 3>>& blockers = {}) {
   Sectioned s;
   s.plane = K::Plane_3(p3(pts[0]), p3(pts[1]), p3(pts[2]));
   const auto n = s.plane.orthogonal_vector();
@@ -130,6 +132,27 @@ Sectioned section(const BRep& b, const Solid& solid, const std::array<Vec3, 3>& 
     auto r = CGAL::intersection(K::Triangle_3(t[0], t[1], t[2]), s.plane);
     if (!r) continue;
     if (const K::Segment_3* seg = boost::get<K::Segment_3>(&*r)) add(seg->source(), seg->target());
+  }
+  // Blocking planes: their lines in P, long enough to cross the whole solid.
+  if (!blockers.empty()) {
+    CGAL::Bbox_3 box;
+    for (const Vec3& p : b.points) box += CGAL::Bbox_3(p.x, p.y, p.z, p.x, p.y, p.z);
+    const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                  CGAL::square(box.zmax() - box.zmin()));
+    for (const auto& q : blockers) {
+      K::Plane_3 other(p3(q[0]), p3(q[1]), p3(q[2]));
+      auto r = CGAL::intersection(s.plane, other);
+      if (!r) continue;
+      const K::Line_3* line = boost::get<K::Line_3>(&*r);
+      if (!line) continue;  // the same plane
+      K::Vector_3 d = line->to_vector();
+      const double len = std::sqrt(CGAL::to_double(d.squared_length()));
+      if (len == 0) continue;
+      const double t = 4 * diag / len;
+      const P3 centre = p3(Vec3{box.xmin() + box.xmax(), box.ymin() + box.ymax(), box.zmin() + box.zmax()} * 0.5);
+      const P3 o = line->projection(centre);  // the line's point nearest the solid's centre
+      add(o - d * t, o + d * t);
+    }
   }
   CGAL::Side_of_triangle_mesh<Mesh, K> side(solid.mesh);
   for (auto f = s.cdt.finite_faces_begin(); f != s.cdt.finite_faces_end(); ++f) {
@@ -276,10 +299,11 @@ Section section_inside_polygon(const BRep& b, const std::array<Vec3, 3>& plane,
 }
 
 Section section_at_segments(const BRep& b, const std::array<Vec3, 3>& plane,
-                            const std::vector<std::array<Vec3, 2>>& seeds) {
+                            const std::vector<std::array<Vec3, 2>>& seeds,
+                            const std::vector<std::array<Vec3, 3>>& blockers) {
   Section out;
   Solid solid = make_solid(b);
-  Sectioned s = section(b, solid, plane);
+  Sectioned s = section(b, solid, plane, blockers);
   std::vector<K::Segment_2> sg;
   for (const auto& e : seeds) sg.emplace_back(drop(p3(e[0]), s.axis), drop(p3(e[1]), s.axis));
   auto on_seed = [&](const P2& a, const P2& c) {

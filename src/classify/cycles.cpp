@@ -249,6 +249,41 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     d.cuts.push_back(std::move(cut));
   }
 
+  // Surfaces glued across Type 2 curves: one level 1/2 fun sheet per set.
+  std::vector<int> root(b.surfaces.size());
+  std::iota(root.begin(), root.end(), 0);
+  auto find = [&](int x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
+  };
+  for (std::size_t c = 0; c < b.curves.size(); ++c)
+    if (t[c] == 2) {
+      int a = find(b.curves[c].surfaces[0]), e = find(b.curves[c].surfaces[1]);
+      if (a != e) root[std::max(a, e)] = std::min(a, e);
+    }
+  // The planes of the surfaces of a set that continue into the volume (at a Type 3 curve):
+  // one fun sheet runs along all of them, so each extension stops where another of its
+  // set's extensions crosses it (a pocket's walls continue as a tube under the pocket, not
+  // as four crossing planes, which would not make a 2-manifold sheet).
+  std::vector<char> extended(b.surfaces.size(), 0);
+  for (std::size_t c = 0; c < b.curves.size(); ++c)
+    if (t[c] == 3)
+      for (int s : b.curves[c].surfaces) extended[s] = 1;
+  auto blockers_of = [&](int s) {
+    std::vector<std::array<Vec3, 3>> out;
+    for (std::size_t s2 = 0; s2 < b.surfaces.size(); ++s2) {
+      if (static_cast<int>(s2) == s || !extended[s2] || !b.surfaces[s2].planar || find(static_cast<int>(s2)) != find(s)) continue;
+      if (std::abs(std::abs(dot(b.surfaces[s2].normal, b.surfaces[s].normal)) - 1) < 1e-9) continue;  // parallel
+      std::vector<Vec3> pts;
+      for (Index p : b.surfaces[s2].polygons)
+        for (Index q : b.polygons[p]) pts.push_back(b.points[q]);
+      std::array<Vec3, 3> plane;
+      Vec3 n;
+      if (fit_plane(pts, tol, plane, n)) out.push_back(plane);
+    }
+    return out;
+  };
+
   // Extension cuts: each surface at a Type 3 curve, continued along its plane.
   std::vector<std::vector<int>> surface_ext(b.surfaces.size());
   for (std::size_t c = 0; c < b.curves.size(); ++c) {
@@ -269,7 +304,7 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       std::vector<std::array<Vec3, 2>> segs;
       const auto& cp = b.curves[c].points;
       for (std::size_t j = 0; j + 1 < cp.size(); ++j) segs.push_back({b.points[cp[j]], b.points[cp[j + 1]]});
-      detail::Section sec = detail::section_at_segments(b, plane, segs);
+      detail::Section sec = detail::section_at_segments(b, plane, segs, blockers_of(s));
       if (sec.polygons.empty() && b.curves[c].convex)
         sec.problem = "Type 3 on a convex curve: the surface's plane does not enter the solid";
       Cut cut;
@@ -292,18 +327,8 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     }
   }
 
-  // Level 1/2: surfaces glued across Type 2 curves.
-  std::vector<int> root(b.surfaces.size());
-  std::iota(root.begin(), root.end(), 0);
-  auto find = [&](int x) {
-    while (root[x] != x) x = root[x] = root[root[x]];
-    return x;
-  };
-  for (std::size_t c = 0; c < b.curves.size(); ++c)
-    if (t[c] == 2) {
-      int a = find(b.curves[c].surfaces[0]), e = find(b.curves[c].surfaces[1]);
-      if (a != e) root[std::max(a, e)] = std::min(a, e);
-    }
+  // Level 1/2: surfaces glued across Type 2 curves (the sets were made before the
+  // extension cuts, which they bound).
   for (std::size_t s = 0; s < b.surfaces.size(); ++s) {
     if (find(static_cast<int>(s)) != static_cast<int>(s)) continue;
     FunSheet f;
@@ -317,15 +342,45 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     f.side = "inside";
     d.fun_sheets.push_back(std::move(f));
   }
-  // Level 3.
-  for (std::size_t k = 0; k < d.cuts.size(); ++k) {
+  // Level 3: two per cycle cut; one along each extension cut, where extensions of one
+  // glued set meet along an edge (the tube under a pocket) one sheet along all of them.
+  const std::size_t K = d.cuts.size();
+  std::vector<int> group(K);
+  std::iota(group.begin(), group.end(), 0);
+  auto gfind = [&](int x) {
+    while (group[x] != x) x = group[x] = group[group[x]];
+    return x;
+  };
+  auto share_an_edge = [&](const Cut& a, const Cut& c) {
+    int common = 0;
+    for (const auto& pa : a.polygons)
+      for (const Vec3& p : pa) {
+        bool in = false;
+        for (const auto& pc : c.polygons)
+          for (const Vec3& q : pc) in = in || norm(p - q) <= tol;
+        common += in;
+      }
+    return common >= 2;
+  };
+  for (std::size_t i = 0; i < K; ++i)
+    for (std::size_t j = i + 1; j < K; ++j) {
+      const Cut &a = d.cuts[i], &c = d.cuts[j];
+      if (a.kind != "extension" || c.kind != "extension" || !a.problem.empty() || !c.problem.empty()) continue;
+      if (find(a.surface) != find(c.surface) || !share_an_edge(a, c)) continue;
+      int x = gfind(static_cast<int>(i)), y = gfind(static_cast<int>(j));
+      if (x != y) group[std::max(x, y)] = std::min(x, y);
+    }
+  for (std::size_t k = 0; k < K; ++k) {
     const Cut& cut = d.cuts[k];
     if (!cut.problem.empty()) continue;
     if (cut.kind == "cycle") {
       d.fun_sheets.push_back({3, {}, {static_cast<int>(k)}, "+"});
       d.fun_sheets.push_back({3, {}, {static_cast<int>(k)}, "-"});
-    } else {
-      d.fun_sheets.push_back({3, {}, {static_cast<int>(k)}, "+"});
+    } else if (gfind(static_cast<int>(k)) == static_cast<int>(k)) {
+      FunSheet f{3, {}, {}, "+"};
+      for (std::size_t k2 = 0; k2 < K; ++k2)
+        if (d.cuts[k2].problem.empty() && gfind(static_cast<int>(k2)) == static_cast<int>(k)) f.cuts.push_back(static_cast<int>(k2));
+      d.fun_sheets.push_back(std::move(f));
     }
   }
   return d;

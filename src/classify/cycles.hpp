@@ -84,9 +84,11 @@ struct Section {
 Section section_inside_polygon(const BRep& brep, const std::array<Vec3, 3>& plane,
                                const std::vector<Vec3>& boundary);
 /// Plane through the three points. Selects the connected parts of plane ∩ interior(solid)
-/// adjacent to one of the seed segments.
+/// adjacent to one of the seed segments; the lines where the `blockers` planes cross the
+/// plane bound those parts too.
 Section section_at_segments(const BRep& brep, const std::array<Vec3, 3>& plane,
-                            const std::vector<std::array<Vec3, 2>>& seeds);
+                            const std::vector<std::array<Vec3, 2>>& seeds,
+                            const std::vector<std::array<Vec3, 3>>& blockers = {});
 /// Whether the straight segment a-b lies on surface s (inside its polygons).
 bool segment_on_surface(const BRep& brep, int s, const Vec3& a, const Vec3& b);
 }  // namespace detail

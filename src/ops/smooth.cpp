@@ -126,9 +126,15 @@ class Smoother {
     return x;
   }
 
+  // A node already on its surface/curve up to rounding stays where it is (bit for bit):
+  // re-projecting it would only add rounding noise, which can lower the minimum scaled
+  // Jacobian by an ulp and break "the minimum never decreases" on valid meshes.
   void project_boundary() {
     for (Index v = 0; v < m_.num_nodes(); ++v)
-      if (kind_[v] == 1 || kind_[v] == 2) m_.nodes[v] = constrain(v, m_.nodes[v]);
+      if (kind_[v] == 1 || kind_[v] == 2) {
+        const Vec3 q = constrain(v, m_.nodes[v]);
+        if (norm(q - m_.nodes[v]) > 1e-13 * (1 + norm(m_.nodes[v]))) m_.nodes[v] = q;
+      }
   }
 
   // Local quantities of node v: over its incident hexes, the minimum and the sum of their
@@ -398,6 +404,12 @@ SmoothReport smooth(HexMesh& mesh, const FaceLabels& labels, const Projector& ta
   rep.fixed_nodes = s.fixed();
   s.project_boundary();
   QualitySummary q = summarize_quality(mesh);
+  // The best valid state seen (by the mesh's minimum scaled Jacobian, as
+  // summarize_quality computes it): the per-node acceptance test computes the same
+  // quantities in another order, so an accepted move can still lower the mesh minimum by
+  // an ulp; ending on the best state makes "never decreases" exact.
+  std::vector<Vec3> best = mesh.nodes;
+  QualitySummary best_q = q;
   for (int it = 0; it < options.iterations; ++it) {
     bool tangled = q.min_jacobian <= 0;
     Index moved = 1;
@@ -413,7 +425,15 @@ SmoothReport smooth(HexMesh& mesh, const FaceLabels& labels, const Projector& ta
                      n.min_scaled_jacobian - q.min_scaled_jacobian < options.tolerance &&
                      n.mean_scaled_jacobian - q.mean_scaled_jacobian < options.tolerance);
     q = n;
+    if (q.min_jacobian > 0 && (best_q.min_jacobian <= 0 || q.min_scaled_jacobian >= best_q.min_scaled_jacobian)) {
+      best = mesh.nodes;
+      best_q = q;
+    }
     if (options.method == SmoothMethod::Optimize && converged) break;
+  }
+  if (best_q.min_jacobian > 0 && (q.min_jacobian <= 0 || q.min_scaled_jacobian < best_q.min_scaled_jacobian)) {
+    mesh.nodes = std::move(best);
+    q = best_q;
   }
   rep.after = q;
   return rep;
