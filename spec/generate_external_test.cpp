@@ -22,7 +22,7 @@ namespace {
 struct External {
   const char* file;    // under external/models
   const char* rules;   // --rules
-  int level1, level3;  // fun sheets inserted (by hand, see each case)
+  int level1, level2, level3;  // fun sheets inserted (by hand, see each case)
   int blocks;          // expected block count, -1 when no hand derivation
 };
 
@@ -32,13 +32,20 @@ void PrintTo(const External& e, std::ostream* os) { *os << e.file << " --rules "
 // Type 1 (V3A everywhere) so it gets one level 1 sheet per face and nothing else. cgal/P
 // (an extruded P, genus 1) has concave curves; we assert only the definitions there.
 const External kModels[] = {
-    {"geomview/tetra.off", "paper", 4, 0, 4},
-    {"geomview/cube.off", "paper", 6, 0, 8},
-    {"trimesh/box.obj", "paper", 6, 0, 8},
-    {"trimesh/unit_cube.STL", "paper", 6, 0, 8},
-    {"geomview/dodec.off", "paper", 12, 0, 20},
-    {"cgal/P.off", "paper", -1, -1, -1},
-    {"trimesh/wallhole.obj", "paper", -1, -1, -1},
+    {"geomview/tetra.off", "paper", 4, 0, 0, 4},
+    {"geomview/cube.off", "paper", 6, 0, 0, 8},
+    {"trimesh/box.obj", "paper", 6, 0, 0, 8},
+    {"trimesh/unit_cube.STL", "paper", 6, 0, 0, 8},
+    {"geomview/dodec.off", "paper", 12, 0, 0, 20},
+    // A box with a square pocket: 6 outer faces (level 1); the 4 walls glued by their
+    // Type 2 concave edges, continued as a tube under the pocket (level 2), and the floor
+    // continued as a ring around it (level 2); level 3: the two diagonal planes of the
+    // cycles through the pocket corners (one cut each, two sheets each) + the tube + the
+    // ring.
+    {"trimesh/origin_inside.STL", "paper", 6, 2, 6, -1},
+    {"gmds_mambo_tets/B80.vtk", "paper", 6, 0, 0, 8},  // a box with slanted faces, tagged tets
+    {"cgal/P.off", "paper", -1, -1, -1, -1},
+    {"trimesh/wallhole.obj", "paper", -1, -1, -1, -1},
 };
 
 std::string slurp(const fs::path& p) {
@@ -74,7 +81,7 @@ TEST_P(GenerateExternal, FundamentalThenValidPositiveBlocks) {
   EXPECT_EQ(j["refined"]["hexes"].get<int>(), 8 * j["blocks"].get<int>());
   if (m.level1 >= 0) {
     EXPECT_EQ(j["fun_sheets"]["level1"], m.level1);
-    EXPECT_EQ(j["fun_sheets"]["level2"], 0);
+    EXPECT_EQ(j["fun_sheets"]["level2"], m.level2);
     EXPECT_EQ(j["fun_sheets"]["level3"], m.level3);
   }
   if (m.blocks >= 0) EXPECT_EQ(j["blocks"], m.blocks);
