@@ -97,3 +97,28 @@ INSTANTIATE_TEST_SUITE_P(Models, GenerateExternal, ::testing::ValuesIn(kModels),
                          });
 
 }  // namespace
+
+// The status word and exit code of a written result (README "generator"): a result is
+// "ok" only when nothing stays and nothing is inverted. Built by hand: the fields the
+// status reads.
+#include "generate/generate.hpp"
+
+TEST(GenerateStatus, OkOnlyWithoutKeptSheetsAndInvertedHexes) {
+  using funsheet::generate::GenerateResult;
+  using funsheet::generate::result_status;
+  GenerateResult r;
+  r.blocks_fundamental = true;
+  r.blocks_quality.min_scaled_jacobian = r.refined_quality.min_scaled_jacobian = 0.5;
+  EXPECT_EQ(result_status(r), "ok");
+  r.kept.push_back({});
+  EXPECT_EQ(result_status(r), "kept_sheets");
+  r.refined_quality.min_scaled_jacobian = -0.1;
+  r.refined_quality.inverted = 3;
+  EXPECT_EQ(result_status(r), "inverted");  // inverted hexes matter more than kept sheets
+  r.blocks_fundamental = false;
+  EXPECT_EQ(result_status(r), "not_fundamental");
+  r.failure = "step 4 stopped: a pillow was refused";
+  EXPECT_EQ(result_status(r), "pillow_refused");
+  r.failure = "the mesh after step 4 is not fundamental: ...";
+  EXPECT_EQ(result_status(r), "not_fundamental");
+}

@@ -88,6 +88,15 @@ void run(const Args& a) {
     std::cerr << "funsheet generate: wrote " << (out / ("blocks" + ext)).string() << " (" << r.blocks.num_hexes()
               << " blocks), " << (out / ("mesh" + ext)).string() << " (" << r.refined.num_hexes()
               << " hexes), report.json\n";
+  // Written but not acceptable: said on one line (even with --quiet), exit 3.
+  const std::string status = generate::result_status(r);
+  if (status != "ok") {
+    std::cerr << "funsheet: warning: " << a.model << ": the block mesh is written but its status is " << status
+              << (status == "kept_sheets" ? " (" + std::to_string(r.kept.size()) + " secondary sheets stay)" : "")
+              << (status == "inverted" ? " (a hex has scaled Jacobian <= 0)" : "") << " (report: "
+              << (out / "report.json").string() << ")\n";
+    throw cli::Exit{3};
+  }
 }
 
 cli::Command reg{"generate", "Generate a block-structured hex mesh (paper Sect. 3, steps 1-6)",

@@ -674,11 +674,21 @@ nlohmann::json quality_json(const QualitySummary& q) {
 }
 }  // namespace
 
+std::string result_status(const GenerateResult& r) {
+  if (!r.failure.empty()) return r.failure.rfind("step 4 stopped", 0) == 0 ? "pillow_refused" : "not_fundamental";
+  if (!r.blocks_fundamental) return "not_fundamental";
+  if (r.blocks_quality.inverted > 0 || r.blocks_quality.min_scaled_jacobian <= 0 || r.refined_quality.inverted > 0 ||
+      r.refined_quality.min_scaled_jacobian <= 0)
+    return "inverted";
+  if (!r.kept.empty()) return "kept_sheets";
+  return "ok";
+}
+
 nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const GenerateOptions& opt) {
   using nlohmann::json;
   json j;
   j["classification"] = plan.classification;
-  j["status"] = r.failure.empty() ? "ok" : r.failure.rfind("step 4 stopped", 0) == 0 ? "pillow_refused" : "not_fundamental";
+  j["status"] = result_status(r);
   if (!r.failure.empty()) j["failure"] = r.failure;
   json cuts = json::array();
   for (const CutPolygon& c : plan.cuts) {

@@ -117,6 +117,13 @@ struct GenerateResult {
   std::vector<StageMesh> stages;
 };
 
+/// The outcome in one word (report.json "status"): "ok" (blocks written, no secondary
+/// sheet kept, the block mesh fundamental, every block and refined hex with positive
+/// scaled Jacobian), "kept_sheets" or "inverted" (blocks written, but secondary sheets
+/// stay / some hex has scaled Jacobian <= 0), "not_fundamental" (the blocks or the mesh
+/// after step 4 fail Def. 14), "pillow_refused" (step 4 stopped).
+std::string result_status(const GenerateResult& r);
+
 /// Step 1 (classify helper's decomposition) as a plan: its cuts (every polygon of a cut
 /// with the cut's index as id and its normal as "+" side) and fun sheets ("inside" for
 /// surfaces; "+"/"-" of the cut's normal; a level 2 sheet continues on the "-" side of its
