@@ -45,6 +45,7 @@ const External kModels[] = {
     {"trimesh/origin_inside.STL", "paper", 6, 2, 6, -1},
     {"gmds_mambo_tets/B80.vtk", "paper", 6, 0, 0, 8},  // a box with slanted faces, tagged tets
     {"cgal/P.off", "paper", -1, -1, -1, -1},
+    {"cgal/P.off", "derived", -1, -1, -1, -1},  // coplanar surfaces joined through the volume
     {"trimesh/wallhole.obj", "paper", -1, -1, -1, -1},
 };
 
@@ -90,7 +91,7 @@ TEST_P(GenerateExternal, FundamentalThenValidPositiveBlocks) {
 
 INSTANTIATE_TEST_SUITE_P(Models, GenerateExternal, ::testing::ValuesIn(kModels),
                          [](const ::testing::TestParamInfo<External>& i) {
-                           std::string n = i.param.file;
+                           std::string n = std::string(i.param.file) + "_" + i.param.rules;
                            for (char& c : n)
                              if (!isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;

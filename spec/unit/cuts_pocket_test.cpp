@@ -8,6 +8,7 @@
 //    floor itself (a cut over the floor would duplicate the model's own facets).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "classify/classify.hpp"
@@ -25,16 +26,17 @@ double area(const std::vector<Vec3>& p) {
   return 0.5 * norm(s);
 }
 
-}  // namespace
+/// Sum of the corners of a cut's polygons (with the area: a fingerprint of its region).
+Vec3 corner_sum(const classify::Cut& c) {
+  Vec3 s{0, 0, 0};
+  for (const auto& p : c.polygons)
+    for (const Vec3& q : p) s += q;
+  return s;
+}
 
-TEST(CutsPocket, SharedCyclePlaneAndFloorRing) {
-  std::filesystem::path f = std::filesystem::path(FUNSHEET_SHARED_DIR) / "external/models/trimesh/origin_inside.STL";
-  if (!std::filesystem::exists(f)) GTEST_SKIP() << f << " absent";
-  BRep b = read_model(f.string());
-  classify::GreedyResult g = classify::solve_greedy(b, classify::Rules::paper);
-  ASSERT_TRUE(g.ended) << g.failure;
-  classify::Decomposition d = classify::decompose(b, g.types);
-  // No two cuts in one plane with the same corners.
+/// No two cuts lie in one plane with the same area and corners (coinciding cuts would give
+/// TetGen the same triangles twice).
+void expect_no_coinciding_cuts(const classify::Decomposition& d) {
   for (size_t i = 0; i < d.cuts.size(); ++i)
     for (size_t j = i + 1; j < d.cuts.size(); ++j) {
       if (d.cuts[i].polygons.empty() || d.cuts[j].polygons.empty()) continue;
@@ -43,8 +45,43 @@ TEST(CutsPocket, SharedCyclePlaneAndFloorRing) {
       double ai = 0, aj = 0;
       for (auto& p : d.cuts[i].polygons) ai += area(p);
       for (auto& p : d.cuts[j].polygons) aj += area(p);
-      EXPECT_FALSE(same_plane && std::abs(ai - aj) < 1e-9) << "cuts " << i << " and " << j << " coincide";
+      EXPECT_FALSE(same_plane && std::abs(ai - aj) < 1e-9 && norm(corner_sum(d.cuts[i]) - corner_sum(d.cuts[j])) < 1e-9)
+          << "cuts " << i << " and " << j << " coincide";
     }
+}
+
+}  // namespace
+
+// CGAL's extruded P (../shared/external/models/cgal/P.off) under the derived table: the
+// notch face x = 1 (surface 3) and the hole's wall x = 1 (surface 10) are coplanar, both
+// facing +x, and each one's extension is the rectangle x = 1, 2 <= y <= 3 between them: one
+// cut, and one level 2 sheet capturing both surfaces (as Fig. 7b's sheet captures two).
+TEST(CutsCoplanar, TwoSurfacesJoinedThroughTheVolumeShareOneSheet) {
+  std::filesystem::path f = std::filesystem::path(FUNSHEET_SHARED_DIR) / "external/models/cgal/P.off";
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << f << " absent";
+  BRep b = read_model(f.string());
+  classify::GreedyResult g = classify::solve_greedy(b, classify::Rules::derived);
+  ASSERT_TRUE(g.ended) << g.failure;
+  classify::Decomposition d = classify::decompose(b, g.types);
+  expect_no_coinciding_cuts(d);
+  bool joined = false;
+  for (const auto& fs : d.fun_sheets)
+    if (fs.level == 2) {
+      bool has3 = std::count(fs.surfaces.begin(), fs.surfaces.end(), 3) > 0;
+      bool has10 = std::count(fs.surfaces.begin(), fs.surfaces.end(), 10) > 0;
+      joined = joined || (has3 && has10);
+    }
+  EXPECT_TRUE(joined) << "surfaces 3 and 10 are not on one level 2 sheet";
+}
+
+TEST(CutsPocket, SharedCyclePlaneAndFloorRing) {
+  std::filesystem::path f = std::filesystem::path(FUNSHEET_SHARED_DIR) / "external/models/trimesh/origin_inside.STL";
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << f << " absent";
+  BRep b = read_model(f.string());
+  classify::GreedyResult g = classify::solve_greedy(b, classify::Rules::paper);
+  ASSERT_TRUE(g.ended) << g.failure;
+  classify::Decomposition d = classify::decompose(b, g.types);
+  expect_no_coinciding_cuts(d);
   // Cycles sharing a cut point to one index.
   int cycles_with_cut = 0;
   for (const auto& cy : d.cycles) cycles_with_cut += cy.cut >= 0;

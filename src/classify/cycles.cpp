@@ -319,6 +319,21 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       bool dup = false;
       for (int e : surface_ext[s]) dup = dup || d.cuts[e].polygons == cut.polygons;
       if (dup) continue;
+      // The same region as another surface's extension, facing the same way (two coplanar
+      // surfaces joined through the volume, e.g. an outer wall and a hole's wall): one sheet
+      // captures both (a level 2 sheet of two surfaces, Fig. 7b), along one cut.
+      int shared = -1;
+      if (cut.problem.empty())
+        for (std::size_t e = 0; e < d.cuts.size() && shared < 0; ++e)
+          if (d.cuts[e].kind == "extension" && d.cuts[e].problem.empty() && d.cuts[e].surface != s &&
+              dot(d.cuts[e].normal, cut.normal) > 0 && same_cut(d.cuts[e], cut, tol))
+            shared = static_cast<int>(e);
+      if (shared >= 0) {
+        int x = find(s), y = find(d.cuts[shared].surface);
+        if (x != y) root[std::max(x, y)] = std::min(x, y);
+        surface_ext[s].push_back(shared);
+        continue;
+      }
       if (!cut.problem.empty())
         d.problems.push_back("extension of surface " + std::to_string(s) + " at " +
                              curve_name(b, static_cast<int>(c)) + ": " + cut.problem);
@@ -336,7 +351,8 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       if (find(static_cast<int>(s2)) == static_cast<int>(s)) {
         f.surfaces.push_back(static_cast<int>(s2));
         for (int e : surface_ext[s2])
-          if (d.cuts[e].problem.empty()) f.cuts.push_back(e);
+          if (d.cuts[e].problem.empty() && std::find(f.cuts.begin(), f.cuts.end(), e) == f.cuts.end())
+            f.cuts.push_back(e);
       }
     f.level = f.cuts.empty() ? 1 : 2;
     f.side = "inside";
