@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <span>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -120,6 +122,75 @@ TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::s
   return tm;
 }
 
+// ---- step 4: which cuts each face lies on ------------------------------------------------
+//
+// FaceLabels hold one label per face, but where cuts cross along a line (e.g. two extension
+// cuts and a cycle's cut through one concave curve, Fig. 17) a pillow along one of them adds
+// at that line one face that joins the parts of BOTH other cuts: it lies on both. So the
+// generator tracks the cuts of every face itself, as a bit set per (hex, local face), stored
+// on both hexes of an interior face; the fun sheets' quad sets are read from it.
+
+using CutMask = std::uint64_t;
+using CutFaces = std::vector<std::array<CutMask, 6>>;
+constexpr int kMaxCuts = 64;
+
+CutFaces cut_faces_from_labels(const HexMesh& m, const FaceLabels& labels, const std::map<int, int>& cut_index) {
+  CutFaces cf(m.hexes.size());
+  for (size_t h = 0; h < m.hexes.size(); ++h)
+    for (int k = 0; k < 6; ++k) {
+      cf[h][k] = 0;
+      const int l = labels[h][k];
+      if (!is_cut_label(l)) continue;
+      auto it = cut_index.find(l - kCutLabelBase);
+      if (it != cut_index.end()) cf[h][k] = CutMask{1} << it->second;
+    }
+  return cf;
+}
+
+/// After pillowing F (r: its result; m: the new mesh): the quads of F move to the outer
+/// faces of the new hexes (their side hexes lose them); a new side face at an interior edge
+/// (a, b) of F lies on every cut of the faces at its twin edge (a', b') in the side hexes
+/// (the cuts that crossed F there now continue through it); side faces on the boundary and
+/// the new inner faces lie on none.
+void update_cut_faces(CutFaces& cf, const HexMesh& m, std::span<const HexFace> F, const PillowResult& r) {
+  const Index first = r.first_new_hex;
+  cf.resize(m.hexes.size(), std::array<CutMask, 6>{0, 0, 0, 0, 0, 0});
+  for (size_t k = 0; k < F.size(); ++k) {
+    const Index g = first + static_cast<Index>(k);
+    cf[g].fill(0);
+    cf[g][F[k].local] = cf[F[k].hex][F[k].local];
+    cf[F[k].hex][F[k].local] = 0;
+  }
+  const Topology t = build_topology(m);
+  for (size_t k = 0; k < F.size(); ++k) {
+    const Index g = first + static_cast<Index>(k);
+    const int lf = F[k].local, a = ref::face_axis(lf);
+    const auto& fc = ref::kFaces[lf];
+    for (int i = 0; i < 4; ++i) {
+      const int c0 = fc[i], c1 = fc[(i + 1) % 4];
+      const int sf = [&] {
+        auto ef = ref::edge_faces(ref::local_edge(c0, c1));
+        return ef[0] == lf ? ef[1] : ef[0];
+      }();
+      CutMask mask = 0;
+      if (!t.is_boundary_face[t.hex_faces[g][sf]]) {
+        const Index u = m.hexes[g][ref::kCornerNeighbours[c0][a]], v = m.hexes[g][ref::kCornerNeighbours[c1][a]];
+        const Index e = find_edge(m, t, u, v);
+        if (e != kNone)
+          for (Index h : t.edge_hexes[e]) {
+            if (h >= first) continue;  // a new hex: its faces are being decided
+            for (int lf2 = 0; lf2 < 6; ++lf2) {
+              int hits = 0;
+              for (int c : ref::kFaces[lf2]) hits += m.hexes[h][c] == u || m.hexes[h][c] == v;
+              if (hits == 2) mask |= cf[h][lf2];
+            }
+          }
+      }
+      cf[g][sf] = mask;
+    }
+  }
+}
+
 // ---- step 4: one pillow ------------------------------------------------------------------
 
 struct Pillowed {
@@ -128,7 +199,7 @@ struct Pillowed {
 };
 
 Pillowed pillow_fun_sheet(HexMesh& m, FaceLabels& labels, std::vector<std::vector<signed char>>& side,
-                          const std::map<int, int>& cut_index, const FunSheetSpec& spec,
+                          CutFaces& cf, const std::map<int, int>& cut_index, const FunSheetSpec& spec,
                           const std::string& src) {
   Topology t = build_topology(m);
   std::vector<HexFace> F = surface_quads(m, t, labels, spec.surfaces);
@@ -138,8 +209,11 @@ Pillowed pillow_fun_sheet(HexMesh& m, FaceLabels& labels, std::vector<std::vecto
     auto it = cut_index.find(cs.cut);
     if (it == cut_index.end()) throw Error(src + ": fun sheet " + spec.name + " refers to unknown cut " + std::to_string(cs.cut));
     const int ci = it->second;
-    int wanted[1] = {cut_label(cs.cut)};
-    std::vector<Index> faces = labelled_faces(m, t, labels, wanted);
+    std::vector<Index> faces;
+    for (Index f = 0; f < t.num_faces(); ++f) {
+      const HexFace& q = t.face_hexes[f][0];
+      if (cf[q.hex][q.local] >> ci & 1) faces.push_back(f);
+    }
     if (faces.empty()) throw Error(src + ": fun sheet " + spec.name + ": cut " + std::to_string(cs.cut) + " has no quad in the mesh");
     for (Index f : faces) {
       const auto& fh = t.face_hexes[f];
@@ -157,6 +231,7 @@ Pillowed pillow_fun_sheet(HexMesh& m, FaceLabels& labels, std::vector<std::vecto
   if (!r.ok())
     throw Error(src + ": pillowing fun sheet " + spec.name + " was refused (" + to_string(r.refusal) + "): " + r.message);
   for (size_t k = 0; k < F.size(); ++k) side.push_back(side[F[k].hex]);
+  update_cut_faces(cf, m, F, r);
   return {r.first_new_hex, ref::face_axis(F[0].local)};
 }
 
@@ -434,6 +509,10 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
     Vec3 c = centroid(m, h);
     for (size_t k = 0; k < planes.size(); ++k) side[h][k] = dot(planes[k].n, c) >= planes[k].d ? 1 : -1;
   }
+  if (planes.size() > static_cast<size_t>(kMaxCuts))
+    throw Error(src + ": " + std::to_string(planes.size()) + " cuts, more than the " + std::to_string(kMaxCuts) +
+                " the generator tracks");
+  CutFaces cuts_of_faces = cut_faces_from_labels(m, labels, cut_index);
   R.timings_s.push_back({"thex", seconds_since(t0)});
   say(opt, "step 3: THex: " + std::to_string(m.num_hexes()) + " hexes");
   if (opt.keep_stages) R.stages.push_back(hex_stage("02_thex", m, labels));
@@ -451,7 +530,7 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
     if (spec.level < 1 || spec.level > 3)
       throw Error(src + ": fun sheet " + spec.name + " has level " + std::to_string(spec.level));
     try {
-      inserted.push_back(pillow_fun_sheet(m, labels, side, cut_index, spec, src));
+      inserted.push_back(pillow_fun_sheet(m, labels, side, cuts_of_faces, cut_index, spec, src));
     } catch (const Error& e) {  // step 4 stops: reported with the mesh so far
       R.fundamental = m;
       R.fundamental_labels = labels;
