@@ -137,8 +137,9 @@ TEST_P(CorpusGenerate, FundamentalThenValidPositiveBlocksOnTheModel) {
   // fixed; the test fails as soon as one of them passes, so the list cannot go stale.
   static const std::map<std::string, std::string> known_failures = {
       {"nonsweepable_paper",
-       "the paper-table classification needs a level 3 pillow whose quad set leaves the "
-       "boundary (refused as interior_free_border)"},
+       "every fun sheet is pillowed, but the mesh after step 4 is not fundamental: Def. 14 (2) "
+       "fails at the top groove's two concave Type 2 curves (their hexes are not in one chord "
+       "after the level 3 pillows along the cuts bisecting them)"},
   };
   auto known = known_failures.find(param);
   if (!o.error.empty()) {

@@ -70,3 +70,26 @@ TEST(GeneratePlan, HouseGivesTwentyFourBlocks) {
   EXPECT_TRUE(r.blocks_fundamental);
   for (auto& k : r.kept) ADD_FAILURE() << "kept sheet " << k.sheet << ": " << k.reason;
 }
+
+TEST(GeneratePlan, ThreeCutsThroughOneLineAreAllPillowed) {
+  // Three cuts of the box [0,2]^3 through the line x = y = 1: the planes x = 1, y = 1 and
+  // x = y (the configuration of Fig. 17, where two extension cuts and a cycle's cut meet
+  // along one line). Each cut is a whole section of the box, so its quad set is bordered by
+  // the boundary alone, and every pillow must be accepted. Pillowing along x = 1 adds, at
+  // that line, one face joining the parts of BOTH other cuts (y = 1 and x = y): a face on
+  // two cuts at once, which a single face label cannot say; losing it for one cut leaves a
+  // hole in that cut's quad set.
+  BRep box = funsheet::testing::box_brep(2, 2, 2);
+  Plan plan;
+  plan.cuts = {{{{1, 0, 0}, {1, 2, 0}, {1, 2, 2}, {1, 0, 2}}, 0},
+               {{{0, 1, 0}, {0, 1, 2}, {2, 1, 2}, {2, 1, 0}}, 1},
+               {{{0, 0, 0}, {2, 2, 0}, {2, 2, 2}, {0, 0, 2}}, 2}};
+  for (int s = 0; s < 6; ++s) plan.sheets.push_back(level1({s}, "surface " + std::to_string(s)));
+  for (int c = 0; c < 3; ++c)
+    for (int side : {1, -1}) plan.sheets.push_back(level3(c, side, "cut " + std::to_string(c) + (side > 0 ? " +" : " -")));
+  GenerateOptions opt;
+  opt.refine = 1;
+  GenerateResult r = generate_from_plan(box, plan, opt);
+  EXPECT_EQ(r.failure.rfind("step 4 stopped", 0), std::string::npos) << r.failure;
+  EXPECT_EQ(r.inserted, (std::array<int, 3>{6, 0, 6}));
+}
