@@ -135,12 +135,9 @@ TEST_P(CorpusGenerate, FundamentalThenValidPositiveBlocksOnTheModel) {
   Outcome o = run(b, derived ? classify::Rules::derived : classify::Rules::paper);
   // Known generator failures, listed in README.md ("The generator"): expected to fail until
   // fixed; the test fails as soon as one of them passes, so the list cannot go stale.
-  static const std::map<std::string, std::string> known_failures = {
-      {"nonsweepable_paper",
-       "every fun sheet is pillowed, but the mesh after step 4 is not fundamental: Def. 14 (2) "
-       "fails at the top groove's two concave Type 2 curves (their hexes are not in one chord "
-       "after the level 3 pillows along the cuts bisecting them)"},
-  };
+  // (none at present: nonsweepable under the paper's table went through once the bisecting
+  // cuts were turned off the other groove's curves)
+  static const std::map<std::string, std::string> known_failures = {};
   auto known = known_failures.find(param);
   if (!o.error.empty()) {
     if (o.error.find("classification failed") != std::string::npos)

@@ -539,3 +539,52 @@ TEST(ClassifyCli, NoValidAssignmentNamesTheConflictAndExits1) {
   EXPECT_FALSE(j["valid"].get<bool>());
   EXPECT_EQ(j["conflict"], nlohmann::json::array({5}));
 }
+
+TEST(Cuts, BisectingCutsOfTheNonsweepablePartMeetTheBoundaryAwayFromTheOtherGroove) {
+  // corpus/nonsweepable.off under the paper's table: the four concave curves become Type 2
+  // (single straight chains, cut through the curve). The bisecting plane of the top
+  // groove's curve at y = 1, z = 2 (walls with normals +y and +z) is z = y + 1: it reaches
+  // the face y = 0 at z = 1, exactly along the bottom groove's edge (1,0,1)-(2,0,1), so the
+  // model vertices (1,0,1) and (2,0,1) would lie inside the cut's bottom edge. The cut is
+  // then turned about its curve: it must still contain the curve, meet no model vertex
+  // inside an edge, and lie strictly above z = 1 at y = 0.
+  BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/nonsweepable.off");
+  GreedyResult g = solve_greedy(b, Rules::paper);
+  ASSERT_TRUE(g.ended) << g.failure;
+  Decomposition dec = decompose(b, g.types);
+  ASSERT_TRUE(dec.problems.empty()) << dec.problems.front();
+  ASSERT_EQ(dec.cuts.size(), 4u);
+  const double tol = 1e-9;
+  for (const Cut& cut : dec.cuts) {
+    ASSERT_EQ(cut.polygons.size(), 1u);
+    const auto& q = cut.polygons[0];
+    // the cut's curve: both its ends are corners of the polygon
+    const auto& c = b.curves[dec.cycles[cut.cycle].curves.front()];
+    for (int e = 0; e < 2; ++e) {
+      const Vec3& p = b.points[b.vertices[c.vertices[e]].point];
+      EXPECT_TRUE(std::any_of(q.begin(), q.end(), [&](const Vec3& x) { return norm(x - p) < tol; }));
+    }
+    for (const auto& v : b.vertices) {
+      const Vec3& p = b.points[v.point];
+      for (size_t k = 0; k < q.size(); ++k) {
+        const Vec3 &a = q[k], &d = q[(k + 1) % q.size()];
+        if (norm(p - a) < tol || norm(p - d) < tol) continue;
+        const double u = dot(p - a, d - a) / dot(d - a, d - a);
+        EXPECT_FALSE(u > 0 && u < 1 && norm(a + (d - a) * u - p) < tol)
+            << "model point " << v.point << " lies inside an edge of the cut of cycle " << cut.cycle;
+      }
+    }
+  }
+  // the cut of the top groove's curve y = 1, z = 2 lands on y = 0 above the bottom groove
+  bool seen = false;
+  for (const Cut& cut : dec.cuts)
+    for (const Vec3& p : cut.polygons[0])
+      if (std::abs(p.y) < tol && p.z > 1.5 && std::any_of(cut.polygons[0].begin(), cut.polygons[0].end(), [](const Vec3& x) {
+            return std::abs(x.y - 1) < 1e-9 && std::abs(x.z - 2) < 1e-9;
+          })) {
+        seen = true;
+        EXPECT_GT(p.z, 1 + 1e-6);
+        EXPECT_LT(p.z, 2 - 1e-6);
+      }
+  EXPECT_TRUE(seen);
+}

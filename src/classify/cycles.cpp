@@ -63,6 +63,27 @@ bool fit_plane(const std::vector<Vec3>& pts, double tol, std::array<Vec3, 3>& pl
 
 std::string vname(const BRep& b, int v) { return std::to_string(b.vertices[v].point); }
 
+// Whether a section meets the boundary cleanly: no model vertex (other than the chain's)
+// lies inside one of its edges, away from the edge's ends.
+bool clean_section(const BRep& b, const std::vector<std::vector<Vec3>>& polys, const std::vector<int>& own,
+                   double tol) {
+  for (size_t v = 0; v < b.vertices.size(); ++v) {
+    if (std::find(own.begin(), own.end(), static_cast<int>(v)) != own.end()) continue;
+    const Vec3& p = b.points[b.vertices[v].point];
+    for (const auto& q : polys)
+      for (size_t k = 0; k < q.size(); ++k) {
+        const Vec3 &a = q[k], &c = q[(k + 1) % q.size()];
+        if (norm(p - a) <= tol || norm(p - c) <= tol) continue;
+        const Vec3 d = c - a;
+        const double L2 = dot(d, d);
+        if (L2 == 0) continue;
+        const double u = dot(p - a, d) / L2;
+        if (u > 0 && u < 1 && norm(a + d * u - p) <= tol) return false;
+      }
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<Cycle> type2_cycles(const BRep& b, const CurveTypes& t) {
@@ -194,6 +215,38 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       straight = true;
       plane = {p0, p0 + dir, p0 - (n1 + n2) * norm(dir)};  // exact for axis-aligned normals
       n = normalized(n1 - n2);
+      // The bisecting plane may meet the boundary where a model vertex lies inside one of
+      // its section's edges (the cut's border running into a curve it is not meant to
+      // follow, e.g. the bisector of one groove landing on the edge of another): the level 3
+      // sheets pillowed along it would then end on that curve and vertex, and the mesh
+      // could not be fundamental there. Turn the plane about the chain, by steps of 1/12 of
+      // the dihedral angle either way, to the first section that meets the boundary cleanly
+      // (the one with fewer corners when both turns do).
+      std::vector<std::array<Vec3, 2>> chain;
+      for (size_t k = 0; k + 1 < poly.size(); ++k) chain.push_back({poly[k], poly[k + 1]});
+      if (!clean_section(b, detail::section_at_segments(b, plane, chain).polygons, cy.vertices, tol)) {
+        const Vec3 t = normalized(dir), bis = normalized((n1 + n2) * -1.0), side = cross(t, bis);
+        const double step = b.curves[cy.curves.front()].dihedral_deg / 12 * M_PI / 180;
+        bool found = false;
+        for (int k = 1; k < 6 && !found; ++k) {
+          size_t best_corners = 0;
+          for (int sg : {-1, 1}) {
+            const double phi = sg * k * step;
+            const Vec3 d = bis * std::cos(phi) + side * std::sin(phi);
+            const std::array<Vec3, 3> pl{p0, p0 + dir, p0 + d * norm(dir)};
+            const auto polys = detail::section_at_segments(b, pl, chain).polygons;
+            if (polys.empty() || !clean_section(b, polys, cy.vertices, tol)) continue;
+            size_t corners = 0;
+            for (const auto& q : polys) corners += q.size();
+            if (found && corners >= best_corners) continue;
+            found = true;
+            best_corners = corners;
+            plane = pl;
+            Vec3 nn = normalized(cross(t, d));
+            n = dot(nn, n1 - n2) >= 0 ? nn : nn * -1.0;
+          }
+        }
+      }
     }
     Cut cut;
     cut.kind = "cycle";
