@@ -2,6 +2,9 @@
 // the fun sheets are given, as the classification would give them.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "classify/report.hpp"
 #include "generate/generate.hpp"
 #include "model/read_model.hpp"
 #include "unit/plc_fixtures.hpp"
@@ -92,4 +95,22 @@ TEST(GeneratePlan, ThreeCutsThroughOneLineAreAllPillowed) {
   GenerateResult r = generate_from_plan(box, plan, opt);
   EXPECT_EQ(r.failure.rfind("step 4 stopped", 0), std::string::npos) << r.failure;
   EXPECT_EQ(r.inserted, (std::array<int, 3>{6, 0, 6}));
+}
+
+TEST(GenerateQuality, PyramidRefinedMinimumIsTheBoundAtItsV3BCorners) {
+  // The Fig. 12 pyramid (base [-1,1]^2, apex (0,0,1)) under the paper's greedy: the base
+  // corners (1,1,0) and (-1,-1,0) are V3B, two hexes each, split by an edge b in the base
+  // plane; each hex's corner there has edges along a base edge a, b and the lateral (Type 2)
+  // edge c = (-1,-1,1)/sqrt(3). With a = (0,-1,0) and b at angle t from a in the base,
+  // det(a, b, c) = sin(t)/sqrt(3) for one hex and cos(t)/sqrt(3) for the other: the smaller
+  // is at most 1/sqrt(6) = 0.408 (t = 45 degrees), whatever the smoothing does. So the
+  // refined minimum scaled Jacobian can reach, and cannot pass, 1/sqrt(6).
+  BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/pyramid.off");
+  classify::ClassifyOptions co;
+  GenerateOptions go;
+  go.refine = 2;
+  GenerateResult r = funsheet::generate::generate(b, co, go);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_LE(r.refined_quality.min_scaled_jacobian, 1 / std::sqrt(6.0) + 1e-9);
+  EXPECT_GT(r.refined_quality.min_scaled_jacobian, 1 / std::sqrt(6.0) - 1e-3);
 }
