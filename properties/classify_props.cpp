@@ -176,9 +176,15 @@ RC_GTEST_PROP(ClassifyProps, CyclesCoverEveryType2CurveOnceAndCutsLieOnTheirPlan
   for (const auto& cut : d.cuts)
     for (const auto& poly : cut.polygons)
       for (const Vec3& p : poly) RC_ASSERT(std::abs(dot(cut.normal, p) - cut.offset) < 1e-6);
-  // Every level 3 sheet refers to a usable cut.
+  // Every level 3 sheet refers to usable cuts: one, or several extensions that stop at
+  // each other's planes (a level 2 sheet wrapping around a concave Type 2 curve's line).
   for (const auto& f : d.fun_sheets)
-    if (f.level == 3) RC_ASSERT(f.cuts.size() == 1u && d.cuts[f.cuts[0]].problem.empty());
+    if (f.level == 3) {
+      RC_ASSERT(!f.cuts.empty());
+      for (int k : f.cuts) RC_ASSERT(d.cuts[k].problem.empty());
+      if (f.cuts.size() > 1u)
+        for (int k : f.cuts) RC_ASSERT(d.cuts[k].kind == std::string("extension"));
+    }
 }
 
 RC_GTEST_PROP(ClassifyProps, MutatedModelsAreRefused, ()) {

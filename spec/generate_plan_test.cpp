@@ -114,3 +114,35 @@ TEST(GenerateQuality, PyramidRefinedMinimumIsTheBoundAtItsV3BCorners) {
   EXPECT_LE(r.refined_quality.min_scaled_jacobian, 1 / std::sqrt(6.0) + 1e-9);
   EXPECT_GT(r.refined_quality.min_scaled_jacobian, 1 / std::sqrt(6.0) - 1e-3);
 }
+
+TEST(GenerateFig17, HouseCornerUnderTheDerivedTableGivesAFundamentalBlockMesh) {
+  // Fig. 17: the Fig. 15 house with the corner cube [0,.5]^3 removed. The derived greedy
+  // makes the roof's Type 2 cycles as in Fig. 15; the cycle h-d-a-b-(0,0,.5) is open and
+  // closed by the section of its plane x = y, which runs along the notch's concave edge
+  // (.5,.5,0)-(.5,.5,.5), bisecting its 270 degrees: that virtual curve is the model curve,
+  // so it is Type 2 (vertex 5 then (2,3,3) = V3D, vertex 12 (2,1,1) = V3B). Fun sheets, by
+  // hand: level 1 roof, bottom, walls (3); level 2 the two notch faces at x = .5 and y = .5
+  // glued across that Type 2 curve with their extensions above the notch, and the notch top
+  // z = .5 with its extension (2); level 3 both sides of the two roof cycles' cuts (4), the
+  // other side of the z = .5 extension (1) and the inner side of the two wrapped extensions
+  // (1): 3/2/6.
+  BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/house_corner.off");
+  classify::ClassifyOptions co;
+  co.rules = classify::Rules::derived;
+  classify::Classification c = classify::classify(b, co);
+  ASSERT_TRUE(c.valid);
+  for (size_t k = 0; k < b.curves.size(); ++k)
+    if (classify::curve_name(b, static_cast<int>(k)) == "[5,12]") EXPECT_EQ(c.types[k], 2);
+  EXPECT_EQ(classify::describe_vertex(b, b.point_vertex[5], c.types, co.rules), "V3D");
+  EXPECT_EQ(classify::describe_vertex(b, b.point_vertex[12], c.types, co.rules), "V3B");
+  GenerateOptions go;
+  go.refine = 2;
+  GenerateResult r = funsheet::generate::generate(b, co, go);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_EQ(r.inserted, (std::array<int, 3>{3, 2, 6}));
+  EXPECT_TRUE(r.is_fundamental);
+  EXPECT_TRUE(r.blocks_fundamental);
+  for (auto& k : r.kept) ADD_FAILURE() << "kept sheet " << k.sheet << ": " << k.reason;
+  EXPECT_EQ(r.blocks_quality.inverted, 0);
+  EXPECT_GT(r.refined_quality.min_scaled_jacobian, 0);
+}

@@ -63,6 +63,67 @@ bool fit_plane(const std::vector<Vec3>& pts, double tol, std::array<Vec3, 3>& pl
 
 std::string vname(const BRep& b, int v) { return std::to_string(b.vertices[v].point); }
 
+// The curves with a segment running along the segment a-c (collinear, sharing a stretch).
+std::vector<int> curves_along(const BRep& b, const Vec3& a, const Vec3& c, double tol) {
+  std::vector<int> out;
+  const Vec3 d = c - a;
+  const double L2 = dot(d, d);
+  if (L2 == 0) return out;
+  auto off = [&](const Vec3& x) { return norm(cross(d, x - a)) / std::sqrt(L2); };
+  for (size_t k = 0; k < b.curves.size(); ++k) {
+    const auto& pts = b.curves[k].points;
+    for (size_t j = 0; j + 1 < pts.size(); ++j) {
+      const Vec3 &p = b.points[pts[j]], &q = b.points[pts[j + 1]];
+      if (off(p) > tol || off(q) > tol) continue;
+      double u0 = dot(p - a, d) / L2, u1 = dot(q - a, d) / L2;
+      if (u0 > u1) std::swap(u0, u1);
+      if (std::min(u1, 1.0) - std::max(u0, 0.0) > 1e-6) {
+        out.push_back(static_cast<int>(k));
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+// The part of polygon q on the side (x - o).w >= 0 (Sutherland-Hodgman against one plane),
+// with repeated and collinear corners dropped.
+std::vector<Vec3> clip_half(const std::vector<Vec3>& q, const Vec3& o, const Vec3& w) {
+  std::vector<Vec3> out;
+  for (size_t k = 0; k < q.size(); ++k) {
+    const Vec3 &p = q[k], &r = q[(k + 1) % q.size()];
+    const double sp = dot(p - o, w), sr = dot(r - o, w);
+    if (sp >= 0) out.push_back(p);
+    if ((sp > 0 && sr < 0) || (sp < 0 && sr > 0)) out.push_back(p + (r - p) * (sp / (sp - sr)));
+  }
+  std::vector<Vec3> clean;
+  for (const Vec3& x : out)
+    if (clean.empty() || norm(x - clean.back()) > 1e-12) clean.push_back(x);
+  while (clean.size() > 1 && norm(clean.front() - clean.back()) <= 1e-12) clean.pop_back();
+  std::vector<Vec3> simple;
+  for (size_t k = 0; k < clean.size(); ++k) {
+    const Vec3 &a = clean[(k + clean.size() - 1) % clean.size()], &c = clean[(k + 1) % clean.size()];
+    if (norm(cross(clean[k] - a, c - clean[k])) > 1e-12 * norm(c - a) * norm(c - a)) simple.push_back(clean[k]);
+  }
+  return simple;
+}
+
+// Whether two sets of polygons have the same corners (within tol), whatever their order.
+bool same_polygons(const std::vector<std::vector<Vec3>>& a, const std::vector<std::vector<Vec3>>& c, double tol) {
+  if (a.size() != c.size()) return false;
+  auto covers = [&](const std::vector<Vec3>& p, const std::vector<Vec3>& q) {
+    for (const Vec3& x : p)
+      if (std::none_of(q.begin(), q.end(), [&](const Vec3& y) { return norm(x - y) <= tol; })) return false;
+    return true;
+  };
+  for (const auto& p : a) {
+    bool found = false;
+    for (const auto& q : c) found = found || (p.size() == q.size() && covers(p, q) && covers(q, p));
+    if (!found) return false;
+  }
+  return true;
+}
+
 // Whether a section meets the boundary cleanly: no model vertex (other than the chain's)
 // lies inside one of its edges, away from the edge's ends.
 bool clean_section(const BRep& b, const std::vector<std::vector<Vec3>>& polys, const std::vector<int>& own,
@@ -258,9 +319,31 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       sec = detail::section_inside_polygon(b, plane, poly);
     else
       sec = detail::section_at_segments(b, plane, segs);
+    if (!straight && !cy.closed && d.virtual_curves[cy.virtual_curve].kind == "plane")
+      for (const auto& q : sec.polygons)
+        for (size_t k = 0; k < q.size(); ++k)
+          for (int c : curves_along(b, q[k], q[(k + 1) % q.size()], tol)) {
+            const auto& C = b.curves[c];
+            if (t[c] == 2 || C.convex) continue;
+            const Vec3 bis = b.surfaces[C.surfaces[0]].normal + b.surfaces[C.surfaces[1]].normal;
+            if (std::abs(dot(bis, n)) > 1e-9 * norm(bis)) continue;  // the plane does not bisect it
+            if (std::find(d.closure_curves.begin(), d.closure_curves.end(), c) == d.closure_curves.end())
+              d.closure_curves.push_back(c);
+          }
     cut.polygons = std::move(sec.polygons);
     cut.problem = sec.problem;
     if (cut.polygons.empty() && cut.problem.empty()) cut.problem = "empty section";
+    // Two open chains whose closures run along each other (e.g. a chain closed by its plane's
+    // section along a Type 2 curve that is itself a chain, cut by the same plane) are one
+    // cycle: they share one cut and its two level 3 sheets.
+    int same = -1;
+    for (size_t k = 0; k < d.cuts.size() && same < 0 && cut.problem.empty(); ++k)
+      if (d.cuts[k].kind == "cycle" && d.cuts[k].problem.empty() && same_polygons(d.cuts[k].polygons, cut.polygons, tol))
+        same = static_cast<int>(k);
+    if (same >= 0) {
+      cy.cut = same;
+      continue;
+    }
     if (!cut.problem.empty()) d.problems.push_back("cut of cycle " + label + ": " + cut.problem);
     cy.cut = static_cast<int>(d.cuts.size());
     d.cuts.push_back(std::move(cut));
@@ -268,6 +351,7 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
 
   // Extension cuts: each surface at a Type 3 curve, continued along its plane.
   std::vector<std::vector<int>> surface_ext(b.surfaces.size());
+  std::vector<std::array<int, 2>> wrapped;  // (s, s2): s's extension stops at s2's plane
   for (std::size_t c = 0; c < b.curves.size(); ++c) {
     if (t[c] != 3) continue;
     for (int s : b.curves[c].surfaces) {
@@ -287,6 +371,28 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       const auto& cp = b.curves[c].points;
       for (std::size_t j = 0; j + 1 < cp.size(); ++j) segs.push_back({b.points[cp[j]], b.points[cp[j + 1]]});
       detail::Section sec = detail::section_at_segments(b, plane, segs);
+      // A surface glued to s across a concave Type 2 curve belongs to the same fun sheet,
+      // whose continuation into the volume wraps around that curve's line: the extension of
+      // s stops at that surface's plane (on s's side of it), where it meets the other
+      // surface's own extension, so that the sheet's quad set stays a 2-manifold.
+      for (std::size_t c2 = 0; c2 < b.curves.size(); ++c2) {
+        const auto& C2 = b.curves[c2];
+        if (t[c2] != 2 || C2.convex || (C2.surfaces[0] != s && C2.surfaces[1] != s)) continue;
+        const int s2 = C2.surfaces[0] == s ? C2.surfaces[1] : C2.surfaces[0];
+        if (!b.surfaces[s2].planar) continue;
+        const Vec3 n2 = b.surfaces[s2].normal;
+        const Vec3 o2 = b.points[b.polygons[b.surfaces[s2].polygons.front()].front()];
+        Vec3 g{0, 0, 0};
+        for (const Vec3& q : pts) g += q / static_cast<double>(pts.size());
+        const Vec3 keep = dot(g - o2, n2) >= 0 ? n2 : n2 * -1.0;
+        wrapped.push_back({s, s2});
+        std::vector<std::vector<Vec3>> clipped;
+        for (const auto& poly : sec.polygons) {
+          std::vector<Vec3> q = clip_half(poly, o2, keep);
+          if (q.size() >= 3) clipped.push_back(std::move(q));
+        }
+        sec.polygons = std::move(clipped);
+      }
       if (sec.polygons.empty() && b.curves[c].convex)
         sec.problem = "Type 3 on a convex curve: the surface's plane does not enter the solid";
       Cut cut;
@@ -334,15 +440,33 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     f.side = "inside";
     d.fun_sheets.push_back(std::move(f));
   }
-  // Level 3.
+  // Level 3. Extensions that stop at each other's planes (a sheet wrapping around a concave
+  // Type 2 curve's line) meet along a line inside the volume: their "+" sides are one level 3
+  // sheet.
+  std::vector<int> ext_root(d.cuts.size());
+  std::iota(ext_root.begin(), ext_root.end(), 0);
+  auto efind = [&](int x) {
+    while (ext_root[x] != x) x = ext_root[x] = ext_root[ext_root[x]];
+    return x;
+  };
+  for (const auto& [s1, s2] : wrapped)
+    for (int e1 : surface_ext[s1])
+      for (int e2 : surface_ext[s2]) {
+        int a = efind(e1), e = efind(e2);
+        if (a != e) ext_root[std::max(a, e)] = std::min(a, e);
+      }
   for (std::size_t k = 0; k < d.cuts.size(); ++k) {
     const Cut& cut = d.cuts[k];
     if (!cut.problem.empty()) continue;
     if (cut.kind == "cycle") {
       d.fun_sheets.push_back({3, {}, {static_cast<int>(k)}, "+"});
       d.fun_sheets.push_back({3, {}, {static_cast<int>(k)}, "-"});
-    } else {
-      d.fun_sheets.push_back({3, {}, {static_cast<int>(k)}, "+"});
+    } else if (efind(static_cast<int>(k)) == static_cast<int>(k)) {
+      FunSheet f{3, {}, {}, "+"};
+      for (std::size_t k2 = k; k2 < d.cuts.size(); ++k2)
+        if (d.cuts[k2].kind == "extension" && d.cuts[k2].problem.empty() && efind(static_cast<int>(k2)) == static_cast<int>(k))
+          f.cuts.push_back(static_cast<int>(k2));
+      d.fun_sheets.push_back(std::move(f));
     }
   }
   return d;

@@ -56,6 +56,10 @@ struct Decomposition {
   std::vector<Cut> cuts;
   std::vector<FunSheet> fun_sheets;
   std::vector<std::string> problems;  // cycles that could not be closed or cut, ...
+  /// Concave curves not of Type 2 along which the section closing an open cycle (kind
+  /// "plane") runs, the plane bisecting their dihedral angle: the virtual curve is then that
+  /// model curve, split into two hexes by the cut, i.e. of Type 2 (see classify()).
+  std::vector<int> closure_curves;
 };
 
 /// Chains the Type 2 curves of `types` into cycles.

@@ -34,7 +34,25 @@ Classification classify(const BRep& b, const ClassifyOptions& o) {
     c.valid = c.exact.satisfiable;
     c.types = c.valid ? c.exact.types : c.initial;
   }
-  if (c.valid) c.decomposition = decompose(b, c.types);
+  if (c.valid) {
+    c.decomposition = decompose(b, c.types);
+    // Sect. 3.3 step 4: a virtual curve closing an open cycle that runs along a model curve
+    // is that curve; when the cut bisects it, it is split into two hexes by the cycle's level
+    // 3 sheets: Type 2 (kept only where its ends stay valid).
+    for (int round = 0; round < 4 && !c.decomposition.closure_curves.empty(); ++round) {
+      bool changed = false;
+      for (int k : c.decomposition.closure_curves) {
+        CurveTypes t2 = c.types;
+        t2[k] = 2;
+        bool ok = true;
+        for (int v : b.curves[k].vertices)
+          if (v >= 0) ok = ok && vertex_type(b, v, t2, o.rules) != nullptr;
+        if (ok) c.types = std::move(t2), changed = true;
+      }
+      if (!changed) break;
+      c.decomposition = decompose(b, c.types);
+    }
+  }
   return c;
 }
 
