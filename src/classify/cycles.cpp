@@ -63,32 +63,88 @@ bool fit_plane(const std::vector<Vec3>& pts, double tol, std::array<Vec3, 3>& pl
 
 std::string vname(const BRep& b, int v) { return std::to_string(b.vertices[v].point); }
 
-
-/// Whether two cuts lie in one plane (either orientation) and have the same polygons, as
-/// sets of corners within tol.
-bool same_cut(const Cut& a, const Cut& b, double tol) {
-  const double c = dot(a.normal, b.normal);
-  if (std::abs(std::abs(c) - 1) > 1e-9 || std::abs(a.offset - (c > 0 ? 1 : -1) * b.offset) > tol) return false;
-  if (a.polygons.size() != b.polygons.size()) return false;
-  auto corners = [](const Cut& k) {
-    std::vector<Vec3> v;
-    for (const auto& poly : k.polygons) v.insert(v.end(), poly.begin(), poly.end());
-    return v;
-  };
-  std::vector<Vec3> pa = corners(a), pb = corners(b);
-  if (pa.size() != pb.size()) return false;
-  for (const Vec3& p : pa) {
-    bool found = false;
-    for (const Vec3& q : pb) found = found || norm(p - q) <= tol;
-    if (!found) return false;
+// The curves with a segment running along the segment a-c (collinear, sharing a stretch).
+std::vector<int> curves_along(const BRep& b, const Vec3& a, const Vec3& c, double tol) {
+  std::vector<int> out;
+  const Vec3 d = c - a;
+  const double L2 = dot(d, d);
+  if (L2 == 0) return out;
+  auto off = [&](const Vec3& x) { return norm(cross(d, x - a)) / std::sqrt(L2); };
+  for (size_t k = 0; k < b.curves.size(); ++k) {
+    const auto& pts = b.curves[k].points;
+    for (size_t j = 0; j + 1 < pts.size(); ++j) {
+      const Vec3 &p = b.points[pts[j]], &q = b.points[pts[j + 1]];
+      if (off(p) > tol || off(q) > tol) continue;
+      double u0 = dot(p - a, d) / L2, u1 = dot(q - a, d) / L2;
+      if (u0 > u1) std::swap(u0, u1);
+      if (std::min(u1, 1.0) - std::max(u0, 0.0) > 1e-6) {
+        out.push_back(static_cast<int>(k));
+        break;
+      }
+    }
   }
-  for (const Vec3& q : pb) {
+  return out;
+}
+
+// The part of polygon q on the side (x - o).w >= 0 (Sutherland-Hodgman against one plane),
+// with repeated and collinear corners dropped.
+std::vector<Vec3> clip_half(const std::vector<Vec3>& q, const Vec3& o, const Vec3& w) {
+  std::vector<Vec3> out;
+  for (size_t k = 0; k < q.size(); ++k) {
+    const Vec3 &p = q[k], &r = q[(k + 1) % q.size()];
+    const double sp = dot(p - o, w), sr = dot(r - o, w);
+    if (sp >= 0) out.push_back(p);
+    if ((sp > 0 && sr < 0) || (sp < 0 && sr > 0)) out.push_back(p + (r - p) * (sp / (sp - sr)));
+  }
+  std::vector<Vec3> clean;
+  for (const Vec3& x : out)
+    if (clean.empty() || norm(x - clean.back()) > 1e-12) clean.push_back(x);
+  while (clean.size() > 1 && norm(clean.front() - clean.back()) <= 1e-12) clean.pop_back();
+  std::vector<Vec3> simple;
+  for (size_t k = 0; k < clean.size(); ++k) {
+    const Vec3 &a = clean[(k + clean.size() - 1) % clean.size()], &c = clean[(k + 1) % clean.size()];
+    if (norm(cross(clean[k] - a, c - clean[k])) > 1e-12 * norm(c - a) * norm(c - a)) simple.push_back(clean[k]);
+  }
+  return simple;
+}
+
+// Whether two sets of polygons have the same corners (within tol), whatever their order.
+bool same_polygons(const std::vector<std::vector<Vec3>>& a, const std::vector<std::vector<Vec3>>& c, double tol) {
+  if (a.size() != c.size()) return false;
+  auto covers = [&](const std::vector<Vec3>& p, const std::vector<Vec3>& q) {
+    for (const Vec3& x : p)
+      if (std::none_of(q.begin(), q.end(), [&](const Vec3& y) { return norm(x - y) <= tol; })) return false;
+    return true;
+  };
+  for (const auto& p : a) {
     bool found = false;
-    for (const Vec3& p : pa) found = found || norm(p - q) <= tol;
+    for (const auto& q : c) found = found || (p.size() == q.size() && covers(p, q) && covers(q, p));
     if (!found) return false;
   }
   return true;
 }
+
+// Whether a section meets the boundary cleanly: no model vertex (other than the chain's)
+// lies inside one of its edges, away from the edge's ends.
+bool clean_section(const BRep& b, const std::vector<std::vector<Vec3>>& polys, const std::vector<int>& own,
+                   double tol) {
+  for (size_t v = 0; v < b.vertices.size(); ++v) {
+    if (std::find(own.begin(), own.end(), static_cast<int>(v)) != own.end()) continue;
+    const Vec3& p = b.points[b.vertices[v].point];
+    for (const auto& q : polys)
+      for (size_t k = 0; k < q.size(); ++k) {
+        const Vec3 &a = q[k], &c = q[(k + 1) % q.size()];
+        if (norm(p - a) <= tol || norm(p - c) <= tol) continue;
+        const Vec3 d = c - a;
+        const double L2 = dot(d, d);
+        if (L2 == 0) continue;
+        const double u = dot(p - a, d) / L2;
+        if (u > 0 && u < 1 && norm(a + d * u - p) <= tol) return false;
+      }
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<Cycle> type2_cycles(const BRep& b, const CurveTypes& t) {
@@ -220,6 +276,38 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       straight = true;
       plane = {p0, p0 + dir, p0 - (n1 + n2) * norm(dir)};  // exact for axis-aligned normals
       n = normalized(n1 - n2);
+      // The bisecting plane may meet the boundary where a model vertex lies inside one of
+      // its section's edges (the cut's border running into a curve it is not meant to
+      // follow, e.g. the bisector of one groove landing on the edge of another): the level 3
+      // sheets pillowed along it would then end on that curve and vertex, and the mesh
+      // could not be fundamental there. Turn the plane about the chain, by steps of 1/12 of
+      // the dihedral angle either way, to the first section that meets the boundary cleanly
+      // (the one with fewer corners when both turns do).
+      std::vector<std::array<Vec3, 2>> chain;
+      for (size_t k = 0; k + 1 < poly.size(); ++k) chain.push_back({poly[k], poly[k + 1]});
+      if (!clean_section(b, detail::section_at_segments(b, plane, chain).polygons, cy.vertices, tol)) {
+        const Vec3 t = normalized(dir), bis = normalized((n1 + n2) * -1.0), side = cross(t, bis);
+        const double step = b.curves[cy.curves.front()].dihedral_deg / 12 * M_PI / 180;
+        bool found = false;
+        for (int k = 1; k < 6 && !found; ++k) {
+          size_t best_corners = 0;
+          for (int sg : {-1, 1}) {
+            const double phi = sg * k * step;
+            const Vec3 d = bis * std::cos(phi) + side * std::sin(phi);
+            const std::array<Vec3, 3> pl{p0, p0 + dir, p0 + d * norm(dir)};
+            const auto polys = detail::section_at_segments(b, pl, chain).polygons;
+            if (polys.empty() || !clean_section(b, polys, cy.vertices, tol)) continue;
+            size_t corners = 0;
+            for (const auto& q : polys) corners += q.size();
+            if (found && corners >= best_corners) continue;
+            found = true;
+            best_corners = corners;
+            plane = pl;
+            Vec3 nn = normalized(cross(t, d));
+            n = dot(nn, n1 - n2) >= 0 ? nn : nn * -1.0;
+          }
+        }
+      }
     }
     Cut cut;
     cut.kind = "cycle";
@@ -231,20 +319,33 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       sec = detail::section_inside_polygon(b, plane, poly);
     else
       sec = detail::section_at_segments(b, plane, segs);
+    if (!straight && !cy.closed && d.virtual_curves[cy.virtual_curve].kind == "plane")
+      for (const auto& q : sec.polygons)
+        for (size_t k = 0; k < q.size(); ++k)
+          for (int c : curves_along(b, q[k], q[(k + 1) % q.size()], tol)) {
+            const auto& C = b.curves[c];
+            if (t[c] == 2 || C.convex) continue;
+            const Vec3 bis = b.surfaces[C.surfaces[0]].normal + b.surfaces[C.surfaces[1]].normal;
+            if (std::abs(dot(bis, n)) > 1e-9 * norm(bis)) continue;  // the plane does not bisect it
+            if (std::find(d.closure_curves.begin(), d.closure_curves.end(), c) == d.closure_curves.end())
+              d.closure_curves.push_back(c);
+          }
     cut.polygons = std::move(sec.polygons);
     cut.problem = sec.problem;
     if (cut.polygons.empty() && cut.problem.empty()) cut.problem = "empty section";
-    if (!cut.problem.empty()) d.problems.push_back("cut of cycle " + label + ": " + cut.problem);
-    // Two cycles in one plane whose cuts are the same section (e.g. through opposite
-    // corners of a pocket) are split by the same two level 3 sheets: one cut serves both.
+    // Two open chains whose closures run along each other (e.g. a chain closed by its plane's
+    // section along a Type 2 curve that is itself a chain, cut by the same plane), or two
+    // cycles in one plane with the same section (through opposite corners of a pocket), are
+    // one cycle: they share one cut and its two level 3 sheets.
     int same = -1;
-    for (std::size_t k = 0; k < d.cuts.size() && same < 0 && cut.problem.empty(); ++k)
-      if (d.cuts[k].kind == "cycle" && d.cuts[k].problem.empty() && same_cut(d.cuts[k], cut, tol))
+    for (size_t k = 0; k < d.cuts.size() && same < 0 && cut.problem.empty(); ++k)
+      if (d.cuts[k].kind == "cycle" && d.cuts[k].problem.empty() && same_polygons(d.cuts[k].polygons, cut.polygons, tol))
         same = static_cast<int>(k);
     if (same >= 0) {
       cy.cut = same;
       continue;
     }
+    if (!cut.problem.empty()) d.problems.push_back("cut of cycle " + label + ": " + cut.problem);
     cy.cut = static_cast<int>(d.cuts.size());
     d.cuts.push_back(std::move(cut));
   }
@@ -286,6 +387,7 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
 
   // Extension cuts: each surface at a Type 3 curve, continued along its plane.
   std::vector<std::vector<int>> surface_ext(b.surfaces.size());
+  std::vector<std::array<int, 2>> wrapped;  // (s, s2): s's extension stops at s2's plane
   for (std::size_t c = 0; c < b.curves.size(); ++c) {
     if (t[c] != 3) continue;
     for (int s : b.curves[c].surfaces) {
@@ -305,6 +407,28 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       const auto& cp = b.curves[c].points;
       for (std::size_t j = 0; j + 1 < cp.size(); ++j) segs.push_back({b.points[cp[j]], b.points[cp[j + 1]]});
       detail::Section sec = detail::section_at_segments(b, plane, segs, blockers_of(s));
+      // A surface glued to s across a concave Type 2 curve belongs to the same fun sheet,
+      // whose continuation into the volume wraps around that curve's line: the extension of
+      // s stops at that surface's plane (on s's side of it), where it meets the other
+      // surface's own extension, so that the sheet's quad set stays a 2-manifold.
+      for (std::size_t c2 = 0; c2 < b.curves.size(); ++c2) {
+        const auto& C2 = b.curves[c2];
+        if (t[c2] != 2 || C2.convex || (C2.surfaces[0] != s && C2.surfaces[1] != s)) continue;
+        const int s2 = C2.surfaces[0] == s ? C2.surfaces[1] : C2.surfaces[0];
+        if (!b.surfaces[s2].planar) continue;
+        const Vec3 n2 = b.surfaces[s2].normal;
+        const Vec3 o2 = b.points[b.polygons[b.surfaces[s2].polygons.front()].front()];
+        Vec3 g{0, 0, 0};
+        for (const Vec3& q : pts) g += q / static_cast<double>(pts.size());
+        const Vec3 keep = dot(g - o2, n2) >= 0 ? n2 : n2 * -1.0;
+        wrapped.push_back({s, s2});
+        std::vector<std::vector<Vec3>> clipped;
+        for (const auto& poly : sec.polygons) {
+          std::vector<Vec3> q = clip_half(poly, o2, keep);
+          if (q.size() >= 3) clipped.push_back(std::move(q));
+        }
+        sec.polygons = std::move(clipped);
+      }
       if (sec.polygons.empty() && b.curves[c].convex)
         sec.problem = "Type 3 on a convex curve: the surface's plane does not enter the solid";
       Cut cut;
@@ -326,7 +450,8 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       if (cut.problem.empty())
         for (std::size_t e = 0; e < d.cuts.size() && shared < 0; ++e)
           if (d.cuts[e].kind == "extension" && d.cuts[e].problem.empty() && d.cuts[e].surface != s &&
-              dot(d.cuts[e].normal, cut.normal) > 0 && same_cut(d.cuts[e], cut, tol))
+              dot(d.cuts[e].normal, cut.normal) > 1 - 1e-9 && std::abs(d.cuts[e].offset - cut.offset) <= tol &&
+              same_polygons(d.cuts[e].polygons, cut.polygons, tol))
             shared = static_cast<int>(e);
       if (shared >= 0) {
         int x = find(s), y = find(d.cuts[shared].surface);
@@ -358,15 +483,24 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     f.side = "inside";
     d.fun_sheets.push_back(std::move(f));
   }
-  // Level 3: two per cycle cut; one along each extension cut, where extensions of one
-  // glued set meet along an edge (the tube under a pocket) one sheet along all of them.
+  // Level 3: two per cycle cut; one along each extension cut, except that extensions
+  // meeting along a line inside the volume are one sheet: those that stop at each other's
+  // planes (a sheet wrapping around a concave Type 2 curve's line), and those of one glued
+  // set sharing an edge (the tube under a pocket).
   const std::size_t K = d.cuts.size();
-  std::vector<int> group(K);
-  std::iota(group.begin(), group.end(), 0);
-  auto gfind = [&](int x) {
-    while (group[x] != x) x = group[x] = group[group[x]];
+  std::vector<int> ext_root(K);
+  std::iota(ext_root.begin(), ext_root.end(), 0);
+  auto efind = [&](int x) {
+    while (ext_root[x] != x) x = ext_root[x] = ext_root[ext_root[x]];
     return x;
   };
+  auto eunion = [&](int x, int y) {
+    x = efind(x), y = efind(y);
+    if (x != y) ext_root[std::max(x, y)] = std::min(x, y);
+  };
+  for (const auto& [s1, s2] : wrapped)
+    for (int e1 : surface_ext[s1])
+      for (int e2 : surface_ext[s2]) eunion(e1, e2);
   auto share_an_edge = [&](const Cut& a, const Cut& c) {
     int common = 0;
     for (const auto& pa : a.polygons)
@@ -382,9 +516,7 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     for (std::size_t j = i + 1; j < K; ++j) {
       const Cut &a = d.cuts[i], &c = d.cuts[j];
       if (a.kind != "extension" || c.kind != "extension" || !a.problem.empty() || !c.problem.empty()) continue;
-      if (find(a.surface) != find(c.surface) || !share_an_edge(a, c)) continue;
-      int x = gfind(static_cast<int>(i)), y = gfind(static_cast<int>(j));
-      if (x != y) group[std::max(x, y)] = std::min(x, y);
+      if (find(a.surface) == find(c.surface) && share_an_edge(a, c)) eunion(static_cast<int>(i), static_cast<int>(j));
     }
   for (std::size_t k = 0; k < K; ++k) {
     const Cut& cut = d.cuts[k];
@@ -392,10 +524,11 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     if (cut.kind == "cycle") {
       d.fun_sheets.push_back({3, {}, {static_cast<int>(k)}, "+"});
       d.fun_sheets.push_back({3, {}, {static_cast<int>(k)}, "-"});
-    } else if (gfind(static_cast<int>(k)) == static_cast<int>(k)) {
+    } else if (efind(static_cast<int>(k)) == static_cast<int>(k)) {
       FunSheet f{3, {}, {}, "+"};
-      for (std::size_t k2 = 0; k2 < K; ++k2)
-        if (d.cuts[k2].problem.empty() && gfind(static_cast<int>(k2)) == static_cast<int>(k)) f.cuts.push_back(static_cast<int>(k2));
+      for (std::size_t k2 = k; k2 < K; ++k2)
+        if (d.cuts[k2].kind == "extension" && d.cuts[k2].problem.empty() && efind(static_cast<int>(k2)) == static_cast<int>(k))
+          f.cuts.push_back(static_cast<int>(k2));
       d.fun_sheets.push_back(std::move(f));
     }
   }
