@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <map>
+#include <numeric>
+#include <random>
 #include <set>
 
 #include "dual/sheets.hpp"
@@ -432,4 +434,72 @@ RC_GTEST_PROP(ExtractProperties, ExtractingThePillowedSheetsGivesBackTheMesh, ()
   RC_ASSERT(L == M.labels);
   for (Index n = 0; n < M.mesh.num_nodes(); ++n)
     if (p.twin[n] == kNone) RC_ASSERT(m.nodes[cur[n]] == M.mesh.nodes[n]);
+}
+
+RC_GTEST_PROP(ExtractProperties, IncrementalSequenceAgreesWithGlobalRebuild, ()) {
+  // A random sequence of extractions, once on a DynamicHexMesh (the incremental path, built
+  // once) and once on a HexMesh with the whole result rebuilt and validated after each step
+  // (verify_globally). Every step: the same refusal code; when accepted, the compacted
+  // dynamic mesh is the global result (nodes, hexes, labels), every live sheet of the
+  // dynamic mesh is a sheet of the rebuilt mesh (same hexes), and the boundary face counts
+  // per surface match a recount.
+  gen::LabelledMesh M = *rc::gen::oneOf(gen::thex_mesh(), gen::box_grid(), gen::voxel_grid());
+  if (*rc::gen::arbitrary<bool>()) {  // pillow first half of the time: sheets that can go
+    gen::Surface S = *gen::pillow_surface(M.mesh);
+    RC_ASSERT(pillow(M.mesh, M.labels, S.F).ok());
+  }
+  FailureDump dump("extract_sequence", M.mesh, M.labels, {}, M.what);
+  const int steps = *rc::gen::inRange(1, 10);
+  std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
+  DynamicHexMesh d = make_dynamic(M.mesh, M.labels);
+  HexMesh m = M.mesh;
+  FaceLabels L = M.labels;
+  std::vector<Index> hex_now(M.mesh.hexes.size());  // dynamic hex id -> hex of m
+  std::iota(hex_now.begin(), hex_now.end(), 0);
+  for (int step = 0; step < steps; ++step) {
+    std::vector<Index> alive;
+    for (Index s = 0; s < d.num_sheet_ids(); ++s)
+      if (d.sheet_alive(s)) alive.push_back(s);
+    RC_ASSERT(static_cast<Index>(alive.size()) == d.live_sheets);
+    if (alive.empty()) break;
+    const Index sd = alive[std::uniform_int_distribution<size_t>(0, alive.size() - 1)(rng)];
+    const Index h0 = d.sheet_hexes[sd][0];
+    const int g0 = d.hex_sheet[h0][0] == sd ? 0 : (d.hex_sheet[h0][1] == sd ? 1 : 2);
+    Topology t = build_topology(m);
+    Sheets S = primal_sheets(m, t);
+    const Index sg = S.hex_sheet[hex_now[h0]][g0];
+    ExtractOptions global;
+    global.verify_globally = true;
+    ExtractResult rg = extract_sheet(m, L, t, S, sg, global);
+    ExtractResult rd = extract_sheet(d, sd);
+    RC_TAG(to_string(rd.refusal));
+    if (rg.refusal != rd.refusal)
+      RC_FAIL("step " + std::to_string(step) + ": incremental '" + rd.message + "' / global '" +
+              rg.message + "'");
+    FaceLabels Lc;
+    std::vector<Index> hm;
+    HexMesh c = compact(d, &Lc, nullptr, &hm);
+    RC_ASSERT(c.nodes == m.nodes);
+    RC_ASSERT(c.hexes == m.hexes);
+    RC_ASSERT(Lc == L);
+    if (!rd.ok()) continue;
+    hex_now = hm;
+    Topology t2 = build_topology(m);
+    Sheets S2 = primal_sheets(m, t2);
+    std::multiset<std::vector<Index>> dyn;
+    for (Index s = 0; s < d.num_sheet_ids(); ++s) {
+      if (!d.sheet_alive(s)) continue;
+      std::vector<Index> v;
+      for (Index h : d.sheet_hexes[s]) v.push_back(hex_now[h]);
+      std::sort(v.begin(), v.end());
+      dyn.insert(v);
+    }
+    RC_ASSERT(dyn == sheet_sets(S2));
+    std::map<int, Index> count;
+    for (Index f : t2.boundary_faces) {
+      HexFace q = t2.face_hexes[f][0];
+      if (L[q.hex][q.local] >= 0 && L[q.hex][q.local] < kCutLabelBase) ++count[L[q.hex][q.local]];
+    }
+    for (auto [l, n] : d.surface_faces) RC_ASSERT(n == (count.count(l) ? count[l] : 0));
+  }
 }

@@ -234,3 +234,25 @@ TEST_F(OpsCli, ExtractAndRefusal) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("does not exist"), std::string::npos);
 }
+
+TEST_F(OpsCli, ExtractAll) {
+  // 3x2x2 labelled box: 3 + 2 + 2 sheets (layers). Every layer can go while its direction
+  // has at least two layers; the last layer of a direction has both collapsed faces on the
+  // boundary. So (3-1) + (2-1) + (2-1) = 4 extractions leave one hex and its 3 sheets.
+  write_box("box.vtk", 3, 2, 2);
+  CliRun r = run("extract " + p("box.vtk") + " --all -o " + p("all.vtk") + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = parse(r);
+  EXPECT_EQ(j["sheets_before"], 7);
+  EXPECT_EQ(j["extracted"], 4);
+  EXPECT_EQ(j["sheets_after"], 3);
+  EXPECT_EQ(j["hexes_after"], 1);
+  EXPECT_TRUE(fs::exists(p("all.vtk")));
+  int ok = 0;
+  for (auto& a : j["attempts"]) ok += a["extracted"].get<bool>();
+  EXPECT_EQ(ok, 4);
+  // Neither --sheet nor --all: one line, exit 2.
+  r = run("extract " + p("box.vtk") + " -o " + p("none.vtk"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--sheet ID or --all"), std::string::npos) << r.err;
+}

@@ -2,7 +2,11 @@
 // Sect. 3 step 5). ID is a primal sheet id (as `funsheet sheets --json` numbers them). When
 // the extraction is refused, the reason is printed, nothing is written, and the exit code
 // is 1.
-#include <chrono>
+// funsheet extract MESH --all -o OUT: extracts every sheet that can be extracted (passes
+// over the sheets by id until a pass extracts none) on the incremental DynamicHexMesh, and
+// times each attempt in CPU time (--json lists them: the benchmark of scripts/bench-ops).
+#include <time.h>
+
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -18,39 +22,110 @@ struct ExtractArgs {
   funsheet::Index sheet = -1;
   std::vector<funsheet::Index> protect;
   double feature_angle = 30.0;
-  bool json = false, binary = false;
+  bool json = false, binary = false, all = false;
 };
+
+double cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/// --all: every extractable sheet, incrementally; one record per attempt.
+void extract_all(const ExtractArgs& a) {
+  using namespace funsheet;
+  io::format_from_path(a.out);
+  cli::LabelledMesh m = cli::read_labelled_mesh(a.in, a.feature_angle);
+  const Index hexes_before = m.mesh.num_hexes();
+  double c0 = cpu_seconds();
+  DynamicHexMesh d = make_dynamic(m.mesh, m.labels);
+  double c1 = cpu_seconds();
+  const Index sheets_before = d.live_sheets;
+  ExtractOptions opt;
+  opt.protected_sheets = a.protect;
+  nlohmann::json attempts = nlohmann::json::array();
+  Index extracted = 0;
+  int passes = 0;
+  double extract_cpu = 0;
+  for (bool progress = true; progress; ++passes) {
+    progress = false;
+    for (Index s = 0; s < d.num_sheet_ids(); ++s) {
+      if (!d.sheet_alive(s)) continue;
+      const Index size = static_cast<Index>(d.sheet_hexes[s].size());
+      const Index live = d.live_hexes;
+      double t0 = cpu_seconds();
+      ExtractResult r = extract_sheet(d, s, opt);
+      double t = cpu_seconds() - t0;
+      extract_cpu += t;
+      if (r.ok()) {
+        ++extracted;
+        progress = true;
+      }
+      attempts.push_back({{"pass", passes}, {"sheet", s}, {"sheet_hexes", size},
+                          {"mesh_hexes", live}, {"extracted", r.ok()},
+                          {"refusal", to_string(r.refusal)}, {"cpu_seconds", t}});
+    }
+  }
+  double c2 = cpu_seconds();
+  FaceLabels labels;
+  HexMesh out = compact(d, &labels);
+  double c3 = cpu_seconds();
+  cli::write_labelled_mesh(a.out, out, labels, {}, a.binary);
+  if (a.json) {
+    nlohmann::json j{{"input", a.in},
+                     {"output", a.out},
+                     {"hexes_before", hexes_before},
+                     {"hexes_after", out.num_hexes()},
+                     {"sheets_before", sheets_before},
+                     {"sheets_after", d.live_sheets},
+                     {"extracted", extracted},
+                     {"passes", passes},
+                     {"build_cpu_seconds", c1 - c0},
+                     {"extract_cpu_seconds", extract_cpu},
+                     {"loop_cpu_seconds", c2 - c1},
+                     {"compact_cpu_seconds", c3 - c2},
+                     {"attempts", attempts}};
+    std::cout << j.dump(1) << "\n";
+  } else {
+    std::cerr << a.out << ": extracted " << extracted << " of " << sheets_before << " sheets in "
+              << passes << " passes, " << out.num_hexes() << " hexahedra\n";
+  }
+}
 
 funsheet::cli::Command reg{
     "extract", "Extract (collapse) a sheet of a hex mesh", [](CLI::App& app) {
       auto a = std::make_shared<ExtractArgs>();
       app.add_option("MESH", a->in, "hex mesh (.vtk with face_label_0..5, .msh, .mesh)")->required();
-      app.add_option("--sheet", a->sheet, "primal sheet id")->required();
+      auto* sheet = app.add_option("--sheet", a->sheet, "primal sheet id");
+      app.add_flag("--all", a->all, "extract every sheet that can be extracted (incrementally)")
+          ->excludes(sheet);
       app.add_option("--protect", a->protect, "sheet ids that must not be extracted");
       app.add_option("--feature-angle", a->feature_angle,
                      "degrees, for surfaces when MESH has no face_label_0..5 arrays (default 30)");
       app.add_option("-o,--output", a->out, "output hex mesh")->required();
       app.add_flag("--binary", a->binary, "write binary VTK");
       app.add_flag("--json", a->json, "print a JSON result on stdout");
-      app.callback([a] {
+      app.callback([a, sheet] {
         using namespace funsheet;
+        if (a->all) return extract_all(*a);
+        if (sheet->count() == 0) throw Error("extract: give --sheet ID or --all");
         io::format_from_path(a->out);
         cli::LabelledMesh m = cli::read_labelled_mesh(a->in, a->feature_angle);
         const Index hexes_before = m.mesh.num_hexes();
         ExtractOptions opt;
         opt.protected_sheets = a->protect;
         // The mesh's topology and sheets (O(mesh), needed to name the sheet), then the
-        // extraction itself on them (timed separately: it follows the sheet's size).
-        auto t0 = std::chrono::steady_clock::now();
+        // extraction on them (the dynamic mesh built, the sheet extracted, the result
+        // compacted: O(mesh) too; `--all` shows the cost of one extraction alone).
+        double t0 = cpu_seconds();
         Topology t = build_topology(m.mesh);
         Sheets s = primal_sheets(m.mesh, t);
         Index sheet_hexes = a->sheet >= 0 && a->sheet < s.count()
                                 ? static_cast<Index>(s.sheet_hexes[a->sheet].size())
                                 : 0;
-        auto t1 = std::chrono::steady_clock::now();
+        double t1 = cpu_seconds();
         ExtractResult r = extract_sheet(m.mesh, m.labels, t, s, a->sheet, opt);
-        double analysis = std::chrono::duration<double>(t1 - t0).count();
-        double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+        double analysis = t1 - t0, seconds = cpu_seconds() - t1;  // CPU time
         if (r.ok()) cli::write_labelled_mesh(a->out, m.mesh, m.labels, {}, a->binary);
         if (a->json) {
           nlohmann::json j{{"input", a->in},

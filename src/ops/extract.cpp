@@ -10,6 +10,7 @@
 #include "mesh/topology.hpp"
 #include "mesh/validity.hpp"
 #include "ops/entity.hpp"
+#include <unordered_map>
 
 namespace funsheet {
 
@@ -51,16 +52,27 @@ ExtractResult refuse(ExtractRefusal r, std::string msg) {
   return x;
 }
 
-ExtractResult global_checks(const HexMesh& mesh, const FaceLabels& labels, const Topology& t,
-                            const Sheets& S, const HexMesh& out, const FaceLabels& out_labels,
-                            const std::string& name) {
+/// The reference validation: the whole result rebuilt and checked (O(mesh)), with the
+/// verdicts in the priority the incremental path uses (degenerate, duplicate, invalid, low
+/// valence, sheets merging or vanishing, surfaces lost), so both give the same reason.
+ExtractResult global_checks(const FaceLabels& labels, const Topology& t, const Sheets& S, Index s,
+                            const HexMesh& out, const FaceLabels& out_labels,
+                            const std::vector<Index>& hex_map, const std::string& name) {
   const Topology t2 = build_topology(out);
-  for (const Diagnostic& d : validate(out, t2, 1)) {
-    if (!is_combinatorial(d.problem)) continue;
-    ExtractRefusal why = d.problem == Problem::RepeatedNode   ? ExtractRefusal::DegenerateHex
-                         : d.problem == Problem::DuplicateHex ? ExtractRefusal::DuplicateHex
-                                                              : ExtractRefusal::InvalidResult;
-    return refuse(why, "collapsing " + name + " would leave an invalid mesh: " + d.message);
+  {
+    auto rank = [](Problem p) {
+      return p == Problem::RepeatedNode ? 0 : (p == Problem::DuplicateHex ? 1 : 2);
+    };
+    const Diagnostic* worst = nullptr;
+    std::vector<Diagnostic> diags = validate(out, t2, 1);
+    for (const Diagnostic& d : diags)
+      if (is_combinatorial(d.problem) && (!worst || rank(d.problem) < rank(worst->problem))) worst = &d;
+    if (worst) {
+      ExtractRefusal why = worst->problem == Problem::RepeatedNode   ? ExtractRefusal::DegenerateHex
+                           : worst->problem == Problem::DuplicateHex ? ExtractRefusal::DuplicateHex
+                                                                     : ExtractRefusal::InvalidResult;
+      return refuse(why, "collapsing " + name + " would leave an invalid mesh: " + worst->message);
+    }
   }
   for (Index e = 0; e < t2.num_edges(); ++e)
     if (!t2.is_boundary_edge[e] && t2.edge_hexes[e].size() < 3)
@@ -68,6 +80,35 @@ ExtractResult global_checks(const HexMesh& mesh, const FaceLabels& labels, const
                     "collapsing " + name + " would leave interior edge (nodes " +
                         std::to_string(t2.edges[e][0]) + ", " + std::to_string(t2.edges[e][1]) +
                         ") in " + std::to_string(t2.edge_hexes[e].size()) + " hexes");
+  {
+    // Each new sheet must come from one old sheet (through the surviving hexes, whose local
+    // edge groups are unchanged), and every old sheet but s must survive.
+    Sheets S2 = primal_sheets(out, t2);
+    std::vector<Index> from(S2.count(), kNone);
+    std::vector<char> survives(S.count(), 0);
+    for (Index h = 0; h < static_cast<Index>(hex_map.size()); ++h) {
+      if (hex_map[h] == kNone) continue;
+      for (int g = 0; g < 3; ++g) {
+        Index o = S.hex_sheet[h][g], n = S2.hex_sheet[hex_map[h]][g];
+        survives[o] = 1;
+        if (from[n] == kNone) from[n] = o;
+        if (from[n] != o)
+          return refuse(ExtractRefusal::MergesSheets, "collapsing " + name + " would merge sheets " +
+                                                          std::to_string(from[n]) + " and " +
+                                                          std::to_string(o));
+      }
+    }
+    for (Index o = 0; o < S.count(); ++o)
+      if (o != s && !survives[o])
+        return refuse(ExtractRefusal::RemovesOtherSheet,
+                      "collapsing " + name + " would remove sheet " + std::to_string(o) +
+                          " too (all its hexes lie in " + name + ")");
+    if (S2.count() != S.count() - 1)
+      return refuse(ExtractRefusal::MergesSheets,
+                    "collapsing " + name + " would leave " + std::to_string(S2.count()) +
+                        " sheets instead of " + std::to_string(S.count() - 1) +
+                        " (another sheet would split)");
+  }
   {
     std::set<int> before, after;
     for (Index f : t.boundary_faces) {
@@ -84,65 +125,208 @@ ExtractResult global_checks(const HexMesh& mesh, const FaceLabels& labels, const
                       "collapsing " + name + " would remove every face of surface " +
                           std::to_string(l));
   }
-  {
-    Sheets S2 = primal_sheets(out, t2);
-    if (S2.count() != S.count() - 1)
-      return refuse(ExtractRefusal::MergesSheets,
-                    "collapsing " + name + " would leave " + std::to_string(S2.count()) +
-                        " sheets instead of " + std::to_string(S.count() - 1) +
-                        " (other sheets would merge or vanish)");
-  }
   return {};
 }
 
-/// The validity checks of the result restricted to what the collapse can change: the
-/// surviving hexes at an end of a sheet edge (A), their faces with such a node, and the
-/// boundary around them (DESIGN §4's list; the same verdicts as global_checks).
-ExtractResult local_checks(const HexMesh& mesh, const Topology& t, const Sheets& S, Index s,
-                           const std::vector<Index>& rep, const std::vector<char>& removed,
-                           const FaceLabels& labels, const FaceLabels& lab, const std::string& name) {
-  auto mesh_labels_of = [&](Index h, int f) { return labels[h][f]; };
+// ---- The incremental path: everything below touches the sheet's hexes and the hexes at
+// its nodes (their faces and edges) only. ----
+
+/// Sorted surface labels of the boundary faces at node n (ops/entity.hpp's node_entity on
+/// the dynamic mesh).
+std::vector<int> dynamic_node_entity(const DynamicHexMesh& d, Index n) {
+  std::vector<int> s;
+  for (Index h : d.node_hexes[n]) {
+    int c = static_cast<int>(std::find(d.hexes[h].begin(), d.hexes[h].end(), n) - d.hexes[h].begin());
+    for (int lf = 0; lf < 6; ++lf) {
+      const auto& fc = ref::kFaces[lf];
+      if (std::find(fc.begin(), fc.end(), c) == fc.end()) continue;
+      if (is_surface_label(d.labels[h][lf]) && d.boundary_face(h, lf)) s.push_back(d.labels[h][lf]);
+    }
+  }
+  std::sort(s.begin(), s.end());
+  s.erase(std::unique(s.begin(), s.end()), s.end());
+  return s;
+}
+
+int group_in(const DynamicHexMesh& d, Index h, Index s) {
+  return d.hex_sheet[h][0] == s ? 0 : (d.hex_sheet[h][1] == s ? 1 : 2);
+}
+
+std::array<Index, 2> edge_key(Index u, Index v) { return {std::min(u, v), std::max(u, v)}; }
+
+/// Removes h from the hex list of every sheet through it (O(1) each: swap with the last).
+void unlink_from_sheets(DynamicHexMesh& d, Index h) {
+  for (int g = 0; g < 3; ++g) {
+    Index s = d.hex_sheet[h][g];
+    if (s == kNone || d.sheet_pos[h][g] == kNone) continue;
+    auto& list = d.sheet_hexes[s];
+    Index i = d.sheet_pos[h][g], last = list.back();
+    list[i] = last;
+    list.pop_back();
+    for (int k = 0; k < 3; ++k)
+      if (d.hex_sheet[last][k] == s && d.sheet_pos[last][k] != kNone) d.sheet_pos[last][k] = i;
+    d.sheet_pos[h][g] = kNone;
+    if (list.empty()) --d.live_sheets;
+  }
+}
+
+void erase_value(std::vector<Index>& v, Index x) {
+  auto it = std::find(v.begin(), v.end(), x);
+  if (it != v.end()) {
+    *it = v.back();
+    v.pop_back();
+  }
+}
+
+}  // namespace
+
+ExtractResult extract_sheet(DynamicHexMesh& d, Index s, const ExtractOptions& opt) {
+  const std::string name = "sheet " + std::to_string(s);
+  if (!d.sheet_alive(s))
+    return refuse(ExtractRefusal::NoSuchSheet,
+                  name + " does not exist (the mesh has " + std::to_string(d.live_sheets) +
+                      " sheets, ids below " + std::to_string(d.num_sheet_ids()) + ")");
+  if (std::find(opt.protected_sheets.begin(), opt.protected_sheets.end(), s) !=
+          opt.protected_sheets.end() ||
+      (opt.is_protected && opt.is_protected(s)))
+    return refuse(ExtractRefusal::Protected, name + " is protected");
+  // The sheet's hexes, ascending (the order the global path visits them in).
+  std::vector<Index> sh = d.sheet_hexes[s];
+  std::sort(sh.begin(), sh.end());
+  for (Index h : sh)
+    if ((d.hex_sheet[h][0] == s) + (d.hex_sheet[h][1] == s) + (d.hex_sheet[h][2] == s) > 1)
+      return refuse(ExtractRefusal::SelfIntersecting, name + " self-intersects");
+  auto in_sheet = [&](Index h) { return d.hex_sheet[h][0] == s || d.hex_sheet[h][1] == s || d.hex_sheet[h][2] == s; };
+  // The sheet's edges (E_e of Def. 3): the group-g edges of its hexes, as node pairs.
+  std::vector<std::array<Index, 2>> edges;
+  for (Index h : sh) {
+    int g = group_in(d, h, s);
+    for (int k = 0; k < 4; ++k) {
+      const auto& e = ref::kEdges[4 * g + k];
+      edges.push_back(edge_key(d.hexes[h][e[0]], d.hexes[h][e[1]]));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<Index> snodes;
+  for (const auto& e : edges) snodes.insert(snodes.end(), e.begin(), e.end());
+  std::sort(snodes.begin(), snodes.end());
+  if (std::adjacent_find(snodes.begin(), snodes.end()) != snodes.end())
+    return refuse(ExtractRefusal::SelfTouching,
+                  name + " self-touches (a node is an end of two of its edges)");
+  auto is_snode = [&](Index n) { return std::binary_search(snodes.begin(), snodes.end(), n); };
+
+  // Merge map (as on a HexMesh): the kept end is on the lower-dimensional entity, the lower
+  // id when equal, at its position or the midpoint.
+  std::unordered_map<Index, Index> rep;  // gone -> kept
+  std::vector<std::pair<Index, Vec3>> moved;
+  for (const auto& [a, b] : edges) {
+    std::vector<int> A = dynamic_node_entity(d, a), B = dynamic_node_entity(d, b);
+    bool a_in_b = std::includes(B.begin(), B.end(), A.begin(), A.end());
+    bool b_in_a = std::includes(A.begin(), A.end(), B.begin(), B.end());
+    if ((!a_in_b && !b_in_a) || (A == B && A.size() >= 3))
+      return refuse(ExtractRefusal::IncompatibleEntities,
+                    "an edge would merge node " + std::to_string(a) + " (on " + set_text(A) +
+                        ") with node " + std::to_string(b) + " (on " + set_text(B) + ")");
+    Index keep = A.size() == B.size() ? a : (A.size() > B.size() ? a : b);
+    Index gone = keep == a ? b : a;
+    rep[gone] = keep;
+    moved.emplace_back(keep, A.size() == B.size() ? (d.nodes[a] + d.nodes[b]) * 0.5 : d.nodes[keep]);
+  }
+  auto map_node = [&](Index n) {
+    auto it = rep.find(n);
+    return it == rep.end() ? n : it->second;
+  };
+
+  // Labels of the glued faces, carried to the faces across them (pending until applied).
+  std::unordered_map<long long, int> new_label;  // hex * 6 + local face -> label
+  for (Index h : sh) {
+    int g = group_in(d, h, s);
+    HexFace side[2];
+    bool on_boundary[2];
+    for (int k = 0; k < 2; ++k) {
+      side[k] = d.across(h, 2 * g + k);
+      on_boundary[k] = side[k].hex == kNone;
+    }
+    if (on_boundary[0] && on_boundary[1])
+      return refuse(ExtractRefusal::CollapsesThinPart,
+                    "hex " + std::to_string(h) + " of " + name +
+                        " has both faces across the sheet on the boundary: the collapse would "
+                        "flatten a one-hex-thick part of the mesh");
+    int la = d.labels[h][2 * g], lb = d.labels[h][2 * g + 1];
+    int merged = on_boundary[0] != on_boundary[1] ? (on_boundary[0] ? la : lb)
+                                                   : (la != kNoLabel ? la : lb);
+    for (const HexFace& q : side)
+      if (q.hex != kNone) new_label[q.hex * 6LL + q.local] = merged;
+  }
+  auto label_after = [&](Index h, int f) {
+    auto it = new_label.find(h * 6LL + f);
+    return it == new_label.end() ? d.labels[h][f] : it->second;
+  };
+  if (d.live_hexes == static_cast<Index>(sh.size()))
+    return refuse(ExtractRefusal::EmptyResult, name + " holds every hex");
+
+  // A: the surviving hexes at the sheet's nodes: the only hexes whose nodes change.
+  std::vector<Index> A;
+  for (Index n : snodes)
+    for (Index h : d.node_hexes[n])
+      if (!in_sheet(h)) A.push_back(h);
+  std::sort(A.begin(), A.end());
+  A.erase(std::unique(A.begin(), A.end()), A.end());
+  auto mapped = [&](Index h) {
+    Hex x = d.hexes[h];
+    for (Index& n : x) n = map_node(n);
+    return x;
+  };
+  // Old boundary faces of A (whether each of its faces is on the boundary now).
+  std::vector<std::array<char, 6>> was_boundary(A.size());
+  for (size_t i = 0; i < A.size(); ++i)
+    for (int f = 0; f < 6; ++f) was_boundary[i][f] = d.boundary_face(A[i], f);
+
+  // Two boundary faces glued into one interior face.
+  {
+    std::vector<std::pair<std::array<Index, 4>, Index>> faces;
+    for (size_t i = 0; i < A.size(); ++i)
+      for (int f = 0; f < 6; ++f) {
+        if (!was_boundary[i][f]) continue;
+        std::array<Index, 4> k;
+        for (int j = 0; j < 4; ++j) k[j] = map_node(d.hexes[A[i]][ref::kFaces[f][j]]);
+        std::sort(k.begin(), k.end());
+        faces.push_back({k, A[i]});
+      }
+    std::sort(faces.begin(), faces.end());
+    for (size_t i = 1; i < faces.size(); ++i)
+      if (faces[i].first == faces[i - 1].first)
+        return refuse(ExtractRefusal::GluesBoundary,
+                      "collapsing " + name + " would glue boundary faces of hexes " +
+                          std::to_string(faces[i - 1].second) + " and " +
+                          std::to_string(faces[i].second) + " together");
+  }
+
+  // Validity of the result around the sheet, by the priority global_checks uses: degenerate,
+  // duplicate, invalid (faces, boundary edges, pinches), low valence, sheets, surfaces.
   auto fail = [&](ExtractRefusal r, const std::string& what) {
     return refuse(r, "collapsing " + name + " would leave an invalid mesh: " + what);
   };
-  // Sheet nodes (ends of the sheet's edges) and the region A.
-  std::vector<Index> snodes;
-  for (Index e : S.sheet_edges[s]) snodes.insert(snodes.end(), t.edges[e].begin(), t.edges[e].end());
-  std::sort(snodes.begin(), snodes.end());
-  snodes.erase(std::unique(snodes.begin(), snodes.end()), snodes.end());
-  auto is_snode = [&](Index n) { return std::binary_search(snodes.begin(), snodes.end(), n); };
-  std::vector<Index> A;
-  for (Index n : snodes)
-    for (Index h : t.node_hexes[n])
-      if (!removed[h]) A.push_back(h);
-  std::sort(A.begin(), A.end());
-  A.erase(std::unique(A.begin(), A.end()), A.end());
-  if (static_cast<Index>(std::count(removed.begin(), removed.end(), 1)) == mesh.num_hexes())
-    return refuse(ExtractRefusal::EmptyResult, name + " holds every hex");
-  auto mapped = [&](Index h) {
-    Hex x = mesh.hexes[h];
-    for (Index& n : x) n = rep[n];
-    return x;
-  };
-  // Degenerate and duplicate hexes.
-  std::vector<std::pair<Hex, Index>> keys;
-  for (Index h : A) {
-    Hex x = mapped(h), k = x;
-    std::sort(k.begin(), k.end());
-    if (std::adjacent_find(k.begin(), k.end()) != k.end())
-      return refuse(ExtractRefusal::DegenerateHex,
-                    "collapsing " + name + " would leave an invalid mesh: hex " + std::to_string(h) +
-                        " would list node " + std::to_string(*std::adjacent_find(k.begin(), k.end())) + " twice");
-    keys.emplace_back(k, h);
+  {
+    std::vector<std::pair<Hex, Index>> keys;
+    for (Index h : A) {
+      Hex k = mapped(h);
+      std::sort(k.begin(), k.end());
+      if (std::adjacent_find(k.begin(), k.end()) != k.end())
+        return fail(ExtractRefusal::DegenerateHex,
+                    "hex " + std::to_string(h) + " would list node " +
+                        std::to_string(*std::adjacent_find(k.begin(), k.end())) + " twice");
+      keys.emplace_back(k, h);
+    }
+    std::sort(keys.begin(), keys.end());
+    for (size_t i = 1; i < keys.size(); ++i)
+      if (keys[i].first == keys[i - 1].first)
+        return fail(ExtractRefusal::DuplicateHex, "hexes " + std::to_string(keys[i - 1].second) +
+                                                      " and " + std::to_string(keys[i].second) +
+                                                      " would have the same nodes");
   }
-  std::sort(keys.begin(), keys.end());
-  for (size_t i = 1; i < keys.size(); ++i)
-    if (keys[i].first == keys[i - 1].first)
-      return refuse(ExtractRefusal::DuplicateHex, "collapsing " + name +
-                                                      " would leave an invalid mesh: hexes " +
-                                                      std::to_string(keys[i - 1].second) + " and " +
-                                                      std::to_string(keys[i].second) + " would have the same nodes");
-  // Faces of A with a merged node: valence, orientation, and the new boundary faces.
+  // Faces of A with a sheet node: valence, orientation, and the new boundary faces.
   struct LocalFace {
     std::array<Index, 4> key, cyc;
     Index hex;
@@ -155,8 +339,7 @@ ExtractResult local_checks(const HexMesh& mesh, const Topology& t, const Sheets&
       bool touched = false;
       std::array<Index, 4> q;
       for (int k = 0; k < 4; ++k) {
-        Index o = mesh.hexes[h][ref::kFaces[f][k]];
-        touched = touched || is_snode(o);
+        touched = touched || is_snode(d.hexes[h][ref::kFaces[f][k]]);
         q[k] = x[ref::kFaces[f][k]];
       }
       if (!touched) continue;
@@ -167,11 +350,9 @@ ExtractResult local_checks(const HexMesh& mesh, const Topology& t, const Sheets&
   }
   std::sort(lf.begin(), lf.end(), [](const LocalFace& a, const LocalFace& b) { return a.key < b.key; });
   std::vector<const LocalFace*> new_boundary;
-  std::vector<std::array<Index, 4>> local_keys;  // every local face, once
   for (size_t i = 0; i < lf.size();) {
     size_t j = i;
     while (j < lf.size() && lf[j].key == lf[i].key) ++j;
-    local_keys.push_back(lf[i].key);
     if (j - i > 2) return fail(ExtractRefusal::InvalidResult, "a face would be shared by " + std::to_string(j - i) + " hexes");
     if (j - i == 2) {
       const auto& a = lf[i].cyc;
@@ -185,62 +366,51 @@ ExtractResult local_checks(const HexMesh& mesh, const Topology& t, const Sheets&
     }
     i = j;
   }
-  // Old boundary faces without a sheet node are unchanged by the collapse.
-  auto unchanged_boundary_face = [&](Index f) {
-    if (t.face_valence[f] != 1) return false;
-    for (Index n : t.faces[f])
-      if (is_snode(n)) return false;
-    return true;
+  // A boundary face without a sheet node is unchanged by the collapse (its hex is not in A
+  // or is, but keeps that face as it is).
+  auto unchanged_boundary_face = [&](Index h, int f) {
+    for (int k = 0; k < 4; ++k)
+      if (is_snode(d.hexes[h][ref::kFaces[f][k]])) return false;
+    return d.boundary_face(h, f);
   };
-  // Boundary edges around the region: each in exactly 0 or 2 boundary quads; interior edges
-  // in at least 3 hexes.
-  std::map<std::array<Index, 2>, int> bcount;
+  std::map<std::array<Index, 2>, int> bcount;  // new boundary quads at each edge
   for (const LocalFace* f : new_boundary)
-    for (int k = 0; k < 4; ++k) {
-      Index u = f->cyc[k], v = f->cyc[(k + 1) % 4];
-      ++bcount[{std::min(u, v), std::max(u, v)}];
-    }
+    for (int k = 0; k < 4; ++k) ++bcount[edge_key(f->cyc[k], f->cyc[(k + 1) % 4])];
   std::set<std::array<Index, 2>> region_edges;
   for (const LocalFace& f : lf)
-    for (int k = 0; k < 4; ++k) {
-      Index u = f.cyc[k], v = f.cyc[(k + 1) % 4];
-      region_edges.insert({std::min(u, v), std::max(u, v)});
-    }
-  // Hexes of A around each region edge with a merged node.
-  std::map<std::array<Index, 2>, int> hex_count;
+    for (int k = 0; k < 4; ++k) region_edges.insert(edge_key(f.cyc[k], f.cyc[(k + 1) % 4]));
+  std::map<std::array<Index, 2>, int> hex_count;  // hexes of A at each (mapped) edge
   for (Index h : A) {
     Hex x = mapped(h);
-    for (int e = 0; e < 12; ++e) {
-      Index u = x[ref::kEdges[e][0]], v = x[ref::kEdges[e][1]];
-      ++hex_count[{std::min(u, v), std::max(u, v)}];
-    }
+    for (int e = 0; e < 12; ++e) ++hex_count[edge_key(x[ref::kEdges[e][0]], x[ref::kEdges[e][1]])];
   }
+  // Per region edge: its boundary quads after the collapse (each boundary edge in exactly 2)
+  // and its hexes (an interior edge in at least 3; checked after every invalidity).
+  std::vector<std::pair<std::array<Index, 2>, Index>> interior_valence;
   for (const auto& e : region_edges) {
-    int boundary = bcount.count(e) ? bcount[e] : 0;
-    bool merged = is_snode(e[0]) || is_snode(e[1]);
+    auto bc = bcount.find(e);
+    int boundary = bc == bcount.end() ? 0 : bc->second;
     Index hexes = 0;
-    if (merged) {
+    if (is_snode(e[0]) || is_snode(e[1])) {
       hexes = hex_count[e];
     } else {
-      Index oe = find_edge(mesh, t, e[0], e[1]);
-      if (oe == kNone) continue;
-      hexes = static_cast<Index>(t.edge_hexes[oe].size());
-      std::set<Index> fs;
-      for (Index h : t.edge_hexes[oe]) {
-        int le = t.local_edge(h, oe);
-        for (int f : ref::edge_faces(le))
-          if (unchanged_boundary_face(t.hex_faces[h][f])) fs.insert(t.hex_faces[h][f]);
+      // An edge off the sheet: its hexes are unchanged; add its unchanged boundary quads.
+      for (Index h : d.node_hexes[e[0]]) {
+        int le = -1;
+        for (int k = 0; k < 12 && le < 0; ++k) {
+          Index u = d.hexes[h][ref::kEdges[k][0]], v = d.hexes[h][ref::kEdges[k][1]];
+          if (edge_key(u, v) == e) le = k;
+        }
+        if (le < 0) continue;
+        ++hexes;
+        for (int f : ref::edge_faces(le)) boundary += unchanged_boundary_face(h, f);
       }
-      boundary += static_cast<int>(fs.size());
     }
     if (boundary != 0 && boundary != 2)
       return fail(ExtractRefusal::InvalidResult, "boundary edge (nodes " + std::to_string(e[0]) + ", " +
                                                      std::to_string(e[1]) + ") would lie in " +
                                                      std::to_string(boundary) + " boundary quads");
-    if (boundary == 0 && hexes < 3)
-      return refuse(ExtractRefusal::LowValenceEdge,
-                    "collapsing " + name + " would leave interior edge (nodes " + std::to_string(e[0]) +
-                        ", " + std::to_string(e[1]) + ") in " + std::to_string(hexes) + " hexes");
+    if (boundary == 0) interior_valence.emplace_back(e, hexes);
   }
   // Pinched boundary nodes: the boundary quads at every node of the region's faces.
   std::set<Index> region_nodes;
@@ -253,18 +423,13 @@ ExtractResult local_checks(const HexMesh& mesh, const Topology& t, const Sheets&
     };
     for (const LocalFace* f : new_boundary)
       if (std::find(f->cyc.begin(), f->cyc.end(), n) != f->cyc.end()) add(f->cyc);
-    if (!is_snode(n)) {
-      std::set<Index> seen;
-      for (Index h : t.node_hexes[n])
+    if (!is_snode(n))
+      for (Index h : d.node_hexes[n])
         for (int f = 0; f < 6; ++f) {
-          Index g = t.hex_faces[h][f];
-          const auto& q = t.faces[g];
-          if (std::find(q.begin(), q.end(), n) == q.end() || !unchanged_boundary_face(g) ||
-              !seen.insert(g).second)
-            continue;
-          add(q);
+          std::array<Index, 4> q;
+          for (int k = 0; k < 4; ++k) q[k] = d.hexes[h][ref::kFaces[f][k]];
+          if (std::find(q.begin(), q.end(), n) != q.end() && unchanged_boundary_face(h, f)) add(q);
         }
-    }
     if (links.size() < 2) continue;
     std::vector<size_t> parent(links.size());
     std::iota(parent.begin(), parent.end(), 0);
@@ -283,61 +448,91 @@ ExtractResult local_checks(const HexMesh& mesh, const Topology& t, const Sheets&
       return fail(ExtractRefusal::InvalidResult, "boundary node " + std::to_string(n) +
                                                      " would be pinched (" + std::to_string(comps) + " fans)");
   }
+  for (const auto& [e, hexes] : interior_valence)
+    if (hexes < 3)
+      return refuse(ExtractRefusal::LowValenceEdge,
+                    "collapsing " + name + " would leave interior edge (nodes " + std::to_string(e[0]) +
+                        ", " + std::to_string(e[1]) + ") in " + std::to_string(hexes) + " hexes");
   // Other sheets merging: two edges of different sheets becoming one edge.
   {
     std::map<std::array<Index, 2>, Index> edge_sheet;
     for (Index h : A) {
       Hex x = mapped(h);
       for (int e = 0; e < 12; ++e) {
-        Index u = x[ref::kEdges[e][0]], v = x[ref::kEdges[e][1]];
-        Index sh = S.edge_sheet[t.hex_edges[h][e]];
-        auto [it, fresh] = edge_sheet.try_emplace({std::min(u, v), std::max(u, v)}, sh);
-        if (!fresh && it->second != sh)
+        Index sheet_of_edge = d.hex_sheet[h][ref::edge_group(e)];
+        auto [it, fresh] = edge_sheet.try_emplace(edge_key(x[ref::kEdges[e][0]], x[ref::kEdges[e][1]]), sheet_of_edge);
+        if (!fresh && it->second != sheet_of_edge)
           return refuse(ExtractRefusal::MergesSheets,
                         "collapsing " + name + " would merge sheets " + std::to_string(it->second) +
-                            " and " + std::to_string(sh));
+                            " and " + std::to_string(sheet_of_edge));
       }
     }
     // A sheet crossing s survives iff one of its edges does; its surviving hexes next to s
     // are in A (all nodes of s's hexes are sheet nodes), so A's edges tell.
     std::set<Index> alive;
-    for (auto& [key, sh] : edge_sheet) alive.insert(sh);
-    for (Index h : S.sheet_hexes[s])
+    for (auto& [key, other] : edge_sheet) alive.insert(other);
+    for (Index h : sh)
       for (int g = 0; g < 3; ++g) {
-        Index o = S.hex_sheet[h][g];
+        Index o = d.hex_sheet[h][g];
         if (o != s && !alive.count(o))
           return refuse(ExtractRefusal::RemovesOtherSheet,
                         "collapsing " + name + " would remove sheet " + std::to_string(o) +
                             " too (all its hexes lie in " + name + ")");
       }
   }
-  // Surfaces: a surface label of a changed boundary face must keep a face somewhere.
+  // Surfaces: the boundary faces with a sheet node are replaced by the new boundary faces;
+  // a surface label must keep at least one face.
+  std::map<int, Index> delta;
   {
-    std::set<int> changed;
-    for (Index n : snodes)
-      for (Index h : t.node_hexes[n])
-        for (int f = 0; f < 6; ++f) {
-          Index g = t.hex_faces[h][f];
-          if (t.face_valence[g] == 1 && is_surface_label(mesh_labels_of(h, f)))
-            changed.insert(mesh_labels_of(h, f));
-        }
-    for (const LocalFace* f : new_boundary) changed.erase(lab[f->hex][f->local]);
-    if (!changed.empty())
-      for (Index g : t.boundary_faces) {
-        if (changed.empty()) break;
-        if (!unchanged_boundary_face(g)) continue;
-        HexFace q = t.face_hexes[g][0];
-        changed.erase(lab[q.hex][q.local]);
+    std::vector<Index> at;  // every hex at a sheet node (A and the sheet's hexes)
+    for (Index n : snodes) at.insert(at.end(), d.node_hexes[n].begin(), d.node_hexes[n].end());
+    std::sort(at.begin(), at.end());
+    at.erase(std::unique(at.begin(), at.end()), at.end());
+    for (Index h : at)
+      for (int f = 0; f < 6; ++f) {
+        if (!is_surface_label(d.labels[h][f])) continue;
+        bool touched = false;
+        for (int k = 0; k < 4; ++k) touched = touched || is_snode(d.hexes[h][ref::kFaces[f][k]]);
+        if (touched && d.boundary_face(h, f)) --delta[d.labels[h][f]];
       }
-    if (!changed.empty())
-      return refuse(ExtractRefusal::SurfaceLost, "collapsing " + name +
-                                                     " would remove every face of surface " +
-                                                     std::to_string(*changed.begin()));
+    for (const LocalFace* f : new_boundary) {
+      int l = label_after(f->hex, f->local);
+      if (is_surface_label(l)) ++delta[l];
+    }
+    for (auto [l, dl] : delta) {
+      auto it = d.surface_faces.find(l);
+      Index before = it == d.surface_faces.end() ? 0 : it->second;
+      if (before > 0 && before + dl <= 0)
+        return refuse(ExtractRefusal::SurfaceLost, "collapsing " + name +
+                                                       " would remove every face of surface " +
+                                                       std::to_string(l));
+    }
   }
-  return {};
-}
 
-}  // namespace
+  // Apply: remove the sheet's hexes, merge the ends, carry the labels.
+  ExtractResult r;
+  for (Index h : sh) {
+    d.hex_alive[h] = 0;
+    --d.live_hexes;
+    for (Index n : d.hexes[h]) erase_value(d.node_hexes[n], h);
+    unlink_from_sheets(d, h);
+  }
+  r.removed_hexes = static_cast<Index>(sh.size());
+  r.removed = sh;
+  for (auto& [key, l] : new_label) d.labels[key / 6][key % 6] = l;
+  for (auto& [gone, keep] : rep) {
+    for (Index h : d.node_hexes[gone]) {
+      std::replace(d.hexes[h].begin(), d.hexes[h].end(), gone, keep);
+      d.node_hexes[keep].push_back(h);
+    }
+    d.node_hexes[gone].clear();
+    d.node_rep[gone] = keep;
+    r.merged.emplace_back(gone, keep);
+  }
+  for (auto& [keep, p] : moved) d.nodes[keep] = p;
+  for (auto [l, dl] : delta) d.surface_faces[l] += dl;
+  return r;
+}
 
 ExtractResult extract_sheet(HexMesh& mesh, FaceLabels& labels, Index s, const ExtractOptions& opt) {
   if (labels.size() != mesh.hexes.size())
@@ -353,6 +548,15 @@ ExtractResult extract_sheet(HexMesh& mesh, FaceLabels& labels, const Topology& t
   if (labels.size() != mesh.hexes.size())
     throw Error("extract: the labels do not match the mesh (" + std::to_string(labels.size()) +
                 " label rows for " + std::to_string(mesh.hexes.size()) + " hexes)");
+  if (!opt.verify_globally) {
+    // The incremental path on a dynamic copy (O(mesh) to build and compact, once).
+    DynamicHexMesh d = make_dynamic(mesh, labels, t, S);
+    ExtractResult r = extract_sheet(d, s, opt);
+    if (!r.ok()) return r;
+    mesh = compact(d, &labels, &r.node_map, &r.hex_map);
+    return r;
+  }
+  // The reference path: the result built in full and validated globally.
   const std::string name = "sheet " + std::to_string(s);
   if (s < 0 || s >= S.count())
     return refuse(ExtractRefusal::NoSuchSheet, name + " does not exist (the mesh has " +
@@ -478,13 +682,10 @@ ExtractResult extract_sheet(HexMesh& mesh, FaceLabels& labels, const Topology& t
                           std::to_string(faces[i].second.hex) + " together");
   }
 
-  // Is the result a valid hex mesh? Checked around the sheet (cost of the sheet's
-  // neighbourhood), or on the whole result when asked (the reference the properties use).
-  if (opt.verify_globally) {
-    ExtractResult bad = global_checks(mesh, labels, t, S, out, out_labels, name);
-    if (!bad.ok()) return bad;
-  } else {
-    ExtractResult bad = local_checks(mesh, t, S, s, rep, removed, labels, lab, name);
+  // Is the result a valid hex mesh? Checked on the whole result (the reference the
+  // properties compare the incremental path with).
+  {
+    ExtractResult bad = global_checks(labels, t, S, s, out, out_labels, r.hex_map, name);
     if (!bad.ok()) return bad;
   }
   mesh = std::move(out);

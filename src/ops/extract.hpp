@@ -14,6 +14,15 @@
 // is on the boundary, else the first that has one).
 //
 // Transactional: a refused extraction leaves mesh and labels untouched.
+//
+// Two paths with the same verdicts (the properties check they agree, reason for reason):
+//  - incremental (the default): on a DynamicHexMesh (ops/dynamic_mesh.hpp), validation
+//    first on the sheet's neighbourhood (the surviving hexes at its nodes), then the
+//    collapse applied in place; cost proportional to the sheet and its neighbourhood.
+//    extract_sheet on a HexMesh builds one, extracts and compacts (O(mesh) once); for a
+//    sequence of extractions build it once (make_dynamic) and compact at the end;
+//  - global (verify_globally): the result built in full, its topology and sheets rebuilt
+//    and validated as a whole (O(mesh)).
 #include <functional>
 #include <string>
 #include <vector>
@@ -22,6 +31,7 @@
 #include "dual/sheets.hpp"
 #include "mesh/labels.hpp"
 #include "mesh/topology.hpp"
+#include "ops/dynamic_mesh.hpp"
 
 namespace funsheet {
 
@@ -53,16 +63,22 @@ struct ExtractOptions {
   std::vector<Index> protected_sheets;
   std::function<bool(Index)> is_protected;
   /// Validate the whole result (rebuilding its topology and sheets) instead of the sheet's
-  /// neighbourhood only. Same verdicts, O(mesh); the properties compare the two.
+  /// neighbourhood only (HexMesh overloads). Same verdicts, O(mesh); the properties compare
+  /// the two.
   bool verify_globally = false;
 };
 
 struct ExtractResult {
   ExtractRefusal refusal = ExtractRefusal::None;
   std::string message;
+  // HexMesh overloads: the compaction.
   std::vector<Index> node_map;  // old node -> new node (merged ends map to one)
   std::vector<Index> hex_map;   // old hex -> new hex, kNone for removed hexes
   Index removed_hexes = 0;
+  // DynamicHexMesh overload (ids of the dynamic mesh): the removed hexes and the merged
+  // node pairs (gone, kept).
+  std::vector<Index> removed;
+  std::vector<std::pair<Index, Index>> merged;
   bool ok() const { return refusal == ExtractRefusal::None; }
 };
 
@@ -74,5 +90,11 @@ ExtractResult extract_sheet(HexMesh& mesh, FaceLabels& labels, Index sheet,
 /// updated: rebuild them for the new mesh).
 ExtractResult extract_sheet(HexMesh& mesh, FaceLabels& labels, const Topology& topo,
                             const Sheets& sheets, Index sheet, const ExtractOptions& opt = {});
+
+/// Extracts sheet `sheet` (id of the dynamic mesh: primal_sheets' id in the mesh it was
+/// built from) in place, touching only the sheet's hexes and the hexes at its nodes. Every
+/// other sheet keeps its id and its hexes minus the removed ones. verify_globally is
+/// ignored here (use the HexMesh overloads for the global reference).
+ExtractResult extract_sheet(DynamicHexMesh& mesh, Index sheet, const ExtractOptions& opt = {});
 
 }  // namespace funsheet
