@@ -456,6 +456,7 @@ RC_GTEST_PROP(ExtractProperties, IncrementalSequenceAgreesWithGlobalRebuild, ())
   FaceLabels L = M.labels;
   std::vector<Index> hex_now(M.mesh.hexes.size());  // dynamic hex id -> hex of m
   std::iota(hex_now.begin(), hex_now.end(), 0);
+  int accepted = 0, refused = 0;
   for (int step = 0; step < steps; ++step) {
     std::vector<Index> alive;
     for (Index s = 0; s < d.num_sheet_ids(); ++s)
@@ -472,7 +473,7 @@ RC_GTEST_PROP(ExtractProperties, IncrementalSequenceAgreesWithGlobalRebuild, ())
     global.verify_globally = true;
     ExtractResult rg = extract_sheet(m, L, t, S, sg, global);
     ExtractResult rd = extract_sheet(d, sd);
-    RC_TAG(to_string(rd.refusal));
+    (rd.ok() ? accepted : refused) += 1;
     if (rg.refusal != rd.refusal)
       RC_FAIL("step " + std::to_string(step) + ": incremental '" + rd.message + "' / global '" +
               rg.message + "'");
@@ -502,4 +503,6 @@ RC_GTEST_PROP(ExtractProperties, IncrementalSequenceAgreesWithGlobalRebuild, ())
     }
     for (auto [l, n] : d.surface_faces) RC_ASSERT(n == (count.count(l) ? count[l] : 0));
   }
+  RC_TAG(accepted == 0 ? "none accepted" : (accepted < 3 ? "1-2 accepted" : "3+ accepted"),
+         refused == 0 ? "none refused" : "some refused");
 }
