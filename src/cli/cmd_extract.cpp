@@ -62,7 +62,8 @@ void extract_all(const ExtractArgs& a) {
         progress = true;
       }
       attempts.push_back({{"pass", passes}, {"sheet", s}, {"sheet_hexes", size},
-                          {"mesh_hexes", live}, {"extracted", r.ok()},
+                          {"mesh_hexes", live},
+                          {"neighbourhood_hexes", r.neighbourhood_hexes}, {"extracted", r.ok()},
                           {"refusal", to_string(r.refusal)}, {"cpu_seconds", t}});
     }
   }

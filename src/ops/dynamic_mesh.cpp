@@ -20,29 +20,49 @@ int local_face_of(const Hex& x, const std::array<Index, 4>& key) {
   return -1;
 }
 
-std::array<Index, 4> face_key(const Hex& x, int f) {
+}  // namespace
+
+namespace {
+
+/// The hexes other than h holding local face f of h, found among the hexes of the face's
+/// node with the fewest hexes (a hex holds the face iff it has its 4 nodes on one face).
+template <class Visit>
+void hexes_at_face(const DynamicHexMesh& d, Index h, int f, Visit visit) {
   std::array<Index, 4> q;
-  for (int k = 0; k < 4; ++k) q[k] = x[ref::kFaces[f][k]];
-  std::sort(q.begin(), q.end());
-  return q;
+  for (int k = 0; k < 4; ++k) q[k] = d.hexes[h][ref::kFaces[f][k]];
+  Index best = q[0];
+  for (Index n : q)
+    if (d.node_hexes[n].size() < d.node_hexes[best].size()) best = n;
+  std::array<Index, 4> key = q;
+  std::sort(key.begin(), key.end());
+  for (Index x : d.node_hexes[best]) {
+    if (x == h) continue;
+    const Hex& X = d.hexes[x];
+    int found = 0;
+    for (Index n : q) found += std::find(X.begin(), X.end(), n) != X.end();
+    if (found < 4) continue;
+    int g = local_face_of(X, key);
+    if (g >= 0 && !visit(HexFace{x, g})) return;
+  }
 }
 
 }  // namespace
 
 HexFace DynamicHexMesh::across(Index h, int f) const {
-  const std::array<Index, 4> key = face_key(hexes[h], f);
-  for (Index x : node_hexes[key[0]]) {
-    if (x == h) continue;
-    int g = local_face_of(hexes[x], key);
-    if (g >= 0) return {x, g};
-  }
-  return {};
+  HexFace out;
+  hexes_at_face(*this, h, f, [&](HexFace q) {
+    out = q;
+    return false;
+  });
+  return out;
 }
 
 Index DynamicHexMesh::face_valence(Index h, int f) const {
-  const std::array<Index, 4> key = face_key(hexes[h], f);
-  Index v = 0;
-  for (Index x : node_hexes[key[0]]) v += local_face_of(hexes[x], key) >= 0;
+  Index v = 1;
+  hexes_at_face(*this, h, f, [&](HexFace) {
+    ++v;
+    return true;
+  });
   return v;
 }
 

@@ -133,14 +133,15 @@ ExtractResult global_checks(const FaceLabels& labels, const Topology& t, const S
 
 /// Sorted surface labels of the boundary faces at node n (ops/entity.hpp's node_entity on
 /// the dynamic mesh).
-std::vector<int> dynamic_node_entity(const DynamicHexMesh& d, Index n) {
+template <class IsBoundary>
+std::vector<int> dynamic_node_entity(const DynamicHexMesh& d, Index n, IsBoundary&& boundary_face) {
   std::vector<int> s;
   for (Index h : d.node_hexes[n]) {
     int c = static_cast<int>(std::find(d.hexes[h].begin(), d.hexes[h].end(), n) - d.hexes[h].begin());
     for (int lf = 0; lf < 6; ++lf) {
       const auto& fc = ref::kFaces[lf];
       if (std::find(fc.begin(), fc.end(), c) == fc.end()) continue;
-      if (is_surface_label(d.labels[h][lf]) && d.boundary_face(h, lf)) s.push_back(d.labels[h][lf]);
+      if (is_surface_label(d.labels[h][lf]) && boundary_face(h, lf)) s.push_back(d.labels[h][lf]);
     }
   }
   std::sort(s.begin(), s.end());
@@ -215,13 +216,21 @@ ExtractResult extract_sheet(DynamicHexMesh& d, Index s, const ExtractOptions& op
     return refuse(ExtractRefusal::SelfTouching,
                   name + " self-touches (a node is an end of two of its edges)");
   auto is_snode = [&](Index n) { return std::binary_search(snodes.begin(), snodes.end(), n); };
+  // Whether a face is on the boundary, asked many times per face below: memoized.
+  std::unordered_map<long long, bool> boundary_memo;
+  auto boundary_face = [&](Index h, int f) {
+    auto [it, fresh] = boundary_memo.try_emplace(h * 6LL + f, false);
+    if (fresh) it->second = d.boundary_face(h, f);
+    return it->second;
+  };
 
   // Merge map (as on a HexMesh): the kept end is on the lower-dimensional entity, the lower
   // id when equal, at its position or the midpoint.
   std::unordered_map<Index, Index> rep;  // gone -> kept
   std::vector<std::pair<Index, Vec3>> moved;
   for (const auto& [a, b] : edges) {
-    std::vector<int> A = dynamic_node_entity(d, a), B = dynamic_node_entity(d, b);
+    std::vector<int> A = dynamic_node_entity(d, a, boundary_face),
+                     B = dynamic_node_entity(d, b, boundary_face);
     bool a_in_b = std::includes(B.begin(), B.end(), A.begin(), A.end());
     bool b_in_a = std::includes(A.begin(), A.end(), B.begin(), B.end());
     if ((!a_in_b && !b_in_a) || (A == B && A.size() >= 3))
@@ -273,6 +282,12 @@ ExtractResult extract_sheet(DynamicHexMesh& d, Index s, const ExtractOptions& op
       if (!in_sheet(h)) A.push_back(h);
   std::sort(A.begin(), A.end());
   A.erase(std::unique(A.begin(), A.end()), A.end());
+  const Index neighbourhood = static_cast<Index>(A.size() + sh.size());
+  auto refuse = [&](ExtractRefusal why, std::string msg) {
+    ExtractResult x = funsheet::refuse(why, std::move(msg));
+    x.neighbourhood_hexes = neighbourhood;
+    return x;
+  };
   auto mapped = [&](Index h) {
     Hex x = d.hexes[h];
     for (Index& n : x) n = map_node(n);
@@ -281,7 +296,7 @@ ExtractResult extract_sheet(DynamicHexMesh& d, Index s, const ExtractOptions& op
   // Old boundary faces of A (whether each of its faces is on the boundary now).
   std::vector<std::array<char, 6>> was_boundary(A.size());
   for (size_t i = 0; i < A.size(); ++i)
-    for (int f = 0; f < 6; ++f) was_boundary[i][f] = d.boundary_face(A[i], f);
+    for (int f = 0; f < 6; ++f) was_boundary[i][f] = boundary_face(A[i], f);
 
   // Two boundary faces glued into one interior face.
   {
@@ -371,7 +386,7 @@ ExtractResult extract_sheet(DynamicHexMesh& d, Index s, const ExtractOptions& op
   auto unchanged_boundary_face = [&](Index h, int f) {
     for (int k = 0; k < 4; ++k)
       if (is_snode(d.hexes[h][ref::kFaces[f][k]])) return false;
-    return d.boundary_face(h, f);
+    return boundary_face(h, f);
   };
   std::map<std::array<Index, 2>, int> bcount;  // new boundary quads at each edge
   for (const LocalFace* f : new_boundary)
@@ -493,7 +508,7 @@ ExtractResult extract_sheet(DynamicHexMesh& d, Index s, const ExtractOptions& op
         if (!is_surface_label(d.labels[h][f])) continue;
         bool touched = false;
         for (int k = 0; k < 4; ++k) touched = touched || is_snode(d.hexes[h][ref::kFaces[f][k]]);
-        if (touched && d.boundary_face(h, f)) --delta[d.labels[h][f]];
+        if (touched && boundary_face(h, f)) --delta[d.labels[h][f]];
       }
     for (const LocalFace* f : new_boundary) {
       int l = label_after(f->hex, f->local);
@@ -511,6 +526,7 @@ ExtractResult extract_sheet(DynamicHexMesh& d, Index s, const ExtractOptions& op
 
   // Apply: remove the sheet's hexes, merge the ends, carry the labels.
   ExtractResult r;
+  r.neighbourhood_hexes = neighbourhood;
   for (Index h : sh) {
     d.hex_alive[h] = 0;
     --d.live_hexes;

@@ -79,6 +79,9 @@ struct ExtractResult {
   // node pairs (gone, kept).
   std::vector<Index> removed;
   std::vector<std::pair<Index, Index>> merged;
+  /// Hexes at the sheet's nodes (the sheet's and the surviving ones around it: what the
+  /// incremental path looks at), once the sheet passed the cheap checks; else 0.
+  Index neighbourhood_hexes = 0;
   bool ok() const { return refusal == ExtractRefusal::None; }
 };
 
