@@ -159,8 +159,9 @@ TEST_P(CorpusGenerate, FundamentalThenValidPositiveBlocksOnTheModel) {
   }
   for (const std::string& v : r.violations) ADD_FAILURE() << param << ": " << v;
   EXPECT_EQ(acceptance(b, r), "") << param;
-  if (expected.contains("blocks") && r.failure.empty())
+  if (expected.contains("blocks") && r.failure.empty()) {
     EXPECT_EQ(r.blocks.num_hexes(), expected["blocks"].get<int>()) << param;
+  }
   for (const auto& k : r.kept)
     std::cout << "[ kept     ] " << param << ": sheet " << k.sheet << " (" << k.hexes << " hexes): " << k.reason << "\n";
   std::cout << "[ outcome  ] " << param << ": " << r.blocks.num_hexes() << " blocks, refined min SJ "

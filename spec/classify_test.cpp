@@ -483,16 +483,16 @@ TEST(ClassifyCli, JsonOfTheHouse) {
   EXPECT_EQ(j["changes"], 8);
   ASSERT_EQ(j["vertices"].size(), 9u);
   for (const auto& v : j["vertices"]) {
-    if (v["index"] == A) EXPECT_EQ(v["type"], "V4D");
-    if (v["index"] == F) EXPECT_EQ(v["type"], "V3B");
+    if (v["index"] == A) { EXPECT_EQ(v["type"], "V4D"); }
+    if (v["index"] == F) { EXPECT_EQ(v["type"], "V3B"); }
     EXPECT_TRUE(v["valid"].get<bool>());
   }
   ASSERT_EQ(j["curves"].size(), 16u);
   for (const auto& cu : j["curves"]) {
     auto ends = cu["ends"].get<std::vector<int>>();
     std::sort(ends.begin(), ends.end());
-    if (ends == std::vector<int>{A, B}) EXPECT_EQ(cu["type"], 2);
-    if (ends == std::vector<int>{B, C}) EXPECT_EQ(cu["type"], 1);
+    if (ends == std::vector<int>{A, B}) { EXPECT_EQ(cu["type"], 2); }
+    if (ends == std::vector<int>{B, C}) { EXPECT_EQ(cu["type"], 1); }
     EXPECT_TRUE(cu["convex"].get<bool>());
   }
   EXPECT_EQ(j["cycles"].size(), 2u);

@@ -132,7 +132,7 @@ TEST(GenerateFig17, HouseCornerUnderTheDerivedTableGivesAFundamentalBlockMesh) {
   classify::Classification c = classify::classify(b, co);
   ASSERT_TRUE(c.valid);
   for (size_t k = 0; k < b.curves.size(); ++k)
-    if (classify::curve_name(b, static_cast<int>(k)) == "[5,12]") EXPECT_EQ(c.types[k], 2);
+    if (classify::curve_name(b, static_cast<int>(k)) == "[5,12]") { EXPECT_EQ(c.types[k], 2); }
   EXPECT_EQ(classify::describe_vertex(b, b.point_vertex[5], c.types, co.rules), "V3D");
   EXPECT_EQ(classify::describe_vertex(b, b.point_vertex[12], c.types, co.rules), "V3B");
   GenerateOptions go;

@@ -86,28 +86,6 @@ std::vector<int> curves_along(const BRep& b, const Vec3& a, const Vec3& c, doubl
   return out;
 }
 
-// The part of polygon q on the side (x - o).w >= 0 (Sutherland-Hodgman against one plane),
-// with repeated and collinear corners dropped.
-std::vector<Vec3> clip_half(const std::vector<Vec3>& q, const Vec3& o, const Vec3& w) {
-  std::vector<Vec3> out;
-  for (size_t k = 0; k < q.size(); ++k) {
-    const Vec3 &p = q[k], &r = q[(k + 1) % q.size()];
-    const double sp = dot(p - o, w), sr = dot(r - o, w);
-    if (sp >= 0) out.push_back(p);
-    if ((sp > 0 && sr < 0) || (sp < 0 && sr > 0)) out.push_back(p + (r - p) * (sp / (sp - sr)));
-  }
-  std::vector<Vec3> clean;
-  for (const Vec3& x : out)
-    if (clean.empty() || norm(x - clean.back()) > 1e-12) clean.push_back(x);
-  while (clean.size() > 1 && norm(clean.front() - clean.back()) <= 1e-12) clean.pop_back();
-  std::vector<Vec3> simple;
-  for (size_t k = 0; k < clean.size(); ++k) {
-    const Vec3 &a = clean[(k + clean.size() - 1) % clean.size()], &c = clean[(k + 1) % clean.size()];
-    if (norm(cross(clean[k] - a, c - clean[k])) > 1e-12 * norm(c - a) * norm(c - a)) simple.push_back(clean[k]);
-  }
-  return simple;
-}
-
 // Whether two sets of polygons have the same corners (within tol), whatever their order.
 bool same_polygons(const std::vector<std::vector<Vec3>>& a, const std::vector<std::vector<Vec3>>& c, double tol) {
   if (a.size() != c.size()) return false;
@@ -387,7 +365,6 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
 
   // Extension cuts: each surface at a Type 3 curve, continued along its plane.
   std::vector<std::vector<int>> surface_ext(b.surfaces.size());
-  std::vector<std::array<int, 2>> wrapped;  // (s, s2): s's extension stops at s2's plane
   for (std::size_t c = 0; c < b.curves.size(); ++c) {
     if (t[c] != 3) continue;
     for (int s : b.curves[c].surfaces) {
@@ -407,28 +384,6 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       const auto& cp = b.curves[c].points;
       for (std::size_t j = 0; j + 1 < cp.size(); ++j) segs.push_back({b.points[cp[j]], b.points[cp[j + 1]]});
       detail::Section sec = detail::section_at_segments(b, plane, segs, blockers_of(s));
-      // A surface glued to s across a concave Type 2 curve belongs to the same fun sheet,
-      // whose continuation into the volume wraps around that curve's line: the extension of
-      // s stops at that surface's plane (on s's side of it), where it meets the other
-      // surface's own extension, so that the sheet's quad set stays a 2-manifold.
-      for (std::size_t c2 = 0; c2 < b.curves.size(); ++c2) {
-        const auto& C2 = b.curves[c2];
-        if (t[c2] != 2 || C2.convex || (C2.surfaces[0] != s && C2.surfaces[1] != s)) continue;
-        const int s2 = C2.surfaces[0] == s ? C2.surfaces[1] : C2.surfaces[0];
-        if (!b.surfaces[s2].planar) continue;
-        const Vec3 n2 = b.surfaces[s2].normal;
-        const Vec3 o2 = b.points[b.polygons[b.surfaces[s2].polygons.front()].front()];
-        Vec3 g{0, 0, 0};
-        for (const Vec3& q : pts) g += q / static_cast<double>(pts.size());
-        const Vec3 keep = dot(g - o2, n2) >= 0 ? n2 : n2 * -1.0;
-        wrapped.push_back({s, s2});
-        std::vector<std::vector<Vec3>> clipped;
-        for (const auto& poly : sec.polygons) {
-          std::vector<Vec3> q = clip_half(poly, o2, keep);
-          if (q.size() >= 3) clipped.push_back(std::move(q));
-        }
-        sec.polygons = std::move(clipped);
-      }
       if (sec.polygons.empty() && b.curves[c].convex)
         sec.problem = "Type 3 on a convex curve: the surface's plane does not enter the solid";
       Cut cut;
@@ -483,10 +438,10 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     f.side = "inside";
     d.fun_sheets.push_back(std::move(f));
   }
-  // Level 3: two per cycle cut; one along each extension cut, except that extensions
-  // meeting along a line inside the volume are one sheet: those that stop at each other's
-  // planes (a sheet wrapping around a concave Type 2 curve's line), and those of one glued
-  // set sharing an edge (the tube under a pocket).
+  // Level 3: two per cycle cut; one along each extension cut, except that extensions of
+  // one glued set that meet along an edge inside the volume (they stopped at each other's
+  // planes: a sheet wrapping around a concave Type 2 curve's line, the tube under a
+  // pocket) are one sheet.
   const std::size_t K = d.cuts.size();
   std::vector<int> ext_root(K);
   std::iota(ext_root.begin(), ext_root.end(), 0);
@@ -498,9 +453,6 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     x = efind(x), y = efind(y);
     if (x != y) ext_root[std::max(x, y)] = std::min(x, y);
   };
-  for (const auto& [s1, s2] : wrapped)
-    for (int e1 : surface_ext[s1])
-      for (int e2 : surface_ext[s2]) eunion(e1, e2);
   auto share_an_edge = [&](const Cut& a, const Cut& c) {
     int common = 0;
     for (const auto& pa : a.polygons)

@@ -679,8 +679,10 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
   SmoothReport sr2 = smooth(R.refined, R.refined_labels, targets, so2);
   R.smooth_sweeps_refined = sr2.sweeps;
   R.refined_quality = summarize_quality(R.refined);
-  R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);
   R.timings_s.push_back({"refine_smooth", seconds_since(t0)});
+  t0 = Clock::now();
+  R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);
+  R.timings_s.push_back({"hausdorff", seconds_since(t0)});
   say(opt, "step 6: refined x" + std::to_string(opt.refine) + ": " + std::to_string(R.refined.num_hexes()) +
                " hexes, min scaled Jacobian " + std::to_string(R.refined_quality.min_scaled_jacobian) + ", mean " +
                std::to_string(R.refined_quality.mean_scaled_jacobian) + ", Hausdorff " + std::to_string(R.hausdorff));

@@ -64,7 +64,7 @@ struct GenerateOptions {
   bool keep_stages = false; // keep one mesh per stage (--steps)
   int extraction_restarts = 6;  // step 5: other orders tried when secondary sheets stay
   int smooth_iterations = 100;          // block mesh (untangling)
-  int smooth_iterations_refined = 20;   // refined mesh
+  int smooth_iterations_refined = 8;   // refined mesh
   std::function<void(const std::string&)> progress;  // one line per stage
 };
 
