@@ -123,3 +123,28 @@ TEST(GenerateStatus, OkOnlyWithoutKeptSheetsAndInvertedHexes) {
   r.failure = "the mesh after step 4 is not fundamental: ...";
   EXPECT_EQ(result_status(r), "not_fundamental");
 }
+
+// Metamorphic: trimesh's 7_8ths_cube.stl (float32 STL triangles of [-20,20]^3 minus the
+// octant [0,20]^3) is, up to a similarity and a reflection, corpus/notch.off ([0,2]^3 minus
+// [0,1]^3, polygons). The decomposition depends only on the solid: the same fun sheets per
+// level and the same block count, whatever the triangulation and the rounding of the STL.
+TEST(GenerateExternalMatch, SevenEighthsCubeIsTheCorpusNotch) {
+  fs::path stl = fs::path(FUNSHEET_SHARED_DIR) / "external/models/trimesh/7_8ths_cube.stl";
+  if (!fs::exists(stl)) GTEST_SKIP() << stl << " absent";
+  auto run = [](const std::string& model, const std::string& name) {
+    fs::path out = fs::temp_directory_path() / ("funsheet_generate_match_" + std::to_string(::getpid()) + "_" + name);
+    fs::remove_all(out);
+    std::string cmd = std::string(FUNSHEET_BIN) + " generate " + model + " -o " + out.string() +
+                      " --rules derived --refine 1 --quiet 2>/dev/null";
+    int status = std::system(cmd.c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << model;
+    nlohmann::json j = fs::exists(out / "report.json") ? nlohmann::json::parse(slurp(out / "report.json")) : nlohmann::json{};
+    fs::remove_all(out);
+    return j;
+  };
+  nlohmann::json a = run(stl.string(), "stl"), b = run(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/notch.off", "notch");
+  ASSERT_TRUE(a.contains("blocks") && b.contains("blocks"));
+  for (const char* l : {"level1", "level2", "level3"}) EXPECT_EQ(a["fun_sheets"][l], b["fun_sheets"][l]) << l;
+  EXPECT_EQ(a["blocks"], b["blocks"]);
+  EXPECT_EQ(a["status"], "ok");
+}

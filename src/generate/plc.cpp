@@ -327,6 +327,20 @@ Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double sna
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
   }
   double tol = snap_tolerance > 0 ? snap_tolerance : 1e-9 * norm(hi - lo);
+  // A surface read as planar within the reader's tolerance (e.g. an STL in float32) lies off
+  // its plane by up to `flat`; cut corners computed on that plane are snapped within it.
+  if (snap_tolerance <= 0) {
+    double flat = 0;
+    for (const BRep::Surface& S : model.surfaces) {
+      if (!S.planar) continue;
+      for (Index pi : S.polygons)
+        if (pi >= 0 && pi < static_cast<Index>(model.polygons.size()))
+          for (Index v : model.polygons[pi])
+            if (v >= 0 && v < static_cast<Index>(model.points.size()))
+              flat = std::max(flat, std::abs(dot(S.normal, model.points[v]) - S.offset));
+    }
+    tol = std::max(tol, 4 * flat);
+  }
 
   for (size_t i = 0; i < model.polygons.size(); ++i) {
     for (Index v : model.polygons[i])
