@@ -13,21 +13,14 @@
 #include "mesh/validity.hpp"
 #include "ops/dynamic_mesh.hpp"
 #include "ops/extract.hpp"
+#include "ops_test_util.hpp"
 #include "ops/pillow.hpp"
 
 using namespace funsheet;
 
 namespace {
 
-bool combinatorially_valid(const HexMesh& m) {
-  Topology t = build_topology(m);
-  for (const auto& d : validate(m, t))
-    if (is_combinatorial(d.problem)) {
-      ADD_FAILURE() << d.message;
-      return false;
-    }
-  return true;
-}
+using funsheet::test::combinatorially_valid;
 
 /// Extracting sheet s of m must be refused with `why`, leaving m and its labels as they
 /// were, on both paths (HexMesh overload, incremental and global; DynamicHexMesh).

@@ -11,6 +11,7 @@
 #include "mesh/topology.hpp"
 #include "mesh/validity.hpp"
 #include "ops/extract.hpp"
+#include "ops_test_util.hpp"
 #include "ops/pillow.hpp"
 #include "ops/tetgen.hpp"
 #include "ops/thex.hpp"
@@ -27,15 +28,7 @@ TetMesh one_tet(bool negative = false) {
   return t;
 }
 
-bool combinatorially_valid(const HexMesh& m) {
-  Topology t = build_topology(m);
-  for (const auto& d : validate(m, t))
-    if (is_combinatorial(d.problem)) {
-      ADD_FAILURE() << d.message;
-      return false;
-    }
-  return true;
-}
+using funsheet::test::combinatorially_valid;
 
 bool all_positive(const HexMesh& m) {
   for (Index h = 0; h < m.num_hexes(); ++h)
