@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "geom_generators.hpp"
+#include "io/face_labels.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/grid.hpp"
 #include "mesh/labels.hpp"
@@ -59,25 +61,8 @@ class OpsCli : public ::testing::Test {
   /// Writes a box grid with box-side labels (2*axis + max side) as face_labels.
   void write_box(const std::string& name, int nx, int ny, int nz, bool with_labels = true) const {
     HexMesh m = box_grid(nx, ny, nz, {double(nx), double(ny), double(nz)});
-    Topology t = build_topology(m);
-    FaceLabels L = no_labels(m);
-    for (Index f : t.boundary_faces) {
-      auto q = t.face_hexes[f][0];
-      Vec3 c{};
-      for (Index n : t.faces[f]) c += m.nodes[n] * 0.25;
-      double size[3] = {double(nx), double(ny), double(nz)};
-      for (int a = 0; a < 3; ++a) {
-        if (std::abs(c[a]) < 1e-9) L[q.hex][q.local] = 2 * a;
-        if (std::abs(c[a] - size[a]) < 1e-9) L[q.hex][q.local] = 2 * a + 1;
-      }
-    }
     io::Fields fields;
-    if (with_labels)
-      for (int k = 0; k < 6; ++k) {
-        io::Field f{"face_label_" + std::to_string(k), {}, 1, true};
-        for (auto& row : L) f.values.push_back(row[k]);
-        fields.cell.push_back(f);
-      }
+    if (with_labels) fields.cell = io::face_label_fields(funsheet::testing::box_side_labels(m));
     io::write_hex_mesh(p(name), m, fields);
   }
 };

@@ -12,6 +12,7 @@
 #include "mesh/validity.hpp"
 #include "ops/extract.hpp"
 #include "ops_test_util.hpp"
+#include "geom_generators.hpp"
 #include "ops/pillow.hpp"
 #include "ops/tetgen.hpp"
 #include "ops/thex.hpp"
@@ -48,21 +49,8 @@ std::map<int, int> boundary_label_counts(const HexMesh& m, const FaceLabels& L) 
   return out;
 }
 
-/// Labels a box grid's boundary: surface = 2*axis + (max side), as a box has 6 surfaces.
-FaceLabels box_labels(const HexMesh& m, Vec3 size) {
-  Topology t = build_topology(m);
-  FaceLabels L = no_labels(m);
-  for (Index f : t.boundary_faces) {
-    auto q = t.face_hexes[f][0];
-    Vec3 c{};
-    for (Index n : t.faces[f]) c += m.nodes[n] * 0.25;
-    for (int a = 0; a < 3; ++a) {
-      if (std::abs(c[a]) < 1e-9) L[q.hex][q.local] = 2 * a;
-      if (std::abs(c[a] - size[a]) < 1e-9) L[q.hex][q.local] = 2 * a + 1;
-    }
-  }
-  return L;
-}
+// Box grids' boundary labels: surface = 2*axis + (max side), as a box has 6 surfaces.
+using funsheet::testing::box_side_labels;
 
 }  // namespace
 
@@ -154,7 +142,7 @@ TEST(Pillow, WholeBoundaryOfABox) {
   // and twins for the (4*3*3) - (2*1*1) = 34 boundary nodes.
   const Vec3 size{3, 2, 2};
   HexMesh m = box_grid(3, 2, 2, size);
-  FaceLabels L = box_labels(m, size);
+  FaceLabels L = box_side_labels(m);
   Topology t = build_topology(m);
   auto F = boundary_quads(m, t);
   ASSERT_EQ(F.size(), 32u);
@@ -180,7 +168,7 @@ TEST(Pillow, WholeBoundaryOfABox) {
   ASSERT_TRUE(x.ok()) << x.message;
   EXPECT_EQ(m.hexes, before.hexes);
   EXPECT_EQ(m.nodes, before.nodes);  // boundary nodes keep their (surface) position
-  EXPECT_EQ(L, box_labels(before, size));
+  EXPECT_EQ(L, box_side_labels(before));
 }
 
 TEST(Pillow, OneBoxSideGrowsTheNeighbours) {
@@ -188,7 +176,7 @@ TEST(Pillow, OneBoxSideGrowsTheNeighbours) {
   // along the 4 side surfaces, which grow one row: each of x0,x1,y0,y1 gains 2 faces.
   const Vec3 size{2, 2, 2};
   HexMesh m = box_grid(2, 2, 2, size);
-  FaceLabels L = box_labels(m, size);
+  FaceLabels L = box_side_labels(m);
   Topology t = build_topology(m);
   int z0[] = {4};
   auto F = surface_quads(m, t, L, z0);
@@ -357,7 +345,7 @@ TEST(Extract, BoxLayers) {
   // 2x2x2 grid (6 sheets) with the x = 0 nodes kept in place.
   const Vec3 size{3, 2, 2};
   HexMesh m = box_grid(3, 2, 2, size);
-  FaceLabels L = box_labels(m, size);
+  FaceLabels L = box_side_labels(m);
   Topology t = build_topology(m);
   Sheets s = primal_sheets(m, t);
   Index e = find_edge(m, t, 0, 1);  // nodes (0,0,0)-(1,0,0)
@@ -380,7 +368,7 @@ TEST(Extract, BoxLayers) {
   // A single hex: collapsing it would merge opposite surfaces ({0,2,4} with {1,2,4});
   // unlabelled, it would flatten the one-hex-thick mesh away.
   HexMesh one = box_grid(1, 1, 1);
-  FaceLabels l1 = box_labels(one, {1, 1, 1});
+  FaceLabels l1 = box_side_labels(one);
   EXPECT_EQ(extract_sheet(one, l1, 0).refusal, ExtractRefusal::IncompatibleEntities);
   l1 = no_labels(one);
   EXPECT_EQ(extract_sheet(one, l1, 0).refusal, ExtractRefusal::CollapsesThinPart);
@@ -390,7 +378,7 @@ TEST(Extract, RefusalsLeaveTheMeshUntouched) {
   // 2x1x1 grid whose y = 0 side is two surfaces (2 on x<1, 7 on x>1): the x-layer at x<1
   // would merge node (0,0,0) {0,2,4} with node (1,0,0) {2,4,7}: not incident.
   HexMesh m = box_grid(2, 1, 1, {2, 1, 1});
-  FaceLabels L = box_labels(m, {2, 1, 1});
+  FaceLabels L = box_side_labels(m);
   Topology t = build_topology(m);
   for (Index f : t.boundary_faces) {
     auto q = t.face_hexes[f][0];
