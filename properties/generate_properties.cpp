@@ -193,6 +193,53 @@ BRep prism(const std::vector<std::array<double, 2>>& p, double h, const std::str
   return build_brep(pts, polys, name);
 }
 
+/// A box [0,dim] with some corners cut off, each by the plane through the three points at
+/// the given fractions of its three edges (depth[c][axis]; corner c's bit i says it is at
+/// the upper end of axis i).
+BRep box_with_cut_corners(const std::array<double, 3>& dim, const std::map<int, std::array<double, 3>>& depth) {
+  auto corner = [&](int c) { return Vec3{c & 1 ? dim[0] : 0, c & 2 ? dim[1] : 0, c & 4 ? dim[2] : 0}; };
+  std::vector<Vec3> P;
+  std::map<std::pair<int, int>, Index> id;  // (corner, -1) or (corner, axis of the edge it is cut on)
+  auto point = [&](int c, int axis) {
+    auto [it, fresh] = id.emplace(std::pair{c, axis}, static_cast<Index>(P.size()));
+    if (fresh) {
+      Vec3 p = corner(c);
+      if (axis >= 0) {
+        const double d = depth.at(c)[axis] * dim[axis];
+        (axis == 0 ? p.x : axis == 1 ? p.y : p.z) += (c >> axis & 1) ? -d : d;
+      }
+      P.push_back(p);
+    }
+    return it->second;
+  };
+  // the box's faces (outward, as in the cube fixture), corners by their bits
+  const std::vector<std::vector<int>> box_faces{{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                                {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  std::vector<std::vector<Index>> F;
+  for (const auto& f : box_faces) {
+    std::vector<Index> poly;
+    for (int i = 0; i < 4; ++i) {
+      const int c = f[i], prev = f[(i + 3) % 4], next = f[(i + 1) % 4];
+      if (!depth.count(c)) {
+        poly.push_back(point(c, -1));
+        continue;
+      }
+      auto axis_to = [&](int o) { return (c ^ o) == 1 ? 0 : (c ^ o) == 2 ? 1 : 2; };
+      poly.push_back(point(c, axis_to(prev)));
+      poly.push_back(point(c, axis_to(next)));
+    }
+    F.push_back(poly);
+  }
+  const Vec3 centre{dim[0] / 2, dim[1] / 2, dim[2] / 2};
+  for (const auto& [c, d] : depth) {
+    std::vector<Index> tri{point(c, 0), point(c, 1), point(c, 2)};
+    const Vec3 n = cross(P[tri[1]] - P[tri[0]], P[tri[2]] - P[tri[0]]);
+    if (dot(n, corner(c) - centre) < 0) std::swap(tri[1], tri[2]);
+    F.push_back(tri);
+  }
+  return build_brep(P, F, "box with cut corners");
+}
+
 }  // namespace
 
 TEST(GenerateFamilies, RandomBoxesGiveEightBlocks) {
@@ -278,59 +325,17 @@ TEST(GenerateFamilies, RandomCornerTruncationsGiveOneBlockPerVertex) {
   // one level 1 sheet per surface (6 + k) and one hex per vertex (8 + 2k: each cut corner
   // becomes three vertices), as for the cube and the truncated box.
   check_property([] {
-    const double dim[3] = {draw(800, 2000), draw(800, 2000), draw(800, 2000)};
-    // corner c of the box: bit 0 = x, bit 1 = y, bit 2 = z at the upper end
-    auto corner = [&](int c) { return Vec3{c & 1 ? dim[0] : 0, c & 2 ? dim[1] : 0, c & 4 ? dim[2] : 0}; };
+    const std::array<double, 3> dim{draw(800, 2000), draw(800, 2000), draw(800, 2000)};
     std::vector<int> order{0, 1, 2, 3, 4, 5, 6, 7};
     const int k = *rc::gen::inRange(1, 5);
-    std::vector<int> cut_corners;
+    std::map<int, std::array<double, 3>> depth;  // per cut corner, per axis (fraction of the edge)
     for (int i = 0; i < k; ++i) {
       const int j = *rc::gen::inRange(i, 8);
       std::swap(order[i], order[j]);
-      cut_corners.push_back(order[i]);
+      depth[order[i]] = {};
     }
-    std::map<int, std::array<double, 3>> depth;  // per cut corner, per axis (fraction of the edge)
-    for (int c : cut_corners) depth[c] = {draw(200, 450), draw(200, 450), draw(200, 450)};
-    std::vector<Vec3> P;
-    std::map<std::pair<int, int>, Index> id;  // (corner, -1) or (corner, axis of the edge it is cut on)
-    auto point = [&](int c, int axis) {
-      auto [it, fresh] = id.emplace(std::pair{c, axis}, static_cast<Index>(P.size()));
-      if (fresh) {
-        Vec3 p = corner(c);
-        if (axis >= 0) {
-          const double d = depth[c][axis] * dim[axis];
-          (axis == 0 ? p.x : axis == 1 ? p.y : p.z) += (c >> axis & 1) ? -d : d;
-        }
-        P.push_back(p);
-      }
-      return it->second;
-    };
-    // the box's faces (outward, as in the cube fixture), corners by their bits
-    const std::vector<std::vector<int>> box_faces{{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
-                                                  {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
-    std::vector<std::vector<Index>> F;
-    for (const auto& f : box_faces) {
-      std::vector<Index> poly;
-      for (int i = 0; i < 4; ++i) {
-        const int c = f[i], prev = f[(i + 3) % 4], next = f[(i + 1) % 4];
-        if (!depth.count(c)) {
-          poly.push_back(point(c, -1));
-          continue;
-        }
-        auto axis_to = [&](int o) { return (c ^ o) == 1 ? 0 : (c ^ o) == 2 ? 1 : 2; };
-        poly.push_back(point(c, axis_to(prev)));
-        poly.push_back(point(c, axis_to(next)));
-      }
-      F.push_back(poly);
-    }
-    const Vec3 centre{dim[0] / 2, dim[1] / 2, dim[2] / 2};
-    for (int c : cut_corners) {
-      std::vector<Index> tri{point(c, 0), point(c, 1), point(c, 2)};
-      const Vec3 n = cross(P[tri[1]] - P[tri[0]], P[tri[2]] - P[tri[0]]);
-      if (dot(n, corner(c) - centre) < 0) std::swap(tri[1], tri[2]);
-      F.push_back(tri);
-    }
-    BRep b = build_brep(P, F, "box with cut corners");
+    for (auto& [c, d] : depth) d = {draw(200, 450), draw(200, 450), draw(200, 450)};
+    BRep b = box_with_cut_corners(dim, depth);
     RC_ASSERT(b.vertices.size() == static_cast<size_t>(8 + 2 * k));
     Outcome o = run(b, classify::Rules::paper);
     RC_ASSERT(o.error == "");
@@ -338,4 +343,23 @@ TEST(GenerateFamilies, RandomCornerTruncationsGiveOneBlockPerVertex) {
     RC_ASSERT(o.r.inserted == (std::array<int, 3>{6 + k, 0, 0}));
     RC_ASSERT(o.r.blocks.num_hexes() == 8 + 2 * k);
   }, 4);
+}
+
+TEST(GenerateExtraction, AnOrderThatGetsStuckIsRescuedByTheLookahead) {
+  // The case CI's rapidcheck run found (seed 3674954513181982766): a 1204 x 810 x 1340 box
+  // with corners 0, 1, 2 cut. On its 16-tet mesh the sheet-id order stops with 5 secondary
+  // sheets (2 self-touching, 3 leaving a doublet) and 56 blocks; the lookahead run, which
+  // avoids extractions that leave sheets self-touching, takes all 14.
+  const std::map<int, std::array<double, 3>> depth{
+      {0, {0.200, 0.200, 0.212}}, {1, {0.316, 0.200, 0.200}}, {2, {0.207, 0.200, 0.200}}};
+  BRep b = box_with_cut_corners({1204, 810, 1340}, depth);
+  Outcome o = run(b, classify::Rules::paper);
+  ASSERT_EQ(o.error, "");
+  ASSERT_GE(o.r.extraction_runs.size(), 2u);
+  EXPECT_NE(o.r.extraction_runs.front().find("5 secondary sheets stay"), std::string::npos)
+      << o.r.extraction_runs.front() << " (the first run no longer gets stuck: this example tests nothing)";
+  EXPECT_TRUE(o.r.kept.empty());
+  EXPECT_EQ(o.r.blocks.num_hexes(), 8 + 2 * 3);
+  EXPECT_EQ(acceptance(b, o.r), "");
+  EXPECT_EQ(generate::result_status(o.r), "ok");
 }

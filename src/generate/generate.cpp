@@ -271,6 +271,7 @@ Index current_sheet(Candidate& c, const Sheets& sh) {
 }
 
 struct Extraction {
+  std::string strategy;  // the run's order ("sheet id order", "lookahead", ...)
   HexMesh mesh;
   FaceLabels labels;
   int extracted = 0;
@@ -286,15 +287,75 @@ bool role_kept(const FundamentalSummary& s, const std::array<int, 3>& required) 
   return true;
 }
 
-/// Tries to extract sheet s of (m, labels): the result is kept only if the mesh stays
-/// fundamental with the required number of sheets per level. Returns the refusal (empty
-/// when done, then m/labels/hex_map are updated).
-std::string try_extract(HexMesh& m, FaceLabels& labels, Index s, const std::array<int, 3>& required,
-                        std::vector<Index>* hex_map) {
+/// Interior edges of m in fewer than 3 hexes (doublets), as one of their nodes' pairs.
+std::vector<Index> low_valence_edges(const Topology& t) {
+  std::vector<Index> out;
+  for (Index e = 0; e < t.num_edges(); ++e)
+    if (!t.is_boundary_edge[e] && t.edge_hexes[e].size() < 3) out.push_back(e);
+  return out;
+}
+
+/// Doublet-aware extraction of sheet s: a collapse that would leave interior edges in
+/// fewer than 3 hexes is done anyway, then the sheet of such an edge is extracted as well
+/// (collapsing the edge and its 2 hexes), until none is left, at most `rounds` times. Kept
+/// only if every extraction passes all the other checks and the end result has no such
+/// edge. Returns the refusal (empty when done, then m/labels/hex_map are updated and
+/// `removed` counts the extra sheets).
+std::string extract_with_doublets(HexMesh& m, FaceLabels& labels, Index s, std::vector<Index>* hex_map,
+                                  int* extra, int rounds = 4) {
+  ExtractOptions eo;
+  eo.allow_low_valence = true;
   HexMesh m2 = m;
   FaceLabels l2 = labels;
-  ExtractResult r = extract_sheet(m2, l2, s);
+  ExtractResult r = extract_sheet(m2, l2, s, eo);
   if (!r.ok()) return std::string(to_string(r.refusal)) + ": " + r.message;
+  std::vector<Index> map = std::move(r.hex_map);
+  for (int k = 0;; ++k) {
+    Topology t = build_topology(m2);
+    std::vector<Index> low = low_valence_edges(t);
+    if (low.empty()) {
+      *extra = k;
+      break;
+    }
+    if (k == rounds) return "low_valence_edge: doublets remain after " + std::to_string(rounds) + " extra extractions";
+    Sheets sh = primal_sheets(m2, t);
+    const Index s2 = sh.edge_sheet[low.front()];
+    ExtractResult r2 = extract_sheet(m2, l2, t, sh, s2, eo);
+    if (!r2.ok())
+      return "low_valence_edge: the sheet of a doublet edge cannot go (" + std::string(to_string(r2.refusal)) +
+             ": " + r2.message + ")";
+    for (Index& h : map)
+      if (h != kNone) h = r2.hex_map[h];
+  }
+  m = std::move(m2);
+  labels = std::move(l2);
+  if (hex_map) *hex_map = std::move(map);
+  return "";
+}
+
+/// Tries to extract sheet s of (m, labels): the result is kept only if the mesh stays
+/// fundamental with the required number of sheets per level. A collapse refused only for
+/// leaving doublets is retried with them removed (extract_with_doublets); `extra` (if
+/// given) receives the number of sheets that went with s. Returns the refusal (empty when
+/// done, then m/labels/hex_map are updated).
+std::string try_extract(HexMesh& m, FaceLabels& labels, Index s, const std::array<int, 3>& required,
+                        std::vector<Index>* hex_map, int* extra = nullptr) {
+  HexMesh m2 = m;
+  FaceLabels l2 = labels;
+  std::vector<Index> map;
+  int more = 0;
+  ExtractResult r = extract_sheet(m2, l2, s);
+  if (r.refusal == ExtractRefusal::LowValenceEdge) {
+    const std::string first = std::string(to_string(r.refusal)) + ": " + r.message;
+    m2 = m;
+    l2 = labels;
+    const std::string why = extract_with_doublets(m2, l2, s, &map, &more);
+    if (!why.empty()) return first + "; removing the doublets: " + why;
+  } else if (!r.ok()) {
+    return std::string(to_string(r.refusal)) + ": " + r.message;
+  } else {
+    map = std::move(r.hex_map);
+  }
   FundamentalSummary fs = summarize_fundamental(m2, l2);
   if (!fs.fundamental)
     return "def14: the mesh would not be fundamental (" +
@@ -307,8 +368,19 @@ std::string try_extract(HexMesh& m, FaceLabels& labels, Index s, const std::arra
   }
   m = std::move(m2);
   labels = std::move(l2);
-  if (hex_map) *hex_map = std::move(r.hex_map);
+  if (hex_map) *hex_map = std::move(map);
+  if (extra) *extra = more;
   return "";
+}
+
+/// The log line of one accepted extraction.
+std::string extraction_line(size_t hexes, bool fun, int doublet_sheets) {
+  std::string s = "sheet of " + std::to_string(hexes) + " hexes";
+  if (fun) s += " (a fun sheet; a parallel sheet took its role)";
+  if (doublet_sheets > 0)
+    s += " (with " + std::to_string(doublet_sheets) + " more sheet" + (doublet_sheets > 1 ? "s" : "") +
+         " through the doublets it left)";
+  return s;
 }
 
 /// One greedy run: passes over the secondary sheets (in `order`'s ranking), then, when none
@@ -353,12 +425,12 @@ Extraction extract_run(HexMesh m, FaceLabels labels, const std::array<int, 3>& r
         if (s == kNone) continue;
         Index size = static_cast<Index>(cur.sheet_hexes[s].size());
         std::vector<Index> hex_map;
+        int extra = 0;
         ++ex.attempts;
-        if (!try_extract(m, labels, s, required, &hex_map).empty()) continue;
-        ++ex.extracted;
+        if (!try_extract(m, labels, s, required, &hex_map, &extra).empty()) continue;
+        ex.extracted += 1 + extra;
         progress = true;
-        ex.log.push_back("sheet of " + std::to_string(size) + " hexes" +
-                         (pool == &fun ? " (a fun sheet; a parallel sheet took its role)" : ""));
+        ex.log.push_back(extraction_line(size, pool == &fun, extra));
         for (Candidate& o : cands)
           for (auto& w : o.where)
             if (w.first != kNone) w.first = hex_map[w.first];
@@ -366,6 +438,70 @@ Extraction extract_run(HexMesh m, FaceLabels labels, const std::array<int, 3>& r
         cur = primal_sheets(m, t2);
       }
       if (progress) break;  // back to the secondary sheets of the new mesh
+    }
+    if (!progress) break;
+  }
+  ex.mesh = std::move(m);
+  ex.labels = std::move(labels);
+  return ex;
+}
+
+/// Secondary sheets of (m, labels) that no extraction can take any more: self-intersecting
+/// or self-touching (extraction merges nodes, so it never undoes either).
+int dead_secondary_sheets(const HexMesh& m, const FaceLabels& labels) {
+  Topology t = build_topology(m);
+  Sheets sh = primal_sheets(m, t);
+  FundamentalSummary fs = summarize_fundamental(m, labels);
+  int dead = 0;
+  for (Index s = 0; s < sh.count(); ++s)
+    if (!fs.fun[s] && (sh.self_intersecting[s] || sh.self_touching[s])) ++dead;
+  return dead;
+}
+
+/// A run with one step of lookahead: at each step every candidate is extracted on a copy and
+/// the one that leaves the fewest dead secondary sheets is kept (ties: the larger sheet, then
+/// the lower id). Costs one trial extraction per candidate and step; used when a plain order
+/// gets stuck. Fun sheets are candidates only when no secondary sheet can go (as above).
+Extraction extract_lookahead(HexMesh m, FaceLabels labels, const std::array<int, 3>& required) {
+  Extraction ex;
+  for (;;) {
+    Topology t = build_topology(m);
+    Sheets sh = primal_sheets(m, t);
+    FundamentalSummary fs = summarize_fundamental(m, labels);
+    std::vector<Index> secondary, fun;
+    for (Index s = 0; s < sh.count(); ++s) (fs.fun[s] ? fun : secondary).push_back(s);
+    ex.secondary_left = static_cast<int>(secondary.size());
+    if (secondary.empty()) break;
+    bool progress = false;
+    for (const std::vector<Index>* pool : {&secondary, &fun}) {
+      struct Best {
+        int dead = std::numeric_limits<int>::max();
+        size_t size = 0;
+        int extra = 0;
+        HexMesh mesh;
+        FaceLabels labels;
+      } best;
+      Index chosen = kNone;
+      for (Index s : *pool) {
+        HexMesh m2 = m;
+        FaceLabels l2 = labels;
+        int extra = 0;
+        ++ex.attempts;
+        if (!try_extract(m2, l2, s, required, nullptr, &extra).empty()) continue;
+        const int dead = dead_secondary_sheets(m2, l2);
+        const size_t size = sh.sheet_hexes[s].size();
+        if (dead < best.dead || (dead == best.dead && size > best.size)) {
+          best = {dead, size, extra, std::move(m2), std::move(l2)};
+          chosen = s;
+        }
+      }
+      if (chosen == kNone) continue;
+      ex.log.push_back(extraction_line(sh.sheet_hexes[chosen].size(), pool == &fun, best.extra));
+      ex.extracted += 1 + best.extra;
+      m = std::move(best.mesh);
+      labels = std::move(best.labels);
+      progress = true;
+      break;
     }
     if (!progress) break;
   }
@@ -607,16 +743,23 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
   t0 = Clock::now();
   std::array<int, 3> required;
   for (int l = 0; l < 3; ++l) required[l] = std::min(R.inserted[l], R.fun_levels[l]);
-  // Orders: 0 sheet id, 1 largest first, 2 smallest first, then seeded shuffles. Restarts
-  // stop at the first run that leaves no secondary sheet, or after two runs in a row that
-  // do not improve on the best.
+  // Runs: 0 sheet-id order; 1 one-step lookahead (extract_lookahead); 2 largest first;
+  // 3 smallest first; then seeded shuffles. Restarts stop at the first run that leaves no
+  // secondary sheet, or after three runs in a row that do not improve on the best.
   Extraction best;
   bool have = false;
   int attempts = 0, stale = 0;
-  for (int run = 0; run <= opt.extraction_restarts && stale < 2; ++run) {
-    Extraction ex = extract_run(m, labels, required, run, opt);
+  std::vector<std::string> runs;
+  for (int run = 0; run <= opt.extraction_restarts && stale < 3; ++run) {
+    static const char* const names[] = {"sheet id order", "lookahead", "largest first", "smallest first"};
+    const std::string name = run < 4 ? names[run] : "shuffle " + std::to_string(run - 1);
+    Extraction ex = run == 1 ? extract_lookahead(m, labels, required)
+                             : extract_run(m, labels, required, run == 0 ? 0 : run - 1, opt);
+    ex.strategy = name;
+    runs.push_back(name + ": " + std::to_string(ex.extracted) + " extracted, " + std::to_string(ex.secondary_left) +
+                   " secondary sheets stay");
     attempts += ex.attempts;
-    say(opt, "step 5: order " + std::to_string(run) + ": " + std::to_string(ex.extracted) + " extracted, " +
+    say(opt, "step 5: run " + std::to_string(run) + " (" + name + "): " + std::to_string(ex.extracted) + " extracted, " +
                  std::to_string(ex.secondary_left) + " secondary sheets stay (" + std::to_string(ex.mesh.num_hexes()) +
                  " hexes)");
     bool better = !have || ex.secondary_left < best.secondary_left ||
@@ -632,6 +775,8 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
   R.extracted = best.extracted;
   R.extraction_attempts = best.attempts;
   R.extraction_log = best.log;
+  R.extraction_strategy = best.strategy;
+  R.extraction_runs = runs;
   R.blocks = std::move(best.mesh);
   R.block_labels = std::move(best.labels);
   {  // every sheet that stays secondary, with the reason it cannot go
@@ -798,7 +943,8 @@ nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const Gene
   if (r.failure.empty()) {
     json kept = json::array();
     for (const KeptSheet& k : r.kept) kept.push_back({{"sheet", k.sheet}, {"hexes", k.hexes}, {"reason", k.reason}});
-    j["extraction"] = {{"extracted", r.extracted}, {"attempts", r.extraction_attempts}, {"kept", kept}, {"log", r.extraction_log}};
+    j["extraction"] = {{"extracted", r.extracted}, {"attempts", r.extraction_attempts}, {"kept", kept}, {"log", r.extraction_log},
+                       {"strategy", r.extraction_strategy}, {"runs", r.extraction_runs}};
     j["blocks"] = r.blocks.num_hexes();
     j["block_mesh"] = {{"fundamental", r.blocks_fundamental},
                        {"violations", r.block_violations},

@@ -62,7 +62,7 @@ struct GenerateOptions {
   double tet_quality = 0;   // TetGen -q (radius-edge bound), 0 = off
   double max_volume = 0;    // TetGen -a (volume bound), 0 = off
   bool keep_stages = false; // keep one mesh per stage (--steps)
-  int extraction_restarts = 6;  // step 5: other orders tried when secondary sheets stay
+  int extraction_restarts = 8;  // step 5: runs tried after the first when secondary sheets stay
   int smooth_iterations = 100;          // block mesh (untangling)
   int smooth_iterations_refined = 8;   // refined mesh
   std::function<void(const std::string&)> progress;  // one line per stage
@@ -101,6 +101,8 @@ struct GenerateResult {
   int extracted = 0;
   int extraction_attempts = 0;
   std::vector<std::string> extraction_log;  // "sheet 12 (24 hexes)" per accepted extraction
+  std::string extraction_strategy;          // the order of the run kept ("lookahead", ...)
+  std::vector<std::string> extraction_runs; // one line per run tried
   std::vector<KeptSheet> kept;
   HexMesh blocks;
   FaceLabels block_labels;
