@@ -336,10 +336,11 @@ std::string extract_with_doublets(HexMesh& m, FaceLabels& labels, Index s, std::
 /// Tries to extract sheet s of (m, labels): the result is kept only if the mesh stays
 /// fundamental with the required number of sheets per level. A collapse refused only for
 /// leaving doublets is retried with them removed (extract_with_doublets); `extra` (if
-/// given) receives the number of sheets that went with s. Returns the refusal (empty when
+/// given) receives the number of sheets that went with s, `dead` the secondary sheets then
+/// self-touching or self-intersecting. Returns the refusal (empty when
 /// done, then m/labels/hex_map are updated).
 std::string try_extract(HexMesh& m, FaceLabels& labels, Index s, const std::array<int, 3>& required,
-                        std::vector<Index>* hex_map, int* extra = nullptr) {
+                        std::vector<Index>* hex_map, int* extra = nullptr, int* dead = nullptr) {
   HexMesh m2 = m;
   FaceLabels l2 = labels;
   std::vector<Index> map;
@@ -370,6 +371,7 @@ std::string try_extract(HexMesh& m, FaceLabels& labels, Index s, const std::arra
   labels = std::move(l2);
   if (hex_map) *hex_map = std::move(map);
   if (extra) *extra = more;
+  if (dead) *dead = fs.dead_secondary;
   return "";
 }
 
@@ -446,22 +448,12 @@ Extraction extract_run(HexMesh m, FaceLabels labels, const std::array<int, 3>& r
   return ex;
 }
 
-/// Secondary sheets of (m, labels) that no extraction can take any more: self-intersecting
-/// or self-touching (extraction merges nodes, so it never undoes either).
-int dead_secondary_sheets(const HexMesh& m, const FaceLabels& labels) {
-  Topology t = build_topology(m);
-  Sheets sh = primal_sheets(m, t);
-  FundamentalSummary fs = summarize_fundamental(m, labels);
-  int dead = 0;
-  for (Index s = 0; s < sh.count(); ++s)
-    if (!fs.fun[s] && (sh.self_intersecting[s] || sh.self_touching[s])) ++dead;
-  return dead;
-}
-
-/// A run with one step of lookahead: at each step every candidate is extracted on a copy and
-/// the one that leaves the fewest dead secondary sheets is kept (ties: the larger sheet, then
-/// the lower id). Costs one trial extraction per candidate and step; used when a plain order
-/// gets stuck. Fun sheets are candidates only when no secondary sheet can go (as above).
+/// A run with one step of lookahead: at each step the candidates (largest sheet first, then
+/// by id) are extracted on a copy, and the first that leaves no more dead secondary sheets
+/// (self-intersecting or self-touching: extraction merges nodes, so no later extraction
+/// takes them) than there are now is kept; when every candidate adds some, the one adding
+/// the fewest. Costs up to one trial extraction per candidate and step; used when the plain
+/// order gets stuck. Fun sheets are candidates only when no secondary sheet can go.
 Extraction extract_lookahead(HexMesh m, FaceLabels labels, const std::array<int, 3>& required) {
   Extraction ex;
   for (;;) {
@@ -472,11 +464,13 @@ Extraction extract_lookahead(HexMesh m, FaceLabels labels, const std::array<int,
     for (Index s = 0; s < sh.count(); ++s) (fs.fun[s] ? fun : secondary).push_back(s);
     ex.secondary_left = static_cast<int>(secondary.size());
     if (secondary.empty()) break;
+    auto larger = [&](Index a, Index b) { return sh.sheet_hexes[a].size() > sh.sheet_hexes[b].size(); };
+    std::stable_sort(secondary.begin(), secondary.end(), larger);
+    std::stable_sort(fun.begin(), fun.end(), larger);
     bool progress = false;
     for (const std::vector<Index>* pool : {&secondary, &fun}) {
       struct Best {
         int dead = std::numeric_limits<int>::max();
-        size_t size = 0;
         int extra = 0;
         HexMesh mesh;
         FaceLabels labels;
@@ -485,15 +479,14 @@ Extraction extract_lookahead(HexMesh m, FaceLabels labels, const std::array<int,
       for (Index s : *pool) {
         HexMesh m2 = m;
         FaceLabels l2 = labels;
-        int extra = 0;
+        int extra = 0, dead = 0;
         ++ex.attempts;
-        if (!try_extract(m2, l2, s, required, nullptr, &extra).empty()) continue;
-        const int dead = dead_secondary_sheets(m2, l2);
-        const size_t size = sh.sheet_hexes[s].size();
-        if (dead < best.dead || (dead == best.dead && size > best.size)) {
-          best = {dead, size, extra, std::move(m2), std::move(l2)};
+        if (!try_extract(m2, l2, s, required, nullptr, &extra, &dead).empty()) continue;
+        if (dead < best.dead) {
+          best = {dead, extra, std::move(m2), std::move(l2)};
           chosen = s;
         }
+        if (dead <= fs.dead_secondary) break;  // nothing better exists
       }
       if (chosen == kNone) continue;
       ex.log.push_back(extraction_line(sh.sheet_hexes[chosen].size(), pool == &fun, best.extra));
@@ -589,6 +582,7 @@ FundamentalSummary summarize_fundamental(const HexMesh& mesh, const FaceLabels& 
     out.fun[s] = l.fun();
     out.lowest_level[s] = !l.level1.empty() ? 1 : !l.level2.empty() ? 2 : !l.level3.empty() ? 3 : 0;
     out.level_mask[s] = (l.level1.empty() ? 0 : 1) | (l.level2.empty() ? 0 : 2) | (l.level3.empty() ? 0 : 4);
+    if (!out.fun[s] && (sh.self_intersecting[s] || sh.self_touching[s])) ++out.dead_secondary;
   }
   for (const Violation& v : rep.violations) out.violations.push_back(v.definition + ", " + v.entity + ": " + v.reason);
   return out;

@@ -158,6 +158,7 @@ struct FundamentalSummary {
   std::vector<char> fun;             // per sheet: has a level
   std::vector<int> lowest_level;     // per sheet: 1, 2, 3 or 0 (secondary)
   std::vector<int> level_mask;       // per sheet: bit l-1 set when it is a level l fun sheet
+  int dead_secondary = 0;            // secondary sheets that self-intersect or self-touch
   std::vector<std::string> violations;
 };
 FundamentalSummary summarize_fundamental(const HexMesh& mesh, const FaceLabels& labels);
