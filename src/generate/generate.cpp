@@ -301,13 +301,13 @@ std::vector<Index> low_valence_edges(const Topology& t) {
 /// only if every extraction passes all the other checks and the end result has no such
 /// edge. Returns the refusal (empty when done, then m/labels/hex_map are updated and
 /// `removed` counts the extra sheets).
-std::string extract_with_doublets(HexMesh& m, FaceLabels& labels, Index s, std::vector<Index>* hex_map,
-                                  int* extra, int rounds = 4) {
+std::string extract_with_doublets(HexMesh& m, FaceLabels& labels, const Topology& t0, const Sheets& sh0, Index s,
+                                  std::vector<Index>* hex_map, int* extra, int rounds = 4) {
   ExtractOptions eo;
   eo.allow_low_valence = true;
   HexMesh m2 = m;
   FaceLabels l2 = labels;
-  ExtractResult r = extract_sheet(m2, l2, s, eo);
+  ExtractResult r = extract_sheet(m2, l2, t0, sh0, s, eo);
   if (!r.ok()) return std::string(to_string(r.refusal)) + ": " + r.message;
   std::vector<Index> map = std::move(r.hex_map);
   for (int k = 0;; ++k) {
@@ -333,24 +333,25 @@ std::string extract_with_doublets(HexMesh& m, FaceLabels& labels, Index s, std::
   return "";
 }
 
-/// Tries to extract sheet s of (m, labels): the result is kept only if the mesh stays
+/// Tries to extract sheet s of (m, labels), whose topology and sheets are (t, sh): the result is kept only if the mesh stays
 /// fundamental with the required number of sheets per level. A collapse refused only for
 /// leaving doublets is retried with them removed (extract_with_doublets); `extra` (if
 /// given) receives the number of sheets that went with s, `dead` the secondary sheets then
 /// self-touching or self-intersecting. Returns the refusal (empty when
 /// done, then m/labels/hex_map are updated).
-std::string try_extract(HexMesh& m, FaceLabels& labels, Index s, const std::array<int, 3>& required,
-                        std::vector<Index>* hex_map, int* extra = nullptr, int* dead = nullptr) {
+std::string try_extract(HexMesh& m, FaceLabels& labels, const Topology& t, const Sheets& sh, Index s,
+                        const std::array<int, 3>& required, std::vector<Index>* hex_map, int* extra = nullptr,
+                        int* dead = nullptr) {
   HexMesh m2 = m;
   FaceLabels l2 = labels;
   std::vector<Index> map;
   int more = 0;
-  ExtractResult r = extract_sheet(m2, l2, s);
+  ExtractResult r = extract_sheet(m2, l2, t, sh, s);
   if (r.refusal == ExtractRefusal::LowValenceEdge) {
     const std::string first = std::string(to_string(r.refusal)) + ": " + r.message;
     m2 = m;
     l2 = labels;
-    const std::string why = extract_with_doublets(m2, l2, s, &map, &more);
+    const std::string why = extract_with_doublets(m2, l2, t, sh, s, &map, &more);
     if (!why.empty()) return first + "; removing the doublets: " + why;
   } else if (!r.ok()) {
     return std::string(to_string(r.refusal)) + ": " + r.message;
@@ -421,6 +422,7 @@ Extraction extract_run(HexMesh m, FaceLabels labels, const std::array<int, 3>& r
     for (const std::vector<Index>* pool : {&secondary, &fun}) {
       std::vector<Candidate> cands;
       for (Index s : *pool) cands.push_back(candidate_of(sh, s));
+      Topology curt = t;
       Sheets cur = sh;
       for (Candidate& c : cands) {
         Index s = current_sheet(c, cur);
@@ -429,15 +431,15 @@ Extraction extract_run(HexMesh m, FaceLabels labels, const std::array<int, 3>& r
         std::vector<Index> hex_map;
         int extra = 0;
         ++ex.attempts;
-        if (!try_extract(m, labels, s, required, &hex_map, &extra).empty()) continue;
+        if (!try_extract(m, labels, curt, cur, s, required, &hex_map, &extra).empty()) continue;
         ex.extracted += 1 + extra;
         progress = true;
         ex.log.push_back(extraction_line(size, pool == &fun, extra));
         for (Candidate& o : cands)
           for (auto& w : o.where)
             if (w.first != kNone) w.first = hex_map[w.first];
-        Topology t2 = build_topology(m);
-        cur = primal_sheets(m, t2);
+        curt = build_topology(m);
+        cur = primal_sheets(m, curt);
       }
       if (progress) break;  // back to the secondary sheets of the new mesh
     }
@@ -481,7 +483,7 @@ Extraction extract_lookahead(HexMesh m, FaceLabels labels, const std::array<int,
         FaceLabels l2 = labels;
         int extra = 0, dead = 0;
         ++ex.attempts;
-        if (!try_extract(m2, l2, s, required, nullptr, &extra, &dead).empty()) continue;
+        if (!try_extract(m2, l2, t, sh, s, required, nullptr, &extra, &dead).empty()) continue;
         if (dead < best.dead) {
           best = {dead, extra, std::move(m2), std::move(l2)};
           chosen = s;
@@ -783,7 +785,7 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
       if (bs.fun[s]) continue;
       HexMesh mm = R.blocks;
       FaceLabels ll = R.block_labels;
-      std::string why = try_extract(mm, ll, s, required, nullptr);
+      std::string why = try_extract(mm, ll, t, sh, s, required, nullptr);
       if (why.empty()) why = "extractable alone, but every order tried stopped before it";
       R.kept.push_back({s, static_cast<Index>(sh.sheet_hexes[s].size()), why});
     }
