@@ -396,55 +396,6 @@ RC_GTEST_PROP(ExtractProperties, RefusedAndUnchangedOrValidWithOtherSheetsPreser
   RC_ASSERT(expected == sheet_sets(s));
 }
 
-RC_GTEST_PROP(ExtractProperties, AllowingDoubletsChangesOnlyLowValenceVerdicts, ()) {
-  // ExtractOptions::allow_low_valence (the generator's doublet-aware step 5) skips the
-  // interior-edge valence check and nothing else: an accepted extraction is unchanged, any
-  // other refusal stays, and a low_valence_edge refusal becomes either a result with an
-  // interior edge in fewer than 3 hexes or a refusal by a later check. Both paths agree.
-  gen::LabelledMesh M = *gen::any_mesh();
-  if (*rc::gen::arbitrary<bool>()) {
-    gen::Surface S = *gen::pillow_surface(M.mesh);
-    RC_ASSERT(pillow(M.mesh, M.labels, S.F).ok());
-  }
-  Topology t0 = build_topology(M.mesh);
-  Sheets s0 = primal_sheets(M.mesh, t0);
-  Index sheet = *rc::gen::inRange<Index>(0, s0.count());
-  FailureDump dump("extract_doublets", M.mesh, M.labels, {}, M.what + " sheet " + std::to_string(sheet));
-  HexMesh m = M.mesh;
-  FaceLabels L = M.labels;
-  ExtractResult strict = extract_sheet(m, L, sheet);
-  ExtractOptions allow;
-  allow.allow_low_valence = true;
-  HexMesh ma = M.mesh;
-  FaceLabels La = M.labels;
-  ExtractResult r = extract_sheet(ma, La, sheet, allow);
-  RC_TAG(to_string(strict.refusal), to_string(r.refusal));
-  {
-    HexMesh mg = M.mesh;
-    FaceLabels Lg = M.labels;
-    ExtractOptions global = allow;
-    global.verify_globally = true;
-    ExtractResult g = extract_sheet(mg, Lg, sheet, global);
-    if (g.refusal != r.refusal) RC_FAIL("local: '" + r.message + "' / global: '" + g.message + "'");
-    RC_ASSERT(mg.hexes == ma.hexes);
-  }
-  if (strict.refusal != ExtractRefusal::LowValenceEdge) {
-    RC_ASSERT(r.refusal == strict.refusal);
-    RC_ASSERT(ma.hexes == m.hexes);
-    RC_ASSERT(La == L);
-    return;
-  }
-  if (!r.ok()) {
-    RC_ASSERT(ma.hexes == M.mesh.hexes);
-    return;
-  }
-  RC_ASSERT(first_combinatorial_problem(ma) == "");
-  Topology t = build_topology(ma);
-  bool doublet = false;
-  for (Index e = 0; e < t.num_edges(); ++e) doublet |= !t.is_boundary_edge[e] && t.edge_hexes[e].size() < 3;
-  RC_ASSERT(doublet);
-}
-
 RC_GTEST_PROP(ExtractProperties, ExtractingThePillowedSheetsGivesBackTheMesh, ()) {
   gen::LabelledMesh M = *gen::any_mesh();
   gen::Surface S = *gen::pillow_surface(M.mesh);

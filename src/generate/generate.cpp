@@ -287,77 +287,16 @@ bool role_kept(const FundamentalSummary& s, const std::array<int, 3>& required) 
   return true;
 }
 
-/// Interior edges of m in fewer than 3 hexes (doublets), as one of their nodes' pairs.
-std::vector<Index> low_valence_edges(const Topology& t) {
-  std::vector<Index> out;
-  for (Index e = 0; e < t.num_edges(); ++e)
-    if (!t.is_boundary_edge[e] && t.edge_hexes[e].size() < 3) out.push_back(e);
-  return out;
-}
-
-/// Doublet-aware extraction of sheet s: a collapse that would leave interior edges in
-/// fewer than 3 hexes is done anyway, then the sheet of such an edge is extracted as well
-/// (collapsing the edge and its 2 hexes), until none is left, at most `rounds` times. Kept
-/// only if every extraction passes all the other checks and the end result has no such
-/// edge. Returns the refusal (empty when done, then m/labels/hex_map are updated and
-/// `removed` counts the extra sheets).
-std::string extract_with_doublets(HexMesh& m, FaceLabels& labels, const Topology& t0, const Sheets& sh0, Index s,
-                                  std::vector<Index>* hex_map, int* extra, int rounds = 4) {
-  ExtractOptions eo;
-  eo.allow_low_valence = true;
-  HexMesh m2 = m;
-  FaceLabels l2 = labels;
-  ExtractResult r = extract_sheet(m2, l2, t0, sh0, s, eo);
-  if (!r.ok()) return std::string(to_string(r.refusal)) + ": " + r.message;
-  std::vector<Index> map = std::move(r.hex_map);
-  for (int k = 0;; ++k) {
-    Topology t = build_topology(m2);
-    std::vector<Index> low = low_valence_edges(t);
-    if (low.empty()) {
-      *extra = k;
-      break;
-    }
-    if (k == rounds) return "low_valence_edge: doublets remain after " + std::to_string(rounds) + " extra extractions";
-    Sheets sh = primal_sheets(m2, t);
-    const Index s2 = sh.edge_sheet[low.front()];
-    ExtractResult r2 = extract_sheet(m2, l2, t, sh, s2, eo);
-    if (!r2.ok())
-      return "low_valence_edge: the sheet of a doublet edge cannot go (" + std::string(to_string(r2.refusal)) +
-             ": " + r2.message + ")";
-    for (Index& h : map)
-      if (h != kNone) h = r2.hex_map[h];
-  }
-  m = std::move(m2);
-  labels = std::move(l2);
-  if (hex_map) *hex_map = std::move(map);
-  return "";
-}
-
-/// Tries to extract sheet s of (m, labels), whose topology and sheets are (t, sh): the result is kept only if the mesh stays
-/// fundamental with the required number of sheets per level. A collapse refused only for
-/// leaving doublets is retried with them removed (extract_with_doublets); `extra` (if
-/// given) receives the number of sheets that went with s, `dead` the secondary sheets then
-/// self-touching or self-intersecting. Returns the refusal (empty when
-/// done, then m/labels/hex_map are updated).
+/// Tries to extract sheet s of (m, labels), whose topology and sheets are (t, sh): the result
+/// is kept only if the mesh stays fundamental with the required number of sheets per level.
+/// `dead` (if given) receives the secondary sheets then self-touching or self-intersecting.
+/// Returns the refusal (empty when done, then m/labels/hex_map are updated).
 std::string try_extract(HexMesh& m, FaceLabels& labels, const Topology& t, const Sheets& sh, Index s,
-                        const std::array<int, 3>& required, std::vector<Index>* hex_map, int* extra = nullptr,
-                        int* dead = nullptr) {
+                        const std::array<int, 3>& required, std::vector<Index>* hex_map, int* dead = nullptr) {
   HexMesh m2 = m;
   FaceLabels l2 = labels;
-  std::vector<Index> map;
-  int more = 0;
   ExtractResult r = extract_sheet(m2, l2, t, sh, s);
-  if (r.refusal == ExtractRefusal::LowValenceEdge) {
-    const std::string first = std::string(to_string(r.refusal)) + ": " + r.message;
-    m2 = m;
-    l2 = labels;
-    const std::string why = extract_with_doublets(m2, l2, t, sh, s, &map, &more);
-    if (!why.empty()) return first + "; removing the doublets: " + why;
-  } else if (!r.ok()) {
-    return std::string(to_string(r.refusal)) + ": " + r.message;
-  } else {
-    map = std::move(r.hex_map);
-  }
+  if (!r.ok()) return std::string(to_string(r.refusal)) + ": " + r.message;
   FundamentalSummary fs = summarize_fundamental(m2, l2);
   if (!fs.fundamental)
     return "def14: the mesh would not be fundamental (" +
@@ -370,20 +309,14 @@ std::string try_extract(HexMesh& m, FaceLabels& labels, const Topology& t, const
   }
   m = std::move(m2);
   labels = std::move(l2);
-  if (hex_map) *hex_map = std::move(map);
-  if (extra) *extra = more;
+  if (hex_map) *hex_map = std::move(r.hex_map);
   if (dead) *dead = fs.dead_secondary;
   return "";
 }
 
 /// The log line of one accepted extraction.
-std::string extraction_line(size_t hexes, bool fun, int doublet_sheets) {
-  std::string s = "sheet of " + std::to_string(hexes) + " hexes";
-  if (fun) s += " (a fun sheet; a parallel sheet took its role)";
-  if (doublet_sheets > 0)
-    s += " (with " + std::to_string(doublet_sheets) + " more sheet" + (doublet_sheets > 1 ? "s" : "") +
-         " through the doublets it left)";
-  return s;
+std::string extraction_line(size_t hexes, bool fun) {
+  return "sheet of " + std::to_string(hexes) + " hexes" + (fun ? " (a fun sheet; a parallel sheet took its role)" : "");
 }
 
 /// One greedy run: passes over the secondary sheets (in `order`'s ranking), then, when none
@@ -429,12 +362,11 @@ Extraction extract_run(HexMesh m, FaceLabels labels, const std::array<int, 3>& r
         if (s == kNone) continue;
         Index size = static_cast<Index>(cur.sheet_hexes[s].size());
         std::vector<Index> hex_map;
-        int extra = 0;
         ++ex.attempts;
-        if (!try_extract(m, labels, curt, cur, s, required, &hex_map, &extra).empty()) continue;
-        ex.extracted += 1 + extra;
+        if (!try_extract(m, labels, curt, cur, s, required, &hex_map).empty()) continue;
+        ++ex.extracted;
         progress = true;
-        ex.log.push_back(extraction_line(size, pool == &fun, extra));
+        ex.log.push_back(extraction_line(size, pool == &fun));
         for (Candidate& o : cands)
           for (auto& w : o.where)
             if (w.first != kNone) w.first = hex_map[w.first];
@@ -473,7 +405,6 @@ Extraction extract_lookahead(HexMesh m, FaceLabels labels, const std::array<int,
     for (const std::vector<Index>* pool : {&secondary, &fun}) {
       struct Best {
         int dead = std::numeric_limits<int>::max();
-        int extra = 0;
         HexMesh mesh;
         FaceLabels labels;
       } best;
@@ -481,18 +412,18 @@ Extraction extract_lookahead(HexMesh m, FaceLabels labels, const std::array<int,
       for (Index s : *pool) {
         HexMesh m2 = m;
         FaceLabels l2 = labels;
-        int extra = 0, dead = 0;
+        int dead = 0;
         ++ex.attempts;
-        if (!try_extract(m2, l2, t, sh, s, required, nullptr, &extra, &dead).empty()) continue;
+        if (!try_extract(m2, l2, t, sh, s, required, nullptr, &dead).empty()) continue;
         if (dead < best.dead) {
-          best = {dead, extra, std::move(m2), std::move(l2)};
+          best = {dead, std::move(m2), std::move(l2)};
           chosen = s;
         }
         if (dead <= fs.dead_secondary) break;  // nothing better exists
       }
       if (chosen == kNone) continue;
-      ex.log.push_back(extraction_line(sh.sheet_hexes[chosen].size(), pool == &fun, best.extra));
-      ex.extracted += 1 + best.extra;
+      ex.log.push_back(extraction_line(sh.sheet_hexes[chosen].size(), pool == &fun));
+      ++ex.extracted;
       m = std::move(best.mesh);
       labels = std::move(best.labels);
       progress = true;

@@ -57,8 +57,7 @@ ExtractResult refuse(ExtractRefusal r, std::string msg) {
 /// valence, sheets merging or vanishing, surfaces lost), so both give the same reason.
 ExtractResult global_checks(const FaceLabels& labels, const Topology& t, const Sheets& S, Index s,
                             const HexMesh& out, const FaceLabels& out_labels,
-                            const std::vector<Index>& hex_map, const std::string& name,
-                            const ExtractOptions& opt) {
+                            const std::vector<Index>& hex_map, const std::string& name) {
   const Topology t2 = build_topology(out);
   {
     auto rank = [](Problem p) {
@@ -75,7 +74,7 @@ ExtractResult global_checks(const FaceLabels& labels, const Topology& t, const S
       return refuse(why, "collapsing " + name + " would leave an invalid mesh: " + worst->message);
     }
   }
-  for (Index e = 0; e < t2.num_edges() && !opt.allow_low_valence; ++e)
+  for (Index e = 0; e < t2.num_edges(); ++e)
     if (!t2.is_boundary_edge[e] && t2.edge_hexes[e].size() < 3)
       return refuse(ExtractRefusal::LowValenceEdge,
                     "collapsing " + name + " would leave interior edge (nodes " +
@@ -465,7 +464,7 @@ ExtractResult extract_sheet(DynamicHexMesh& d, Index s, const ExtractOptions& op
                                                      " would be pinched (" + std::to_string(comps) + " fans)");
   }
   for (const auto& [e, hexes] : interior_valence)
-    if (hexes < 3 && !opt.allow_low_valence)
+    if (hexes < 3)
       return refuse(ExtractRefusal::LowValenceEdge,
                     "collapsing " + name + " would leave interior edge (nodes " + std::to_string(e[0]) +
                         ", " + std::to_string(e[1]) + ") in " + std::to_string(hexes) + " hexes");
@@ -702,7 +701,7 @@ ExtractResult extract_sheet(HexMesh& mesh, FaceLabels& labels, const Topology& t
   // Is the result a valid hex mesh? Checked on the whole result (the reference the
   // properties compare the incremental path with).
   {
-    ExtractResult bad = global_checks(labels, t, S, s, out, out_labels, r.hex_map, name, opt);
+    ExtractResult bad = global_checks(labels, t, S, s, out, out_labels, r.hex_map, name);
     if (!bad.ok()) return bad;
   }
   mesh = std::move(out);

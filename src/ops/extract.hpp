@@ -66,10 +66,6 @@ struct ExtractOptions {
   /// neighbourhood only (HexMesh overloads). Same verdicts, O(mesh); the properties compare
   /// the two.
   bool verify_globally = false;
-  /// Accept a result with interior edges in fewer than 3 hexes (doublets). For a caller
-  /// that removes them at once by extracting their sheets too (the generator's step 5);
-  /// every other check still applies.
-  bool allow_low_valence = false;
 };
 
 struct ExtractResult {
