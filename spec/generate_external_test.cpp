@@ -47,6 +47,9 @@ const External kModels[] = {
     {"cgal/P.off", "paper", -1, -1, -1, -1},
     {"cgal/P.off", "derived", -1, -1, -1, -1},  // coplanar surfaces joined through the volume
     {"trimesh/wallhole.obj", "paper", -1, -1, -1, -1},
+    // gmds' polycube (tagged tets, 457 tets): the sheet-id order stops with 66 secondary
+    // sheets; step 5's lookahead run takes them all (about 10 s).
+    {"gmds_mambo_tets/polycubeShape.vtk", "derived", -1, -1, -1, -1},
 };
 
 std::string slurp(const fs::path& p) {
