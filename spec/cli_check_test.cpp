@@ -183,9 +183,14 @@ TEST(CliCheck, BadInput) {
   Proc missing = run("check /nonexistent/mesh.vtk");
   EXPECT_NE(missing.code, 0);
   EXPECT_NE(missing.err.find("/nonexistent/mesh.vtk"), std::string::npos) << missing.err;
-  Proc angle = run("check " + write_tmp("b.vtk", box_grid(1, 1, 1)) + " --feature-angle 500");
-  EXPECT_NE(angle.code, 0);
-  EXPECT_NE(run("check").code, 0);
+  // Usage errors (an option out of range, a missing or unknown argument): one line, exit 2.
+  for (const std::string& args : {"check " + write_tmp("b.vtk", box_grid(1, 1, 1)) + " --feature-angle 500",
+                                  std::string("check"), "check " + write_tmp("b.vtk", box_grid(1, 1, 1)) + " --bogus"}) {
+    Proc usage = run(args);
+    EXPECT_EQ(usage.code, 2) << args;
+    EXPECT_EQ(std::count(usage.err.begin(), usage.err.end(), '\n'), 1) << args << "\n" << usage.err;
+  }
+  EXPECT_EQ(run("check --help").code, 0);
   // Two cubes sharing only an edge: that edge is in 4 boundary quads (non-manifold).
   HexMesh two = voxel_mesh({{0, 0, 0}, {1, 1, 0}});
   std::string p = write_tmp("edge_touch.vtk", two);

@@ -154,6 +154,7 @@ TEST(GenerateCli, BadInputIsOneLineAndNoOutput) {
         "generate " + corpus("cube.off") + " -o " + out.string() + " --format xyz",
         "generate " + corpus("cube.off") + " -o " + out.string() + " --refine 0",
         "generate " + corpus("cube.off") + " -o " + out.string() + " --solver magic",
+        "generate " + corpus("cube.off") + " -o " + out.string() + " --extraction-restarts -3",
         "generate " + corpus("pentagonal_pyramid.off") + " -o " + out.string() + " --quiet"}) {
     CmdResult r = run_funsheet(args);
     EXPECT_NE(r.code, 0) << args;

@@ -115,7 +115,8 @@ cli::Command reg{"generate", "Generate a block-structured hex mesh (paper Sect. 
                    app.add_option("--tet-quality", a->tet_quality, "TetGen radius-edge bound (-q), e.g. 2");
                    app.add_option("--max-volume", a->max_volume, "TetGen volume bound (-a)");
                    app.add_option("--extraction-restarts", a->extraction_restarts,
-                                  "step 5: extraction orders tried after the first when sheets stay (default 8)");
+                                  "step 5: extraction orders tried after the first when sheets stay (default 8)")
+                       ->check(CLI::Range(0, 1000));
                    app.callback([a] { run(*a); });
                  }};
 }  // namespace

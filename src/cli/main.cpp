@@ -29,7 +29,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // A usage error: one line and exit 2, as for any other bad input (README, exit codes).
+    std::cerr << "funsheet: error: " << e.what() << " (see --help)\n";
+    return 2;
   } catch (const Error& e) {
     std::cerr << "funsheet: error: " << e.what() << "\n";
     return 2;
