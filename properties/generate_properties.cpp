@@ -296,6 +296,38 @@ TEST(GenerateFamilies, RandomExtrudedLGivesTwentyFourBlocks) {
   }, 4);
 }
 
+TEST(GenerateFamilies, RandomExtrudedStaircasesGiveEightBlocksPerCell) {
+  // A staircase of k steps (k = 2 is the L), extruded: 0 = X_0 < X_1 < ... < X_k and
+  // H_1 > ... > H_k, step i spans [X_{i-1}, X_i] x [0, H_i]. Its k - 1 concave corners
+  // (X_i, H_{i+1}) give vertical concave curves; under the derived table each is Type 3
+  // with (3,1,1) ends, as for the L. The two surfaces at each (the step top y = H_{i+1}
+  // and the riser x = X_i) are continued into the volume to the far boundary (level 2,
+  // 2(k - 1) of them), the other sides of those cuts are level 3, and the 6 remaining
+  // surfaces are level 1. The cuts cross, splitting the staircase into a grid of cells,
+  // column j holding k - j + 1 of them: k(k + 1)/2 boxes, each with one fun sheet along each
+  // of its 6 sides, so 2 x 2 x 2 hexes each (as the cube): 4k(k + 1) blocks.
+  check_property([] {
+    const int k = *rc::gen::inRange(2, 6);  // 2..5 steps
+    std::vector<double> X{0}, H(k + 2, 0);
+    for (int i = 1; i <= k; ++i) X.push_back(X.back() + draw(500, 1500));
+    H[k] = draw(300, 1000);
+    for (int i = k - 1; i >= 1; --i) H[i] = H[i + 1] + draw(300, 1000);
+    // Counter-clockwise: along the bottom, up the last step, then down the staircase.
+    std::vector<std::array<double, 2>> p{{{0, 0}}, {{X[k], 0}}, {{X[k], H[k]}}};
+    for (int i = k - 1; i >= 1; --i) {
+      p.push_back({{X[i], H[i + 1]}});
+      p.push_back({{X[i], H[i]}});
+    }
+    p.push_back({{0, H[1]}});
+    BRep b = prism(p, draw(300, 2000), "random staircase");
+    Outcome o = run(b, classify::Rules::derived);
+    RC_ASSERT(o.error == "");
+    RC_ASSERT(acceptance(b, o.r) == "");
+    RC_ASSERT(o.r.inserted == (std::array<int, 3>{6, 2 * (k - 1), 2 * (k - 1)}));
+    RC_ASSERT(o.r.blocks.num_hexes() == 4 * k * (k + 1));
+  }, 4);
+}
+
 TEST(GenerateFamilies, RandomTruncatedBoxesGiveOneBlockPerVertex) {
   // A box with one corner cut off by a plane through its three edges at random distances:
   // convex, 7 surfaces, 10 vertices, all 3-valent and V3A (all curves convex, Type 1), so
