@@ -2,6 +2,9 @@
 // problem (funsheet::Error), never a crash, a hang or a huge allocation.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstring>
+
 #include "io/mesh_io.hpp"
 #include "mesh/grid.hpp"
 #include "unit/io_test_util.hpp"
@@ -198,6 +201,26 @@ TEST(IoBadInput, TruncatedBinaryVtk) {
   // Cut in the middle of the binary point coordinates, and at the last byte.
   expect_hex_read_error(d.write("b.vtk", bytes.substr(0, bytes.size() / 4)), "truncated");
   expect_hex_read_error(d.write("c.vtk", bytes.substr(0, bytes.size() - 2)), "truncated");
+}
+
+TEST(IoBadInput, BinaryVtkCellsEndBeforeTheirCount) {
+  // Found by the fuzzer (CI, fuzz_vtk): CELLS declares 6 cells in 13 integers, and the 13
+  // integers end after 3 cells. The reader read the next node count past its buffer.
+  TempDir d;
+  std::string bytes = "# vtk DataFile Version 4.2\nfuzz\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n";
+  auto be32 = [&](uint32_t v) {
+    for (int k = 3; k >= 0; --k) bytes.push_back(static_cast<char>((v >> (8 * k)) & 0xff));
+  };
+  const double xyz[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (double c : xyz) {
+    uint64_t u;
+    std::memcpy(&u, &c, 8);
+    for (int k = 7; k >= 0; --k) bytes.push_back(static_cast<char>((u >> (8 * k)) & 0xff));
+  }
+  bytes += "\nCELLS 6 13\n";
+  for (uint32_t v : {4u, 0u, 1u, 2u, 3u, 3u, 0u, 2u, 1u, 3u, 0u, 1u, 2u}) be32(v);
+  bytes += "\n";
+  expect_hex_read_error(d.write("cells.vtk", bytes), "the integers end at cell 3");
 }
 
 TEST(IoBadInput, TruncatedMsh) {

@@ -372,6 +372,9 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
           const char* p = sc.take_bytes(static_cast<size_t>(size) * 4, "CELLS data");
           int64_t used = 0;
           for (int64_t c = 0; c < n; ++c) {
+            if (used >= size)
+              sc.fail("CELLS " + std::to_string(n) + " " + std::to_string(size) + ": the integers end at cell " +
+                      std::to_string(c) + " (wrong count)");
             int64_t k = load_be<int32_t>(p + 4 * used);
             if (k < 0 || k > size - used - 1)
               sc.fail("cell " + std::to_string(c) + " has " + std::to_string(k) +
