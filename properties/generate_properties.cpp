@@ -395,3 +395,54 @@ TEST(GenerateExtraction, AnOrderThatGetsStuckIsRescuedByTheLookahead) {
   EXPECT_EQ(acceptance(b, o.r), "");
   EXPECT_EQ(generate::result_status(o.r), "ok");
 }
+
+TEST(GenerateFamilies, RigidMotionsKeepTheDecomposition) {
+  // A rigid motion changes nothing in the paper's construction: the same fun sheets and the
+  // same block mesh. Rotated and translated in doubles, a slanted face is planar only up to
+  // rounding; the generator computes on the model made exactly planar
+  // (model/exact_planar.hpp). Models: the corpus ones whose rotations all went through in
+  // our measurement (README, "Rigid motions"); house, house_corner, nonsweepable and
+  // octahedron still fail for some rotations (the cut polygons of two crossing cuts are not
+  // consistent in the PLC) and are not drawn.
+  const fs::path dir = fs::path(FUNSHEET_SOURCE_DIR) / "corpus";
+  if (!fs::exists(dir)) GTEST_SKIP() << "no corpus";
+  struct M {
+    const char* name;
+    classify::Rules rules;
+  };
+  static const M models[] = {{"cube", classify::Rules::paper},       {"pyramid", classify::Rules::paper},
+                             {"bipyramid", classify::Rules::paper},  {"extruded_l", classify::Rules::paper},
+                             {"notch", classify::Rules::derived}};
+  std::map<std::string, std::pair<std::array<int, 3>, Index>> original;  // fun sheets, blocks
+  for (const M& m : models) {
+    BRep b = read_model((dir / (std::string(m.name) + ".off")).string());
+    Outcome o = run(b, m.rules, 1);
+    ASSERT_EQ(o.error, "") << m.name;
+    ASSERT_EQ(generate::result_status(o.r), "ok") << m.name;
+    original[m.name] = {o.r.inserted, o.r.blocks.num_hexes()};
+  }
+  check_property([&] {
+    const M& m = models[*rc::gen::inRange<size_t>(0, std::size(models))];
+    BRep b = read_model((dir / (std::string(m.name) + ".off")).string());
+    // A uniformly random rotation (unit quaternion from three uniforms) and a translation.
+    const double u1 = draw(0, 1000), u2 = draw(0, 1000), u3 = draw(0, 1000);
+    const double x = std::sqrt(1 - u1) * std::sin(2 * std::numbers::pi * u2),
+                 y = std::sqrt(1 - u1) * std::cos(2 * std::numbers::pi * u2),
+                 z = std::sqrt(u1) * std::sin(2 * std::numbers::pi * u3),
+                 w = std::sqrt(u1) * std::cos(2 * std::numbers::pi * u3);
+    const Vec3 t{draw(-5000, 5000), draw(-5000, 5000), draw(-5000, 5000)};
+    std::vector<Vec3> P;
+    for (const Vec3& p : b.points)
+      P.push_back(Vec3{(1 - 2 * (y * y + z * z)) * p.x + 2 * (x * y - z * w) * p.y + 2 * (x * z + y * w) * p.z,
+                       2 * (x * y + z * w) * p.x + (1 - 2 * (x * x + z * z)) * p.y + 2 * (y * z - x * w) * p.z,
+                       2 * (x * z - y * w) * p.x + 2 * (y * z + x * w) * p.y + (1 - 2 * (x * x + y * y)) * p.z} +
+                  t);
+    BRep moved = build_brep(P, b.polygons, std::string(m.name) + " moved");
+    RC_TAG(m.name);
+    Outcome o = run(moved, m.rules, 1);
+    RC_ASSERT(o.error == "");
+    RC_ASSERT(acceptance(moved, o.r) == "");
+    RC_ASSERT(o.r.inserted == original[m.name].first);
+    RC_ASSERT(o.r.blocks.num_hexes() == original[m.name].second);
+  }, 6);
+}

@@ -21,6 +21,7 @@
 #include <set>
 
 #include "classify/cycles.hpp"
+#include "model/exact_planar.hpp"
 
 namespace funsheet::classify::detail {
 namespace {
@@ -75,21 +76,50 @@ std::vector<std::array<Index, 3>> triangulate(const std::vector<Vec3>& pts, cons
   return out;
 }
 
+/// The solid, made exactly planar (model/exact_planar.hpp), triangulated.
 struct Solid {
+  ExactPlanarModel model;
   std::vector<std::array<P3, 3>> triangles;
   Mesh mesh;
+  /// Rounding tolerance, 1e-9 of the bounding box diagonal (for the inputs given in doubles
+  /// that stand for model points: see at()).
+  double eps = 0;
+  std::vector<Vec3> input;  // the model's points as given
+  /// The exact model point a double point stands for (an input point, or its planar
+  /// position, within eps), or the point itself.
+  P3 at(const Vec3& v) const {
+    for (std::size_t i = 0; i < input.size(); ++i)
+      if (norm(input[i] - v) <= eps || norm(model.approx[i] - v) <= eps) return model.points[i];
+    return p3(v);
+  }
 };
 
 Solid make_solid(const BRep& b) {
   Solid s;
+  s.model = exact_planar(b);
+  s.input = b.points;
   std::vector<Mesh::Vertex_index> vi;
-  for (const Vec3& p : b.points) vi.push_back(s.mesh.add_vertex(p3(p)));
+  for (const P3& p : s.model.points) vi.push_back(s.mesh.add_vertex(p));
   for (const auto& poly : b.polygons)
-    for (const auto& t : triangulate(b.points, poly)) {
-      s.triangles.push_back({p3(b.points[t[0]]), p3(b.points[t[1]]), p3(b.points[t[2]])});
+    for (const auto& t : triangulate(s.model.approx, poly)) {
+      s.triangles.push_back({s.model.points[t[0]], s.model.points[t[1]], s.model.points[t[2]]});
       s.mesh.add_face(vi[t[0]], vi[t[1]], vi[t[2]]);
     }
+  Vec3 lo = b.points.front(), hi = lo;
+  for (const Vec3& p : b.points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  s.eps = 1e-9 * norm(hi - lo);
   return s;
+}
+
+/// The height of triangle (a, b, c) over its longest edge (its width, for a sliver).
+double width(const P2& a, const P2& b, const P2& c) {
+  const double l = std::sqrt(std::max({CGAL::to_double(CGAL::squared_distance(a, b)),
+                                       CGAL::to_double(CGAL::squared_distance(b, c)),
+                                       CGAL::to_double(CGAL::squared_distance(c, a))}));
+  return l > 0 ? 2 * std::abs(CGAL::to_double(CGAL::area(a, b, c))) / l : 0;
 }
 
 struct Sectioned {
@@ -113,7 +143,7 @@ P3 lift(const K::Plane_3& pl, const P2& q, int ax) {
 Sectioned section(const BRep& b, const Solid& solid, const std::array<Vec3, 3>& pts,
                     const std::vector<std::array<Vec3, 3>>& blockers = {}) {
   Sectioned s;
-  s.plane = K::Plane_3(p3(pts[0]), p3(pts[1]), p3(pts[2]));
+  s.plane = K::Plane_3(solid.at(pts[0]), solid.at(pts[1]), solid.at(pts[2]));
   const auto n = s.plane.orthogonal_vector();
   const double nx = std::abs(CGAL::to_double(n.x())), ny = std::abs(CGAL::to_double(n.y())),
                nz = std::abs(CGAL::to_double(n.z()));
@@ -140,7 +170,7 @@ Sectioned section(const BRep& b, const Solid& solid, const std::array<Vec3, 3>& 
     const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                   CGAL::square(box.zmax() - box.zmin()));
     for (const auto& q : blockers) {
-      K::Plane_3 other(p3(q[0]), p3(q[1]), p3(q[2]));
+      K::Plane_3 other(solid.at(q[0]), solid.at(q[1]), solid.at(q[2]));
       auto r = CGAL::intersection(s.plane, other);
       if (!r) continue;
       const K::Line_3* line = boost::get<K::Line_3>(&*r);
@@ -279,7 +309,7 @@ Section section_inside_polygon(const BRep& b, const std::array<Vec3, 3>& plane,
   Sectioned s = section(b, solid, plane);
   // The polygon, projected (its points lie on the plane up to rounding).
   std::vector<P2> q;
-  for (const Vec3& v : boundary) q.push_back(drop(p3(v), s.axis));
+  for (const Vec3& v : boundary) q.push_back(drop(solid.at(v), s.axis));
   CGAL::Polygon_2<K> pg(q.begin(), q.end());
   if (!pg.is_simple()) {
     out.problem = "the cycle is not a simple polygon in its plane";
@@ -291,7 +321,9 @@ Section section_inside_polygon(const BRep& b, const std::array<Vec3, 3>& plane,
     P2 c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
     if (pg.bounded_side(c) != CGAL::ON_BOUNDED_SIDE) continue;
     if (f->info()) faces.insert(f);
-    else outside = true;
+    else if (width(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()) > solid.eps)
+      outside = true;  // (a sliver between the polygon's edge and the section, from a cycle
+                       // whose corners are coplanar only up to rounding, does not count)
   }
   if (outside) out.problem = "the polygon bounded by the cycle leaves the solid";
   out.polygons = loops(s, faces);
@@ -305,10 +337,16 @@ Section section_at_segments(const BRep& b, const std::array<Vec3, 3>& plane,
   Solid solid = make_solid(b);
   Sectioned s = section(b, solid, plane, blockers);
   std::vector<K::Segment_2> sg;
-  for (const auto& e : seeds) sg.emplace_back(drop(p3(e[0]), s.axis), drop(p3(e[1]), s.axis));
+  for (const auto& e : seeds) sg.emplace_back(drop(solid.at(e[0]), s.axis), drop(solid.at(e[1]), s.axis));
+  // On a seed: exactly, or within the rounding tolerance (a seed point off the plane by
+  // rounding, e.g. the far end of a cycle not exactly in the plane of its first three).
+  const double eps2 = solid.eps * solid.eps;
+  auto near = [&](const K::Segment_2& g, const P2& p) {
+    return g.has_on(p) || CGAL::to_double(CGAL::squared_distance(g, p)) <= eps2;
+  };
   auto on_seed = [&](const P2& a, const P2& c) {
     for (const auto& g : sg)
-      if (g.has_on(a) && g.has_on(c)) return true;
+      if (a != c && near(g, a) && near(g, c)) return true;
     return false;
   };
   // Connected inside regions (across unconstrained edges), and those touching a seed.

@@ -25,6 +25,7 @@
 #include <sstream>
 
 #include "model/brep.hpp"
+#include "model/exact_planar.hpp"
 
 namespace funsheet::generate {
 namespace {
@@ -371,10 +372,13 @@ Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double sna
   if (surface.empty())
     for (size_t i = 0; i < model.polygons.size(); ++i)
       surface.push_back({model.polygons[i], i < model.polygon_surface.size() ? model.polygon_surface[i] : 0});
+  // The model's points on their surfaces' exact planes (model/exact_planar.hpp), so that
+  // each surface's facet is exactly planar and the cut corners snap onto it consistently.
+  const ExactPlanarModel planar = exact_planar(model);
   std::vector<Index> model_ids(model.points.size(), kNone);
   for (const SurfaceFacet& f : surface)
     for (Index v : f.loop)
-      if (model_ids[v] == kNone) model_ids[v] = pts.add(exact(model.points[v]));
+      if (model_ids[v] == kNone) model_ids[v] = pts.add(planar.points[v]);
   const size_t num_model_points = pts.p.size();
   std::vector<Facet> facets;
   for (const SurfaceFacet& sf : surface) {

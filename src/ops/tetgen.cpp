@@ -77,11 +77,16 @@ void serialize(const tetgenio& out, Writer& w) {
 }
 
 /// Runs `fill_and_run` (which fills a tetgenio and calls tetrahedralize) in a child process.
+/// TetGen died (an assertion or a signal) rather than reporting an error.
+struct TetgenCrash : Error {
+  using Error::Error;
+};
+
 template <class Run>
 TetMesh run_isolated(const char* what, Run run) {
   int fds[2];
   if (::pipe(fds) != 0) throw Error(std::string(what) + ": cannot create a pipe for TetGen");
-  std::FILE* log = std::tmpfile();  // TetGen's own messages (it prints on stdout)
+  std::FILE* log = std::tmpfile();  // TetGen's own messages (stdout, and stderr for an assertion)
   std::fflush(stdout);
   pid_t pid = ::fork();
   if (pid < 0) {
@@ -93,6 +98,7 @@ TetMesh run_isolated(const char* what, Run run) {
   if (pid == 0) {  // child
     ::close(fds[0]);
     if (log) ::dup2(fileno(log), 1);
+    if (log) ::dup2(fileno(log), 2);  // and an assertion's message: into the error, not the terminal
     Writer w;
     try {
       tetgenio out;
@@ -135,9 +141,9 @@ TetMesh run_isolated(const char* what, Run run) {
     std::fclose(log);
   }
   if (WIFSIGNALED(status))
-    throw Error(std::string(what) + ": TetGen crashed (signal " +
-                std::to_string(WTERMSIG(status)) + ") on this input" +
-                (message.empty() ? "" : ": " + message));
+    throw TetgenCrash(std::string(what) + ": TetGen crashed (signal " +
+                      std::to_string(WTERMSIG(status)) + ") on this input" +
+                      (message.empty() ? "" : ": " + message));
   Reader rd{buf};
   int code = -1;
   if (!rd.get(&code, 1)) throw Error(std::string(what) + ": TetGen ended without a result");
@@ -191,7 +197,46 @@ TetMesh tetrahedralize_points(const std::vector<Vec3>& points, const TetgenOptio
   return m;
 }
 
+namespace {
+TetMesh tetrahedralize_plc_once(const Plc& plc, const TetgenOptions& opt);
+}
+
 TetMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& opt) {
+  // TetGen 1.5.0 trips an assertion (finddirection: `nonconvex') on some nearly degenerate
+  // inputs, e.g. a rotated box whose faces are planar only up to rounding. The same PLC
+  // turned by a rigid rotation usually goes through: up to three fixed rotations about its
+  // centroid are tried, then the result is turned back, its input points restored exactly
+  // (TetGen keeps them first, in order) and only its Steiner points rotated back.
+  try {
+    return tetrahedralize_plc_once(plc, opt);
+  } catch (const TetgenCrash& first) {
+    if (!opt.retry_rotated) throw;
+    Vec3 c{0, 0, 0};
+    for (const Vec3& p : plc.points) c += p / static_cast<double>(plc.points.size());
+    for (int k = 1; k <= 3; ++k) {
+      // Rotation by angle 0.3 k about the axis (1, 2, 3) k-normalised: fixed, so runs repeat.
+      const Vec3 a = normalized(Vec3{1.0, 2.0 * k, 3.0});
+      const double t = 0.3 * k, co = std::cos(t), si = std::sin(t);
+      auto rot = [&](const Vec3& v, double sgn) {  // Rodrigues' formula, sgn -1: the inverse
+        const double s2 = sgn * si;
+        return v * co + cross(a, v) * s2 + a * (dot(a, v) * (1 - co));
+      };
+      Plc turned = plc;
+      for (Vec3& p : turned.points) p = rot(p - c, 1) + c;
+      try {
+        TetMesh m = tetrahedralize_plc_once(turned, opt);
+        for (size_t i = 0; i < m.nodes.size(); ++i)
+          m.nodes[i] = i < plc.points.size() ? plc.points[i] : rot(m.nodes[i] - c, -1) + c;
+        return m;
+      } catch (const TetgenCrash&) {
+      }
+    }
+    throw Error(std::string(first.what()) + " (and after three rigid rotations of it)");
+  }
+}
+
+namespace {
+TetMesh tetrahedralize_plc_once(const Plc& plc, const TetgenOptions& opt) {
   if (plc.points.size() < 4 || plc.facets.size() < 4)
     throw Error("tetrahedralize: a PLC needs at least 4 points and 4 facets");
   if (!plc.facet_markers.empty() && plc.facet_markers.size() != plc.facets.size())
@@ -237,5 +282,6 @@ TetMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& opt) {
   if (m.tets.empty()) throw Error("tetrahedralize: TetGen produced no tetrahedra");
   return m;
 }
+}  // namespace
 
 }  // namespace funsheet

@@ -23,6 +23,9 @@ struct TetgenOptions {
   /// Extra TetGen switches appended to the mandatory ones ("Q" for point sets, "pQ" for a
   /// PLC), e.g. "Y" (preserve the boundary), "q1.4" (quality), "a0.01" (volume bound).
   std::string switches;
+  /// PLCs: when TetGen crashes (TetGen 1.5.0 asserts on some nearly degenerate inputs), try
+  /// again on the PLC turned by up to three fixed rigid rotations (see tetgen.cpp).
+  bool retry_rotated = true;
 };
 
 /// The Delaunay tetrahedralization of a point set (its convex hull). No triangle tags.
