@@ -319,6 +319,23 @@ std::string extraction_line(size_t hexes, bool fun) {
   return "sheet of " + std::to_string(hexes) + " hexes" + (fun ? " (a fun sheet; a parallel sheet took its role)" : "");
 }
 
+/// The state an extraction step starts from: the mesh's topology, sheets, Def. 14 summary,
+/// and its sheets split into secondary ones and fun ones.
+struct Step {
+  Topology t;
+  Sheets sh;
+  FundamentalSummary fs;
+  std::vector<Index> secondary, fun;
+};
+Step step_of(const HexMesh& m, const FaceLabels& labels) {
+  Step st;
+  st.t = build_topology(m);
+  st.sh = primal_sheets(m, st.t);
+  st.fs = summarize_fundamental(m, labels);
+  for (Index s = 0; s < st.sh.count(); ++s) (st.fs.fun[s] ? st.fun : st.secondary).push_back(s);
+  return st;
+}
+
 /// One greedy run: passes over the secondary sheets (in `order`'s ranking), then, when none
 /// goes, over the fun sheets (a fun sheet may go when a parallel twin takes its role).
 Extraction extract_run(HexMesh m, FaceLabels labels, const std::array<int, 3>& required,
@@ -326,11 +343,11 @@ Extraction extract_run(HexMesh m, FaceLabels labels, const std::array<int, 3>& r
   Extraction ex;
   std::mt19937 rng(static_cast<unsigned>(order));
   for (;;) {
-    Topology t = build_topology(m);
-    Sheets sh = primal_sheets(m, t);
-    FundamentalSummary fs = summarize_fundamental(m, labels);
-    std::vector<Index> secondary, fun;
-    for (Index s = 0; s < sh.count(); ++s) (fs.fun[s] ? fun : secondary).push_back(s);
+    Step st = step_of(m, labels);
+    const Topology& t = st.t;
+    const Sheets& sh = st.sh;
+    std::vector<Index>& secondary = st.secondary;
+    std::vector<Index>& fun = st.fun;
     ex.secondary_left = static_cast<int>(secondary.size());
     if (secondary.empty()) break;
     auto rank = [&](std::vector<Index>& v) {
@@ -391,11 +408,12 @@ Extraction extract_run(HexMesh m, FaceLabels labels, const std::array<int, 3>& r
 Extraction extract_lookahead(HexMesh m, FaceLabels labels, const std::array<int, 3>& required) {
   Extraction ex;
   for (;;) {
-    Topology t = build_topology(m);
-    Sheets sh = primal_sheets(m, t);
-    FundamentalSummary fs = summarize_fundamental(m, labels);
-    std::vector<Index> secondary, fun;
-    for (Index s = 0; s < sh.count(); ++s) (fs.fun[s] ? fun : secondary).push_back(s);
+    Step st = step_of(m, labels);
+    const Topology& t = st.t;
+    const Sheets& sh = st.sh;
+    const FundamentalSummary& fs = st.fs;
+    std::vector<Index>& secondary = st.secondary;
+    std::vector<Index>& fun = st.fun;
     ex.secondary_left = static_cast<int>(secondary.size());
     if (secondary.empty()) break;
     auto larger = [&](Index a, Index b) { return sh.sheet_hexes[a].size() > sh.sheet_hexes[b].size(); };
