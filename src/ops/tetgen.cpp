@@ -76,12 +76,12 @@ void serialize(const tetgenio& out, Writer& w) {
   w.put(markers.data(), markers.size());
 }
 
-/// Runs `fill_and_run` (which fills a tetgenio and calls tetrahedralize) in a child process.
 /// TetGen died (an assertion or a signal) rather than reporting an error.
 struct TetgenCrash : Error {
   using Error::Error;
 };
 
+/// Runs `fill_and_run` (which fills a tetgenio and calls tetrahedralize) in a child process.
 template <class Run>
 TetMesh run_isolated(const char* what, Run run) {
   int fds[2];
@@ -214,7 +214,8 @@ TetMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& opt) {
     Vec3 c{0, 0, 0};
     for (const Vec3& p : plc.points) c += p / static_cast<double>(plc.points.size());
     for (int k = 1; k <= 3; ++k) {
-      // Rotation by angle 0.3 k about the axis (1, 2, 3) k-normalised: fixed, so runs repeat.
+      // Rotation by the angle 0.3 k about the axis (1, 2k, 3): fixed, so runs repeat. (A tet
+      // valid in the turned frame and flat in the original one is caught by THex's check.)
       const Vec3 a = normalized(Vec3{1.0, 2.0 * k, 3.0});
       const double t = 0.3 * k, co = std::cos(t), si = std::sin(t);
       auto rot = [&](const Vec3& v, double sgn) {  // Rodrigues' formula, sgn -1: the inverse
