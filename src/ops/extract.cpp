@@ -135,18 +135,7 @@ ExtractResult global_checks(const FaceLabels& labels, const Topology& t, const S
 /// the dynamic mesh).
 template <class IsBoundary>
 std::vector<int> dynamic_node_entity(const DynamicHexMesh& d, Index n, IsBoundary&& boundary_face) {
-  std::vector<int> s;
-  for (Index h : d.node_hexes[n]) {
-    int c = static_cast<int>(std::find(d.hexes[h].begin(), d.hexes[h].end(), n) - d.hexes[h].begin());
-    for (int lf = 0; lf < 6; ++lf) {
-      const auto& fc = ref::kFaces[lf];
-      if (std::find(fc.begin(), fc.end(), c) == fc.end()) continue;
-      if (is_surface_label(d.labels[h][lf]) && boundary_face(h, lf)) s.push_back(d.labels[h][lf]);
-    }
-  }
-  std::sort(s.begin(), s.end());
-  s.erase(std::unique(s.begin(), s.end()), s.end());
-  return s;
+  return boundary_labels_at(d.hexes, d.node_hexes[n], d.labels, n, boundary_face);
 }
 
 int group_in(const DynamicHexMesh& d, Index h, Index s) {
