@@ -50,6 +50,14 @@ const External kModels[] = {
     // gmds' polycube (tagged tets, 457 tets): the sheet-id order stops with 66 secondary
     // sheets; step 5's lookahead run takes them all (about 10 s).
     {"gmds_mambo_tets/polycubeShape.vtk", "derived", -1, -1, -1, -1},
+    // Two slanted boxes joined along a wedge that closes at one 4-valent vertex (11
+    // surfaces; its two concave curves meet there, with two convex ones between them). The
+    // paper's table makes both concave curves Type 2: their surfaces glue in pairs (11 - 2
+    // = 9 level 1 sheets), the two curves chain through the 4-valent vertex (the opposite
+    // curve is Type 2 too) into one open cycle, closed by one cut: 2 level 3 sheets.
+    // (Under --rules derived, where both stay Type 3, step 4 is not fundamental yet: four
+    // level 2 sheets cross at that vertex; see the twins branch report.)
+    {"nightmare_of_polycubes/conjoined_twins.stl", "paper", 9, 0, 2, -1},
 };
 
 std::string slurp(const fs::path& p) {
