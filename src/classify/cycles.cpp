@@ -87,8 +87,31 @@ std::vector<int> curves_along(const BRep& b, const Vec3& a, const Vec3& c, doubl
 }
 
 // Whether two sets of polygons have the same corners (within tol), whatever their order.
-bool same_polygons(const std::vector<std::vector<Vec3>>& a, const std::vector<std::vector<Vec3>>& c, double tol) {
-  if (a.size() != c.size()) return false;
+/// The polygon without the corners that lie within tol of the segment of their neighbours
+/// (in a model given in rounded coordinates, a section keeps such corners where the plane
+/// crosses an edge of a boundary triangle).
+std::vector<Vec3> without_flat_corners(std::vector<Vec3> p, double tol) {
+  for (bool changed = true; changed && p.size() > 3;) {
+    changed = false;
+    for (size_t k = 0; k < p.size() && p.size() > 3; ++k) {
+      const Vec3 &a = p[(k + p.size() - 1) % p.size()], &c = p[(k + 1) % p.size()];
+      const Vec3 e = c - a;
+      const double L2 = dot(e, e);
+      const double t = L2 > 0 ? dot(p[k] - a, e) / L2 : 0;
+      if (t > 0 && t < 1 && norm(a + e * t - p[k]) <= tol) {
+        p.erase(p.begin() + static_cast<long>(k));
+        changed = true;
+      }
+    }
+  }
+  return p;
+}
+
+bool same_polygons(const std::vector<std::vector<Vec3>>& a0, const std::vector<std::vector<Vec3>>& c0, double tol) {
+  if (a0.size() != c0.size()) return false;
+  std::vector<std::vector<Vec3>> a, c;
+  for (const auto& p : a0) a.push_back(without_flat_corners(p, tol));
+  for (const auto& p : c0) c.push_back(without_flat_corners(p, tol));
   auto covers = [&](const std::vector<Vec3>& p, const std::vector<Vec3>& q) {
     for (const Vec3& x : p)
       if (std::none_of(q.begin(), q.end(), [&](const Vec3& y) { return norm(x - y) <= tol; })) return false;

@@ -95,6 +95,32 @@ using Vb = CGAL::Triangulation_vertex_base_with_info_2<Index, K>;
 using Fb = CGAL::Constrained_triangulation_face_base_2<K>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_tag>;
+// (Splitting a non-planar polygon: a point may lie on a constraint, as in a T.)
+using CdtT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_requiring_constructions_tag>;
+
+using Seg = std::pair<Index, Index>;
+Seg seg(Index a, Index b) { return a < b ? Seg{a, b} : Seg{b, a}; }
+
+/// What a cut polygon must contain besides its loop: the points and segments where other
+/// cuts cross it (see crossings() below).
+struct Inside {
+  std::vector<Index> points;
+  std::vector<Seg> segments;
+};
+
+/// Whether the points lie exactly on one plane (set when they do).
+bool exact_plane(const Points& pts, const std::vector<Index>& loop, const std::vector<Index>& extra,
+                 K::Plane_3& plane) {
+  size_t k = 2;
+  while (k < loop.size() && CGAL::collinear(pts.p[loop[0]], pts.p[loop[1]], pts.p[loop[k]])) ++k;
+  if (k >= loop.size()) return false;
+  plane = K::Plane_3(pts.p[loop[0]], pts.p[loop[1]], pts.p[loop[k]]);
+  for (Index v : loop)
+    if (!plane.has_on(pts.p[v])) return false;
+  for (Index v : extra)
+    if (!plane.has_on(pts.p[v])) return false;
+  return true;
+}
 
 std::vector<Index> dedup_loop(std::vector<Index> loop) {
   std::vector<Index> out;
@@ -107,7 +133,7 @@ std::vector<Index> dedup_loop(std::vector<Index> loop) {
 /// Makes facets from one input polygon: itself when exactly planar, else the triangles of
 /// its constrained triangulation in its best-fit projection (each one exactly planar).
 void add_polygon(std::vector<Facet>& facets, const Points& pts, std::vector<Index> loop,
-                 int marker, const std::string& name) {
+                 int marker, const std::string& name, const Inside& inside = {}) {
   loop = dedup_loop(std::move(loop));
   {
     std::set<Index> distinct(loop.begin(), loop.end());
@@ -128,16 +154,11 @@ void add_polygon(std::vector<Facet>& facets, const Points& pts, std::vector<Inde
     throw Error(name + ": polygon is self-intersecting (or degenerate) in its plane");
   if (CGAL::polygon_area_2(poly.begin(), poly.end(), K()) == 0)
     throw Error(name + ": polygon has zero area");
-  // Exact plane through the corners, if there is one.
-  size_t k = 2;
-  while (k < loop.size() && CGAL::collinear(pts.p[loop[0]], pts.p[loop[1]], pts.p[loop[k]])) ++k;
-  bool planar = k < loop.size();
+  // Exact plane through the corners (and what must lie inside), if there is one.
+  std::vector<Index> extra = inside.points;
+  for (const Seg& g : inside.segments) extra.push_back(g.first), extra.push_back(g.second);
   K::Plane_3 plane;
-  if (planar) {
-    plane = K::Plane_3(pts.p[loop[0]], pts.p[loop[1]], pts.p[loop[k]]);
-    for (Index v : loop)
-      if (!plane.has_on(pts.p[v])) { planar = false; break; }
-  }
+  const bool planar = exact_plane(pts, loop, extra, plane);
   auto make = [&](std::vector<Index> l, const K::Plane_3& pl, const std::string& nm) {
     Facet f;
     f.loop = std::move(l);
@@ -155,14 +176,29 @@ void add_polygon(std::vector<Facet>& facets, const Points& pts, std::vector<Inde
     make(loop, plane, name);
     return;
   }
-  // Not exactly planar (rounded coordinates): split into planar triangles.
-  Cdt cdt;
-  std::vector<Cdt::Vertex_handle> vh;
-  for (size_t i = 0; i < loop.size(); ++i) {
-    vh.push_back(cdt.insert(poly[i]));
-    vh.back()->info() = loop[i];
+  // Not exactly planar (rounded coordinates): split into planar triangles, along the
+  // segments where other cuts cross it.
+  CdtT cdt;
+  std::map<Index, CdtT::Vertex_handle> vh;
+  std::set<CdtT::Vertex_handle> taken;
+  auto vertex = [&](Index v) {
+    auto it = vh.find(v);
+    if (it != vh.end()) return it->second;
+    auto h = cdt.insert(project(pts.p[v], drop));
+    if (!taken.insert(h).second) throw Error(name + ": two of its points coincide in its projection");
+    h->info() = v;
+    return vh[v] = h;
+  };
+  for (Index v : loop) vertex(v);
+  for (Index v : extra) vertex(v);
+  try {
+    for (size_t i = 0; i < loop.size(); ++i) cdt.insert_constraint(vertex(loop[i]), vertex(loop[(i + 1) % loop.size()]));
+    for (const Seg& g : inside.segments) cdt.insert_constraint(vertex(g.first), vertex(g.second));
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception&) {
+    throw Error(name + ": the segments where other cuts cross it cross each other");
   }
-  for (size_t i = 0; i < loop.size(); ++i) cdt.insert_constraint(vh[i], vh[(i + 1) % loop.size()]);
   bool ccw = CGAL::orientation_2(poly.begin(), poly.end(), K()) == CGAL::COUNTERCLOCKWISE;
   int t = 0;
   for (auto fit = cdt.finite_faces_begin(); fit != cdt.finite_faces_end(); ++fit) {
@@ -179,8 +215,33 @@ void add_polygon(std::vector<Facet>& facets, const Points& pts, std::vector<Inde
 
 double dist(const Vec3& a, const Vec3& b) { return norm(a - b); }
 
-/// Snaps p onto an existing point, a model edge or a model facet within tol (exactly).
-P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, double tol) {
+/// The exact point that lies on the given planes (on the first three independent ones),
+/// nearest q along them.
+P3 onto_planes(const P3& q, const std::vector<K::Plane_3>& planes) {
+  std::vector<K::Plane_3> use;
+  for (const K::Plane_3& pl : planes) {
+    if (use.size() == 3) break;
+    const K::Vector_3 n = pl.orthogonal_vector();
+    if (use.size() == 1 && CGAL::cross_product(use[0].orthogonal_vector(), n) == CGAL::NULL_VECTOR) continue;
+    if (use.size() == 2 &&
+        CGAL::determinant(use[0].orthogonal_vector(), use[1].orthogonal_vector(), n) == 0)
+      continue;
+    use.push_back(pl);
+  }
+  if (use.size() == 1) return use[0].has_on(q) ? q : use[0].projection(q);
+  if (use.size() == 2)
+    if (auto r = CGAL::intersection(use[0], use[1]))
+      if (const K::Line_3* l = boost::get<K::Line_3>(&*r)) return l->has_on(q) ? q : l->projection(q);
+  if (use.size() == 3)
+    if (auto r = CGAL::intersection(use[0], use[1], use[2]))
+      if (const P3* x = boost::get<P3>(&*r)) return *x;
+  return q;
+}
+
+/// Snaps p onto an existing point, a model edge or a model facet within tol (exactly), and
+/// onto the planes `on` (those of the planar cut polygons it must lie in).
+P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, double tol,
+        const std::vector<K::Plane_3>& on = {}) {
   for (size_t i = 0; i < pts.approx.size(); ++i)
     if (dist(pts.approx[i], p) <= tol) return pts.p[i];
   P3 q = exact(p);
@@ -193,8 +254,12 @@ P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, doubl
       if (L2 == 0) continue;
       double t = dot(p - a, d) / L2;
       if (t <= 0 || t >= 1) continue;
-      if (dist(a + d * t, p) <= tol)
-        return K::Line_3(pts.p[f.loop[i]], pts.p[f.loop[(i + 1) % f.loop.size()]]).projection(q);
+      if (dist(a + d * t, p) > tol) continue;
+      const K::Line_3 edge(pts.p[f.loop[i]], pts.p[f.loop[(i + 1) % f.loop.size()]]);
+      for (const K::Plane_3& pl : on)
+        if (auto r = CGAL::intersection(edge, pl))
+          if (const P3* x = boost::get<P3>(&*r)) return *x;
+      return edge.projection(q);
     }
   for (const Facet& f : model) {
     K::Vector_3 n = f.plane.orthogonal_vector();
@@ -202,17 +267,192 @@ P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, doubl
     double nn = norm(na);
     if (nn == 0) continue;
     double d = std::abs(dot(p - pts.approx[f.loop[0]], na)) / nn;
-    if (d > tol || d == 0) continue;
-    P3 onp = f.plane.projection(q);
+    if (d > tol) continue;
+    std::vector<K::Plane_3> planes{f.plane};
+    planes.insert(planes.end(), on.begin(), on.end());
+    P3 onp = onto_planes(q, planes);
     if (in_closed(f, onp)) return onp;
   }
-  return q;
+  return onto_planes(q, on);
+}
+
+// ---- where two cut polygons cross ------------------------------------------------------
+//
+// A cut polygon through model vertices of a model given in rounded coordinates (any rotated
+// model) is exactly planar only by chance; add_polygon then splits it into planar triangles.
+// Two such polygons that cross would meet along a zigzag of nearly coincident exact points
+// (each pair of triangles on its own line), which rounding to doubles merges. So their
+// crossing is computed once, in doubles: the segment of the line of their fitted planes that
+// lies in both; its ends are snapped as the corners are, it is split where it meets other
+// crossings, and it is put into both polygons (a point on a polygon's edge into its loop),
+// which are then triangulated along it and meet exactly there.
+
+struct Fitted {
+  Vec3 n, c;  // unit normal (Newell), centroid of the corners
+  int drop = 2;
+};
+
+Fitted fitted(const Points& pts, const std::vector<Index>& loop) {
+  Fitted F;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Vec3& a = pts.approx[loop[i]];
+    const Vec3& b = pts.approx[loop[(i + 1) % loop.size()]];
+    F.n += Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+    F.c += a;
+  }
+  F.n = normalized(F.n);
+  F.c = F.c / static_cast<double>(loop.size());
+  const double ax = std::abs(F.n.x), ay = std::abs(F.n.y), az = std::abs(F.n.z);
+  F.drop = ax >= ay && ax >= az ? 0 : (ay >= az ? 1 : 2);
+  return F;
+}
+
+std::array<double, 2> flat(const Vec3& v, int drop) {
+  return drop == 0 ? std::array<double, 2>{v.y, v.z} : drop == 1 ? std::array<double, 2>{v.z, v.x}
+                                                                  : std::array<double, 2>{v.x, v.y};
+}
+
+/// Even-odd test in the polygon's projection.
+bool inside_flat(const Points& pts, const std::vector<Index>& loop, int drop, const Vec3& q) {
+  const auto Q = flat(q, drop);
+  bool in = false;
+  for (size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+    const auto A = flat(pts.approx[loop[i]], drop), B = flat(pts.approx[loop[j]], drop);
+    if ((A[1] > Q[1]) != (B[1] > Q[1]) && Q[0] < (B[0] - A[0]) * (Q[1] - A[1]) / (B[1] - A[1]) + A[0]) in = !in;
+  }
+  return in;
+}
+
+/// The parameter intervals of the line o + t d (d a unit vector in F's plane) inside the polygon.
+std::vector<std::pair<double, double>> on_line(const Points& pts, const std::vector<Index>& loop, const Fitted& F,
+                                               const Vec3& o, const Vec3& d, double tol) {
+  const Vec3 across = cross(d, F.n);
+  std::vector<double> ts;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Vec3& u = pts.approx[loop[i]];
+    const Vec3& v = pts.approx[loop[(i + 1) % loop.size()]];
+    const double su = dot(across, u - o), sv = dot(across, v - o);
+    if (std::abs(su) <= tol) ts.push_back(dot(u - o, d));
+    if ((su > tol && sv < -tol) || (su < -tol && sv > tol)) ts.push_back(dot(u + (v - u) * (su / (su - sv)) - o, d));
+  }
+  std::sort(ts.begin(), ts.end());
+  std::vector<std::pair<double, double>> out;
+  for (size_t i = 0; i + 1 < ts.size(); ++i) {
+    if (ts[i + 1] - ts[i] <= tol) continue;
+    if (!inside_flat(pts, loop, F.drop, o + d * (0.5 * (ts[i] + ts[i + 1])))) continue;
+    if (!out.empty() && ts[i] - out.back().second <= tol) out.back().second = ts[i + 1];
+    else out.emplace_back(ts[i], ts[i + 1]);
+  }
+  return out;
+}
+
+struct CutLoop {
+  std::vector<Index> loop;
+  int marker = 0;
+  std::string name;
+  Inside inside;
+};
+
+/// Puts into the cut polygons the segments where those that are not exactly planar cross
+/// the others (see above).
+void add_crossings(std::vector<CutLoop>& cuts, Points& pts, const std::vector<Facet>& model, double tol) {
+  struct Crossing {
+    Index a, b;
+    size_t p, q;  // the two polygons
+  };
+  std::vector<Crossing> xs;
+  std::vector<char> planar(cuts.size());
+  std::vector<K::Plane_3> plane(cuts.size());
+  std::vector<Fitted> F(cuts.size());
+  for (size_t i = 0; i < cuts.size(); ++i) {
+    planar[i] = cuts[i].loop.size() >= 3 && exact_plane(pts, cuts[i].loop, {}, plane[i]);
+    if (cuts[i].loop.size() >= 3) F[i] = fitted(pts, cuts[i].loop);
+  }
+  // A point of a crossing stays on the plane of each planar polygon it lies in, so that
+  // polygon stays planar.
+  auto planes_of = [&](std::initializer_list<size_t> polys) {
+    std::vector<K::Plane_3> out;
+    for (size_t c : polys)
+      if (planar[c]) out.push_back(plane[c]);
+    return out;
+  };
+  for (size_t i = 0; i < cuts.size(); ++i)
+    for (size_t j = i + 1; j < cuts.size(); ++j) {
+      if (cuts[i].marker == cuts[j].marker || (planar[i] && planar[j])) continue;
+      if (cuts[i].loop.size() < 3 || cuts[j].loop.size() < 3) continue;
+      Vec3 d = cross(F[i].n, F[j].n);
+      if (norm(d) < 1e-6) continue;  // parallel (coplanar overlaps are caught by validate_plc)
+      const double hi = dot(F[i].n, F[i].c), hj = dot(F[j].n, F[j].c);
+      const Vec3 o = (cross(F[j].n, d) * hi + cross(d, F[i].n) * hj) / dot(d, d);
+      d = normalized(d);
+      for (auto [a0, a1] : on_line(pts, cuts[i].loop, F[i], o, d, tol))
+        for (auto [b0, b1] : on_line(pts, cuts[j].loop, F[j], o, d, tol)) {
+          const double t0 = std::max(a0, b0), t1 = std::min(a1, b1);
+          if (t1 - t0 <= tol) continue;
+          const Index a = pts.add(snap(o + d * t0, pts, model, tol, planes_of({i, j})));
+          const Index b = pts.add(snap(o + d * t1, pts, model, tol, planes_of({i, j})));
+          if (a != b) xs.push_back({a, b, i, j});
+        }
+    }
+  if (xs.empty()) return;
+  // Split the crossings where they meet (three cuts through a line or a point).
+  std::vector<std::vector<Index>> on(xs.size());
+  for (size_t i = 0; i < xs.size(); ++i)
+    for (size_t j = i + 1; j < xs.size(); ++j) {
+      const Vec3 &p = pts.approx[xs[i].a], u = pts.approx[xs[i].b] - p;
+      const Vec3 &q = pts.approx[xs[j].a], v = pts.approx[xs[j].b] - q;
+      // Closest points of the two segments (clamped).
+      const double uu = dot(u, u), vv = dot(v, v), uv = dot(u, v), w0u = dot(p - q, u), w0v = dot(p - q, v);
+      const double den = uu * vv - uv * uv;
+      double s = den > 1e-300 ? std::clamp((uv * w0v - vv * w0u) / den, 0.0, 1.0) : 0.0;
+      double t = std::clamp((w0v + s * uv) / vv, 0.0, 1.0);
+      s = std::clamp((t * uv - w0u) / uu, 0.0, 1.0);
+      const Vec3 x = p + u * s, y = q + v * t;
+      if (norm(x - y) > tol) continue;
+      const Index m = pts.add(snap((x + y) * 0.5, pts, model, tol, planes_of({xs[i].p, xs[i].q, xs[j].p, xs[j].q})));
+      on[i].push_back(m);
+      on[j].push_back(m);
+    }
+  for (size_t i = 0; i < xs.size(); ++i) {
+    std::vector<Index> along = on[i];
+    along.push_back(xs[i].a);
+    along.push_back(xs[i].b);
+    const Vec3 o = pts.approx[xs[i].a], d = pts.approx[xs[i].b] - o;
+    std::sort(along.begin(), along.end(), [&](Index x, Index y) { return dot(pts.approx[x] - o, d) < dot(pts.approx[y] - o, d); });
+    along.erase(std::unique(along.begin(), along.end()), along.end());
+    for (size_t k = 0; k + 1 < along.size(); ++k)
+      for (size_t c : {xs[i].p, xs[i].q}) cuts[c].inside.segments.push_back(seg(along[k], along[k + 1]));
+  }
+  // Each polygon: the points on its edges into its loop, the others inside it.
+  for (CutLoop& c : cuts) {
+    if (c.inside.segments.empty()) continue;
+    std::sort(c.inside.segments.begin(), c.inside.segments.end());
+    c.inside.segments.erase(std::unique(c.inside.segments.begin(), c.inside.segments.end()), c.inside.segments.end());
+    std::set<Index> corners(c.loop.begin(), c.loop.end()), added;
+    std::vector<std::vector<std::pair<double, Index>>> on_edge(c.loop.size());
+    for (const Seg& g : c.inside.segments)
+      for (Index v : {g.first, g.second}) {
+        if (corners.count(v) || !added.insert(v).second) continue;
+        bool edge = false;
+        for (size_t k = 0; k < c.loop.size() && !edge; ++k) {
+          const Vec3& a = pts.approx[c.loop[k]];
+          const Vec3 e = pts.approx[c.loop[(k + 1) % c.loop.size()]] - a;
+          const double t = dot(pts.approx[v] - a, e) / dot(e, e);
+          if (t > 0 && t < 1 && norm(a + e * t - pts.approx[v]) <= tol) on_edge[k].emplace_back(t, v), edge = true;
+        }
+        if (!edge) c.inside.points.push_back(v);
+      }
+    std::vector<Index> loop;
+    for (size_t k = 0; k < c.loop.size(); ++k) {
+      loop.push_back(c.loop[k]);
+      std::sort(on_edge[k].begin(), on_edge[k].end());
+      for (auto& [t, v] : on_edge[k]) loop.push_back(v);
+    }
+    c.loop = std::move(loop);
+  }
 }
 
 // ---- pairwise facet intersections -------------------------------------------------------
-
-using Seg = std::pair<Index, Index>;
-Seg seg(Index a, Index b) { return a < b ? Seg{a, b} : Seg{b, a}; }
 
 bool boxes_meet(const CGAL::Bbox_3& a, const CGAL::Bbox_3& b) {
   return a.xmin() <= b.xmax() && b.xmin() <= a.xmax() && a.ymin() <= b.ymax() &&
@@ -391,18 +631,24 @@ Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double sna
   std::set<Index> input_points;
   for (Index v : model_ids)
     if (v != kNone) input_points.insert(v);
+  std::vector<CutLoop> cut_loops;
   for (const CutPolygon& c : cuts) {
     if (c.id < 0) throw Error(src + ": cut with negative id " + std::to_string(c.id));
-    std::vector<Index> loop;
+    CutLoop cl;
     for (const Vec3& p : c.points) {
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
         throw Error(src + ": cut " + std::to_string(c.id) + " has a non-finite corner");
       Index id = pts.add(snap(p, pts, model_facets, tol));
-      loop.push_back(id);
+      cl.loop.push_back(id);
       input_points.insert(id);
     }
-    add_polygon(facets, pts, loop, cut_label(c.id), src + ": cut " + std::to_string(c.id));
+    cl.loop = dedup_loop(std::move(cl.loop));
+    cl.marker = cut_label(c.id);
+    cl.name = src + ": cut " + std::to_string(c.id);
+    cut_loops.push_back(std::move(cl));
   }
+  add_crossings(cut_loops, pts, model_facets, tol);
+  for (const CutLoop& c : cut_loops) add_polygon(facets, pts, c.loop, c.marker, c.name, c.inside);
   (void)num_model_facets;
   (void)num_model_points;
 
