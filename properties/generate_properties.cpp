@@ -400,10 +400,10 @@ TEST(GenerateFamilies, RigidMotionsKeepTheDecomposition) {
   // A rigid motion changes nothing in the paper's construction: the same fun sheets and the
   // same block mesh. Rotated and translated in doubles, a slanted face is planar only up to
   // rounding; the generator computes on the model made exactly planar
-  // (model/exact_planar.hpp). Models: the corpus ones whose rotations all went through in
-  // our measurement (README, "Rigid motions"); house, house_corner, nonsweepable and
-  // octahedron still fail for some rotations (the cut polygons of two crossing cuts are not
-  // consistent in the PLC) and are not drawn.
+  // (model/exact_planar.hpp), and where two cut polygons cross, the PLC triangulates both
+  // along one crossing segment (generate/plc.cpp). Models: the corpus ones whose rotations
+  // all went through in our measurement (README, "Rigid motions"); house_corner and
+  // nonsweepable under the paper's table still fail for some rotations and are not drawn.
   const fs::path dir = fs::path(FUNSHEET_SOURCE_DIR) / "corpus";
   if (!fs::exists(dir)) GTEST_SKIP() << "no corpus";
   struct M {
@@ -412,7 +412,8 @@ TEST(GenerateFamilies, RigidMotionsKeepTheDecomposition) {
   };
   static const M models[] = {{"cube", classify::Rules::paper},       {"pyramid", classify::Rules::paper},
                              {"bipyramid", classify::Rules::paper},  {"extruded_l", classify::Rules::paper},
-                             {"notch", classify::Rules::derived}};
+                             {"notch", classify::Rules::derived},   {"house", classify::Rules::paper},
+                             {"octahedron", classify::Rules::paper}, {"nonsweepable", classify::Rules::derived}};
   std::map<std::string, std::pair<std::array<int, 3>, Index>> original;  // fun sheets, blocks
   for (const M& m : models) {
     BRep b = read_model((dir / (std::string(m.name) + ".off")).string());

@@ -1,6 +1,10 @@
 // The PLC builder: cuts embedded as internal facets, split exactly where they cross.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iterator>
+#include <set>
+
 #include "unit/plc_fixtures.hpp"
 
 using namespace funsheet;
@@ -71,6 +75,55 @@ TEST(Plc, CrossingDiagonalCutsShareTheirIntersection) {
     if (hits == 2) markers_on_segment.insert(plc.markers[t]);
   }
   EXPECT_EQ(markers_on_segment, (std::set<int>{cut_label(0), cut_label(1)}));
+}
+
+TEST(Plc, CrossingCutsOfARotatedHouseMeetAlongOneSegment) {
+  // The house (Fig. 15) turned by a rigid motion, its coordinates rounded to doubles: its two
+  // diagonal cut polygons through the apex are planar only up to rounding, and each is split
+  // into planar triangles. They must still cross along one segment, from the apex to the
+  // crossing of the two bottom diagonals (the one intersection point, as unrotated), an edge
+  // of triangles of both cuts. (Triangulated each on its own, they crossed along a zigzag of
+  // points that coincide in doubles, and the PLC was refused.)
+  const double x = 0.28287447898629281, y = -0.59040616057788553, z = -0.35619317587391414,
+               w = -0.66673009242928916;
+  const Vec3 t{-2.9390176786049826, 3.1332125135732003, 3.2358887253344548};
+  auto move = [&](Vec3 p) {
+    return Vec3{(1 - 2 * (y * y + z * z)) * p.x + 2 * (x * y - z * w) * p.y + 2 * (x * z + y * w) * p.z,
+                2 * (x * y + z * w) * p.x + (1 - 2 * (x * x + z * z)) * p.y + 2 * (y * z - x * w) * p.z,
+                2 * (x * z - y * w) * p.x + 2 * (y * z + x * w) * p.y + (1 - 2 * (x * x + y * y)) * p.z} +
+           t;
+  };
+  // a apex; b..e eaves; f..i bottom corners under them (corpus/house.off).
+  const std::vector<Vec3> house{{1, 1, 2}, {0, 0, 1}, {2, 0, 1}, {2, 2, 1}, {0, 2, 1},
+                                {0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
+  std::vector<Vec3> P;
+  for (const Vec3& p : house) P.push_back(move(p));
+  BRep b = build_brep(P, {{1, 2, 0}, {2, 3, 0}, {3, 4, 0}, {4, 1, 0}, {5, 8, 7, 6}, {5, 6, 2, 1}, {6, 7, 3, 2},
+                          {7, 8, 4, 3}, {8, 5, 1, 4}},
+                      "rotated house");
+  std::vector<CutPolygon> cuts{{{P[5], P[7], P[3], P[0], P[1]}, 0}, {{P[8], P[4], P[0], P[2], P[6]}, 1}};
+  Plc plc;
+  ASSERT_NO_THROW(plc = build_plc(b, cuts));
+  EXPECT_TRUE(validate_plc(plc).empty());
+  EXPECT_EQ(plc.intersection_points, 1);
+  std::set<std::pair<Index, Index>> edges[2];
+  for (size_t k = 0; k < plc.triangles.size(); ++k)
+    for (int c = 0; c < 2; ++c)
+      if (plc.markers[k] == cut_label(c))
+        for (int i = 0; i < 3; ++i) {
+          Index u = plc.triangles[k][i], v = plc.triangles[k][(i + 1) % 3];
+          edges[c].insert({std::min(u, v), std::max(u, v)});
+        }
+  std::vector<std::pair<Index, Index>> shared;
+  std::set_intersection(edges[0].begin(), edges[0].end(), edges[1].begin(), edges[1].end(),
+                        std::back_inserter(shared));
+  ASSERT_EQ(shared.size(), 1u);
+  Index apex = kNone;
+  for (size_t i = 0; i < plc.points.size(); ++i)
+    if (norm(plc.points[i] - P[0]) < 1e-12) apex = static_cast<Index>(i);
+  EXPECT_TRUE(shared[0].first == apex || shared[0].second == apex);
+  const Index foot = shared[0].first == apex ? shared[0].second : shared[0].first;
+  EXPECT_NEAR(norm(plc.points[foot] - move({1, 1, 0})), 0, 1e-12);
 }
 
 TEST(Plc, InteriorCrossingOfTwoCutsIsAnExactNewPoint) {
