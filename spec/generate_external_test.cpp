@@ -47,16 +47,16 @@ const External kModels[] = {
     {"cgal/P.off", "paper", -1, -1, -1, -1},
     {"cgal/P.off", "derived", -1, -1, -1, -1},  // coplanar surfaces joined through the volume
     {"trimesh/wallhole.obj", "paper", -1, -1, -1, -1},
-    // gmds' polycube (tagged tets, 457 tets): the sheet-id order stops with 66 secondary
-    // sheets; step 5's lookahead run takes them all (about 10 s).
+    // gmds' polycube (tagged tets, 383 tets): step 5's lookahead run takes every secondary
+    // sheet (about 10 s).
     {"gmds_mambo_tets/polycubeShape.vtk", "derived", -1, -1, -1, -1},
     // Two slanted boxes joined along a wedge that closes at one 4-valent vertex (11
     // surfaces; its two concave curves meet there, with two convex ones between them). The
     // paper's table makes both concave curves Type 2: their surfaces glue in pairs (11 - 2
     // = 9 level 1 sheets), the two curves chain through the 4-valent vertex (the opposite
     // curve is Type 2 too) into one open cycle, closed by one cut: 2 level 3 sheets.
-    // (Under --rules derived, where both stay Type 3, step 4 is not fundamental yet: four
-    // level 2 sheets cross at that vertex; see the twins branch report.)
+    // (Under --rules derived, where both stay Type 3, step 4 is not fundamental: four level 2
+    // sheets meet at that vertex; README, "On models written by others".)
     {"nightmare_of_polycubes/conjoined_twins.stl", "paper", 9, 0, 2, -1},
 };
 
