@@ -402,8 +402,8 @@ TEST(GenerateFamilies, RigidMotionsKeepTheDecomposition) {
   // rounding; the generator computes on the model made exactly planar
   // (model/exact_planar.hpp), and where two cut polygons cross, the PLC triangulates both
   // along one crossing segment (generate/plc.cpp). Models: the corpus ones whose rotations
-  // all went through in our measurement (README, "Rigid motions"); house_corner and
-  // nonsweepable under the paper's table still fail for some rotations and are not drawn.
+  // all went through in our measurement (README, "Rigid motions"); nonsweepable under the
+  // paper's table still fails for most rotations (step 4, on their tet meshes) and is not drawn.
   const fs::path dir = fs::path(FUNSHEET_SOURCE_DIR) / "corpus";
   if (!fs::exists(dir)) GTEST_SKIP() << "no corpus";
   struct M {
@@ -413,7 +413,8 @@ TEST(GenerateFamilies, RigidMotionsKeepTheDecomposition) {
   static const M models[] = {{"cube", classify::Rules::paper},       {"pyramid", classify::Rules::paper},
                              {"bipyramid", classify::Rules::paper},  {"extruded_l", classify::Rules::paper},
                              {"notch", classify::Rules::derived},   {"house", classify::Rules::paper},
-                             {"octahedron", classify::Rules::paper}, {"nonsweepable", classify::Rules::derived}};
+                             {"octahedron", classify::Rules::paper}, {"nonsweepable", classify::Rules::derived},
+                             {"house_corner", classify::Rules::derived}};
   std::map<std::string, std::pair<std::array<int, 3>, Index>> original;  // fun sheets, blocks
   for (const M& m : models) {
     BRep b = read_model((dir / (std::string(m.name) + ".off")).string());

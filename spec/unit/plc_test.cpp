@@ -5,6 +5,10 @@
 #include <iterator>
 #include <set>
 
+#include <filesystem>
+
+#include "classify/report.hpp"
+#include "generate/generate.hpp"
 #include "unit/plc_fixtures.hpp"
 
 using namespace funsheet;
@@ -124,6 +128,49 @@ TEST(Plc, CrossingCutsOfARotatedHouseMeetAlongOneSegment) {
   EXPECT_TRUE(shared[0].first == apex || shared[0].second == apex);
   const Index foot = shared[0].first == apex ? shared[0].second : shared[0].first;
   EXPECT_NEAR(norm(plc.points[foot] - move({1, 1, 0})), 0, 1e-12);
+}
+
+TEST(Plc, RotatedHouseCornerHasItsFiveCutsAndAValidPlc) {
+  // corpus/house_corner.off (Fig. 17) under the derived table, moved by three rigid motions
+  // that our measurement found refused (README, "Rigid motions"). The first two: a triangle
+  // of the cycle cut 0 crossed one of an extension cut that ends on cut 0's plane (its edge
+  // on the crossing line, which the crossing step must count as inside it). The third: a
+  // third cycle cut, the same plane as the first, whose section kept one corner within
+  // rounding of its neighbours' segment. The unmoved model has 5 cuts.
+  const std::filesystem::path f = std::filesystem::path(FUNSHEET_SOURCE_DIR) / "corpus/house_corner.off";
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << f << " absent";
+  struct Motion {
+    double x, y, z, w;
+    Vec3 t;
+  };
+  const Motion motions[] = {
+      {-0.27143297192843752, -0.68843633564787776, -0.30831893429703494, 0.59776164837145529,
+       {-0.34349929900226694, 0.078412730622710924, 0.87384828849896934}},
+      {-0.45320527333897898, 0.28681351500726548, 0.7694285327875463, 0.34687565604885323,
+       {4.9828262751795069, -3.0590452127625256, 1.708867302659983}},
+      {-0.79056424415964044, -0.34058726362097413, -0.46589804226461701, -0.20481090285790618,
+       {3.4933616138993013, -3.1427582612626459, -2.6944139103453191}},
+  };
+  const BRep original = read_model(f.string());
+  for (const Motion& m : motions) {
+    const double x = m.x, y = m.y, z = m.z, w = m.w;
+    std::vector<Vec3> P;
+    for (const Vec3& p : original.points)
+      P.push_back(Vec3{(1 - 2 * (y * y + z * z)) * p.x + 2 * (x * y - z * w) * p.y + 2 * (x * z + y * w) * p.z,
+                       2 * (x * y + z * w) * p.x + (1 - 2 * (x * x + z * z)) * p.y + 2 * (y * z - x * w) * p.z,
+                       2 * (x * z - y * w) * p.x + 2 * (y * z + x * w) * p.y + (1 - 2 * (x * x + y * y)) * p.z} +
+                  m.t);
+    BRep b = build_brep(P, original.polygons, "moved house_corner");
+    classify::ClassifyOptions co;
+    co.rules = classify::Rules::derived;
+    const Plan plan = plan_from_classification(b, classify::classify(b, co));
+    std::set<int> ids;
+    for (const CutPolygon& c : plan.cuts) ids.insert(c.id);
+    EXPECT_EQ(ids.size(), 5u);
+    Plc plc;
+    EXPECT_NO_THROW(plc = build_plc(b, plan.cuts));
+    EXPECT_TRUE(validate_plc(plc).empty());
+  }
 }
 
 TEST(Plc, InteriorCrossingOfTwoCutsIsAnExactNewPoint) {

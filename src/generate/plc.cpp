@@ -328,20 +328,27 @@ std::vector<std::pair<double, double>> on_line(const Points& pts, const std::vec
                                                const Vec3& o, const Vec3& d, double tol) {
   const Vec3 across = cross(d, F.n);
   std::vector<double> ts;
+  std::vector<std::pair<double, double>> along;  // edges on the line (a cut ending on another)
   for (size_t i = 0; i < loop.size(); ++i) {
     const Vec3& u = pts.approx[loop[i]];
     const Vec3& v = pts.approx[loop[(i + 1) % loop.size()]];
     const double su = dot(across, u - o), sv = dot(across, v - o);
     if (std::abs(su) <= tol) ts.push_back(dot(u - o, d));
     if ((su > tol && sv < -tol) || (su < -tol && sv > tol)) ts.push_back(dot(u + (v - u) * (su / (su - sv)) - o, d));
+    if (std::abs(su) <= tol && std::abs(sv) <= tol)
+      along.emplace_back(std::min(dot(u - o, d), dot(v - o, d)), std::max(dot(u - o, d), dot(v - o, d)));
   }
   std::sort(ts.begin(), ts.end());
+  std::vector<std::pair<double, double>> in = along;
+  for (size_t i = 0; i + 1 < ts.size(); ++i)
+    if (ts[i + 1] - ts[i] > tol && inside_flat(pts, loop, F.drop, o + d * (0.5 * (ts[i] + ts[i + 1]))))
+      in.emplace_back(ts[i], ts[i + 1]);
+  std::sort(in.begin(), in.end());
   std::vector<std::pair<double, double>> out;
-  for (size_t i = 0; i + 1 < ts.size(); ++i) {
-    if (ts[i + 1] - ts[i] <= tol) continue;
-    if (!inside_flat(pts, loop, F.drop, o + d * (0.5 * (ts[i] + ts[i + 1])))) continue;
-    if (!out.empty() && ts[i] - out.back().second <= tol) out.back().second = ts[i + 1];
-    else out.emplace_back(ts[i], ts[i + 1]);
+  for (auto [a, b] : in) {
+    if (b - a <= tol) continue;
+    if (!out.empty() && a - out.back().second <= tol) out.back().second = std::max(out.back().second, b);
+    else out.emplace_back(a, b);
   }
   return out;
 }
