@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "classify/cycles.hpp"
@@ -76,15 +77,21 @@ std::vector<std::array<Index, 3>> triangulate(const std::vector<Vec3>& pts, cons
   return out;
 }
 
-/// The solid, made exactly planar (model/exact_planar.hpp), triangulated.
-struct Solid {
+}  // namespace
+
+/// The solid, made exactly planar (model/exact_planar.hpp), triangulated, with its inside
+/// test (whose AABB tree is built once, on the first query).
+struct Solid::Impl {
+  const BRep& brep;
   ExactPlanarModel model;
   std::vector<std::array<P3, 3>> triangles;
   Mesh mesh;
+  std::unique_ptr<CGAL::Side_of_triangle_mesh<Mesh, K>> side;
   /// Rounding tolerance, 1e-9 of the bounding box diagonal (for the inputs given in doubles
   /// that stand for model points: see at()).
   double eps = 0;
   std::vector<Vec3> input;  // the model's points as given
+  explicit Impl(const BRep& b) : brep(b) {}
   /// The exact model point a double point stands for (an input point, or its planar
   /// position, within eps), or the point itself.
   P3 at(const Vec3& v) const {
@@ -94,8 +101,8 @@ struct Solid {
   }
 };
 
-Solid make_solid(const BRep& b) {
-  Solid s;
+Solid::Solid(const BRep& b) : impl_(std::make_unique<Impl>(b)) {
+  Impl& s = *impl_;
   s.model = exact_planar(b);
   s.input = b.points;
   std::vector<Mesh::Vertex_index> vi;
@@ -105,14 +112,18 @@ Solid make_solid(const BRep& b) {
       s.triangles.push_back({s.model.points[t[0]], s.model.points[t[1]], s.model.points[t[2]]});
       s.mesh.add_face(vi[t[0]], vi[t[1]], vi[t[2]]);
     }
+  s.side = std::make_unique<CGAL::Side_of_triangle_mesh<Mesh, K>>(s.mesh);
   Vec3 lo = b.points.front(), hi = lo;
   for (const Vec3& p : b.points) {
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
   }
   s.eps = 1e-9 * norm(hi - lo);
-  return s;
 }
+
+Solid::~Solid() = default;
+
+namespace {
 
 /// The height of triangle (a, b, c) over its longest edge (its width, for a sliver).
 double width(const P2& a, const P2& b, const P2& c) {
@@ -140,8 +151,9 @@ P3 lift(const K::Plane_3& pl, const P2& q, int ax) {
   return {q.x(), q.y(), -(a * q.x() + b * q.y() + d) / c};
 }
 
-Sectioned section(const BRep& b, const Solid& solid, const std::array<Vec3, 3>& pts,
+Sectioned section(const Solid::Impl& solid, const std::array<Vec3, 3>& pts,
                     const std::vector<std::array<Vec3, 3>>& blockers = {}) {
+  const BRep& b = solid.brep;
   Sectioned s;
   s.plane = K::Plane_3(solid.at(pts[0]), solid.at(pts[1]), solid.at(pts[2]));
   const auto n = s.plane.orthogonal_vector();
@@ -184,10 +196,9 @@ Sectioned section(const BRep& b, const Solid& solid, const std::array<Vec3, 3>& 
       add(o - d * t, o + d * t);
     }
   }
-  CGAL::Side_of_triangle_mesh<Mesh, K> side(solid.mesh);
   for (auto f = s.cdt.finite_faces_begin(); f != s.cdt.finite_faces_end(); ++f) {
     P2 c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
-    f->info() = side(lift(s.plane, c, s.axis)) == CGAL::ON_BOUNDED_SIDE ? 1 : 0;
+    f->info() = (*solid.side)(lift(s.plane, c, s.axis)) == CGAL::ON_BOUNDED_SIDE ? 1 : 0;
     if (f->info()) s.inside.push_back(f);
   }
   return s;
@@ -302,11 +313,11 @@ std::vector<std::vector<Vec3>> boundary_loops(const Sectioned& s, const std::set
 
 }  // namespace
 
-Section section_inside_polygon(const BRep& b, const std::array<Vec3, 3>& plane,
+Section section_inside_polygon(const Solid& context, const std::array<Vec3, 3>& plane,
                                const std::vector<Vec3>& boundary) {
   Section out;
-  Solid solid = make_solid(b);
-  Sectioned s = section(b, solid, plane);
+  const Solid::Impl& solid = context.impl();
+  Sectioned s = section(solid, plane);
   // The polygon, projected (its points lie on the plane up to rounding).
   std::vector<P2> q;
   for (const Vec3& v : boundary) q.push_back(drop(solid.at(v), s.axis));
@@ -330,12 +341,12 @@ Section section_inside_polygon(const BRep& b, const std::array<Vec3, 3>& plane,
   return out;
 }
 
-Section section_at_segments(const BRep& b, const std::array<Vec3, 3>& plane,
+Section section_at_segments(const Solid& context, const std::array<Vec3, 3>& plane,
                             const std::vector<std::array<Vec3, 2>>& seeds,
                             const std::vector<std::array<Vec3, 3>>& blockers) {
   Section out;
-  Solid solid = make_solid(b);
-  Sectioned s = section(b, solid, plane, blockers);
+  const Solid::Impl& solid = context.impl();
+  Sectioned s = section(solid, plane, blockers);
   std::vector<K::Segment_2> sg;
   for (const auto& e : seeds) sg.emplace_back(drop(solid.at(e[0]), s.axis), drop(solid.at(e[1]), s.axis));
   // On a seed: exactly, or within the rounding tolerance (a seed point off the plane by

@@ -208,6 +208,12 @@ std::vector<Cycle> type2_cycles(const BRep& b, const CurveTypes& t) {
 }
 
 Decomposition decompose(const BRep& b, const CurveTypes& t) {
+  // The solid of the sections, built on the first one (a convex model has none).
+  std::unique_ptr<detail::Solid> solid_of_sections;
+  auto solid = [&]() -> const detail::Solid& {
+    if (!solid_of_sections) solid_of_sections = std::make_unique<detail::Solid>(b);
+    return *solid_of_sections;
+  };
   Decomposition d;
   d.cycles = type2_cycles(b, t);
   const double tol = 1e-7 * bbox_diag(b);
@@ -286,7 +292,7 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       // (the one with fewer corners when both turns do).
       std::vector<std::array<Vec3, 2>> chain;
       for (size_t k = 0; k + 1 < poly.size(); ++k) chain.push_back({poly[k], poly[k + 1]});
-      if (!clean_section(b, detail::section_at_segments(b, plane, chain).polygons, cy.vertices, tol)) {
+      if (!clean_section(b, detail::section_at_segments(solid(), plane, chain).polygons, cy.vertices, tol)) {
         const Vec3 t = normalized(dir), bis = normalized((n1 + n2) * -1.0), side = cross(t, bis);
         const double step = b.curves[cy.curves.front()].dihedral_deg / 12 * M_PI / 180;
         bool found = false;
@@ -296,7 +302,7 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
             const double phi = sg * k * step;
             const Vec3 d = bis * std::cos(phi) + side * std::sin(phi);
             const std::array<Vec3, 3> pl{p0, p0 + dir, p0 + d * norm(dir)};
-            const auto polys = detail::section_at_segments(b, pl, chain).polygons;
+            const auto polys = detail::section_at_segments(solid(), pl, chain).polygons;
             if (polys.empty() || !clean_section(b, polys, cy.vertices, tol)) continue;
             size_t corners = 0;
             for (const auto& q : polys) corners += q.size();
@@ -317,9 +323,9 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     cut.offset = dot(n, plane[0]);
     detail::Section sec;
     if (!straight && (cy.closed || d.virtual_curves[cy.virtual_curve].kind == "surface"))
-      sec = detail::section_inside_polygon(b, plane, poly);
+      sec = detail::section_inside_polygon(solid(), plane, poly);
     else
-      sec = detail::section_at_segments(b, plane, segs);
+      sec = detail::section_at_segments(solid(), plane, segs);
     if (!straight && !cy.closed && d.virtual_curves[cy.virtual_curve].kind == "plane")
       for (const auto& q : sec.polygons)
         for (size_t k = 0; k < q.size(); ++k)
@@ -406,7 +412,7 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       std::vector<std::array<Vec3, 2>> segs;
       const auto& cp = b.curves[c].points;
       for (std::size_t j = 0; j + 1 < cp.size(); ++j) segs.push_back({b.points[cp[j]], b.points[cp[j + 1]]});
-      detail::Section sec = detail::section_at_segments(b, plane, segs, blockers_of(s));
+      detail::Section sec = detail::section_at_segments(solid(), plane, segs, blockers_of(s));
       if (sec.polygons.empty() && b.curves[c].convex)
         sec.problem = "Type 3 on a convex curve: the surface's plane does not enter the solid";
       Cut cut;

@@ -3,6 +3,7 @@
 // sheets to insert (paper Sect. 3.2 and Sect. 3.3 step 4).
 #include <array>
 #include <string>
+#include <memory>
 #include <vector>
 
 #include "classify/classify.hpp"
@@ -82,15 +83,29 @@ struct Section {
   std::vector<std::vector<Vec3>> polygons;
   std::string problem;
 };
+/// The solid the sections are taken of: the model made exactly planar, triangulated, with
+/// its inside test (cuts.cpp). Built once per decomposition and shared by its sections.
+class Solid {
+ public:
+  explicit Solid(const BRep& brep);
+  ~Solid();
+  Solid(const Solid&) = delete;
+  Solid& operator=(const Solid&) = delete;
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
 /// Plane through the three points. Selects the parts of plane ∩ interior(solid) lying inside
 /// the simple polygon `boundary` (its points on the plane); a problem when a part of that
 /// polygon lies outside the solid.
-Section section_inside_polygon(const BRep& brep, const std::array<Vec3, 3>& plane,
+Section section_inside_polygon(const Solid& solid, const std::array<Vec3, 3>& plane,
                                const std::vector<Vec3>& boundary);
 /// Plane through the three points. Selects the connected parts of plane ∩ interior(solid)
 /// adjacent to one of the seed segments; the lines where the `blockers` planes cross the
 /// plane bound those parts too.
-Section section_at_segments(const BRep& brep, const std::array<Vec3, 3>& plane,
+Section section_at_segments(const Solid& solid, const std::array<Vec3, 3>& plane,
                             const std::vector<std::array<Vec3, 2>>& seeds,
                             const std::vector<std::array<Vec3, 3>>& blockers = {});
 /// Whether the straight segment a-b lies on surface s (inside its polygons).
