@@ -56,6 +56,19 @@ inline double polygon_area(const std::vector<Vec3>& p) {
   return 0.5 * norm(s);
 }
 
+/// A rigid motion: the rotation of the unit quaternion (x, y, z, w), then the translation t,
+/// in doubles (as the README's "Rigid motions" measurement moves the corpus models).
+struct RigidMotion {
+  double x, y, z, w;
+  Vec3 t;
+  Vec3 operator()(const Vec3& p) const {
+    return Vec3{(1 - 2 * (y * y + z * z)) * p.x + 2 * (x * y - z * w) * p.y + 2 * (x * z + y * w) * p.z,
+                2 * (x * y + z * w) * p.x + (1 - 2 * (x * x + z * z)) * p.y + 2 * (y * z - x * w) * p.z,
+                2 * (x * z - y * w) * p.x + 2 * (y * z + x * w) * p.y + (1 - 2 * (x * x + y * y)) * p.z} +
+           t;
+  }
+};
+
 /// Total triangle area of the PLC per marker.
 inline std::map<int, double> area_per_marker(const generate::Plc& plc) {
   std::map<int, double> a;

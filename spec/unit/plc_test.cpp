@@ -88,15 +88,9 @@ TEST(Plc, CrossingCutsOfARotatedHouseMeetAlongOneSegment) {
   // crossing of the two bottom diagonals (the one intersection point, as unrotated), an edge
   // of triangles of both cuts. (Triangulated each on its own, they crossed along a zigzag of
   // points that coincide in doubles, and the PLC was refused.)
-  const double x = 0.28287447898629281, y = -0.59040616057788553, z = -0.35619317587391414,
-               w = -0.66673009242928916;
-  const Vec3 t{-2.9390176786049826, 3.1332125135732003, 3.2358887253344548};
-  auto move = [&](Vec3 p) {
-    return Vec3{(1 - 2 * (y * y + z * z)) * p.x + 2 * (x * y - z * w) * p.y + 2 * (x * z + y * w) * p.z,
-                2 * (x * y + z * w) * p.x + (1 - 2 * (x * x + z * z)) * p.y + 2 * (y * z - x * w) * p.z,
-                2 * (x * z - y * w) * p.x + 2 * (y * z + x * w) * p.y + (1 - 2 * (x * x + y * y)) * p.z} +
-           t;
-  };
+  const funsheet::testing::RigidMotion move{0.28287447898629281, -0.59040616057788553, -0.35619317587391414,
+                                             -0.66673009242928916,
+                                             {-2.9390176786049826, 3.1332125135732003, 3.2358887253344548}};
   // a apex; b..e eaves; f..i bottom corners under them (corpus/house.off).
   const std::vector<Vec3> house{{1, 1, 2}, {0, 0, 1}, {2, 0, 1}, {2, 2, 1}, {0, 2, 1},
                                 {0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
@@ -139,11 +133,7 @@ TEST(Plc, RotatedHouseCornerHasItsFiveCutsAndAValidPlc) {
   // rounding of its neighbours' segment. The unmoved model has 5 cuts.
   const std::filesystem::path f = std::filesystem::path(FUNSHEET_SOURCE_DIR) / "corpus/house_corner.off";
   if (!std::filesystem::exists(f)) GTEST_SKIP() << f << " absent";
-  struct Motion {
-    double x, y, z, w;
-    Vec3 t;
-  };
-  const Motion motions[] = {
+  const funsheet::testing::RigidMotion motions[] = {
       {-0.27143297192843752, -0.68843633564787776, -0.30831893429703494, 0.59776164837145529,
        {-0.34349929900226694, 0.078412730622710924, 0.87384828849896934}},
       {-0.45320527333897898, 0.28681351500726548, 0.7694285327875463, 0.34687565604885323,
@@ -152,14 +142,9 @@ TEST(Plc, RotatedHouseCornerHasItsFiveCutsAndAValidPlc) {
        {3.4933616138993013, -3.1427582612626459, -2.6944139103453191}},
   };
   const BRep original = read_model(f.string());
-  for (const Motion& m : motions) {
-    const double x = m.x, y = m.y, z = m.z, w = m.w;
+  for (const auto& move : motions) {
     std::vector<Vec3> P;
-    for (const Vec3& p : original.points)
-      P.push_back(Vec3{(1 - 2 * (y * y + z * z)) * p.x + 2 * (x * y - z * w) * p.y + 2 * (x * z + y * w) * p.z,
-                       2 * (x * y + z * w) * p.x + (1 - 2 * (x * x + z * z)) * p.y + 2 * (y * z - x * w) * p.z,
-                       2 * (x * z - y * w) * p.x + 2 * (y * z + x * w) * p.y + (1 - 2 * (x * x + y * y)) * p.z} +
-                  m.t);
+    for (const Vec3& p : original.points) P.push_back(move(p));
     BRep b = build_brep(P, original.polygons, "moved house_corner");
     classify::ClassifyOptions co;
     co.rules = classify::Rules::derived;
