@@ -47,7 +47,7 @@ const External kModels[] = {
     {"cgal/P.off", "paper", -1, -1, -1, -1},
     {"cgal/P.off", "derived", -1, -1, -1, -1},  // coplanar surfaces joined through the volume
     {"trimesh/wallhole.obj", "paper", -1, -1, -1, -1},
-    // gmds' polycube (tagged tets, 383 tets): step 5's lookahead run takes every secondary
+    // gmds' polycube (tagged tets, 388 tets): step 5's lookahead run takes every secondary
     // sheet (about 10 s).
     {"gmds_mambo_tets/polycubeShape.vtk", "derived", -1, -1, -1, -1},
     // Two slanted boxes joined along a wedge that closes at one 4-valent vertex (11
