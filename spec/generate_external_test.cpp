@@ -96,7 +96,9 @@ TEST_P(GenerateExternal, FundamentalThenValidPositiveBlocks) {
     EXPECT_EQ(j["fun_sheets"]["level2"], m.level2);
     EXPECT_EQ(j["fun_sheets"]["level3"], m.level3);
   }
-  if (m.blocks >= 0) EXPECT_EQ(j["blocks"], m.blocks);
+  if (m.blocks >= 0) {
+    EXPECT_EQ(j["blocks"], m.blocks);
+  }
   fs::remove_all(out);
 }
 

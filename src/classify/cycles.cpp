@@ -86,7 +86,6 @@ std::vector<int> curves_along(const BRep& b, const Vec3& a, const Vec3& c, doubl
   return out;
 }
 
-// Whether two sets of polygons have the same corners (within tol), whatever their order.
 /// The polygon without the corners that lie within tol of the segment of their neighbours
 /// (in a model given in rounded coordinates, a section keeps such corners where the plane
 /// crosses an edge of a boundary triangle).
@@ -107,6 +106,8 @@ std::vector<Vec3> without_flat_corners(std::vector<Vec3> p, double tol) {
   return p;
 }
 
+// Whether two sets of polygons have the same corners (within tol), whatever their order,
+// once the corners within tol of their neighbours' segment are dropped.
 bool same_polygons(const std::vector<std::vector<Vec3>>& a0, const std::vector<std::vector<Vec3>>& c0, double tol) {
   if (a0.size() != c0.size()) return false;
   std::vector<std::vector<Vec3>> a, c;

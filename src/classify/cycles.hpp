@@ -2,8 +2,8 @@
 // Cycles of Type 2 curves, their closing virtual curves, cut surfaces and the list of fun
 // sheets to insert (paper Sect. 3.2 and Sect. 3.3 step 4).
 #include <array>
-#include <string>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "classify/classify.hpp"

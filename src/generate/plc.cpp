@@ -102,7 +102,7 @@ using Seg = std::pair<Index, Index>;
 Seg seg(Index a, Index b) { return a < b ? Seg{a, b} : Seg{b, a}; }
 
 /// What a cut polygon must contain besides its loop: the points and segments where other
-/// cuts cross it (see crossings() below).
+/// cuts cross it (see add_crossings() below).
 struct Inside {
   std::vector<Index> points;
   std::vector<Seg> segments;
@@ -410,6 +410,7 @@ void add_crossings(std::vector<CutLoop>& cuts, Points& pts, const std::vector<Fa
       const Vec3 &q = pts.approx[xs[j].a], v = pts.approx[xs[j].b] - q;
       // Closest points of the two segments (clamped).
       const double uu = dot(u, u), vv = dot(v, v), uv = dot(u, v), w0u = dot(p - q, u), w0v = dot(p - q, v);
+      if (uu == 0 || vv == 0) continue;  // ends that coincide in doubles: validate_plc reports them
       const double den = uu * vv - uv * uv;
       double s = den > 1e-300 ? std::clamp((uv * w0v - vv * w0u) / den, 0.0, 1.0) : 0.0;
       double t = std::clamp((w0v + s * uv) / vv, 0.0, 1.0);
@@ -444,6 +445,7 @@ void add_crossings(std::vector<CutLoop>& cuts, Points& pts, const std::vector<Fa
         for (size_t k = 0; k < c.loop.size() && !edge; ++k) {
           const Vec3& a = pts.approx[c.loop[k]];
           const Vec3 e = pts.approx[c.loop[(k + 1) % c.loop.size()]] - a;
+          if (dot(e, e) == 0) continue;
           const double t = dot(pts.approx[v] - a, e) / dot(e, e);
           if (t > 0 && t < 1 && norm(a + e * t - pts.approx[v]) <= tol) on_edge[k].emplace_back(t, v), edge = true;
         }
