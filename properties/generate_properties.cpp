@@ -23,6 +23,7 @@
 #include "mesh/topology.hpp"
 #include "mesh/validity.hpp"
 #include "model/read_model.hpp"
+#include "unit/plc_fixtures.hpp"
 
 using namespace funsheet;
 namespace fs = std::filesystem;
@@ -432,13 +433,9 @@ TEST(GenerateFamilies, RigidMotionsKeepTheDecomposition) {
                  y = std::sqrt(1 - u1) * std::cos(2 * std::numbers::pi * u2),
                  z = std::sqrt(u1) * std::sin(2 * std::numbers::pi * u3),
                  w = std::sqrt(u1) * std::cos(2 * std::numbers::pi * u3);
-    const Vec3 t{draw(-5000, 5000), draw(-5000, 5000), draw(-5000, 5000)};
+    const funsheet::testing::RigidMotion move{x, y, z, w, {draw(-5000, 5000), draw(-5000, 5000), draw(-5000, 5000)}};
     std::vector<Vec3> P;
-    for (const Vec3& p : b.points)
-      P.push_back(Vec3{(1 - 2 * (y * y + z * z)) * p.x + 2 * (x * y - z * w) * p.y + 2 * (x * z + y * w) * p.z,
-                       2 * (x * y + z * w) * p.x + (1 - 2 * (x * x + z * z)) * p.y + 2 * (y * z - x * w) * p.z,
-                       2 * (x * z - y * w) * p.x + 2 * (y * z + x * w) * p.y + (1 - 2 * (x * x + y * y)) * p.z} +
-                  t);
+    for (const Vec3& p : b.points) P.push_back(move(p));
     BRep moved = build_brep(P, b.polygons, std::string(m.name) + " moved");
     RC_TAG(m.name);
     Outcome o = run(moved, m.rules, 1);

@@ -2,10 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <iterator>
 #include <set>
-
-#include <filesystem>
 
 #include "classify/report.hpp"
 #include "generate/generate.hpp"
