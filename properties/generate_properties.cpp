@@ -19,10 +19,12 @@
 #include <nlohmann/json.hpp>
 
 #include "classify/report.hpp"
+#include "dual/sheets.hpp"
 #include "generate/generate.hpp"
 #include "mesh/topology.hpp"
 #include "mesh/validity.hpp"
 #include "model/read_model.hpp"
+#include "ops/extract.hpp"
 #include "unit/plc_fixtures.hpp"
 
 using namespace funsheet;
@@ -378,23 +380,56 @@ TEST(GenerateFamilies, RandomCornerTruncationsGiveOneBlockPerVertex) {
   }, 4);
 }
 
-TEST(GenerateExtraction, AnOrderThatGetsStuckIsRescuedByTheLookahead) {
+TEST(GenerateExtraction, AnOrderThatGetsStuckIsOneValidContraction) {
   // The case CI's rapidcheck run found (seed 3674954513181982766): a 1204 x 810 x 1340 box
-  // with corners 0, 1, 2 cut. On its 16-tet mesh the sheet-id order stops with 5 secondary
-  // sheets (2 self-touching, 3 leaving a doublet) and 56 blocks; the lookahead run, which
-  // avoids extractions that leave sheets self-touching, takes all 14.
+  // with corners 0, 1, 2 cut. On its 16-tet mesh single extractions in sheet-id order stop
+  // with secondary sheets left (self-touching ones, doublets); contracting the whole
+  // secondary set at once gives the 14 blocks in one round.
   const std::map<int, std::array<double, 3>> depth{
       {0, {0.200, 0.200, 0.212}}, {1, {0.316, 0.200, 0.200}}, {2, {0.207, 0.200, 0.200}}};
   BRep b = box_with_cut_corners({1204, 810, 1340}, depth);
   Outcome o = run(b, classify::Rules::paper);
   ASSERT_EQ(o.error, "");
-  ASSERT_GE(o.r.extraction_runs.size(), 2u);
-  EXPECT_NE(o.r.extraction_runs.front().find("5 secondary sheets stay"), std::string::npos)
-      << o.r.extraction_runs.front() << " (the first run no longer gets stuck: this example tests nothing)";
+  EXPECT_EQ(o.r.rounds.size(), 1u);
   EXPECT_TRUE(o.r.kept.empty());
   EXPECT_EQ(o.r.blocks.num_hexes(), 8 + 2 * 3);
   EXPECT_EQ(acceptance(b, o.r), "");
   EXPECT_EQ(generate::result_status(o.r), "ok");
+  // The sequence on the same fundamental mesh (the sequential step 5 this replaced): passes
+  // over the secondary sheets in id order, each sheet followed through the extractions by one
+  // of its (hex, edge group), each extraction kept when the mesh stays fundamental.
+  HexMesh m = o.r.fundamental;
+  FaceLabels labels = o.r.fundamental_labels;
+  Index left = 0;
+  for (bool progress = true; progress;) {
+    progress = false;
+    Topology t = build_topology(m);
+    Sheets sh = primal_sheets(m, t);
+    const generate::FundamentalSummary fs = generate::summarize_fundamental(m, labels);
+    std::vector<std::pair<Index, int>> where;  // per secondary sheet, a hex and its group
+    for (Index s = 0; s < sh.count(); ++s)
+      if (!fs.fun[s]) {
+        const Index h = sh.sheet_hexes[s][0];
+        where.push_back({h, sh.hex_sheet[h][0] == s ? 0 : (sh.hex_sheet[h][1] == s ? 1 : 2)});
+      }
+    left = static_cast<Index>(where.size());
+    for (auto& [h, g] : where) {
+      if (h == kNone) continue;
+      HexMesh m2 = m;
+      FaceLabels l2 = labels;
+      ExtractResult r = extract_sheet(m2, l2, t, sh, sh.hex_sheet[h][g]);
+      if (!r.ok() || !generate::summarize_fundamental(m2, l2).fundamental) continue;
+      m = std::move(m2);
+      labels = std::move(l2);
+      progress = true;
+      --left;
+      for (auto& w : where)
+        if (w.first != kNone) w.first = r.hex_map[w.first];
+      t = build_topology(m);
+      sh = primal_sheets(m, t);
+    }
+  }
+  EXPECT_GT(left, 0) << "single extractions in sheet-id order no longer get stuck here: this example tests nothing";
 }
 
 TEST(GenerateFamilies, RigidMotionsKeepTheDecomposition) {

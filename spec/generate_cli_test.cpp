@@ -87,10 +87,22 @@ TEST(GenerateCli, HouseWritesBlocksMeshReportAndSteps) {
   // The meshes, read back.
   EXPECT_EQ(funsheet::io::read_hex_mesh((out / "blocks.vtk").string()).num_hexes(), 24);
   EXPECT_EQ(funsheet::io::read_hex_mesh((out / "mesh.vtk").string()).num_hexes(), 192);
-  // One VTK per stage: tets, THex, 7 pillows, after extraction, blocks, refined.
+  // Step 5 is one contraction of the whole secondary set: one round, nothing kept.
+  EXPECT_EQ(j["extraction"]["method"], "set");
+  EXPECT_EQ(j["extraction"]["rounds"].size(), 1u);
+  EXPECT_EQ(j["extraction"]["extracted"], j["extraction"]["secondary"]);
+  EXPECT_TRUE(j["extraction"]["rounds"][0]["defects"].empty());
+  // One VTK per stage: tets, THex, 7 pillows, 2 quotients of growing subsets of the
+  // secondary set (Fig. 9e-h), after extraction, blocks, refined.
   int stages = 0;
   for (auto& e : fs::directory_iterator(out / "steps")) stages += e.path().extension() == ".vtk";
-  EXPECT_EQ(stages, 1 + 1 + 7 + 1 + 1 + 1);
+  EXPECT_EQ(stages, 1 + 1 + 7 + 2 + 1 + 1 + 1);
+  ASSERT_EQ(j["extraction"]["subsets"].size(), 2u);
+  for (const auto& s : j["extraction"]["subsets"]) {
+    EXPECT_TRUE(fs::exists(out / "steps" / (s["stage"].get<std::string>() + ".vtk"))) << s.dump();
+    EXPECT_LT(s["sheets"].get<int>(), j["extraction"]["extracted"].get<int>());
+    EXPECT_EQ(s["valid"].get<bool>(), s["defect"].get<std::string>().empty()) << s.dump();
+  }
   std::string thex = slurp(out / "steps" / "02_thex.vtk");
   EXPECT_NE(thex.find("sheet0"), std::string::npos);
   EXPECT_NE(thex.find("level0"), std::string::npos);
@@ -154,7 +166,7 @@ TEST(GenerateCli, BadInputIsOneLineAndNoOutput) {
         "generate " + corpus("cube.off") + " -o " + out.string() + " --format xyz",
         "generate " + corpus("cube.off") + " -o " + out.string() + " --refine 0",
         "generate " + corpus("cube.off") + " -o " + out.string() + " --solver magic",
-        "generate " + corpus("cube.off") + " -o " + out.string() + " --extraction-restarts -3",
+        "generate " + corpus("cube.off") + " -o " + out.string() + " --max-volume -3",
         "generate " + corpus("pentagonal_pyramid.off") + " -o " + out.string() + " --quiet"}) {
     CmdResult r = run_funsheet(args);
     EXPECT_NE(r.code, 0) << args;

@@ -21,7 +21,6 @@ struct Args {
   int refine = 4;
   bool steps = false, quiet = false;
   double tet_quality = 0, max_volume = 0;
-  int extraction_restarts = -1;
 };
 
 std::string extension(const std::string& format) {
@@ -53,7 +52,6 @@ void run(const Args& a) {
   go.tet_quality = a.tet_quality;
   go.max_volume = a.max_volume;
   go.keep_stages = a.steps;
-  if (a.extraction_restarts >= 0) go.extraction_restarts = a.extraction_restarts;
   if (!a.quiet) go.progress = [](const std::string& s) { std::cerr << "funsheet generate: " << s << "\n"; };
 
   BRep model = read_model(a.model);
@@ -114,9 +112,6 @@ cli::Command reg{"generate", "Generate a block-structured hex mesh (paper Sect. 
                    app.add_flag("--quiet", a->quiet, "no progress lines on stderr");
                    app.add_option("--tet-quality", a->tet_quality, "TetGen radius-edge bound (-q), e.g. 2");
                    app.add_option("--max-volume", a->max_volume, "TetGen volume bound (-a)");
-                   app.add_option("--extraction-restarts", a->extraction_restarts,
-                                  "step 5: extraction orders tried after the first when sheets stay (default 8)")
-                       ->check(CLI::Range(0, 1000));
                    app.callback([a] { run(*a); });
                  }};
 }  // namespace

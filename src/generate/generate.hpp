@@ -6,10 +6,9 @@
 //   2 PLC (model + cuts as internal facets, plc.hpp) -> TetGen (child process, ops/tetgen)
 //   3 THex, with face labels (model surfaces, cuts)
 //   4 pillow every fun sheet, level 1 then 2 then 3; Def. 14 checked: stop if it fails
-//   5 extract secondary sheets while one can go; fun sheets protected by their role:
-//     an extraction is kept only when the mesh stays fundamental with as many sheets of
-//     each level as were inserted (so a fun sheet may go when a parallel twin takes its
-//     role); restarts with other orders when sheets stay; every kept sheet is reported
+//   5 extract the whole secondary set (every sheet that is not an inserted fun sheet) at once,
+//     as one contraction (ops/extract_sheets.hpp); where the quotient has defects, keep the
+//     secondary sheets at them (step5_extract.cpp) and report each with its defect
 //   6 smooth (untangle) the block mesh with projection onto the model; refine each block;
 //     smooth again.
 #include <array>
@@ -62,17 +61,33 @@ struct GenerateOptions {
   double tet_quality = 0;   // TetGen -q (radius-edge bound), 0 = off
   double max_volume = 0;    // TetGen -a (volume bound), 0 = off
   bool keep_stages = false; // keep one mesh per stage (--steps)
-  int extraction_restarts = 8;  // step 5: runs tried after the first when secondary sheets stay
   int smooth_iterations = 100;          // block mesh (untangling)
   int smooth_iterations_refined = 8;   // refined mesh
   std::function<void(const std::string&)> progress;  // one line per stage
 };
 
-/// A secondary sheet step 5 could not extract, and why.
+/// A secondary sheet step 5 kept, and the defect of the quotient it prevents.
 struct KeptSheet {
   Index sheet = kNone;  // primal_sheets id in the block mesh
-  Index hexes = 0;
+  Index hexes = 0;      // its hexes in the fundamental mesh
   std::string reason;
+};
+
+/// One contraction of step 5: how many sheets, the quotient's hexes and defects (code,
+/// message), and how many sheets it made step 5 keep.
+struct ExtractionRound {
+  int contracted = 0;
+  Index hexes = 0;
+  std::vector<std::pair<std::string, std::string>> defects;
+  int kept = 0;
+};
+
+/// A --steps mesh of step 5: the quotient of the first `sheets` sheets of the extracted set.
+struct SubsetStage {
+  std::string name;
+  int sheets = 0;
+  bool valid = false;
+  std::string defect;  // the first, when not valid
 };
 
 /// One stage's mesh for --steps, with cell data (sheet ids and levels).
@@ -98,11 +113,10 @@ struct GenerateResult {
   std::vector<std::string> violations;  // Def. 14, one line each
   std::string failure;                  // non-empty: the pipeline stopped (and why)
   // Step 5.
-  int extracted = 0;
-  int extraction_attempts = 0;
-  std::vector<std::string> extraction_log;  // "sheet 12 (24 hexes)" per accepted extraction
-  std::string extraction_strategy;          // the order of the run kept ("lookahead", ...)
-  std::vector<std::string> extraction_runs; // one line per run tried
+  int secondary = 0;                     // secondary sheets of the fundamental mesh
+  int extracted = 0;                     // of them, contracted into the block mesh
+  std::vector<ExtractionRound> rounds;   // one per contraction (one when nothing is kept)
+  std::vector<SubsetStage> subset_stages;
   std::vector<KeptSheet> kept;
   HexMesh blocks;
   FaceLabels block_labels;

@@ -222,7 +222,7 @@ ExtractResult extract_sheet(DynamicHexMesh& d, Index s, const ExtractOptions& op
                      B = dynamic_node_entity(d, b, boundary_face);
     bool a_in_b = std::includes(B.begin(), B.end(), A.begin(), A.end());
     bool b_in_a = std::includes(A.begin(), A.end(), B.begin(), B.end());
-    if ((!a_in_b && !b_in_a) || (A == B && A.size() >= 3))
+    if ((!a_in_b && !b_in_a) || (A.size() >= 3 && B.size() >= 3))
       return refuse(ExtractRefusal::IncompatibleEntities,
                     "an edge would merge node " + std::to_string(a) + " (on " + set_text(A) +
                         ") with node " + std::to_string(b) + " (on " + set_text(B) + ")");
@@ -587,7 +587,7 @@ ExtractResult extract_sheet(HexMesh& mesh, FaceLabels& labels, const Topology& t
     std::vector<int> A = node_entity(mesh, t, labels, a), B = node_entity(mesh, t, labels, b);
     bool a_in_b = std::includes(B.begin(), B.end(), A.begin(), A.end());
     bool b_in_a = std::includes(A.begin(), A.end(), B.begin(), B.end());
-    if ((!a_in_b && !b_in_a) || (A == B && A.size() >= 3))
+    if ((!a_in_b && !b_in_a) || (A.size() >= 3 && B.size() >= 3))
       return refuse(ExtractRefusal::IncompatibleEntities,
                     "edge " + std::to_string(e) + " would merge node " + std::to_string(a) +
                         " (on " + set_text(A) + ") with node " + std::to_string(b) + " (on " +

@@ -7,7 +7,7 @@
 // Geometric association is read from FaceLabels only (DESIGN §6): a node's entity is the set
 // of surface labels (0 <= label < kCutLabelBase) of its boundary faces: none = volume,
 // one = surface, two = curve, three or more = vertex. Two ends may merge iff one set
-// contains the other, and not two distinct vertices (equal sets of size >= 3). The merged
+// contains the other, and not two nodes on model vertices (both sets of size >= 3). The merged
 // node keeps the id and position of the end with the larger set (the lower-dimensional
 // entity); the midpoint when the sets are equal. The labels of a collapsed hex's two glued
 // faces are carried to the face they merge into (the boundary face's label when one of them

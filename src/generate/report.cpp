@@ -1,0 +1,128 @@
+// The generator's checks and report.json (generate.hpp; README "generate").
+#include "dual/sheets.hpp"
+#include "fundamental/association.hpp"
+#include "fundamental/fundamental.hpp"
+#include "generate/generate.hpp"
+#include "mesh/topology.hpp"
+
+namespace funsheet::generate {
+
+FundamentalSummary summarize_fundamental(const HexMesh& mesh, const FaceLabels& labels) {
+  FundamentalSummary out;
+  Topology t = build_topology(mesh);
+  Sheets sh = primal_sheets(mesh, t);
+  Chords ch = primal_chords(mesh, t, sh);
+  Association a = association_from_labels(mesh, t, labels);
+  MeshOnModel g(mesh, t, sh, ch, a);
+  FundamentalReport rep = is_fundamental(g);
+  out.fundamental = rep.fundamental;
+  out.fun.assign(sh.count(), 0);
+  out.lowest_level.assign(sh.count(), 0);
+  out.level_mask.assign(sh.count(), 0);
+  for (Index s = 0; s < sh.count(); ++s) {
+    const SheetLevels& l = rep.levels.sheets[s];
+    if (!l.level1.empty()) ++out.levels[0];
+    if (!l.level2.empty()) ++out.levels[1];
+    if (!l.level3.empty()) ++out.levels[2];
+    out.fun[s] = l.fun();
+    out.lowest_level[s] = !l.level1.empty() ? 1 : !l.level2.empty() ? 2 : !l.level3.empty() ? 3 : 0;
+    out.level_mask[s] = (l.level1.empty() ? 0 : 1) | (l.level2.empty() ? 0 : 2) | (l.level3.empty() ? 0 : 4);
+    if (!out.fun[s] && (sh.self_intersecting[s] || sh.self_touching[s])) ++out.dead_secondary;
+  }
+  for (const Violation& v : rep.violations) out.violations.push_back(v.definition + ", " + v.entity + ": " + v.reason);
+  return out;
+}
+
+namespace {
+nlohmann::json quality_json(const QualitySummary& q) {
+  return {{"hexes", q.hexes},
+          {"min_scaled_jacobian", q.min_scaled_jacobian},
+          {"mean_scaled_jacobian", q.mean_scaled_jacobian},
+          {"max_scaled_jacobian", q.max_scaled_jacobian},
+          {"inverted", q.inverted}};
+}
+}  // namespace
+
+std::string result_status(const GenerateResult& r) {
+  if (!r.failure.empty()) return r.failure.rfind("step 4 stopped", 0) == 0 ? "pillow_refused" : "not_fundamental";
+  if (!r.blocks_fundamental) return "not_fundamental";
+  if (r.blocks_quality.inverted > 0 || r.blocks_quality.min_scaled_jacobian <= 0 || r.refined_quality.inverted > 0 ||
+      r.refined_quality.min_scaled_jacobian <= 0)
+    return "inverted";
+  if (!r.kept.empty()) return "kept_sheets";
+  return "ok";
+}
+
+nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const GenerateOptions& opt) {
+  using nlohmann::json;
+  json j;
+  j["classification"] = plan.classification;
+  j["status"] = result_status(r);
+  if (!r.failure.empty()) j["failure"] = r.failure;
+  json cuts = json::array();
+  for (const CutPolygon& c : plan.cuts) {
+    json pts = json::array();
+    for (const Vec3& p : c.points) pts.push_back({p.x, p.y, p.z});
+    cuts.push_back({{"id", c.id}, {"label", cut_label(c.id)}, {"points", pts}});
+  }
+  j["cuts"] = cuts;
+  json sheets = json::array();
+  for (const FunSheetSpec& s : plan.sheets) {
+    json cs = json::array();
+    for (auto& c : s.cuts) cs.push_back({{"cut", c.cut}, {"side", c.side}});
+    sheets.push_back({{"name", s.name}, {"level", s.level}, {"surfaces", s.surfaces}, {"cuts", cs}});
+  }
+  j["fun_sheets"] = {{"level1", r.inserted[0]}, {"level2", r.inserted[1]}, {"level3", r.inserted[2]},
+                     {"inserted", sheets}};
+  j["plc"] = {{"triangles", r.plc.triangles.size()},
+              {"points", r.plc.points.size()},
+              {"intersection_points", r.plc.intersection_points}};
+  j["tets"] = {{"count", r.tets}, {"tetgen_switches", "pQ" + r.tetgen_switches}};
+  j["thex"] = {{"hexes", r.thex_hexes}};
+  j["fundamental_mesh"] = {{"hexes", r.fundamental.num_hexes()},
+                           {"fundamental", r.is_fundamental},
+                           {"sheets_per_level", {{"level1", r.fun_levels[0]}, {"level2", r.fun_levels[1]}, {"level3", r.fun_levels[2]}}},
+                           {"violations", r.violations}};
+  if (r.failure.empty()) {
+    json kept = json::array();
+    for (const KeptSheet& k : r.kept) kept.push_back({{"sheet", k.sheet}, {"hexes", k.hexes}, {"reason", k.reason}});
+    json rounds = json::array();
+    for (const ExtractionRound& rd : r.rounds) {
+      json defects = json::array();
+      for (const auto& [code, message] : rd.defects) defects.push_back({{"code", code}, {"message", message}});
+      rounds.push_back({{"contracted", rd.contracted}, {"hexes", rd.hexes}, {"defects", defects}, {"kept", rd.kept}});
+    }
+    j["extraction"] = {{"method", "set"}, {"secondary", r.secondary}, {"extracted", r.extracted},
+                       {"kept", kept},      {"rounds", rounds}};
+    if (!r.subset_stages.empty()) {
+      json subsets = json::array();
+      for (const SubsetStage& s : r.subset_stages)
+        subsets.push_back({{"stage", s.name}, {"sheets", s.sheets}, {"valid", s.valid}, {"defect", s.defect}});
+      j["extraction"]["subsets"] = subsets;
+    }
+    j["blocks"] = r.blocks.num_hexes();
+    j["block_mesh"] = {{"fundamental", r.blocks_fundamental},
+                       {"violations", r.block_violations},
+                       {"min_scaled_jacobian", r.blocks_quality.min_scaled_jacobian},
+                       {"mean_scaled_jacobian", r.blocks_quality.mean_scaled_jacobian},
+                       {"inverted", r.blocks_quality.inverted},
+                       {"before_smoothing", quality_json(r.blocks_quality_before_smoothing)}};
+    j["refined"] = {{"k", opt.refine},
+                    {"hexes", r.refined.num_hexes()},
+                    {"min_scaled_jacobian", r.refined_quality.min_scaled_jacobian},
+                    {"mean_scaled_jacobian", r.refined_quality.mean_scaled_jacobian},
+                    {"inverted", r.refined_quality.inverted},
+                    {"hausdorff", r.hausdorff}};
+  }
+  json t = json::object();
+  double total = 0;
+  for (auto& [k, v] : r.timings_s) {
+    t[k] = v;
+    total += v;
+  }
+  t["total"] = total;
+  j["timings_s"] = t;
+  return j;
+}
+
+}  // namespace funsheet::generate

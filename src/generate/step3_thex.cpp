@@ -1,0 +1,80 @@
+// Step 3 (paper Sect. 3, item 1): THex, each tet into 4 hexes (Carey 2002; ops/thex.hpp),
+// with the face labels TetGen's markers give (model surfaces on the boundary, cuts inside),
+// and for every hex the side of each cut it lies on (decided once, here).
+#include "generate/steps.hpp"
+#include "mesh/topology.hpp"
+#include "ops/thex.hpp"
+
+namespace funsheet::generate::detail {
+namespace {
+
+Vec3 centroid(const HexMesh& m, Index h) {
+  Vec3 c{0, 0, 0};
+  for (Index v : m.hexes[h]) c += m.nodes[v];
+  return c / 8.0;
+}
+
+CutFaces cut_faces_from_labels(const HexMesh& m, const FaceLabels& labels, const std::map<int, int>& cut_index) {
+  CutFaces cf(m.hexes.size());
+  for (size_t h = 0; h < m.hexes.size(); ++h)
+    for (int k = 0; k < 6; ++k) {
+      cf[h][k] = 0;
+      const int l = labels[h][k];
+      if (!is_cut_label(l)) continue;
+      auto it = cut_index.find(l - kCutLabelBase);
+      if (it != cut_index.end()) cf[h][k] = CutMask{1} << it->second;
+    }
+  return cf;
+}
+
+/// After pillowing F (r: its result; m: the new mesh): the quads of F move to the outer
+/// faces of the new hexes (their side hexes lose them); a new side face at an interior edge
+/// (a, b) of F lies on every cut of the faces at its twin edge (a', b') in the side hexes
+
+}  // namespace
+
+CutPlane cut_plane(const CutPolygon& c) {
+  Vec3 n{0, 0, 0}, g{0, 0, 0};
+  for (size_t i = 0; i < c.points.size(); ++i) {
+    const Vec3& a = c.points[i];
+    const Vec3& b = c.points[(i + 1) % c.points.size()];
+    n += cross(a, b);
+    g += a;
+  }
+  n = norm(c.normal) > 0 ? normalized(c.normal) : normalized(n);
+  g = g / static_cast<double>(c.points.size());
+  return {n, dot(n, g)};
+}
+
+Working thex_step(const TetMesh& tm, const Plan& plan, const std::string& src) {
+  Working w;
+  std::vector<CutPlane> planes;
+  for (const CutPolygon& c : plan.cuts)  // a cut's side: its first polygon's plane
+    if (w.cut_index.emplace(c.id, static_cast<int>(planes.size())).second) planes.push_back(cut_plane(c));
+  if (planes.size() > static_cast<size_t>(kMaxCuts))
+    throw Error(src + ": " + std::to_string(planes.size()) + " cuts, more than the " + std::to_string(kMaxCuts) +
+                " the generator tracks");
+  ThexOptions to;
+  to.default_boundary_label = kNoLabel;
+  ThexResult th = thex(tm, to);
+  w.mesh = std::move(th.mesh);
+  w.labels = std::move(th.labels);
+  const HexMesh& m = w.mesh;
+  {
+    Topology t = build_topology(m);
+    for (Index f : t.boundary_faces) {
+      const HexFace& hf = t.face_hexes[f][0];
+      if (w.labels[hf.hex][hf.local] == kNoLabel || is_cut_label(w.labels[hf.hex][hf.local]))
+        throw Error(src + ": THex boundary face " + std::to_string(f) + " has no model surface label");
+    }
+  }
+  w.side.assign(m.hexes.size(), std::vector<signed char>(planes.size(), 0));
+  for (Index h = 0; h < m.num_hexes(); ++h) {
+    Vec3 c = centroid(m, h);
+    for (size_t k = 0; k < planes.size(); ++k) w.side[h][k] = dot(planes[k].n, c) >= planes[k].d ? 1 : -1;
+  }
+  w.cut_faces = cut_faces_from_labels(m, w.labels, w.cut_index);
+  return w;
+}
+
+}  // namespace funsheet::generate::detail

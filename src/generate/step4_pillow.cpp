@@ -1,0 +1,195 @@
+// Step 4 (paper Sect. 3, item 4): "one-by-one, insert each fundamental sheet into M using the
+// pillow operation" (Mitchell & Tautges 1995; ops/pillow.hpp), level 1, then 2, then 3; the
+// result is checked against Def. 14, and each inserted sheet against the level it was
+// inserted for.
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+#include <span>
+
+#include "dual/sheets.hpp"
+#include "fundamental/association.hpp"
+#include "fundamental/fundamental.hpp"
+#include "generate/steps.hpp"
+#include "mesh/reference_hex.hpp"
+#include "mesh/topology.hpp"
+#include "ops/pillow.hpp"
+
+namespace funsheet::generate::detail {
+namespace {
+
+/// After pillowing F (r: its result; m: the new mesh): the quads of F move to the outer
+/// faces of the new hexes (their side hexes lose them); a new side face at an interior edge
+/// (a, b) of F lies on every cut of the faces at its twin edge (a', b') in the side hexes
+/// (the cuts that crossed F there now continue through it); side faces on the boundary and
+/// the new inner faces lie on none.
+void update_cut_faces(CutFaces& cf, const HexMesh& m, std::span<const HexFace> F, const PillowResult& r) {
+  const Index first = r.first_new_hex;
+  cf.resize(m.hexes.size(), std::array<CutMask, 6>{0, 0, 0, 0, 0, 0});
+  for (size_t k = 0; k < F.size(); ++k) {
+    const Index g = first + static_cast<Index>(k);
+    cf[g].fill(0);
+    cf[g][F[k].local] = cf[F[k].hex][F[k].local];
+    cf[F[k].hex][F[k].local] = 0;
+  }
+  const Topology t = build_topology(m);
+  for (size_t k = 0; k < F.size(); ++k) {
+    const Index g = first + static_cast<Index>(k);
+    const int lf = F[k].local, a = ref::face_axis(lf);
+    const auto& fc = ref::kFaces[lf];
+    for (int i = 0; i < 4; ++i) {
+      const int c0 = fc[i], c1 = fc[(i + 1) % 4];
+      const int sf = [&] {
+        auto ef = ref::edge_faces(ref::local_edge(c0, c1));
+        return ef[0] == lf ? ef[1] : ef[0];
+      }();
+      CutMask mask = 0;
+      if (!t.is_boundary_face[t.hex_faces[g][sf]]) {
+        const Index u = m.hexes[g][ref::kCornerNeighbours[c0][a]], v = m.hexes[g][ref::kCornerNeighbours[c1][a]];
+        const Index e = find_edge(m, t, u, v);
+        if (e != kNone)
+          for (Index h : t.edge_hexes[e]) {
+            if (h >= first) continue;  // a new hex: its faces are being decided
+            for (int lf2 = 0; lf2 < 6; ++lf2) {
+              int hits = 0;
+              for (int c : ref::kFaces[lf2]) hits += m.hexes[h][c] == u || m.hexes[h][c] == v;
+              if (hits == 2) mask |= cf[h][lf2];
+            }
+          }
+      }
+      cf[g][sf] = mask;
+    }
+  }
+}
+
+
+
+/// Pillows one fun sheet along its surfaces' boundary quads and its cuts' quads (from the
+/// spec's side of each cut); returns a hex of the new sheet and its edge group there.
+Inserted pillow_fun_sheet(Working& w, const FunSheetSpec& spec, const std::string& src) {
+  HexMesh& m = w.mesh;
+  FaceLabels& labels = w.labels;
+  Topology t = build_topology(m);
+  std::vector<HexFace> F = surface_quads(m, t, labels, spec.surfaces);
+  if (!spec.surfaces.empty() && F.empty())
+    throw Error(src + ": fun sheet " + spec.name + ": its surfaces have no boundary quad");
+  for (const FunSheetSpec::CutSide& cs : spec.cuts) {
+    auto it = w.cut_index.find(cs.cut);
+    if (it == w.cut_index.end()) throw Error(src + ": fun sheet " + spec.name + " refers to unknown cut " + std::to_string(cs.cut));
+    const int ci = it->second;
+    std::vector<Index> faces;
+    for (Index f = 0; f < t.num_faces(); ++f) {
+      const HexFace& q = t.face_hexes[f][0];
+      if (w.cut_faces[q.hex][q.local] >> ci & 1) faces.push_back(f);
+    }
+    if (faces.empty()) throw Error(src + ": fun sheet " + spec.name + ": cut " + std::to_string(cs.cut) + " has no quad in the mesh");
+    for (Index f : faces) {
+      const auto& fh = t.face_hexes[f];
+      if (fh[1].hex == kNone)
+        throw Error(src + ": fun sheet " + spec.name + ": cut " + std::to_string(cs.cut) + " has a quad on the boundary");
+      int s0 = w.side[fh[0].hex][ci], s1 = w.side[fh[1].hex][ci];
+      if (s0 == s1)
+        throw Error(src + ": fun sheet " + spec.name + ": both hexes at a quad of cut " +
+                    std::to_string(cs.cut) + " lie on one side of it");
+      F.push_back(s0 == cs.side ? fh[0] : fh[1]);
+    }
+  }
+  if (F.empty()) throw Error(src + ": fun sheet " + spec.name + " has no quad to pillow along");
+  PillowResult r = pillow(m, labels, F);
+  if (!r.ok())
+    throw Error(src + ": pillowing fun sheet " + spec.name + " was refused (" + to_string(r.refusal) + "): " + r.message);
+  for (size_t k = 0; k < F.size(); ++k) w.side.push_back(w.side[F[k].hex]);
+  update_cut_faces(w.cut_faces, m, F, r);
+  return {r.first_new_hex, ref::face_axis(F[0].local), spec.level, spec.name};
+}
+
+}  // namespace
+
+std::vector<std::string> inserted_level_violations(const HexMesh& m, const FaceLabels& labels,
+                                                   const std::vector<Inserted>& inserted,
+                                                   const std::vector<Index>& sheet_of_inserted) {
+  // summarize_fundamental's lowest level is not enough for a sheet with several levels
+  Topology t = build_topology(m);
+  Sheets sh = primal_sheets(m, t);
+  Chords ch = primal_chords(m, t, sh);
+  Association a = association_from_labels(m, t, labels);
+  MeshOnModel g(m, t, sh, ch, a);
+  FunSheetLevels levels = fun_sheet_levels(g);
+  std::vector<std::string> out;
+  for (size_t k = 0; k < inserted.size(); ++k) {
+    const Index s = sheet_of_inserted[k];
+    if (s == kNone) {
+      out.push_back("inserted fun sheet " + inserted[k].name + " no longer exists");
+      continue;
+    }
+    bool has = false;
+    const SheetLevels& lv = levels.sheets[s];
+    for (int l : lv.levels()) has |= l == inserted[k].level;
+    if (!has) {
+      std::string got;
+      for (int l : lv.levels()) got += (got.empty() ? "" : ", ") + std::to_string(l);
+      out.push_back("inserted fun sheet " + inserted[k].name + " (sheet " + std::to_string(s) + ") is not level " +
+                    std::to_string(inserted[k].level) + " (levels: " + (got.empty() ? std::string("none") : got) + ")");
+    }
+  }
+  return out;
+}
+
+std::vector<Inserted> pillow_step(Working& w, const Plan& plan, const GenerateOptions& opt, const std::string& src,
+                                  GenerateResult& R) {
+  std::vector<size_t> order(plan.sheets.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return plan.sheets[a].level < plan.sheets[b].level; });
+  std::vector<Inserted> inserted;
+  int step = 0;
+  for (size_t i : order) {
+    const FunSheetSpec& spec = plan.sheets[i];
+    if (spec.level < 1 || spec.level > 3)
+      throw Error(src + ": fun sheet " + spec.name + " has level " + std::to_string(spec.level));
+    try {
+      inserted.push_back(pillow_fun_sheet(w, spec, src));
+    } catch (const Error& e) {  // step 4 stops: reported with the mesh so far
+      R.fundamental = w.mesh;
+      R.fundamental_labels = w.labels;
+      R.failure = std::string("step 4 stopped: ") + e.what();
+      say(opt, R.failure);
+      return inserted;
+    }
+    ++R.inserted[spec.level - 1];
+    ++step;
+    say(opt, "step 4: pillowed level " + std::to_string(spec.level) + " fun sheet " + spec.name + " (" +
+                 std::to_string(w.mesh.num_hexes()) + " hexes)");
+    if (opt.keep_stages) {
+      char nm[32];
+      std::snprintf(nm, sizeof nm, "03_pillow_%02d", step);
+      std::vector<std::pair<Index, int>> fun;
+      for (const Inserted& p : inserted) fun.push_back({p.hex, p.group});
+      R.stages.push_back(hex_stage(nm, w.mesh, w.labels, &fun));
+    }
+  }
+  FundamentalSummary fs = summarize_fundamental(w.mesh, w.labels);
+  R.fundamental = w.mesh;
+  R.fundamental_labels = w.labels;
+  R.is_fundamental = fs.fundamental;
+  R.violations = fs.violations;
+  R.fun_levels = fs.levels;
+  {
+    Topology t = build_topology(w.mesh);
+    Sheets sh = primal_sheets(w.mesh, t);
+    std::vector<Index> ids;
+    for (const Inserted& p : inserted) ids.push_back(sh.hex_sheet[p.hex][p.group]);
+    for (std::string& v : inserted_level_violations(w.mesh, w.labels, inserted, ids)) {
+      R.violations.push_back(std::move(v));
+      R.is_fundamental = false;
+    }
+  }
+  say(opt, std::string("step 4: fundamental mesh of ") + std::to_string(w.mesh.num_hexes()) + " hexes: " +
+               (R.is_fundamental ? "Def. 14 holds" : "NOT fundamental (" + std::to_string(R.violations.size()) + " violations)"));
+  if (!R.is_fundamental)
+    R.failure = "the mesh after step 4 is not fundamental: " +
+                (R.violations.empty() ? std::string("?") : R.violations.front());
+  return inserted;
+}
+
+}  // namespace funsheet::generate::detail

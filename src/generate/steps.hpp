@@ -1,0 +1,110 @@
+#pragma once
+// The generator's steps (paper Sect. 3), one file each, called in turn by pipeline.cpp:
+//   step1_plan.cpp           classification -> Plan (cuts, fun sheets S1, S2, S3)
+//   step2_tetrahedralize.cpp PLC (plc.cpp) -> TetGen
+//   step3_thex.cpp           THex, face labels, the side of every cut each hex lies on
+//   step4_pillow.cpp         pillow every fun sheet; Def. 14
+//   step5_extract.cpp        extract the whole secondary set at once (ops/extract_sheets)
+//   step6_refine.cpp         smooth the blocks on the model, refine, smooth, Hausdorff
+// Internal to the generate module.
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "generate/generate.hpp"
+#include "mesh/hex_mesh.hpp"
+#include "mesh/labels.hpp"
+
+namespace funsheet {
+class Projector;
+}
+
+namespace funsheet::generate::detail {
+
+using Clock = std::chrono::steady_clock;
+inline double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+inline void say(const GenerateOptions& o, const std::string& s) {
+  if (o.progress) o.progress(s);
+}
+
+/// A stage mesh for --steps with cell data: sheet ids and level masks per edge group, the
+/// scaled Jacobian, and (when `fun` is given: per inserted fun sheet, a (hex, edge group) of
+/// it) the insertion index of the fun sheet each sheet is.
+StageMesh hex_stage(std::string name, const HexMesh& m, const FaceLabels& labels,
+                    const std::vector<std::pair<Index, int>>* fun = nullptr);
+
+// ---- step 2 ----
+/// TetGen on the PLC (facet markers shifted by one: TetGen's 0 is "no marker"); every face
+/// of the result carries its PLC marker.
+TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::string& src);
+
+// ---- step 3 ----
+/// A cut's plane (its first polygon's), for the side of a hex.
+struct CutPlane {
+  Vec3 n;
+  double d = 0;
+};
+CutPlane cut_plane(const CutPolygon& c);
+
+/// The cuts each face lies on, as a bit set per (hex, local face), on both hexes of an
+/// interior face. FaceLabels hold one label per face, but where cuts cross along a line a
+/// pillow along one of them adds faces that lie on both others (Fig. 17); step 4 reads the
+/// fun sheets' quad sets from this.
+using CutMask = std::uint64_t;
+using CutFaces = std::vector<std::array<CutMask, 6>>;
+constexpr int kMaxCuts = 64;
+
+/// The mesh step 4 works on.
+struct Working {
+  HexMesh mesh;
+  FaceLabels labels;
+  std::vector<std::vector<signed char>> side;  // per hex, per cut: +1 / -1
+  CutFaces cut_faces;
+  std::map<int, int> cut_index;                // CutPolygon::id -> bit
+};
+
+/// Step 3: THex of the tets with labels (model surfaces on the boundary, cuts inside), each
+/// hex's side of each cut (its centroid against the cut's plane), the cut bits of its faces.
+Working thex_step(const TetMesh& tets, const Plan& plan, const std::string& src);
+
+// ---- step 4 ----
+/// An inserted fun sheet: a hex of it and its edge group there, in the mesh after step 4.
+struct Inserted {
+  Index hex = kNone;
+  int group = 0;
+  int level = 1;
+  std::string name;
+};
+
+/// Pillows every fun sheet of the plan, level 1, then 2, then 3 (stage meshes as it goes).
+/// On a refused pillow, R.failure says so and the mesh so far is R.fundamental.
+std::vector<Inserted> pillow_step(Working& w, const Plan& plan, const GenerateOptions& opt,
+                                  const std::string& src, GenerateResult& R);
+
+/// One line per inserted fun sheet that does not have the level it was inserted for, given
+/// the sheet each one is in `mesh` (kNone: it no longer exists).
+std::vector<std::string> inserted_level_violations(const HexMesh& mesh, const FaceLabels& labels,
+                                                   const std::vector<Inserted>& inserted,
+                                                   const std::vector<Index>& sheet_of_inserted);
+
+// ---- step 5 ----
+/// Extracts every sheet of R.fundamental that is not an inserted fun sheet, at once; where
+/// the quotient has defects, keeps the secondary sheets at them (the rule is in
+/// step5_extract.cpp) and contracts the rest. Fills R's step 5 fields and R.blocks.
+void extract_step(const std::vector<Inserted>& inserted, const Projector& targets, const GenerateOptions& opt,
+                  GenerateResult& R);
+
+// ---- step 6 ----
+/// Smooths the blocks on the model, refines each block, smooths again, measures.
+void refine_step(const BRep& model, const Projector& targets, const GenerateOptions& opt, GenerateResult& R);
+
+/// Two-sided Hausdorff distance between the mesh's boundary and the model's surfaces,
+/// sampled (boundary nodes and quad centres; samples of every model polygon).
+double hausdorff_to_model(const HexMesh& m, const FaceLabels& labels, const BRep& model, const Projector& targets);
+
+}  // namespace funsheet::generate::detail
