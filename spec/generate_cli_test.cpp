@@ -139,6 +139,15 @@ TEST(GenerateCli, HouseWritesBlocksMeshReportAndSteps) {
   EXPECT_EQ(hexes_of_fun.size(), 7u);  // every inserted fun sheet is a sheet of this mesh
   EXPECT_GT(hexes_of_fun[3], 0);
   EXPECT_GT(hexes_of_fun[4], 0);
+  // The stage files carry their face labels: `extract --secondary` on the fundamental mesh
+  // (every sheet that is not a fun sheet of the checker, at once) gives the house's blocks.
+  CmdResult x = run_funsheet("extract " + (out / "steps" / "03_pillow_07.vtk").string() + " --secondary -o " +
+                             (out / "q.vtk").string() + " --json");
+  ASSERT_EQ(x.code, 0) << x.err;
+  nlohmann::json xj = nlohmann::json::parse(x.out);
+  EXPECT_EQ(xj["labels"], "face_labels");
+  EXPECT_EQ(xj["hexes_after"], 24);
+  EXPECT_EQ(funsheet::io::read_hex_mesh((out / "q.vtk").string()).num_nodes(), 51);
   fs::remove_all(out);
 }
 

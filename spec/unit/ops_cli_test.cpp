@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "dual/sheets.hpp"
 #include "geom_generators.hpp"
 #include "io/face_labels.hpp"
 #include "io/mesh_io.hpp"
@@ -239,5 +240,56 @@ TEST_F(OpsCli, ExtractAll) {
   // Neither --sheet nor --all: one line, exit 2.
   r = run("extract " + p("box.vtk") + " -o " + p("none.vtk"));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("--sheet ID or --all"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("give --sheet ID"), std::string::npos) << r.err;
+}
+
+TEST_F(OpsCli, ExtractASetAtOnce) {
+  // 3x2x2 labelled box: the x-layer x in [0,1] (sheet 0, as above) and the y-layer y in
+  // [0,1] (the sheet of edge (0, 4): nodes (0,0,0)-(0,1,0)) at once leave a 2x1x2 grid: 4
+  // hexes, 3*2*3 = 18 nodes.
+  write_box("box.vtk", 3, 2, 2);
+  HexMesh m = box_grid(3, 2, 2, {3, 2, 2});
+  Topology t = build_topology(m);
+  Sheets s = primal_sheets(m, t);
+  const Index y = s.edge_sheet[find_edge(m, t, 0, 4)];
+  ASSERT_NE(y, 0);
+  CliRun r = run("extract " + p("box.vtk") + " --sheets 0," + std::to_string(y) + " -o " + p("xy.vtk") + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = parse(r);
+  EXPECT_EQ(j["extracted"], true);
+  EXPECT_EQ(j["hexes_after"], 4);
+  EXPECT_EQ(j["labels"], "face_labels");
+  HexMesh out = io::read_hex_mesh(p("xy.vtk"));
+  EXPECT_EQ(out.num_hexes(), 4);
+  EXPECT_EQ(out.num_nodes(), 18);
+  // Every x-layer at once: no hex would stay (and the contraction would join the box's
+  // corners x = 0 and x = 3, two model vertices: that defect comes first). Nothing written.
+  std::vector<Index> xs;
+  for (Index e = 0; e < t.num_edges(); ++e) {
+    const auto& a = m.nodes[t.edges[e][0]];
+    const auto& b = m.nodes[t.edges[e][1]];
+    if (a.y == b.y && a.z == b.z && std::find(xs.begin(), xs.end(), s.edge_sheet[e]) == xs.end())
+      xs.push_back(s.edge_sheet[e]);
+  }
+  ASSERT_EQ(xs.size(), 3u);
+  r = run("extract " + p("box.vtk") + " --sheets " + std::to_string(xs[0]) + "," + std::to_string(xs[1]) + "," +
+          std::to_string(xs[2]) + " -o " + p("none.vtk") + " --json");
+  EXPECT_EQ(r.code, 1);
+  j = parse(r);
+  EXPECT_EQ(j["refusal"], "incompatible_entities");
+  bool empty = false;
+  for (auto& d : j["defects"]) empty = empty || d["code"] == "empty_result";
+  EXPECT_TRUE(empty) << j["defects"].dump();
+  EXPECT_FALSE(fs::exists(p("none.vtk")));
+  // Bad ids and misplaced options: one line, non-zero, nothing written.
+  r = run("extract " + p("box.vtk") + " --sheets 0,99 -o " + p("bad.vtk"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(p("bad.vtk")));
+  r = run("extract " + p("box.vtk") + " --sheet 0 --model x.off -o " + p("bad.vtk"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--model goes with --sheets or --secondary"), std::string::npos) << r.err;
+  r = run("extract " + p("box.vtk") + " --sheets 0 --secondary -o " + p("bad.vtk"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_FALSE(fs::exists(p("bad.vtk")));
 }

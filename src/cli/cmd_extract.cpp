@@ -2,27 +2,42 @@
 // Sect. 3 step 5). ID is a primal sheet id (as `funsheet sheets --json` numbers them). When
 // the extraction is refused, the reason is printed, nothing is written, and the exit code
 // is 1.
+// funsheet extract MESH --sheets IDS|--secondary [--model FILE] -o OUT: extracts a SET of
+// sheets at once (ops/extract_sheets.hpp: the contraction of all their edges, validated
+// once); --secondary is every sheet that is not a fun sheet of the checker (Defs. 11-13, on
+// the mesh's face labels, else on --model, else on surfaces inferred by the feature angle).
+// With --model, merged nodes are projected onto their curve or surface of the model. When
+// refused, every defect of the quotient is printed (--json lists them) and nothing is
+// written.
 // funsheet extract MESH --all -o OUT: extracts every sheet that can be extracted (passes
 // over the sheets by id until a pass extracts none) on the incremental DynamicHexMesh, and
 // times each attempt in CPU time (--json lists them: the benchmark of scripts/bench-ops).
 #include <time.h>
 
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
 #include "cli/labelled_mesh.hpp"
 #include "dual/sheets.hpp"
+#include "fundamental/association.hpp"
+#include "fundamental/fundamental.hpp"
+#include "io/face_labels.hpp"
 #include "mesh/topology.hpp"
+#include "model/brep.hpp"
+#include "model/read_model.hpp"
 #include "ops/extract.hpp"
+#include "ops/extract_sheets.hpp"
+#include "ops/projection.hpp"
 
 namespace {
 struct ExtractArgs {
-  std::string in, out;
+  std::string in, out, model;
   funsheet::Index sheet = -1;
-  std::vector<funsheet::Index> protect;
+  std::vector<funsheet::Index> sheets, protect;
   double feature_angle = 30.0;
-  bool json = false, binary = false, all = false;
+  bool json = false, binary = false, all = false, secondary = false;
 };
 
 double cpu_seconds() {
@@ -93,13 +108,102 @@ void extract_all(const ExtractArgs& a) {
   }
 }
 
+/// --sheets IDS / --secondary: one contraction of the whole set.
+void extract_set(const ExtractArgs& a) {
+  using namespace funsheet;
+  io::format_from_path(a.out);
+  // The mesh and its labels: the file's face labels, else the model's surfaces, else the
+  // surfaces inferred by the feature angle.
+  io::Warnings warnings;
+  io::Fields fields;
+  HexMesh mesh = io::read_hex_mesh(a.in, &warnings, &fields);
+  for (const auto& w : warnings) std::cerr << "funsheet: warning: " << w << "\n";
+  const Topology t = build_topology(mesh);
+  FaceLabels labels = io::labels_from_fields(fields, mesh, a.in);
+  std::optional<BRep> model;
+  if (!a.model.empty()) model = read_model(a.model);
+  std::string source = "face_labels";
+  if (labels.empty()) {
+    const Association as = model ? associate_with_model(mesh, t, *model) : infer_association(mesh, t, a.feature_angle);
+    labels = no_labels(mesh);
+    for (Index f : t.boundary_faces) labels[t.face_hexes[f][0].hex][t.face_hexes[f][0].local] = as.face_surface[f];
+    source = model ? "model" : "feature_angle";
+  }
+  const Sheets S = primal_sheets(mesh, t);
+  std::vector<Index> set = a.sheets;
+  if (a.secondary) {
+    const Chords ch = primal_chords(mesh, t, S);
+    const Association as = association_from_labels(mesh, t, labels);
+    const MeshOnModel g(mesh, t, S, ch, as);
+    const FunSheetLevels levels = fun_sheet_levels(g);
+    set.clear();
+    for (Index s = 0; s < S.count(); ++s)
+      if (!levels.sheets[s].fun()) set.push_back(s);
+  }
+  std::optional<Projector> targets;
+  if (model) {
+    try {
+      targets = Projector::from_brep(*model);
+    } catch (const Error& e) {
+      throw Error(a.model + ": " + e.what());
+    }
+  }
+  ExtractSetOptions opt;
+  opt.protected_sheets = a.protect;
+  if (targets)
+    opt.contract.place = [&](const std::vector<int>& e, const Vec3& p) {
+      if (e.size() == 1 && targets->has_surface(e[0])) return targets->project_to_surface(e[0], p);
+      if (e.size() == 2 && targets->has_curve(e[0], e[1])) return targets->project_to_curve(e[0], e[1], p);
+      return p;
+    };
+  const Index hexes_before = mesh.num_hexes(), sheets_before = S.count();
+  ExtractSetResult r = extract_sheets(mesh, labels, t, S, set, opt);
+  if (r.ok()) cli::write_labelled_mesh(a.out, mesh, labels, {}, a.binary);
+  if (a.json) {
+    nlohmann::json defects = nlohmann::json::array();
+    for (const QuotientDefect& d : r.defects) defects.push_back({{"code", to_string(d.code)}, {"message", d.message}});
+    nlohmann::json j{{"input", a.in},
+                     {"sheets", set},
+                     {"labels", source},
+                     {"extracted", r.ok()},
+                     {"refusal", to_string(r.refusal)},
+                     {"message", r.message},
+                     {"defects", defects},
+                     {"hexes_before", hexes_before},
+                     {"sheets_before", sheets_before},
+                     {"hexes_after", r.ok() ? mesh.num_hexes() : hexes_before}};
+    if (r.ok()) j["output"] = a.out;
+    std::cout << j.dump(2) << "\n";
+  }
+  if (!r.ok()) {
+    std::cerr << "funsheet: " << a.in << ": " << r.message << "\n";
+    if (!a.json && r.defects.size() > 1)
+      std::cerr << "funsheet: " << a.in << ": " << r.defects.size() << " defects in all; --json lists them\n";
+    throw cli::Exit{1};
+  }
+  if (!a.json)
+    std::cerr << a.out << ": extracted " << set.size() << " sheets at once (" << r.quotient.removed_hexes
+              << " hexes removed), " << mesh.num_hexes() << " hexahedra\n";
+}
+
 funsheet::cli::Command reg{
     "extract", "Extract (collapse) a sheet of a hex mesh", [](CLI::App& app) {
       auto a = std::make_shared<ExtractArgs>();
       app.add_option("MESH", a->in, "hex mesh (.vtk with face_label_0..5, .msh, .mesh)")->required();
       auto* sheet = app.add_option("--sheet", a->sheet, "primal sheet id");
+      auto* sheets = app.add_option("--sheets", a->sheets, "primal sheet ids, extracted at once (one contraction)")
+                         ->delimiter(',')
+                         ->excludes(sheet);
+      auto* secondary = app.add_flag("--secondary", a->secondary,
+                                     "extract every sheet that is not a fun sheet (Defs. 11-13) at once")
+                            ->excludes(sheet)
+                            ->excludes(sheets);
       app.add_flag("--all", a->all, "extract every sheet that can be extracted (incrementally)")
-          ->excludes(sheet);
+          ->excludes(sheet)
+          ->excludes(sheets)
+          ->excludes(secondary);
+      app.add_option("--model", a->model, "model (OFF/OBJ/STL/PLY) for --sheets/--secondary: labels when MESH has none, "
+                                          "and merged nodes projected onto its curves and surfaces");
       app.add_option("--protect", a->protect, "sheet ids that must not be extracted");
       app.add_option("--feature-angle", a->feature_angle,
                      "degrees, for surfaces when MESH has no face_label_0..5 arrays (default 30)");
@@ -109,7 +213,9 @@ funsheet::cli::Command reg{
       app.callback([a, sheet] {
         using namespace funsheet;
         if (a->all) return extract_all(*a);
-        if (sheet->count() == 0) throw Error("extract: give --sheet ID or --all");
+        if (a->secondary || !a->sheets.empty()) return extract_set(*a);
+        if (!a->model.empty()) throw Error("extract: --model goes with --sheets or --secondary");
+        if (sheet->count() == 0) throw Error("extract: give --sheet ID, --sheets IDS, --secondary or --all");
         io::format_from_path(a->out);
         cli::LabelledMesh m = cli::read_labelled_mesh(a->in, a->feature_angle);
         const Index hexes_before = m.mesh.num_hexes();

@@ -3,6 +3,7 @@
 #include "dual/sheets.hpp"
 #include "generate/generate.hpp"
 #include "generate/steps.hpp"
+#include "io/face_labels.hpp"
 #include "mesh/topology.hpp"
 #include "mesh/validity.hpp"
 #include "model/brep.hpp"
@@ -30,6 +31,7 @@ StageMesh hex_stage(std::string name, const HexMesh& m, const FaceLabels& labels
   StageMesh s;
   s.name = std::move(name);
   s.hexes = m;
+  s.fields.cell = io::face_label_fields(labels);  // the association, as `extract`/`pillow` read it
   Topology t = build_topology(m);
   bool valid = true;
   for (const Diagnostic& d : validate(m, t, 1)) valid = valid && !is_combinatorial(d.problem);
