@@ -597,6 +597,27 @@ def set_camera(ren, m, cam):
     ren.ResetCameraClippingRange()
 
 
+def panel_title(panel, data_dir, name):
+    """The panel's title, or with "title_from" {json, path, format} one filled in from a JSON
+    file of the run (e.g. report.json's extraction.subsets.0): the object's keys, and
+    valid_text ("valid mesh" / "invalid mesh") when it has "valid"."""
+    src = panel.get("title_from")
+    if not src:
+        return panel.get("title", "")
+    path = os.path.join(data_dir, src["json"])
+    try:
+        with open(path) as f:
+            obj = json.load(f)
+        for key in src["path"].split("."):
+            obj = obj[int(key)] if isinstance(obj, list) else obj[key]
+    except (OSError, ValueError, KeyError, IndexError) as e:
+        die("%s: title from %s (%s): %s" % (name, path, src["path"], e))
+    fields = dict(obj)
+    if "valid" in fields:
+        fields["valid_text"] = "valid mesh" if fields["valid"] else "invalid mesh"
+    return src["format"].format(**fields)
+
+
 def render_figure(fig, data_dir, out_dir, panel_size_override=None):
     pw, ph = panel_size_override or fig.get("panel_size", [400, 300])
     panels = fig["panels"]
@@ -637,9 +658,10 @@ def render_figure(fig, data_dir, out_dir, panel_size_override=None):
             for a in LAYERS[layer["type"]](lm, layer):
                 (over if layer.get("overlay") else ren).AddActor(a)
         set_camera(ren, m, panel.get("camera", {}))
-        if panel.get("title"):
+        title = panel_title(panel, data_dir, fig["name"])
+        if title:
             t = vtkTextActor()
-            t.SetInput(panel["title"])
+            t.SetInput(title)
             tp = t.GetTextProperty()
             tp.SetFontSize(max(12, ph // 22))
             tp.SetColor(0, 0, 0)

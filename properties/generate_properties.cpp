@@ -56,11 +56,12 @@ struct Outcome {
   std::string error;  // generation threw (bad plan, TetGen, ...)
 };
 
-Outcome run(const BRep& b, classify::Rules rules, int refine = 2) {
+Outcome run(const BRep& b, classify::Rules rules, int refine = 2, double max_volume = 0) {
   classify::ClassifyOptions co;
   co.rules = rules;
   generate::GenerateOptions go;
   go.refine = refine;
+  go.max_volume = max_volume;
   Outcome o;
   try {
     o.r = generate::generate(b, co, go);
@@ -68,6 +69,26 @@ Outcome run(const BRep& b, classify::Rules rules, int refine = 2) {
     o.error = e.what();
   }
   return o;
+}
+
+Vec3 extent(const BRep& b) {
+  Vec3 lo = b.points[0], hi = b.points[0];
+  for (const Vec3& p : b.points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  return hi - lo;
+}
+
+/// A TetGen volume bound for a case (step 5 must not depend on the tet mesh): none (the
+/// coarsest mesh), or 1/20, 1/100 or 1/400 of the model's bounding box volume, each drawn
+/// with the same odds whatever the case size; tagged.
+double draw_max_volume(const BRep& b) {
+  static const int fractions[] = {0, 20, 100, 400};
+  const int f = fractions[*rc::gen::resize(rc::kNominalSize, rc::gen::inRange(0, 4))];
+  RC_TAG(f == 0 ? std::string("coarsest tets") : "max volume bbox/" + std::to_string(f));
+  const Vec3 e = extent(b);
+  return f == 0 ? 0.0 : e.x * e.y * e.z / f;
 }
 
 double diagonal(const BRep& b) {
@@ -250,7 +271,7 @@ TEST(GenerateFamilies, RandomBoxesGiveEightBlocks) {
   check_property([] {
     double a = draw(300, 3000), b = draw(300, 3000), c = draw(300, 3000);
     BRep box = prism({{{0, 0}}, {{a, 0}}, {{a, b}}, {{0, b}}}, c, "random box");
-    Outcome o = run(box, classify::Rules::paper);
+    Outcome o = run(box, classify::Rules::paper, 2, draw_max_volume(box));
     RC_ASSERT(o.error == "");
     RC_ASSERT(acceptance(box, o.r) == "");
     RC_ASSERT(o.r.inserted == (std::array<int, 3>{6, 0, 0}));
@@ -271,7 +292,7 @@ TEST(GenerateFamilies, RandomConvexPrismsGiveOneBlockPerVertex) {
     double r = draw(500, 2000);
     for (double t : ang) p.push_back({r * std::cos(t), r * std::sin(t)});
     BRep b = prism(p, draw(300, 2000), "random prism");
-    Outcome o = run(b, classify::Rules::paper);
+    Outcome o = run(b, classify::Rules::paper, 2, draw_max_volume(b));
     RC_ASSERT(o.error == "");
     RC_ASSERT(acceptance(b, o.r) == "");
     RC_ASSERT(o.r.inserted == (std::array<int, 3>{n + 2, 0, 0}));
@@ -291,7 +312,7 @@ TEST(GenerateFamilies, RandomExtrudedLGivesTwentyFourBlocks) {
     by = std::min(by, b - 0.3);
     // L in the xy plane: [0,a] x [0,by] union [0,ax] x [0,b], counter-clockwise.
     BRep L = prism({{{0, 0}}, {{a, 0}}, {{a, by}}, {{ax, by}}, {{ax, b}}, {{0, b}}}, draw(300, 2000), "random L");
-    Outcome o = run(L, classify::Rules::derived);
+    Outcome o = run(L, classify::Rules::derived, 2, draw_max_volume(L));
     RC_ASSERT(o.error == "");
     RC_ASSERT(acceptance(L, o.r) == "");
     RC_ASSERT(o.r.inserted == (std::array<int, 3>{6, 2, 2}));
@@ -323,7 +344,7 @@ TEST(GenerateFamilies, RandomExtrudedStaircasesGiveEightBlocksPerCell) {
     }
     p.push_back({{0, H[1]}});
     BRep b = prism(p, draw(300, 2000), "random staircase");
-    Outcome o = run(b, classify::Rules::derived);
+    Outcome o = run(b, classify::Rules::derived, 2, draw_max_volume(b));
     RC_ASSERT(o.error == "");
     RC_ASSERT(acceptance(b, o.r) == "");
     RC_ASSERT(o.r.inserted == (std::array<int, 3>{6, 2 * (k - 1), 2 * (k - 1)}));
@@ -345,7 +366,7 @@ TEST(GenerateFamilies, RandomTruncatedBoxesGiveOneBlockPerVertex) {
                                       {3, 7, 6, 9, 2},    {4, 5, 8, 6, 7}, {6, 8, 9}};
     BRep tb = build_brep(P, F, "truncated box");
     RC_ASSERT(tb.vertices.size() == 10u);
-    Outcome o = run(tb, classify::Rules::paper);
+    Outcome o = run(tb, classify::Rules::paper, 2, draw_max_volume(tb));
     RC_ASSERT(o.error == "");
     RC_ASSERT(acceptance(tb, o.r) == "");
     RC_ASSERT(o.r.inserted == (std::array<int, 3>{7, 0, 0}));
@@ -372,7 +393,7 @@ TEST(GenerateFamilies, RandomCornerTruncationsGiveOneBlockPerVertex) {
     for (auto& [c, d] : depth) d = {draw(200, 450), draw(200, 450), draw(200, 450)};
     BRep b = box_with_cut_corners(dim, depth);
     RC_ASSERT(b.vertices.size() == static_cast<size_t>(8 + 2 * k));
-    Outcome o = run(b, classify::Rules::paper);
+    Outcome o = run(b, classify::Rules::paper, 2, draw_max_volume(b));
     RC_ASSERT(o.error == "");
     RC_ASSERT(acceptance(b, o.r) == "");
     RC_ASSERT(o.r.inserted == (std::array<int, 3>{6 + k, 0, 0}));
@@ -432,14 +453,15 @@ TEST(GenerateExtraction, AnOrderThatGetsStuckIsOneValidContraction) {
   EXPECT_GT(left, 0) << "single extractions in sheet-id order no longer get stuck here: this example tests nothing";
 }
 
-TEST(GenerateFamilies, RigidMotionsKeepTheDecomposition) {
-  // A rigid motion changes nothing in the paper's construction: the same fun sheets and the
-  // same block mesh. Rotated and translated in doubles, a slanted face is planar only up to
-  // rounding; the generator computes on the model made exactly planar
-  // (model/exact_planar.hpp), and where two cut polygons cross, the PLC triangulates both
-  // along one crossing segment (generate/plc.cpp). Models: the corpus ones whose rotations
-  // all went through in our measurement (README, "Rigid motions"); nonsweepable under the
-  // paper's table still fails for most rotations (step 4, on their tet meshes) and is not drawn.
+TEST(GenerateFamilies, RigidMotionsAndTetDensitiesKeepTheDecomposition) {
+  // The block mesh depends on the model only (step 5 contracts the whole secondary set, so
+  // no order and no tet mesh enters it): under a random rigid motion (half of the cases)
+  // and a random TetGen volume bound, the same fun sheets, blocks, block nodes and Def. 14.
+  // Rotated and translated in doubles, a slanted face is planar only up to rounding; the
+  // generator computes on the model made exactly planar (model/exact_planar.hpp), and where
+  // two cut polygons cross, the PLC triangulates both along one crossing segment
+  // (generate/plc.cpp). nonsweepable under the paper's table is not drawn: its rotations
+  // fail in step 4 or give other fun sheet crossings (README, "The generator").
   const fs::path dir = fs::path(FUNSHEET_SOURCE_DIR) / "corpus";
   if (!fs::exists(dir)) GTEST_SKIP() << "no corpus";
   struct M {
@@ -451,32 +473,40 @@ TEST(GenerateFamilies, RigidMotionsKeepTheDecomposition) {
                              {"notch", classify::Rules::derived},   {"house", classify::Rules::paper},
                              {"octahedron", classify::Rules::paper}, {"nonsweepable", classify::Rules::derived},
                              {"house_corner", classify::Rules::derived}};
-  std::map<std::string, std::pair<std::array<int, 3>, Index>> original;  // fun sheets, blocks
+  struct Original {
+    std::array<int, 3> inserted;
+    Index blocks, nodes;
+  };
+  std::map<std::string, Original> original;
   for (const M& m : models) {
     BRep b = read_model((dir / (std::string(m.name) + ".off")).string());
     Outcome o = run(b, m.rules, 1);
     ASSERT_EQ(o.error, "") << m.name;
     ASSERT_EQ(generate::result_status(o.r), "ok") << m.name;
-    original[m.name] = {o.r.inserted, o.r.blocks.num_hexes()};
+    original[m.name] = {o.r.inserted, o.r.blocks.num_hexes(), o.r.blocks.num_nodes()};
   }
   check_property([&] {
-    const M& m = models[*rc::gen::inRange<size_t>(0, std::size(models))];
+    const M& m = models[*rc::gen::resize(rc::kNominalSize, rc::gen::inRange<size_t>(0, std::size(models)))];
     BRep b = read_model((dir / (std::string(m.name) + ".off")).string());
-    // A uniformly random rotation (unit quaternion from three uniforms) and a translation.
-    const double u1 = draw(0, 1000), u2 = draw(0, 1000), u3 = draw(0, 1000);
-    const double x = std::sqrt(1 - u1) * std::sin(2 * std::numbers::pi * u2),
-                 y = std::sqrt(1 - u1) * std::cos(2 * std::numbers::pi * u2),
-                 z = std::sqrt(u1) * std::sin(2 * std::numbers::pi * u3),
-                 w = std::sqrt(u1) * std::cos(2 * std::numbers::pi * u3);
-    const funsheet::testing::RigidMotion move{x, y, z, w, {draw(-5000, 5000), draw(-5000, 5000), draw(-5000, 5000)}};
-    std::vector<Vec3> P;
-    for (const Vec3& p : b.points) P.push_back(move(p));
-    BRep moved = build_brep(P, b.polygons, std::string(m.name) + " moved");
     RC_TAG(m.name);
-    Outcome o = run(moved, m.rules, 1);
+    if (*rc::gen::arbitrary<bool>()) {
+      // A uniformly random rotation (unit quaternion from three uniforms) and a translation.
+      const double u1 = draw(0, 1000), u2 = draw(0, 1000), u3 = draw(0, 1000);
+      const double x = std::sqrt(1 - u1) * std::sin(2 * std::numbers::pi * u2),
+                   y = std::sqrt(1 - u1) * std::cos(2 * std::numbers::pi * u2),
+                   z = std::sqrt(u1) * std::sin(2 * std::numbers::pi * u3),
+                   w = std::sqrt(u1) * std::cos(2 * std::numbers::pi * u3);
+      const funsheet::testing::RigidMotion move{x, y, z, w, {draw(-5000, 5000), draw(-5000, 5000), draw(-5000, 5000)}};
+      std::vector<Vec3> P;
+      for (const Vec3& p : b.points) P.push_back(move(p));
+      b = build_brep(P, b.polygons, std::string(m.name) + " moved");
+      RC_TAG("moved");
+    }
+    Outcome o = run(b, m.rules, 1, draw_max_volume(b));
     RC_ASSERT(o.error == "");
-    RC_ASSERT(acceptance(moved, o.r) == "");
-    RC_ASSERT(o.r.inserted == original[m.name].first);
-    RC_ASSERT(o.r.blocks.num_hexes() == original[m.name].second);
-  }, 6);
+    RC_ASSERT(acceptance(b, o.r) == "");
+    RC_ASSERT(o.r.inserted == original[m.name].inserted);
+    RC_ASSERT(o.r.blocks.num_hexes() == original[m.name].blocks);
+    RC_ASSERT(o.r.blocks.num_nodes() == original[m.name].nodes);
+  }, 12);
 }

@@ -107,6 +107,18 @@ TEST(ExtractSheets, LabelsAreCarriedOntoTheMergedFaces) {
     ASSERT_TRUE(r.ok()) << r.message;
     EXPECT_EQ(L[r.quotient.hex_map[1]][0], 0);  // x = 0 side
   }
+  {
+    // The mirror image: C on the faces x = 2, the layer [2,3] glues them onto the boundary
+    // face x = 3 (surface 1); the boundary label wins whichever face comes first.
+    HexMesh m = m0;
+    FaceLabels L = box_side_labels(m0);
+    L[1][1] = C;
+    L[2][0] = C;
+    const std::vector<Index> set{layer(m0, t, S, node(3, 1, 2, 0, 0), node(3, 1, 3, 0, 0))};
+    ExtractSetResult r = extract_sheets(m, L, t, S, set);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(L[r.quotient.hex_map[1]][1], 1);  // x = 3 side
+  }
 }
 
 TEST(ExtractSheets, MergedNodesGoWherePlaceSays) {
@@ -172,6 +184,13 @@ TEST(ExtractSheets, RefusalsNameTheirCodeAndLeaveTheMeshUntouched) {
   EXPECT_EQ(r.refusal, ExtractRefusal::IncompatibleEntities) << r.message;
   EXPECT_TRUE(has_defect(r, ExtractRefusal::EmptyResult));
   EXPECT_EQ(B, B0);
+  // Two nodes on model vertices never merge, even on the same label set: with the sides
+  // x = 0 and x = 2 one surface (label 0), the corners at both ends are vertices {0, 2, 4}.
+  for (auto& row : B)
+    if (row[1] == 1) row[1] = 0;
+  r = extract_sheets(m, B, t, S, xs);
+  EXPECT_EQ(r.refusal, ExtractRefusal::IncompatibleEntities) << r.message;
+  EXPECT_NE(r.message.find("two model vertices"), std::string::npos) << r.message;
 }
 
 TEST(ExtractSheets, ASelfTouchingSheetIsJudgedByItsQuotient) {

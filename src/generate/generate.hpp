@@ -129,7 +129,8 @@ struct GenerateResult {
   QualitySummary refined_quality;
   double hausdorff = 0;  // two-sided, sampled: refined boundary vs the model's surfaces
   int smooth_sweeps_blocks = 0, smooth_sweeps_refined = 0;
-  std::vector<std::pair<std::string, double>> timings_s;
+  std::vector<std::pair<std::string, double>> timings_s;      // wall clock, per stage
+  std::vector<std::pair<std::string, double>> timings_cpu_s;  // CPU (this process), per stage
   std::vector<StageMesh> stages;
 };
 

@@ -68,7 +68,7 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
   GenerateResult R;
 
   // Step 2: PLC and TetGen.
-  auto t0 = Clock::now();
+  Stopwatch t0;
   R.plc = build_plc(model, plan.cuts);
   R.tetgen_switches = tetgen_switches(opt);
   TetMesh tm = tetrahedralize(R.plc, R.tetgen_switches, src);
@@ -79,7 +79,7 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
       if (!seen.count(cut_label(c.id)))
         throw Error(src + ": cut " + std::to_string(c.id) + " has no triangle in TetGen's mesh");
   }
-  R.timings_s.push_back({"tetrahedralize", seconds_since(t0)});
+  lap(R, "tetrahedralize", t0);
   say(opt, "step 2: PLC of " + std::to_string(R.plc.triangles.size()) + " triangles (" +
                std::to_string(plan.cuts.size()) + " cuts, " + std::to_string(R.plc.intersection_points) +
                " intersection points); TetGen -pQ" + R.tetgen_switches + ": " + std::to_string(R.tets) + " tets");
@@ -92,23 +92,23 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
   }
 
   // Step 3: THex with labels.
-  t0 = Clock::now();
+  t0 = Stopwatch{};
   Working w = thex_step(tm, plan, src);
   R.thex_hexes = w.mesh.num_hexes();
-  R.timings_s.push_back({"thex", seconds_since(t0)});
+  lap(R, "thex", t0);
   say(opt, "step 3: THex: " + std::to_string(w.mesh.num_hexes()) + " hexes");
   if (opt.keep_stages) R.stages.push_back(hex_stage("02_thex", w.mesh, w.labels));
 
   // Step 4: pillow every fun sheet, level 1, then 2, then 3; then Def. 14.
-  t0 = Clock::now();
+  t0 = Stopwatch{};
   std::vector<Inserted> inserted = pillow_step(w, plan, opt, src, R);
-  R.timings_s.push_back({"pillow", seconds_since(t0)});
+  lap(R, "pillow", t0);
   if (!R.failure.empty()) return R;
 
   // Step 5: the secondary set extracted at once; step 6: smoothing and refinement.
-  t0 = Clock::now();
+  t0 = Stopwatch{};
   Projector targets = Projector::from_brep(model);
-  R.timings_s.push_back({"targets", seconds_since(t0)});
+  lap(R, "targets", t0);
   extract_step(inserted, targets, opt, R);
   refine_step(model, targets, opt, R);
   return R;

@@ -114,14 +114,16 @@ nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const Gene
                     {"inverted", r.refined_quality.inverted},
                     {"hausdorff", r.hausdorff}};
   }
-  json t = json::object();
-  double total = 0;
-  for (auto& [k, v] : r.timings_s) {
-    t[k] = v;
-    total += v;
+  for (const auto* times : {&r.timings_s, &r.timings_cpu_s}) {
+    json t = json::object();
+    double total = 0;
+    for (auto& [k, v] : *times) {
+      t[k] = v;
+      total += v;
+    }
+    t["total"] = total;
+    j[times == &r.timings_s ? "timings_s" : "timings_cpu_s"] = t;
   }
-  t["total"] = total;
-  j["timings_s"] = t;
   return j;
 }
 

@@ -82,7 +82,7 @@ std::string defect_line(const QuotientDefect& d) { return std::string(to_string(
 
 void extract_step(const std::vector<Inserted>& inserted, const Projector& targets, const GenerateOptions& opt,
                   GenerateResult& R) {
-  auto t0 = Clock::now();
+  Stopwatch t0;
   const HexMesh& m = R.fundamental;
   const FaceLabels& L = R.fundamental_labels;
   const Topology t = build_topology(m);
@@ -169,7 +169,7 @@ void extract_step(const std::vector<Inserted>& inserted, const Projector& target
       R.blocks_fundamental = false;
     }
   }
-  R.timings_s.push_back({"extract", seconds_since(t0)});
+  lap(R, "extract", t0);
   say(opt, "step 5: " + std::to_string(R.extracted) + " sheets extracted, " + std::to_string(R.kept.size()) +
                " secondary sheets kept; block mesh of " + std::to_string(R.blocks.num_hexes()) + " hexes" +
                (R.blocks_fundamental ? ", fundamental" : ", NOT fundamental"));

@@ -16,19 +16,19 @@
 namespace funsheet::generate::detail {
 
 void refine_step(const BRep& model, const Projector& targets, const GenerateOptions& opt, GenerateResult& R) {
-  auto t0 = Clock::now();
+  Stopwatch t0;
   SmoothOptions so;
   so.iterations = opt.smooth_iterations;
   SmoothReport sr = smooth(R.blocks, R.block_labels, targets, so);
   R.smooth_sweeps_blocks = sr.sweeps;
   R.blocks_quality = summarize_quality(R.blocks);
-  R.timings_s.push_back({"smooth_blocks", seconds_since(t0)});
+  lap(R, "smooth_blocks", t0);
   say(opt, "step 6: block mesh smoothed on the model: min scaled Jacobian " +
                std::to_string(R.blocks_quality_before_smoothing.min_scaled_jacobian) + " -> " +
                std::to_string(R.blocks_quality.min_scaled_jacobian) + ", " + std::to_string(R.blocks_quality.inverted) +
                " inverted");
   if (opt.keep_stages) R.stages.push_back(hex_stage("05_blocks", R.blocks, R.block_labels));
-  t0 = Clock::now();
+  t0 = Stopwatch{};
   Refined rf = refine(R.blocks, R.block_labels, opt.refine);
   R.refined = std::move(rf.mesh);
   R.refined_labels = std::move(rf.labels);
@@ -38,10 +38,10 @@ void refine_step(const BRep& model, const Projector& targets, const GenerateOpti
   SmoothReport sr2 = smooth(R.refined, R.refined_labels, targets, so2);
   R.smooth_sweeps_refined = sr2.sweeps;
   R.refined_quality = summarize_quality(R.refined);
-  R.timings_s.push_back({"refine_smooth", seconds_since(t0)});
-  t0 = Clock::now();
+  lap(R, "refine_smooth", t0);
+  t0 = Stopwatch{};
   R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);
-  R.timings_s.push_back({"hausdorff", seconds_since(t0)});
+  lap(R, "hausdorff", t0);
   say(opt, "step 6: refined x" + std::to_string(opt.refine) + ": " + std::to_string(R.refined.num_hexes()) +
                " hexes, min scaled Jacobian " + std::to_string(R.refined_quality.min_scaled_jacobian) + ", mean " +
                std::to_string(R.refined_quality.mean_scaled_jacobian) + ", Hausdorff " + std::to_string(R.hausdorff));

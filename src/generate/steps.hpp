@@ -10,6 +10,7 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <ctime>
 #include <map>
 #include <string>
 #include <vector>
@@ -27,6 +28,20 @@ namespace funsheet::generate::detail {
 using Clock = std::chrono::steady_clock;
 inline double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+inline double cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+/// Wall and CPU time of a stage, recorded in report.json's timings_s and timings_cpu_s.
+struct Stopwatch {
+  Clock::time_point wall0 = Clock::now();
+  double cpu0 = cpu_seconds();
+};
+inline void lap(GenerateResult& R, const char* stage, const Stopwatch& w) {
+  R.timings_s.push_back({stage, seconds_since(w.wall0)});
+  R.timings_cpu_s.push_back({stage, cpu_seconds() - w.cpu0});
 }
 inline void say(const GenerateOptions& o, const std::string& s) {
   if (o.progress) o.progress(s);
