@@ -460,8 +460,8 @@ TEST(GenerateFamilies, RigidMotionsAndTetDensitiesKeepTheDecomposition) {
   // Rotated and translated in doubles, a slanted face is planar only up to rounding; the
   // generator computes on the model made exactly planar (model/exact_planar.hpp), and where
   // two cut polygons cross, the PLC triangulates both along one crossing segment
-  // (generate/plc.cpp). nonsweepable under the paper's table is not drawn: its rotations
-  // fail in step 4 or give other fun sheet crossings (README, "The generator").
+  // (generate/plc.cpp); a cut's section is judged on its shape, whatever corners rounding
+  // gave it (classify/cycles.cpp, test Cuts.NonsweepableCutsDoNotDependOnARigidMotion).
   const fs::path dir = fs::path(FUNSHEET_SOURCE_DIR) / "corpus";
   if (!fs::exists(dir)) GTEST_SKIP() << "no corpus";
   struct M {
@@ -472,23 +472,23 @@ TEST(GenerateFamilies, RigidMotionsAndTetDensitiesKeepTheDecomposition) {
                              {"bipyramid", classify::Rules::paper},  {"extruded_l", classify::Rules::paper},
                              {"notch", classify::Rules::derived},   {"house", classify::Rules::paper},
                              {"octahedron", classify::Rules::paper}, {"nonsweepable", classify::Rules::derived},
-                             {"house_corner", classify::Rules::derived}};
+                             {"nonsweepable", classify::Rules::paper},  {"house_corner", classify::Rules::derived}};
   struct Original {
     std::array<int, 3> inserted;
     Index blocks, nodes;
   };
-  std::map<std::string, Original> original;
+  std::map<const M*, Original> original;
   for (const M& m : models) {
     BRep b = read_model((dir / (std::string(m.name) + ".off")).string());
     Outcome o = run(b, m.rules, 1);
     ASSERT_EQ(o.error, "") << m.name;
     ASSERT_EQ(generate::result_status(o.r), "ok") << m.name;
-    original[m.name] = {o.r.inserted, o.r.blocks.num_hexes(), o.r.blocks.num_nodes()};
+    original[&m] = {o.r.inserted, o.r.blocks.num_hexes(), o.r.blocks.num_nodes()};
   }
   check_property([&] {
     const M& m = models[*rc::gen::resize(rc::kNominalSize, rc::gen::inRange<size_t>(0, std::size(models)))];
     BRep b = read_model((dir / (std::string(m.name) + ".off")).string());
-    RC_TAG(m.name);
+    RC_TAG(std::string(m.name) + (m.rules == classify::Rules::paper ? " (paper)" : " (derived)"));
     if (*rc::gen::arbitrary<bool>()) {
       // A uniformly random rotation (unit quaternion from three uniforms) and a translation.
       const double u1 = draw(0, 1000), u2 = draw(0, 1000), u3 = draw(0, 1000);
@@ -505,8 +505,8 @@ TEST(GenerateFamilies, RigidMotionsAndTetDensitiesKeepTheDecomposition) {
     Outcome o = run(b, m.rules, 1, draw_max_volume(b));
     RC_ASSERT(o.error == "");
     RC_ASSERT(acceptance(b, o.r) == "");
-    RC_ASSERT(o.r.inserted == original[m.name].inserted);
-    RC_ASSERT(o.r.blocks.num_hexes() == original[m.name].blocks);
-    RC_ASSERT(o.r.blocks.num_nodes() == original[m.name].nodes);
+    RC_ASSERT(o.r.inserted == original[&m].inserted);
+    RC_ASSERT(o.r.blocks.num_hexes() == original[&m].blocks);
+    RC_ASSERT(o.r.blocks.num_nodes() == original[&m].nodes);
   }, 12);
 }

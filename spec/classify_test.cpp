@@ -12,6 +12,7 @@
 #include "classify/report.hpp"
 #include "classify_models.hpp"
 #include "model/read_model.hpp"
+#include "unit/plc_fixtures.hpp"
 
 using namespace funsheet;
 using namespace funsheet::classify;
@@ -461,7 +462,7 @@ TEST(Rules, NotchedBoxDerivedExtensionsAreLShapes) {
 namespace {
 // stderr goes to a file named after the running test (ctest runs tests in parallel).
 std::string err_path() {
-  return testing::TempDir() + "cls_err_" + testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
+  return ::testing::TempDir() + "cls_err_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
 }
 int run(const std::string& args, std::string* out) {
   std::string cmd = std::string(FUNSHEET_BIN) + " " + args + " 2>" + err_path();
@@ -512,7 +513,7 @@ TEST(ClassifyCli, ExactAllListsTheFiveOptima) {
 }
 
 TEST(ClassifyCli, BadInputIsOneLineAndExit2) {
-  std::string bad = testing::TempDir() + "cls_bad.off";
+  std::string bad = ::testing::TempDir() + "cls_bad.off";
   std::ofstream(bad) << "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n";
   EXPECT_EQ(run("classify " + bad, nullptr), 2);
   std::ifstream err(err_path());
@@ -525,7 +526,7 @@ TEST(ClassifyCli, BadInputIsOneLineAndExit2) {
 }
 
 TEST(ClassifyCli, NoValidAssignmentNamesTheConflictAndExits1) {
-  std::string five = testing::TempDir() + "cls_five.off";
+  std::string five = ::testing::TempDir() + "cls_five.off";
   {
     std::ofstream o(five);
     o << "OFF\n6 6 0\n";
@@ -587,4 +588,40 @@ TEST(Cuts, BisectingCutsOfTheNonsweepablePartMeetTheBoundaryAwayFromTheOtherGroo
         EXPECT_LT(p.z, 2 - 1e-6);
       }
   EXPECT_TRUE(seen);
+}
+
+TEST(Cuts, NonsweepableCutsDoNotDependOnARigidMotion) {
+  // The same part under two rigid motions of scripts/measure-robustness (seeds 1 and 6).
+  // Moved in doubles, a bisecting plane's section through the model vertices (1,0,1),
+  // (2,0,1) (or (0,2,2)) gets them as extra, doubled corners or not depending on rounding;
+  // the cut must be judged on its shape (polygon_shape in cycles.cpp), so each is turned as
+  // in the unmoved model. Found by the motions: before, seeds 1 and 6 kept a 45 degree cut
+  // running into the other groove (68 blocks with a doublet, or Def. 14 failing after step
+  // 4). A rigid motion keeps areas: the moved cuts have the unmoved cuts' areas.
+  BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/nonsweepable.off");
+  auto cut_areas = [](const BRep& m) {
+    GreedyResult g = solve_greedy(m, Rules::paper);
+    EXPECT_TRUE(g.ended) << g.failure;
+    Decomposition dec = decompose(m, g.types);
+    EXPECT_TRUE(dec.problems.empty()) << (dec.problems.empty() ? "" : dec.problems.front());
+    std::vector<double> a;
+    for (const Cut& cut : dec.cuts)
+      for (const auto& q : cut.polygons) a.push_back(funsheet::testing::polygon_area(q));
+    std::sort(a.begin(), a.end());
+    return a;
+  };
+  const std::vector<double> unmoved = cut_areas(b);
+  ASSERT_EQ(unmoved.size(), 4u);
+  const funsheet::testing::RigidMotion motions[] = {
+      {-0.7614254721996337, 0.534665321648191, -0.3651852686877739, 0.03168538536675242,
+       {-4.898619485211566, -0.09129825816118142, -1.010178704225238}},
+      {-0.4089257602173393, 0.1985941561804076, 0.08362900219698843, -0.8867616781036487,
+       {-4.7675703411068415, -9.99096570229858, 3.2563712576753527}}};
+  for (const auto& move : motions) {
+    std::vector<Vec3> P;
+    for (const Vec3& p : b.points) P.push_back(move(p));
+    const std::vector<double> moved = cut_areas(build_brep(P, b.polygons, "nonsweepable moved"));
+    ASSERT_EQ(moved.size(), unmoved.size());
+    for (size_t k = 0; k < moved.size(); ++k) EXPECT_NEAR(moved[k], unmoved[k], 1e-9) << "cut area " << k;
+  }
 }

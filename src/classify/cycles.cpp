@@ -126,10 +126,28 @@ bool same_polygons(const std::vector<std::vector<Vec3>>& a0, const std::vector<s
   return true;
 }
 
+/// The polygon as its shape: corners within tol of the previous one merged, then the corners
+/// within tol of their neighbours' segment dropped. A section computed in rounded coordinates
+/// (a rotated model) keeps a corner wherever the plane crosses a boundary triangle's edge or
+/// vertex, so the same section can come as 4 corners or as 8 (two of them doubled); this is
+/// the one form both give.
+std::vector<Vec3> polygon_shape(const std::vector<Vec3>& q, double tol) {
+  std::vector<Vec3> p;
+  for (const Vec3& x : q)
+    if (p.empty() || norm(x - p.back()) > tol) p.push_back(x);
+  while (p.size() > 1 && norm(p.front() - p.back()) <= tol) p.pop_back();
+  return without_flat_corners(std::move(p), tol);
+}
+
 // Whether a section meets the boundary cleanly: no model vertex (other than the chain's)
-// lies inside one of its edges, away from the edge's ends.
-bool clean_section(const BRep& b, const std::vector<std::vector<Vec3>>& polys, const std::vector<int>& own,
+// lies inside one of the edges of its shape (polygon_shape), away from the edge's ends. The
+// shape, not the computed corners: a model vertex that the plane passes through becomes a
+// corner of the computed polygon or not depending on rounding (on the orientation of the
+// model), and it is on the section's border either way.
+bool clean_section(const BRep& b, const std::vector<std::vector<Vec3>>& polys0, const std::vector<int>& own,
                    double tol) {
+  std::vector<std::vector<Vec3>> polys;
+  for (const auto& q : polys0) polys.push_back(polygon_shape(q, tol));
   for (size_t v = 0; v < b.vertices.size(); ++v) {
     if (std::find(own.begin(), own.end(), static_cast<int>(v)) != own.end()) continue;
     const Vec3& p = b.points[b.vertices[v].point];
@@ -306,7 +324,7 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
             const auto polys = detail::section_at_segments(solid(), pl, chain).polygons;
             if (polys.empty() || !clean_section(b, polys, cy.vertices, tol)) continue;
             size_t corners = 0;
-            for (const auto& q : polys) corners += q.size();
+            for (const auto& q : polys) corners += polygon_shape(q, tol).size();
             if (found && corners >= best_corners) continue;
             found = true;
             best_corners = corners;
