@@ -33,6 +33,11 @@ add_library(TetGen::tet UNKNOWN IMPORTED)
 set_target_properties(TetGen::tet PROPERTIES IMPORTED_LOCATION "${TETGEN_LIBRARY}"
   INTERFACE_INCLUDE_DIRECTORIES "${TETGEN_INCLUDE_DIR}"
   INTERFACE_COMPILE_DEFINITIONS TETLIBRARY)
+# Gmsh 4.8 with OpenCASCADE (libgmsh-dev): CAD parts (STEP, IGES, BREP). Only its C API
+# header is used at build time: the library is loaded at run time (src/model/gmsh_api.hpp).
+find_path(GMSH_INCLUDE_DIR gmshc.h REQUIRED)
+add_library(Gmsh::headers INTERFACE IMPORTED)
+set_target_properties(Gmsh::headers PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${GMSH_INCLUDE_DIR}")
 find_package(Threads REQUIRED)
 if(FUNSHEET_BUILD_TESTS)
   find_package(GTest REQUIRED)                   # libgtest-dev

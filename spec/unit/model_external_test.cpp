@@ -10,10 +10,12 @@
 #include <optional>
 #include <set>
 
+#include "model/cad.hpp"
 #include "model/read_model.hpp"
 
 namespace fs = std::filesystem;
 using funsheet::BRep;
+using funsheet::Index;
 
 namespace {
 
@@ -70,13 +72,6 @@ const std::vector<Case> kCases = {
     {"gmds_mambo_tets/B45.vtk", "", -1, 12, 0},                 // "12 corner pts" (curved faces)
     {"gmds_mambo_tets/quarter_crown.vtk", "", -1, 8, 0},        // "8 corner pts"
     {"robustpolycube/pente.mesh", "", 8, 12, 0, {{3, 12}}},     // Medit tets + feature edges
-    // STEP needs a CAD kernel: not a supported model format
-    {"gmsh/part.step", "unknown model format"},
-    {"gmsh/mambo_s34.step", "unknown model format"},
-    {"gmsh/t20_data.step", "unknown model format"},
-    {"pythonocc/face_recognition_sample_part.stp", "unknown model format"},
-    {"trimesh/featuretype.STEP", "unknown model format"},
-    {"nightmare_of_polycubes/7-connected.step", "unknown model format"},
 };
 
 // For the gmds tet meshes: the corner points the file tags (VTK_VERTEX cells, type 1).
@@ -107,6 +102,83 @@ std::set<int> vtk_corner_points(const fs::path& p) {
     }
   }
   return corners;
+}
+
+// CAD parts (model/cad.hpp). Those with a faceted twin of the same solid in the same folder
+// (the nightmare_of_polycubes STEP and STL files) must have the twin's topology; the others
+// are checked against the file itself: one solid, every CAD face in one surface, the kinds of
+// surface the file's STEP entities name.
+const std::map<std::string, std::string> kCadTwins = {
+    {"nightmare_of_polycubes/7-connected.step", "nightmare_of_polycubes/7-connected.stl"},
+    {"nightmare_of_polycubes/8-connected.step", "nightmare_of_polycubes/8-connected.stl"},
+    {"nightmare_of_polycubes/conjoined_twins.step", "nightmare_of_polycubes/conjoined_twins.stl"},
+    {"nightmare_of_polycubes/cuboid_tray_with_step.step", "nightmare_of_polycubes/cuboid_tray_with_step.stl"},
+    {"nightmare_of_polycubes/cuboid_torus_with_step.step", "nightmare_of_polycubes/cuboid_torus_with_step.stl"},
+    {"nightmare_of_polycubes/cuboid_screw_thread.step", "nightmare_of_polycubes/cuboid_screw_thread.stl"},
+};
+const std::set<std::string> kCadParts = {"gmsh/part.step", "gmsh/mambo_s34.step", "gmsh/t20_data.step",
+                                         "pythonocc/face_recognition_sample_part.stp", "trimesh/featuretype.STEP"};
+
+std::map<int, int> valence_histogram(const BRep& b) {
+  std::map<int, int> h;
+  for (const auto& v : b.vertices) ++h[v.valence()];
+  return h;
+}
+
+TEST(ExternalCad, StepPartsHaveTheirFacetedTwinsTopology) {
+  if (!fs::exists(kModels)) GTEST_SKIP() << kModels << " is absent";
+  for (const auto& [step, stl] : kCadTwins) {
+    BRep a = funsheet::read_model((kModels / step).string());
+    funsheet::ModelOptions o;
+    o.segmentation = funsheet::ModelOptions::Segmentation::polygons;
+    BRep b = funsheet::read_model((kModels / stl).string(), o);
+    EXPECT_EQ(a.surfaces.size(), b.surfaces.size()) << step;
+    EXPECT_EQ(a.curves.size(), b.curves.size()) << step;
+    EXPECT_EQ(valence_histogram(a), valence_histogram(b)) << step;
+    EXPECT_EQ(a.genus, b.genus) << step;
+    int concave_a = 0, concave_b = 0;
+    for (const auto& k : a.curves) concave_a += !k.convex;
+    for (const auto& k : b.curves) concave_b += !k.convex;
+    EXPECT_EQ(concave_a, concave_b) << step;
+  }
+}
+
+TEST(ExternalCad, StepPartsReadAsOneSolidWithTheFilesSurfaceKinds) {
+  if (!fs::exists(kModels)) GTEST_SKIP() << kModels << " is absent";
+  for (const std::string& rel : kCadParts) {
+    const fs::path p = kModels / rel;
+    BRep b = funsheet::read_model(p.string());
+    ASSERT_TRUE(b.cad) << rel;
+    // Every CAD face in exactly one surface.
+    std::set<int> faces;
+    size_t listed = 0;
+    std::set<std::string> kinds;
+    for (size_t s = 0; s < b.surfaces.size(); ++s) {
+      for (int f : b.cad->surface_faces(static_cast<int>(s))) faces.insert(f), ++listed;
+      for (const std::string& k : b.cad->surface_kinds(static_cast<int>(s))) kinds.insert(k);
+    }
+    EXPECT_EQ(faces.size(), listed) << rel << ": a face in two surfaces";
+    // The surface kinds the file's entities name.
+    std::ifstream in(p);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    const std::map<std::string, std::string> entity_kind = {{"PLANE(", "Plane"},
+                                                            {"CYLINDRICAL_SURFACE", "Cylinder"},
+                                                            {"TOROIDAL_SURFACE", "Torus"},
+                                                            {"B_SPLINE_SURFACE", "BSpline surface"}};
+    for (const auto& [entity, kind] : entity_kind)
+      if (text.find(entity) != std::string::npos) EXPECT_TRUE(kinds.count(kind)) << rel << ": no " << kind;
+    // The genus from the Euler characteristic of its triangles, counted here.
+    std::set<std::pair<Index, Index>> edges;
+    std::set<Index> used;
+    for (const auto& t : b.polygons)
+      for (size_t k = 0; k < t.size(); ++k) {
+        edges.insert({std::min(t[k], t[(k + 1) % t.size()]), std::max(t[k], t[(k + 1) % t.size()])});
+        used.insert(t[k]);
+      }
+    const long chi = static_cast<long>(used.size()) - static_cast<long>(edges.size()) + static_cast<long>(b.polygons.size());
+    EXPECT_EQ(b.genus, (2 - chi) / 2) << rel;
+    for (const auto& v : b.vertices) EXPECT_GE(v.valence(), 3) << rel;
+  }
 }
 
 class External : public ::testing::TestWithParam<Case> {};
@@ -166,8 +238,8 @@ TEST(External, EveryModelFileHasACase) {
     std::string rel = fs::relative(d.path(), kModels).string();
     std::string ext = d.path().extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".step" || ext == ".stp") continue;  // one STEP case per source suffices
-    EXPECT_TRUE(listed.count(rel)) << rel << " has no expectation";
+    const bool cad = ext == ".step" || ext == ".stp";  // the CAD cases below
+    EXPECT_TRUE(cad ? kCadParts.count(rel) || kCadTwins.count(rel) : listed.count(rel)) << rel << " has no expectation";
   }
 }
 

@@ -21,12 +21,15 @@
 // - vertices are sorted by input point index; curves by their ends (traced from the
 //   vertices in that order); surfaces by their smallest polygon index.
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "mesh/hex_mesh.hpp"
 
 namespace funsheet {
+
+class CadGeometry;
 
 struct BRep {
   /// The input polyhedron, as read (index = the vertex/face index in the input file).
@@ -59,6 +62,8 @@ struct BRep {
   std::vector<int> point_vertex;  // vertex id of each input point, -1 if none
   int genus = 0;
   std::string source;  // file it came from (for messages)
+  /// Read from a CAD file (model/cad.hpp): its exact surfaces and curves; else null.
+  std::shared_ptr<const CadGeometry> cad;
 
   /// The vertex at input point p, or -1.
   int vertex_at(Index p) const {

@@ -1,6 +1,7 @@
 // Model files: OFF (own parser: vertex indices are the file's, per-vertex/face colours
 // ignored), OBJ/STL/PLY through OpenMesh, VTK legacy tet meshes (model_tets.cpp).
 #include "model/read_model.hpp"
+#include "model/cad.hpp"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
@@ -174,6 +175,7 @@ void read_openmesh(const std::string& path, std::vector<Vec3>& pts, std::vector<
 }  // namespace
 
 BRep read_model(const std::string& path, const ModelOptions& options) {
+  if (is_cad_path(path)) return read_cad(path, options);
   std::string ext = lower_ext(path);
   std::vector<Vec3> pts;
   std::vector<std::vector<Index>> polys;
@@ -187,7 +189,7 @@ BRep read_model(const std::string& path, const ModelOptions& options) {
   } else if (ext == "mesh") {
     detail::read_medit_tet_boundary(path, pts, polys, tags);
   } else {
-    throw Error(path + ": unknown model format '." + ext + "' (expected .off, .obj, .stl, .ply, or a tetrahedral .vtk / .mesh)");
+    throw Error(path + ": unknown model format '." + ext + "' (expected .off, .obj, .stl, .ply, a CAD part .step/.stp/.iges/.igs/.brep, or a tetrahedral .vtk / .mesh)");
   }
   bool triangles = std::all_of(polys.begin(), polys.end(), [](auto& p) { return p.size() == 3; });
   bool tri_mesh = triangles && (ext == "stl" || ext == "vtk" || ext == "mesh");

@@ -13,6 +13,7 @@
 
 #include "mesh/reference_hex.hpp"
 #include "model/brep.hpp"
+#include "model/cad.hpp"
 
 namespace funsheet {
 
@@ -47,6 +48,9 @@ std::array<int, 2> pair_key(int a, int b) { return {std::min(a, b), std::max(a, 
 struct Projector::Impl {
   std::map<int, TriangleSet> surfaces;
   std::map<std::array<int, 2>, SegmentSet> curves;
+  /// A CAD part's exact surfaces and curves: the closest points are theirs (the facets still
+  /// give the normal and tangent there, and say which labels exist).
+  std::shared_ptr<const CadGeometry> cad;
 
   void build() {
     for (auto& [id, s] : surfaces) {
@@ -112,6 +116,7 @@ Projector Projector::from_brep(const BRep& model) {
       impl->add_segment(pair_key(c.surfaces[0], c.surfaces[1]), model.points.at(c.points[i]),
                         model.points.at(c.points[i + 1]));
   }
+  impl->cad = model.cad;
   impl->build();
   return Projector(std::move(impl));
 }
@@ -130,6 +135,14 @@ Vec3 Projector::project_to_surface(int label, const Vec3& p, Vec3* normal) const
   auto it = impl_->surfaces.find(label);
   if (it == impl_->surfaces.end() || it->second.triangles.empty())
     throw Error("projection: no surface with label " + std::to_string(label));
+  if (impl_->cad) {
+    const Vec3 q = impl_->cad->closest_on_surface(label, p);
+    if (normal) {
+      auto [f, tri] = it->second.tree->closest_point_and_primitive(P(q));
+      *normal = normalized(V(tri->supporting_plane().orthogonal_vector()));
+    }
+    return q;
+  }
   auto [q, tri] = it->second.tree->closest_point_and_primitive(P(p));
   if (normal) *normal = normalized(V(tri->supporting_plane().orthogonal_vector()));
   return V(q);
@@ -140,6 +153,14 @@ Vec3 Projector::project_to_curve(int a, int b, const Vec3& p, Vec3* tangent) con
   if (it == impl_->curves.end() || it->second.segments.empty())
     throw Error("projection: no curve between surfaces " + std::to_string(a) + " and " +
                 std::to_string(b));
+  Vec3 exact;
+  if (impl_->cad && impl_->cad->closest_on_curve(a, b, p, exact)) {
+    if (tangent) {
+      auto [f, seg] = it->second.tree->closest_point_and_primitive(P(exact));
+      *tangent = normalized(V(seg->to_vector()));
+    }
+    return exact;
+  }
   auto [q, seg] = it->second.tree->closest_point_and_primitive(P(p));
   if (tangent) *tangent = normalized(V(seg->to_vector()));
   return V(q);

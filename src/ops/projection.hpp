@@ -3,8 +3,9 @@
 // triangle set in a CGAL AABB tree, each curve (a pair of surfaces) as a segment set. Built
 // either from a BRep (planar polygon surfaces, triangulated; curve polylines) or, without a
 // model, from the mesh's own initial boundary (per surface label its quads split into two
-// triangles; per label pair the boundary edges between the two surfaces). The CGAL code lives
-// in projection.cpp only.
+// triangles; per label pair the boundary edges between the two surfaces). For a BRep read from
+// a CAD file the closest points are those of its exact surfaces and curves (model/cad.hpp);
+// the facets then give the normal and tangent there. The CGAL code lives in projection.cpp only.
 #include <array>
 #include <memory>
 

@@ -1,0 +1,174 @@
+// CAD parts (model/cad.hpp): the corpus' parts written with Gmsh's OpenCASCADE .geo
+// (corpus/cad/*.geo, exported to .step), read back with the CAD's topology; bad CAD input
+// refused in one line; closest points on the exact surfaces; TetGen unharmed by Gmsh.
+// The counts are derived by hand in the comments.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "generate/plc.hpp"
+#include "model/brep.hpp"
+#include "model/cad.hpp"
+#include "model/read_model.hpp"
+#include "ops/projection.hpp"
+#include "ops/tetgen.hpp"
+
+namespace fs = std::filesystem;
+using namespace funsheet;
+
+namespace {
+
+std::string cad(const std::string& name) { return std::string(FUNSHEET_SOURCE_DIR) + "/corpus/cad/" + name; }
+
+struct Counts {
+  size_t surfaces, curves, vertices, closed_curves;
+  int genus;
+};
+
+Counts counts(const BRep& b) {
+  size_t closed = 0;
+  for (const auto& c : b.curves) closed += c.vertices[0] < 0;
+  return {b.surfaces.size(), b.curves.size(), b.vertices.size(), closed, b.genus};
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    read_model(path);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(ModelCad, CorpusPartsHaveTheirCadTopology) {
+  // cylinder: side, top, bottom; the two circles are closed curves (their seam vertices
+  // have two faces only, so they are no vertices).
+  {
+    BRep b = read_model(cad("cylinder.step"));
+    Counts c = counts(b);
+    EXPECT_EQ(c.surfaces, 3u);
+    EXPECT_EQ(c.curves, 2u);
+    EXPECT_EQ(c.closed_curves, 2u);
+    EXPECT_EQ(c.vertices, 0u);
+    EXPECT_EQ(c.genus, 0);
+    ASSERT_TRUE(b.cad);
+    std::multiset<std::string> kinds;
+    for (size_t s = 0; s < b.surfaces.size(); ++s)
+      for (const std::string& k : b.cad->surface_kinds(static_cast<int>(s))) kinds.insert(k);
+    EXPECT_EQ(kinds, (std::multiset<std::string>{"Cylinder", "Plane", "Plane"}));
+    for (const auto& k : b.curves) EXPECT_NEAR(k.dihedral_deg, 90, 1.0);  // the rims are convex, 90 degrees
+  }
+  // plate with a through hole: 6 box faces and the hole's cylinder; 12 box edges and the
+  // hole's two circles; the box's 8 corners; genus 1.
+  {
+    Counts c = counts(read_model(cad("plate_hole.step")));
+    EXPECT_EQ(c.surfaces, 7u);
+    EXPECT_EQ(c.curves, 14u);
+    EXPECT_EQ(c.closed_curves, 2u);
+    EXPECT_EQ(c.vertices, 8u);
+    EXPECT_EQ(c.genus, 1);
+  }
+  // blind hole: 6 box faces, the hole's side and floor; 12 + 2 circles; 8 corners.
+  {
+    BRep b = read_model(cad("blind_hole.step"));
+    Counts c = counts(b);
+    EXPECT_EQ(c.surfaces, 8u);
+    EXPECT_EQ(c.curves, 14u);
+    EXPECT_EQ(c.closed_curves, 2u);
+    EXPECT_EQ(c.vertices, 8u);
+    EXPECT_EQ(c.genus, 0);
+    // At the rim the material is below the top and outside the hole: a quarter space,
+    // convex; at the floor's circle it is all but the cavity's quarter space: concave.
+    int concave = 0;
+    for (const auto& k : b.curves) concave += !k.convex;
+    EXPECT_EQ(concave, 1);
+  }
+  // L bracket with a hole: the L prism's 8 faces and the hole; its 18 edges and 2 circles;
+  // its 12 corners; genus 1.
+  {
+    Counts c = counts(read_model(cad("l_bracket.step")));
+    EXPECT_EQ(c.surfaces, 9u);
+    EXPECT_EQ(c.curves, 20u);
+    EXPECT_EQ(c.vertices, 12u);
+    EXPECT_EQ(c.genus, 1);
+  }
+  // box with one rounded edge (between y = 2 and z = 0): the fillet meets both faces
+  // tangentially, so the three are one surface M (cad.hpp's rule): with x = 0, x = 3, y = 0,
+  // z = 1, 5 surfaces; 9 curves: M with each of the other four, and x0-y0, x0-z1, x3-y0,
+  // x3-z1, y0-z1; the 6 corners away from the fillet (its ends meet two surfaces only).
+  {
+    Counts c = counts(read_model(cad("filleted_box.step")));
+    EXPECT_EQ(c.surfaces, 5u);
+    EXPECT_EQ(c.curves, 9u);
+    EXPECT_EQ(c.vertices, 6u);
+    EXPECT_EQ(c.genus, 0);
+  }
+}
+
+TEST(ModelCad, BadCadInputIsOneLineNamingTheFile) {
+  const fs::path dir = fs::temp_directory_path() / ("funsheet_cad_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string garbage = (dir / "garbage.step").string(), truncated = (dir / "truncated.stp").string();
+  std::ofstream(garbage) << "ISO-10303-21;\nHEADER;\nthis is not STEP\n";
+  {
+    std::ifstream in(cad("plate_hole.step"));
+    std::string all((std::istreambuf_iterator<char>(in)), {});
+    std::ofstream(truncated) << all.substr(0, all.size() / 2);
+  }
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {(dir / "missing.step").string(), "cannot open"},
+      {garbage, "not a readable step file"},
+      {truncated, "not a readable stp file"},
+      {cad("two_boxes.step"), "2 volumes; one solid is required"},
+      {cad("open_shell.step"), "no volume: 5 faces"},
+  };
+  for (const auto& [path, why] : cases) {
+    const std::string e = error_of(path);
+    EXPECT_EQ(e.rfind(path + ": ", 0), 0u) << e;
+    EXPECT_NE(e.find(why), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ModelCad, ProjectionIsOntoTheExactSurfacesAndCurves) {
+  // The cylinder x^2 + y^2 = 1, 0 <= z <= 2: a point's closest point on the side is at
+  // distance exactly 1 from the axis, on the rim circles also at z = 0 or 2; the facets
+  // (chords of the circle) alone would give points inside.
+  BRep b = read_model(cad("cylinder.step"));
+  Projector p = Projector::from_brep(b);
+  int side = -1, top = -1;
+  for (size_t s = 0; s < b.surfaces.size(); ++s) {
+    if (b.cad->surface_kinds(static_cast<int>(s)).front() == "Cylinder") side = static_cast<int>(s);
+    else if (b.surfaces[s].normal.z > 0.5) top = static_cast<int>(s);
+  }
+  ASSERT_GE(side, 0);
+  ASSERT_GE(top, 0);
+  for (double a : {0.1, 0.7, 1.9, 3.0, 4.4}) {
+    const Vec3 q = p.project_to_surface(side, {0.93 * std::cos(a), 0.93 * std::sin(a), 1.3});
+    EXPECT_NEAR(std::hypot(q.x, q.y), 1.0, 1e-9);
+    EXPECT_NEAR(q.z, 1.3, 1e-9);
+    const Vec3 r = p.project_to_curve(side, top, {0.5 * std::cos(a), 0.5 * std::sin(a), 2.4});
+    EXPECT_NEAR(std::hypot(r.x, r.y), 1.0, 1e-9);
+    EXPECT_NEAR(r.z, 2.0, 1e-9);
+  }
+}
+
+TEST(ModelCad, TetgenRunsAfterACadPartWasRead) {
+  // Gmsh carries its own TetGen; loaded beside Debian's libtet it must not take TetGen's
+  // place (model/gmsh_api.hpp). A CAD part is read, then TetGen meshes its PLC.
+  BRep b = read_model(cad("plate_hole.step"));
+  generate::Plc plc = generate::build_plc(b, {});
+  funsheet::Plc in;
+  in.points = plc.points;
+  for (const auto& t : plc.triangles) in.facets.push_back({t[0], t[1], t[2]});
+  TetgenOptions o;
+  o.switches = "Y";
+  TetMesh tm = tetrahedralize_plc(in, o);
+  EXPECT_GT(tm.tets.size(), 100u);
+}

@@ -1,0 +1,302 @@
+// Gmsh's C API loaded at run time (gmsh_api.hpp says why).
+#include "model/gmsh_api.hpp"
+
+#include <dlfcn.h>
+#include <gmshc.h>
+
+#include <cstdlib>
+
+#include "mesh/hex_mesh.hpp"
+
+namespace funsheet::gmsh_c {
+namespace {
+
+/// The entry points, resolved once; each pointer has the type of its gmshc.h prototype.
+struct Api {
+#define FUNSHEET_GMSH(name) decltype(&::name) name = nullptr;
+  FUNSHEET_GMSH(gmshFree)
+  FUNSHEET_GMSH(gmshInitialize)
+  FUNSHEET_GMSH(gmshFinalize)
+  FUNSHEET_GMSH(gmshOptionSetNumber)
+  FUNSHEET_GMSH(gmshModelAdd)
+  FUNSHEET_GMSH(gmshModelSetCurrent)
+  FUNSHEET_GMSH(gmshModelRemove)
+  FUNSHEET_GMSH(gmshModelOccImportShapes)
+  FUNSHEET_GMSH(gmshModelOccSynchronize)
+  FUNSHEET_GMSH(gmshModelGetEntities)
+  FUNSHEET_GMSH(gmshModelGetBoundary)
+  FUNSHEET_GMSH(gmshModelGetBoundingBox)
+  FUNSHEET_GMSH(gmshModelMeshGenerate)
+  FUNSHEET_GMSH(gmshModelMeshGetNodes)
+  FUNSHEET_GMSH(gmshModelMeshGetElementsByType)
+  FUNSHEET_GMSH(gmshModelGetAdjacencies)
+  FUNSHEET_GMSH(gmshModelGetParametrizationBounds)
+  FUNSHEET_GMSH(gmshModelReparametrizeOnSurface)
+  FUNSHEET_GMSH(gmshModelGetNormal)
+  FUNSHEET_GMSH(gmshModelGetValue)
+  FUNSHEET_GMSH(gmshModelGetClosestPoint)
+  FUNSHEET_GMSH(gmshModelGetType)
+  FUNSHEET_GMSH(gmshLoggerGetLastError)
+#undef FUNSHEET_GMSH
+};
+
+Api& api() {
+  static Api a;
+  return a;
+}
+
+template <class F>
+void resolve(void* lib, F& f, const char* name) {
+  f = reinterpret_cast<F>(::dlsym(lib, name));
+  if (!f) throw Error(std::string("Gmsh's library has no ") + name + " (Gmsh 4.8 is required)");
+}
+
+/// Throws Error with Gmsh's last error when ierr is set.
+void check(int ierr, const char* what) {
+  if (!ierr) return;
+  std::string msg;
+  char* e = nullptr;
+  int ierr2 = 0;
+  api().gmshLoggerGetLastError(&e, &ierr2);
+  if (e) {
+    msg = e;
+    api().gmshFree(e);
+  }
+  throw Error(std::string(what) + (msg.empty() ? "" : ": " + msg));
+}
+
+template <class T>
+std::vector<T> take(T* p, std::size_t n) {
+  std::vector<T> v(p, p + n);
+  if (p) api().gmshFree(p);
+  return v;
+}
+
+DimTags pairs(int* p, std::size_t n) {
+  std::vector<int> v = take(p, n);
+  DimTags out;
+  for (std::size_t i = 0; i + 1 < v.size(); i += 2) out.push_back({v[i], v[i + 1]});
+  return out;
+}
+
+}  // namespace
+
+void ensure_loaded() {
+  static bool loaded = false;
+  if (loaded) return;
+  void* lib = nullptr;
+  for (const char* name : {"libgmsh.so.4.8", "libgmsh.so"}) {
+    lib = ::dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    if (lib) break;
+  }
+  if (!lib)
+    throw Error(std::string("CAD files need Gmsh 4.8's library (Debian's libgmsh4.8, installed by "
+                            "scripts/install-deps): ") +
+                ::dlerror());
+  Api& a = api();
+#define FUNSHEET_GMSH(name) resolve(lib, a.name, #name);
+  FUNSHEET_GMSH(gmshFree)
+  FUNSHEET_GMSH(gmshInitialize)
+  FUNSHEET_GMSH(gmshFinalize)
+  FUNSHEET_GMSH(gmshOptionSetNumber)
+  FUNSHEET_GMSH(gmshModelAdd)
+  FUNSHEET_GMSH(gmshModelSetCurrent)
+  FUNSHEET_GMSH(gmshModelRemove)
+  FUNSHEET_GMSH(gmshModelOccImportShapes)
+  FUNSHEET_GMSH(gmshModelOccSynchronize)
+  FUNSHEET_GMSH(gmshModelGetEntities)
+  FUNSHEET_GMSH(gmshModelGetBoundary)
+  FUNSHEET_GMSH(gmshModelGetBoundingBox)
+  FUNSHEET_GMSH(gmshModelMeshGenerate)
+  FUNSHEET_GMSH(gmshModelMeshGetNodes)
+  FUNSHEET_GMSH(gmshModelMeshGetElementsByType)
+  FUNSHEET_GMSH(gmshModelGetAdjacencies)
+  FUNSHEET_GMSH(gmshModelGetParametrizationBounds)
+  FUNSHEET_GMSH(gmshModelReparametrizeOnSurface)
+  FUNSHEET_GMSH(gmshModelGetNormal)
+  FUNSHEET_GMSH(gmshModelGetValue)
+  FUNSHEET_GMSH(gmshModelGetClosestPoint)
+  FUNSHEET_GMSH(gmshModelGetType)
+  FUNSHEET_GMSH(gmshLoggerGetLastError)
+#undef FUNSHEET_GMSH
+  int ierr = 0;
+  a.gmshInitialize(0, nullptr, 0, &ierr);
+  check(ierr, "Gmsh did not initialize");
+  set_number("General.Terminal", 0);
+  set_number("General.Verbosity", 0);
+  // Finalized before the libraries' own static objects go (registered after they were).
+  std::atexit([] {
+    int e = 0;
+    api().gmshFinalize(&e);
+  });
+  loaded = true;
+}
+
+void set_number(const std::string& option, double value) {
+  int ierr = 0;
+  api().gmshOptionSetNumber(option.c_str(), value, &ierr);
+  check(ierr, "Gmsh option");
+}
+
+void model_add(const std::string& name) {
+  int ierr = 0;
+  api().gmshModelAdd(name.c_str(), &ierr);
+  check(ierr, "Gmsh model");
+}
+
+void model_set_current(const std::string& name) {
+  int ierr = 0;
+  api().gmshModelSetCurrent(name.c_str(), &ierr);
+  check(ierr, "Gmsh model");
+}
+
+void model_remove() {
+  int ierr = 0;
+  api().gmshModelRemove(&ierr);
+  check(ierr, "Gmsh model");
+}
+
+DimTags occ_import_shapes(const std::string& path, bool highest_dim_only) {
+  int ierr = 0, *out = nullptr;
+  std::size_t n = 0;
+  api().gmshModelOccImportShapes(path.c_str(), &out, &n, highest_dim_only, "", &ierr);
+  DimTags r = pairs(out, n);
+  check(ierr, "OpenCASCADE import");
+  return r;
+}
+
+void occ_synchronize() {
+  int ierr = 0;
+  api().gmshModelOccSynchronize(&ierr);
+  check(ierr, "OpenCASCADE synchronize");
+}
+
+DimTags get_entities(int dim) {
+  int ierr = 0, *out = nullptr;
+  std::size_t n = 0;
+  api().gmshModelGetEntities(&out, &n, dim, &ierr);
+  DimTags r = pairs(out, n);
+  check(ierr, "Gmsh entities");
+  return r;
+}
+
+DimTags get_boundary(const DimTags& dim_tags, bool combined, bool oriented, bool recursive) {
+  std::vector<int> in;
+  for (auto [d, t] : dim_tags) in.push_back(d), in.push_back(t);
+  int ierr = 0, *out = nullptr;
+  std::size_t n = 0;
+  api().gmshModelGetBoundary(in.data(), in.size(), &out, &n, combined, oriented, recursive, &ierr);
+  DimTags r = pairs(out, n);
+  check(ierr, "Gmsh boundary");
+  return r;
+}
+
+std::vector<double> get_bounding_box(int dim, int tag) {
+  std::vector<double> b(6, 0);
+  int ierr = 0;
+  api().gmshModelGetBoundingBox(dim, tag, &b[0], &b[1], &b[2], &b[3], &b[4], &b[5], &ierr);
+  check(ierr, "Gmsh bounding box");
+  return b;
+}
+
+void mesh_generate(int dim) {
+  int ierr = 0;
+  api().gmshModelMeshGenerate(dim, &ierr);
+  check(ierr, "Gmsh meshing");
+}
+
+void get_nodes(std::vector<std::size_t>& tags, std::vector<double>& coords, int dim, int tag, bool include_boundary) {
+  std::size_t *t = nullptr, nt = 0, nc = 0, np = 0;
+  double *c = nullptr, *p = nullptr;
+  int ierr = 0;
+  api().gmshModelMeshGetNodes(&t, &nt, &c, &nc, &p, &np, dim, tag, include_boundary, 0, &ierr);
+  tags = take(t, nt);
+  coords = take(c, nc);
+  take(p, np);
+  check(ierr, "Gmsh nodes");
+}
+
+void get_elements_by_type(int type, int tag, std::vector<std::size_t>& elements, std::vector<std::size_t>& nodes) {
+  std::size_t *e = nullptr, ne = 0, *n = nullptr, nn = 0;
+  int ierr = 0;
+  api().gmshModelMeshGetElementsByType(type, &e, &ne, &n, &nn, tag, 0, 1, &ierr);
+  elements = take(e, ne);
+  nodes = take(n, nn);
+  check(ierr, "Gmsh elements");
+}
+
+void get_adjacencies(int dim, int tag, std::vector<int>& upward, std::vector<int>& downward) {
+  int *u = nullptr, *d = nullptr, ierr = 0;
+  std::size_t nu = 0, nd = 0;
+  api().gmshModelGetAdjacencies(dim, tag, &u, &nu, &d, &nd, &ierr);
+  upward = take(u, nu);
+  downward = take(d, nd);
+  check(ierr, "Gmsh adjacencies");
+}
+
+void get_parametrization_bounds(int dim, int tag, std::vector<double>& lo, std::vector<double>& hi) {
+  double *a = nullptr, *b = nullptr;
+  std::size_t na = 0, nb = 0;
+  int ierr = 0;
+  api().gmshModelGetParametrizationBounds(dim, tag, &a, &na, &b, &nb, &ierr);
+  lo = take(a, na);
+  hi = take(b, nb);
+  check(ierr, "Gmsh parametrization");
+}
+
+std::vector<double> reparametrize_on_surface(int dim, int tag, const std::vector<double>& t, int surface) {
+  std::vector<double> in = t;
+  double* out = nullptr;
+  std::size_t n = 0;
+  int ierr = 0;
+  api().gmshModelReparametrizeOnSurface(dim, tag, in.data(), in.size(), surface, &out, &n, 0, &ierr);
+  std::vector<double> r = take(out, n);
+  check(ierr, "Gmsh reparametrization");
+  return r;
+}
+
+std::vector<double> get_normal(int surface, const std::vector<double>& uv) {
+  std::vector<double> in = uv;
+  double* out = nullptr;
+  std::size_t n = 0;
+  int ierr = 0;
+  api().gmshModelGetNormal(surface, in.data(), in.size(), &out, &n, &ierr);
+  std::vector<double> r = take(out, n);
+  check(ierr, "Gmsh normal");
+  return r;
+}
+
+std::vector<double> get_value(int dim, int tag, const std::vector<double>& params) {
+  std::vector<double> in = params;
+  double* out = nullptr;
+  std::size_t n = 0;
+  int ierr = 0;
+  api().gmshModelGetValue(dim, tag, in.data(), in.size(), &out, &n, &ierr);
+  std::vector<double> r = take(out, n);
+  check(ierr, "Gmsh value");
+  return r;
+}
+
+std::vector<double> get_closest_point(int dim, int tag, const std::vector<double>& xyz) {
+  std::vector<double> in = xyz;
+  double *c = nullptr, *p = nullptr;
+  std::size_t nc = 0, np = 0;
+  int ierr = 0;
+  api().gmshModelGetClosestPoint(dim, tag, in.data(), in.size(), &c, &nc, &p, &np, &ierr);
+  std::vector<double> r = take(c, nc);
+  take(p, np);
+  check(ierr, "Gmsh closest point");
+  return r;
+}
+
+std::string get_type(int dim, int tag) {
+  char* s = nullptr;
+  int ierr = 0;
+  api().gmshModelGetType(dim, tag, &s, &ierr);
+  std::string r = s ? s : "";
+  if (s) api().gmshFree(s);
+  check(ierr, "Gmsh type");
+  return r;
+}
+
+}  // namespace funsheet::gmsh_c
