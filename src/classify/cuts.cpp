@@ -388,6 +388,15 @@ Section section_at_segments(const Solid& context, const std::array<Vec3, 3>& pla
   return out;
 }
 
+Section section_all(const Solid& context, const std::array<Vec3, 3>& plane) {
+  Section out;
+  Sectioned s = section(context.impl(), plane);
+  std::set<CDT::Face_handle> all(s.inside.begin(), s.inside.end());
+  out.polygons = loops(s, all);
+  if (out.polygons.empty()) out.problem = "empty section";
+  return out;
+}
+
 bool segment_on_surface(const BRep& b, int s, const Vec3& a, const Vec3& c) {
   const auto& S = b.surfaces[s];
   const Vec3 n = S.normal;

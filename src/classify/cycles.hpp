@@ -33,7 +33,8 @@ struct VirtualCurve {
 /// A planar cut polygon inside the solid.
 struct Cut {
   std::string kind;   // "cycle": bounded by a closed cycle; "extension": a surface's plane
-                      // continued into the volume beyond a Type 3 curve
+                      // continued into the volume beyond a Type 3 curve; "axial": a plane
+                      // through the axis of circles (add_axial_cuts)
   int cycle = -1;     // kind "cycle"
   int surface = -1;   // kind "extension": the surface continued
   int curve = -1;     // kind "extension": the Type 3 curve it starts from
@@ -41,9 +42,12 @@ struct Cut {
   double offset = 0;  // plane: dot(normal, x) = offset
   std::vector<std::vector<Vec3>> polygons;  // outer boundaries, in the plane
   std::string problem;                      // non-empty when the cut is not usable
+  std::vector<int> curves;                  // kind "axial": the circles whose axis it holds
+  std::string reason;                       // kind "axial": why it is planned, one line
 };
 
-/// A fun sheet to insert, described by the quad surface it is pillowed from.
+/// A fun sheet to insert, described by the quad surface it is pillowed from. Level 0: a
+/// planned sheet with no level of its own (an axial cut's, add_axial_cuts).
 struct FunSheet {
   int level = 1;
   std::vector<int> surfaces;  // boundary surfaces (levels 1, 2)
@@ -74,8 +78,11 @@ std::vector<Cycle> type2_cycles(const BRep& brep, const CurveTypes& types);
 ///           that touches no Type 3 curve;
 ///  level 2: such a set touching Type 3 curves, with the extension cuts of its surfaces
 ///           (side "inside", continued on the "-" side of each extension);
-///  level 3: two per cycle cut (sides "+" and "-"), one per extension cut (side "+").
+///  level 3: two per cycle cut (sides "+" and "-"), one per extension cut (side "+");
+/// then the axial cuts (add_axial_cuts).
 Decomposition decompose(const BRep& brep, const CurveTypes& types);
+
+
 
 namespace detail {
 // cuts.cpp (CGAL, exact): the parts of a plane's section of the solid.
@@ -108,8 +115,22 @@ Section section_inside_polygon(const Solid& solid, const std::array<Vec3, 3>& pl
 Section section_at_segments(const Solid& solid, const std::array<Vec3, 3>& plane,
                             const std::vector<std::array<Vec3, 2>>& seeds,
                             const std::vector<std::array<Vec3, 3>>& blockers = {});
+/// Plane through the three points: every part of plane ∩ interior(solid).
+Section section_all(const Solid& solid, const std::array<Vec3, 3>& plane);
 /// Whether the straight segment a-b lies on surface s (inside its polygons).
 bool segment_on_surface(const BRep& brep, int s, const Vec3& a, const Vec3& b);
 }  // namespace detail
+
+/// The sheets that fun sheets alone do not provide (not in the paper; README, "Curved
+/// parts"). A circle (a closed curve without vertices: a cylinder's rim, a hole's edge) bounds
+/// surfaces that have no corner there, so the fun sheets along them have no triple
+/// intersections and no hex stays between them: a cylinder's three level 1 sheets contract to
+/// nothing. For every axis of circles (coaxial circles share one), two perpendicular planes
+/// through it are cut through the solid (their whole section, every part), and each is pillowed
+/// from its "+" side as one planned sheet (FunSheet level 0, cut kind "axial"): the O-grid. The
+/// first plane's normal is the first planar surface normal perpendicular to the axis (a
+/// part's own directions: the plate's sides for a hole through it), else the direction from
+/// the circle's centre to its first point.
+void add_axial_cuts(const BRep& brep, const detail::Solid& solid, Decomposition& d);
 
 }  // namespace funsheet::classify

@@ -145,6 +145,7 @@ nlohmann::json report_json(const BRep& b, const Classification& c, bool trace) {
     }
     json o = {{"kind", k.kind}, {"normal", pt(k.normal)}, {"offset", k.offset}, {"polygons", polys}};
     if (k.kind == "cycle") o["cycle"] = k.cycle;
+    else if (k.kind == "axial") o["curves"] = k.curves, o["reason"] = k.reason;
     else o["surface"] = k.surface, o["curve"] = k.curve;
     if (!k.problem.empty()) o["problem"] = k.problem;
     cu.push_back(o);

@@ -38,7 +38,7 @@ namespace funsheet::generate {
 /// the boundary quads of `surfaces` (from inside) and the quads of each cut in `cuts`, from
 /// the given side of it.
 struct FunSheetSpec {
-  int level = 1;              // 1, 2 or 3
+  int level = 1;              // 1, 2 or 3; 0: a planned sheet with no level (an axial cut's)
   std::vector<int> surfaces;  // model surface ids (their boundary quads)
   struct CutSide {
     int cut = 0;   // CutPolygon::id
@@ -47,6 +47,7 @@ struct FunSheetSpec {
   };
   std::vector<CutSide> cuts;
   std::string name;           // for messages and the report
+  std::string reason;         // level 0: why it is planned (the axial cut's reason)
 };
 
 /// What step 1 decides: the cuts to embed and the fun sheets to insert.
@@ -62,7 +63,7 @@ struct GenerateOptions {
   double max_volume = 0;    // TetGen -a (volume bound), 0 = off
   bool keep_stages = false; // keep one mesh per stage (--steps)
   int smooth_iterations = 100;          // block mesh (untangling)
-  int smooth_iterations_refined = 8;   // refined mesh
+  int smooth_iterations_refined = 30;  // refined mesh
   std::function<void(const std::string&)> progress;  // one line per stage
 };
 
@@ -105,6 +106,7 @@ struct GenerateResult {
   Index tets = 0;
   Index thex_hexes = 0;
   std::array<int, 3> inserted{0, 0, 0};   // fun sheets inserted per level
+  int planned = 0;                        // planned sheets without a level (axial cuts)
   std::array<int, 3> fun_levels{0, 0, 0}; // sheets of each level in the fundamental mesh
   // Step 4.
   HexMesh fundamental;

@@ -27,7 +27,7 @@ io::Field int_field(std::string name, std::vector<double> v) {
 
 /// cut 0" (Fig. 16b) by what the generator inserted rather than by geometry.
 StageMesh hex_stage(std::string name, const HexMesh& m, const FaceLabels& labels,
-                    const std::vector<std::pair<Index, int>>* fun) {
+                    const std::vector<std::array<Index, 3>>* fun) {
   StageMesh s;
   s.name = std::move(name);
   s.hexes = m;
@@ -40,8 +40,7 @@ StageMesh hex_stage(std::string name, const HexMesh& m, const FaceLabels& labels
   FundamentalSummary fs = summarize_fundamental(m, labels);
   std::vector<double> fun_of_sheet(sh.count(), -1);
   if (fun)
-    for (size_t k = 0; k < fun->size(); ++k)
-      fun_of_sheet[sh.hex_sheet[(*fun)[k].first][(*fun)[k].second]] = static_cast<double>(k);
+    for (const auto& [h, g, k] : *fun) fun_of_sheet[sh.hex_sheet[h][g]] = static_cast<double>(k);
   for (int g = 0; g < 3; ++g) {
     std::vector<double> id(m.hexes.size()), lev(m.hexes.size()), fs_id(m.hexes.size());
     for (size_t h = 0; h < m.hexes.size(); ++h) {

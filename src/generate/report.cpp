@@ -71,8 +71,9 @@ nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const Gene
     json cs = json::array();
     for (auto& c : s.cuts) cs.push_back({{"cut", c.cut}, {"side", c.side}});
     sheets.push_back({{"name", s.name}, {"level", s.level}, {"surfaces", s.surfaces}, {"cuts", cs}});
+    if (!s.reason.empty()) sheets.back()["reason"] = s.reason;
   }
-  j["fun_sheets"] = {{"level1", r.inserted[0]}, {"level2", r.inserted[1]}, {"level3", r.inserted[2]},
+  j["fun_sheets"] = {{"level1", r.inserted[0]}, {"level2", r.inserted[1]}, {"level3", r.inserted[2]}, {"planned", r.planned},
                      {"inserted", sheets}};
   j["plc"] = {{"triangles", r.plc.triangles.size()},
               {"points", r.plc.points.size()},

@@ -36,11 +36,13 @@ Plan plan_from_classification(const BRep& model, const classify::Classification&
       throw Error(src + ": fun sheet " + std::to_string(i) + " has an unknown side '" + f.side + "'");
     for (int k : f.cuts) s.cuts.push_back({k, side});
     std::ostringstream nm;
-    nm << "L" << f.level << "#" << i << "{";
+    nm << (f.level == 0 ? std::string("axial") : "L" + std::to_string(f.level)) << "#" << i << "{";
     for (size_t j = 0; j < f.surfaces.size(); ++j) nm << (j ? "," : "") << "s" << f.surfaces[j];
     for (size_t j = 0; j < f.cuts.size(); ++j) nm << ((j || !f.surfaces.empty()) ? "," : "") << "cut" << f.cuts[j];
     nm << "}" << (f.side == "inside" ? "" : f.side);
     s.name = nm.str();
+    for (int k : f.cuts)
+      if (!d.cuts[k].reason.empty()) s.reason = d.cuts[k].reason;
     plan.sheets.push_back(std::move(s));
   }
   return plan;

@@ -4,6 +4,7 @@
 // inserted for.
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <numeric>
 #include <span>
 
@@ -65,8 +66,9 @@ void update_cut_faces(CutFaces& cf, const HexMesh& m, std::span<const HexFace> F
 
 
 /// Pillows one fun sheet along its surfaces' boundary quads and its cuts' quads (from the
-/// spec's side of each cut); returns a hex of the new sheet and its edge group there.
-Inserted pillow_fun_sheet(Working& w, const FunSheetSpec& spec, const std::string& src) {
+/// spec's side of each cut); returns, per edge-connected component of those quads (a new
+/// sheet each), a hex of it and its edge group there.
+std::vector<Inserted> pillow_fun_sheet(Working& w, const FunSheetSpec& spec, int index, const std::string& src) {
   HexMesh& m = w.mesh;
   FaceLabels& labels = w.labels;
   Topology t = build_topology(m);
@@ -100,7 +102,33 @@ Inserted pillow_fun_sheet(Working& w, const FunSheetSpec& spec, const std::strin
     throw Error(src + ": pillowing fun sheet " + spec.name + " was refused (" + to_string(r.refusal) + "): " + r.message);
   for (size_t k = 0; k < F.size(); ++k) w.side.push_back(w.side[F[k].hex]);
   update_cut_faces(w.cut_faces, m, F, r);
-  return {r.first_new_hex, ref::face_axis(F[0].local), spec.level, spec.name};
+  // The components of F (quads joined by an edge), in the order of their first quad.
+  std::vector<Index> root(F.size());
+  std::iota(root.begin(), root.end(), 0);
+  auto find = [&](Index x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
+  };
+  std::map<std::array<Index, 2>, Index> edge_quad;
+  for (size_t k = 0; k < F.size(); ++k) {
+    const auto& fc = ref::kFaces[F[k].local];
+    const Hex& x = m.hexes[r.first_new_hex + static_cast<Index>(k)];  // the new hex keeps F's nodes
+    for (int i = 0; i < 4; ++i) {
+      std::array<Index, 2> e{x[fc[i]], x[fc[(i + 1) % 4]]};
+      if (e[0] > e[1]) std::swap(e[0], e[1]);
+      auto [it, fresh] = edge_quad.try_emplace(e, static_cast<Index>(k));
+      if (!fresh) {
+        const Index a = find(it->second), b = find(static_cast<Index>(k));
+        if (a != b) root[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+  std::vector<Inserted> out;
+  for (size_t k = 0; k < F.size(); ++k)
+    if (find(static_cast<Index>(k)) == static_cast<Index>(k))
+      out.push_back({r.first_new_hex + static_cast<Index>(k), ref::face_axis(F[k].local), spec.level,
+                     spec.name + (out.empty() ? "" : " part " + std::to_string(out.size() + 1)), index});
+  return out;
 }
 
 }  // namespace
@@ -122,6 +150,7 @@ std::vector<std::string> inserted_level_violations(const HexMesh& m, const FaceL
       out.push_back("inserted fun sheet " + inserted[k].name + " no longer exists");
       continue;
     }
+    if (inserted[k].level == 0) continue;  // a planned sheet with no level (an axial cut's)
     bool has = false;
     const SheetLevels& lv = levels.sheets[s];
     for (int l : lv.levels()) has |= l == inserted[k].level;
@@ -139,16 +168,17 @@ std::vector<Inserted> pillow_step(Working& w, const Plan& plan, const GenerateOp
                                   GenerateResult& R) {
   std::vector<size_t> order(plan.sheets.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return plan.sheets[a].level < plan.sheets[b].level; });
+  // Level 1, then 2, then 3, then the planned sheets without a level (level 0: axial cuts).
+  auto rank = [&](size_t i) { return plan.sheets[i].level == 0 ? 4 : plan.sheets[i].level; };
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return rank(a) < rank(b); });
   std::vector<Inserted> inserted;
   int step = 0;
   for (size_t i : order) {
     const FunSheetSpec& spec = plan.sheets[i];
-    if (spec.level < 1 || spec.level > 3)
+    if (spec.level < 0 || spec.level > 3)
       throw Error(src + ": fun sheet " + spec.name + " has level " + std::to_string(spec.level));
     try {
-      inserted.push_back(pillow_fun_sheet(w, spec, src));
+      for (Inserted& x : pillow_fun_sheet(w, spec, static_cast<int>(i), src)) inserted.push_back(std::move(x));
     } catch (const Error& e) {  // step 4 stops: reported with the mesh so far
       R.fundamental = w.mesh;
       R.fundamental_labels = w.labels;
@@ -156,15 +186,17 @@ std::vector<Inserted> pillow_step(Working& w, const Plan& plan, const GenerateOp
       say(opt, R.failure);
       return inserted;
     }
-    ++R.inserted[spec.level - 1];
+    if (spec.level == 0) ++R.planned;
+    else ++R.inserted[spec.level - 1];
     ++step;
-    say(opt, "step 4: pillowed level " + std::to_string(spec.level) + " fun sheet " + spec.name + " (" +
+    say(opt, "step 4: pillowed " + (spec.level == 0 ? std::string("planned") : "level " + std::to_string(spec.level) + " fun") +
+                 " sheet " + spec.name + " (" +
                  std::to_string(w.mesh.num_hexes()) + " hexes)");
     if (opt.keep_stages) {
       char nm[32];
       std::snprintf(nm, sizeof nm, "03_pillow_%02d", step);
-      std::vector<std::pair<Index, int>> fun;
-      for (const Inserted& p : inserted) fun.push_back({p.hex, p.group});
+      std::vector<std::array<Index, 3>> fun;
+      for (const Inserted& p : inserted) fun.push_back({p.hex, p.group, p.spec});
       R.stages.push_back(hex_stage(nm, w.mesh, w.labels, &fun));
     }
   }

@@ -48,10 +48,11 @@ inline void say(const GenerateOptions& o, const std::string& s) {
 }
 
 /// A stage mesh for --steps with cell data: sheet ids and level masks per edge group, the
-/// scaled Jacobian, and (when `fun` is given: per inserted fun sheet, a (hex, edge group) of
-/// it) the insertion index of the fun sheet each sheet is.
+/// scaled Jacobian, and (when `fun` is given: per inserted sheet, a (hex, edge group) of it
+/// and the index of the fun sheet it is in report.json's fun_sheets.inserted) that index
+/// for each sheet.
 StageMesh hex_stage(std::string name, const HexMesh& m, const FaceLabels& labels,
-                    const std::vector<std::pair<Index, int>>* fun = nullptr);
+                    const std::vector<std::array<Index, 3>>* fun = nullptr);
 
 // ---- step 2 ----
 /// TetGen on the PLC (facet markers shifted by one: TetGen's 0 is "no marker"); every face
@@ -88,12 +89,15 @@ struct Working {
 Working thex_step(const TetMesh& tets, const Plan& plan, const std::string& src);
 
 // ---- step 4 ----
-/// An inserted fun sheet: a hex of it and its edge group there, in the mesh after step 4.
+/// An inserted fun sheet: a hex of it and its edge group there, in the mesh after step 4
+/// (a pillow along a quad set of several components inserts one sheet per component: one
+/// Inserted each, with the index of their plan's sheet).
 struct Inserted {
   Index hex = kNone;
   int group = 0;
   int level = 1;
   std::string name;
+  int spec = 0;  // index in Plan::sheets
 };
 
 /// Pillows every fun sheet of the plan, level 1, then 2, then 3 (stage meshes as it goes).
