@@ -35,6 +35,7 @@ void refine_step(const BRep& model, const Projector& targets, const GenerateOpti
   // The refined mesh is the trilinear split of smoothed blocks: a few sweeps suffice.
   SmoothOptions so2 = so;
   so2.iterations = std::min(so.iterations, opt.smooth_iterations_refined);
+  so2.carry_interior = true;  // the sub-hexes follow their block's curved faces
   SmoothReport sr2 = smooth(R.refined, R.refined_labels, targets, so2);
   R.smooth_sweeps_refined = sr2.sweeps;
   R.refined_quality = summarize_quality(R.refined);
