@@ -608,10 +608,10 @@ def panel_title(panel, data_dir, name):
     try:
         with open(path) as f:
             obj = json.load(f)
-        for key in src["path"].split("."):
+        for key in [k for k in src.get("path", "").split(".") if k]:
             obj = obj[int(key)] if isinstance(obj, list) else obj[key]
     except (OSError, ValueError, KeyError, IndexError) as e:
-        die("%s: title from %s (%s): %s" % (name, path, src["path"], e))
+        die("%s: title from %s (%s): %s" % (name, path, src.get("path", ""), e))
     fields = dict(obj)
     if "valid" in fields:
         fields["valid_text"] = "valid mesh" if fields["valid"] else "invalid mesh"

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/command.hpp"
+#include "io/mesh_io.hpp"
 #include "model/read_model.hpp"
 
 namespace {
@@ -97,6 +98,28 @@ void print_text(const BRep& b) {
   if (outside) std::cout << outside << " vertex(es) outside the paper's table (valence not 3 or 4)\n";
 }
 
+/// The model's polygons as a VTK unstructured grid (cell type 7), cell data "surface".
+void write_polygons(const std::string& path, const BRep& b) {
+  funsheet::io::atomic_write(path, [&](std::ostream& o) {
+    o.precision(17);
+    o << "# vtk DataFile Version 3.0\n" << b.source << " (funsheet model)\nASCII\nDATASET UNSTRUCTURED_GRID\n";
+    o << "POINTS " << b.points.size() << " double\n";
+    for (const auto& p : b.points) o << p.x << " " << p.y << " " << p.z << "\n";
+    std::size_t size = 0;
+    for (const auto& q : b.polygons) size += q.size() + 1;
+    o << "CELLS " << b.polygons.size() << " " << size << "\n";
+    for (const auto& q : b.polygons) {
+      o << q.size();
+      for (auto v : q) o << " " << v;
+      o << "\n";
+    }
+    o << "CELL_TYPES " << b.polygons.size() << "\n";
+    for (std::size_t i = 0; i < b.polygons.size(); ++i) o << "7\n";
+    o << "CELL_DATA " << b.polygons.size() << "\nSCALARS surface int 1\nLOOKUP_TABLE default\n";
+    for (int s : b.polygon_surface) o << s << "\n";
+  });
+}
+
 funsheet::cli::Command reg{
     "model", "Read and validate a polyhedral model; print its BRep (surfaces, curves, vertices)",
     [](CLI::App& app) {
@@ -104,8 +127,11 @@ funsheet::cli::Command reg{
       auto as_json = std::make_shared<bool>(false);
       auto feature = std::make_shared<double>(funsheet::ModelOptions{}.feature_angle_deg);
       auto seg = std::make_shared<std::string>("auto");
-      app.add_option("MODEL", *path, "model file (.off .obj .stl .ply, or .vtk tet mesh)")->required();
+      auto vtk = std::make_shared<std::string>();
+      app.add_option("MODEL", *path, "model file (.off .obj .stl .ply, a CAD part .step .stp .iges .igs .brep, or .vtk tet mesh)")
+          ->required();
       app.add_flag("--json", *as_json, "print one JSON object");
+      app.add_option("--vtk", *vtk, "also write its polygons (a CAD part's faces as meshed) with their surface id, as VTK");
       app.add_option("--feature-angle", *feature, "degrees; triangle meshes: facets whose normals differ more are on different surfaces")
           ->check(CLI::Range(0.0, 180.0));
       app.add_option("--segment", *seg, "auto | polygons | feature-angle")
@@ -115,7 +141,10 @@ funsheet::cli::Command reg{
         o.feature_angle_deg = *feature;
         using S = funsheet::ModelOptions::Segmentation;
         o.segmentation = *seg == "polygons" ? S::polygons : *seg == "feature-angle" ? S::feature_angle : S::automatic;
+        if (!vtk->empty() && !vtk->ends_with(".vtk"))
+          throw funsheet::Error(*vtk + ": --vtk writes a .vtk file (legacy VTK)");
         BRep b = funsheet::read_model(*path, o);
+        if (!vtk->empty()) write_polygons(*vtk, b);
         if (*as_json) std::cout << to_json(b).dump(2) << '\n';
         else print_text(b);
       });
