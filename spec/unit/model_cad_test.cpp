@@ -126,6 +126,10 @@ TEST(ModelCad, BadCadInputIsOneLineNamingTheFile) {
       {truncated, "not a readable stp file"},
       {cad("two_boxes.step"), "2 volumes; one solid is required"},
       {cad("open_shell.step"), "no volume: 5 faces"},
+      // found by scripts/fuzz (fuzz_step): Gmsh threw inside its OpenMP meshing loop, which
+      // terminated the process; the probe in a child process turns it into this line
+      {std::string(FUNSHEET_SOURCE_DIR) + "/src/model/fuzz/regressions-step/gmsh-exception-in-openmp.step",
+       "Gmsh/OpenCASCADE crashed reading or meshing it"},
   };
   for (const auto& [path, why] : cases) {
     const std::string e = error_of(path);

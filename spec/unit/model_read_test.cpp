@@ -139,6 +139,11 @@ TEST(ModelRead, DegenerateFaceIsRefused) {
   auto faces2 = kCubeFaces;
   faces2[1] = "4 4 5 6 6";
   expect_refused(write("repeat.off", off(kCubePoints, faces2)), "degenerate face 1 (a vertex repeated)");
+  // A first face with no vertex (found by scripts/fuzz, fuzz_model: the bounding box was
+  // taken from the first face's first vertex before faces were checked).
+  auto faces3 = kCubeFaces;
+  faces3.insert(faces3.begin(), "0");
+  expect_refused(write("empty_face.off", off(kCubePoints, faces3)), "degenerate face 0 (0 vertices)");
 }
 
 TEST(ModelRead, NonPlanarFaceIsRefused) {
@@ -356,3 +361,13 @@ TEST(ModelRead, TetMeshBoundaryWithFeatureSegments) {
 }
 
 }  // namespace
+
+TEST(ModelRead, ObjFacesNameExistingVertices) {
+  // Found by scripts/fuzz (fuzz_model): OpenMesh asserted on a face whose first vertex
+  // reference is empty; faces are checked first, each vertex reference one line error.
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+  expect_refused(write("empty_ref.obj", v + "f /45/2 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n"),
+                 "line 5: face refers to vertex '/45/2'");
+  expect_refused(write("beyond.obj", v + "f 1 2 9\n"), "line 5: face refers to vertex '9' (4 vertices defined before it)");
+  expect_refused(write("two.obj", v + "f 1 2\n"), "line 5: face with 2 vertices");
+}

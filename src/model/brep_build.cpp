@@ -67,9 +67,13 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
 
   // ---- Weld coincident points (within weld_tol * bbox diagonal) onto the smallest index:
   // keeps file indices of distinct points, repairs STL soups and OpenMesh's duplicates.
-  for (const auto& poly : polygons)
-    for (Index v : poly)
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    if (polygons[f].size() < 3)
+      fail("degenerate face " + str(static_cast<Index>(f)) + " (" + str(static_cast<Index>(polygons[f].size())) +
+           " vertices)");
+    for (Index v : polygons[f])
       if (v < 0 || v >= np) fail("face refers to vertex " + str(v) + " (only " + str(np) + " vertices)");
+  }
   {
     Vec3 blo = np ? points[0] : Vec3{}, bhi = blo;
     for (const Vec3& p : points) {

@@ -1,9 +1,12 @@
 // CAD parts through Gmsh's OpenCASCADE kernel (cad.hpp), by its C API (gmsh_api.hpp).
 #include <fcntl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
 #include <cmath>
 #include <map>
 #include <set>
@@ -108,6 +111,59 @@ class GmshGeometry final : public CadGeometry {
 
 }  // namespace
 
+namespace {
+
+/// Gmsh and OpenCASCADE are not hardened against malformed files: an exception thrown in
+/// Gmsh's OpenMP meshing loop terminates the process (found by scripts/fuzz, fuzz_step). So
+/// the import and the meshing are first run in a child process; when it dies, the file is
+/// refused in one line, and only when it lives are they run here.
+std::string probe_in_child(const std::string& path, const CadOptions& opt) {
+  int fds[2];
+  if (::pipe(fds) != 0) return "";  // no probe: go ahead
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return "";
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) ::dup2(null, 1), ::dup2(null, 2);
+    try {
+      gmsh_c::model_add("funsheet_probe");
+      gmsh_c::occ_import_shapes(path, false);
+      gmsh_c::occ_synchronize();
+      const std::vector<double> box = gmsh_c::get_bounding_box(-1, -1);
+      const double diag = norm(Vec3{box[3], box[4], box[5]} - Vec3{box[0], box[1], box[2]});
+      gmsh_c::set_number("Mesh.MeshSizeFromCurvature", opt.elements_per_circle);
+      gmsh_c::set_number("Mesh.MeshSizeMax", opt.max_size_fraction * (diag > 0 ? diag : 1));
+      gmsh_c::mesh_generate(2);
+    } catch (...) {
+    }
+    const char ok = 1;
+    [[maybe_unused]] ssize_t w = ::write(fds[1], &ok, 1);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  char ok = 0;
+  ssize_t r;
+  do r = ::read(fds[0], &ok, 1);
+  while (r < 0 && errno == EINTR);
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (r == 1 && ok == 1 && WIFEXITED(status)) return "";
+  return WIFSIGNALED(status) ? "Gmsh/OpenCASCADE crashed reading or meshing it (signal " +
+                                   std::to_string(WTERMSIG(status)) + ")"
+                             : "Gmsh/OpenCASCADE crashed reading or meshing it";
+}
+
+}  // namespace
+
 bool is_cad_path(const std::string& path) {
   const std::string e = lower_ext(path);
   return e == "step" || e == "stp" || e == "iges" || e == "igs" || e == "brep";
@@ -118,6 +174,7 @@ BRep read_cad(const std::string& path, const ModelOptions& model_options, const 
   if (FILE* f = std::fopen(path.c_str(), "rb")) std::fclose(f);
   else fail("cannot open");
   gmsh_c::ensure_loaded();
+  if (const std::string crash = probe_in_child(path, opt); !crash.empty()) fail(crash);
   static int parts = 0;
   auto geom = std::make_shared<GmshGeometry>();
   geom->model = "funsheet_cad_" + std::to_string(++parts);

@@ -124,6 +124,11 @@ void ensure_loaded() {
   check(ierr, "Gmsh did not initialize");
   set_number("General.Terminal", 0);
   set_number("General.Verbosity", 0);
+  // One thread: an error inside Gmsh's OpenMP meshing loop (a malformed face) escapes the
+  // parallel region and terminates the process; in one thread it comes back as an error.
+  set_number("General.NumThreads", 1);
+  set_number("Mesh.MaxNumThreads1D", 1);
+  set_number("Mesh.MaxNumThreads2D", 1);
   // Finalized before the libraries' own static objects go (registered after they were).
   std::atexit([] {
     int e = 0;

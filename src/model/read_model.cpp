@@ -6,6 +6,7 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <algorithm>
+#include <charconv>
 #include <cctype>
 #include <cstdint>
 #include <fstream>
@@ -125,6 +126,39 @@ void check_stl_complete(const std::string& path, std::ifstream& in) {
 // OBJ, STL, PLY through OpenMesh. OpenMesh duplicates the vertices of faces it cannot add
 // (non-manifold or inconsistently oriented): welding exactly coincident points in
 // build_brep undoes that, so build_brep sees the file's polygon soup and names the problem.
+/// OBJ faces must name at least 3 vertices, each by a non-zero index among the vertices
+/// defined so far (negative: counted back from the last); OpenMesh asserts on some that do
+/// not (found by scripts/fuzz).
+void check_obj_faces(const std::string& path, const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  long vertices = 0, number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    std::istringstream ls(line);
+    std::string kw;
+    if (!(ls >> kw)) continue;
+    if (kw == "v") {
+      ++vertices;
+      continue;
+    }
+    if (kw != "f") continue;
+    std::string tok;
+    int n = 0;
+    while (ls >> tok) {
+      const std::string idx = tok.substr(0, tok.find('/'));
+      long v = 0;
+      auto [end, err] = std::from_chars(idx.data(), idx.data() + idx.size(), v);
+      if (idx.empty() || err != std::errc() || end != idx.data() + idx.size() || v == 0 || v > vertices ||
+          v < -vertices)
+        throw Error(path + ": line " + std::to_string(number) + ": face refers to vertex '" + tok + "' (" +
+                    std::to_string(vertices) + " vertices defined before it)");
+      ++n;
+    }
+    if (n < 3) throw Error(path + ": line " + std::to_string(number) + ": face with " + std::to_string(n) + " vertices");
+  }
+}
+
 void read_openmesh(const std::string& path, std::vector<Vec3>& pts, std::vector<std::vector<Index>>& polys) {
   {
     std::ifstream probe(path, std::ios::binary);
@@ -150,6 +184,7 @@ void read_openmesh(const std::string& path, std::vector<Vec3>& pts, std::vector<
         text += line + '\n';
       }
     }
+    check_obj_faces(path, text);
     std::istringstream is(text);
     ok = OpenMesh::IO::read_mesh(mesh, is, "obj", o);
   } else {

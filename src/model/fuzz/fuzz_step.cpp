@@ -1,0 +1,21 @@
+// libFuzzer target of the CAD reader (scripts/fuzz builds and runs it): the input is a STEP
+// file, read through Gmsh's OpenCASCADE (model/cad.hpp) into a validated BRep. Any input must
+// end in a BRep or a funsheet::Error.
+#include <unistd.h>
+
+#include <cstdint>
+#include <fstream>
+#include <string>
+
+#include "model/read_model.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string path = "/dev/shm/funsheet_fuzz_step_" + std::to_string(::getpid()) + ".step";
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  try {
+    funsheet::read_model(path);
+  } catch (const funsheet::Error&) {
+  }
+  ::unlink(path.c_str());
+  return 0;
+}
