@@ -8,6 +8,8 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include "coverage.hpp"
+
 #include "classify/classify.hpp"
 #include "model/read_model.hpp"
 
@@ -40,8 +42,9 @@ bool hull_soup(const std::vector<std::array<int, 3>>& pts, std::vector<Vec3>& po
 }
 }  // namespace
 
-RC_GTEST_PROP(ClassifyHullProps, DerivedExactIsValidOrNamesConflictsAndBeatsTheGreedy, ()) {
-  const int n = *rc::gen::inRange(5, 12);
+FUNSHEET_PROP(ClassifyHullProps, DerivedExactIsValidOrNamesConflictsAndBeatsTheGreedy,
+              {.min_shares = {{{"valences in the derived table"}, 0.20}, {{"a valence above it"}, 0.02}}}) {
+  const int n = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(5, 12));
   // (resize: rapidcheck scales inRange by the test size, which is 0 at first)
   const auto pts = *rc::gen::resize(100, rc::gen::container<std::vector<std::array<int, 3>>>(
       n, rc::gen::map(rc::gen::container<std::vector<int>>(3, rc::gen::inRange(0, 4)),

@@ -1,6 +1,7 @@
 // Properties of the classification solvers (Sect. 3.3) over random 3-, 4- and higher-valent
 // models: extrusions and frusta of random star-shaped polygons, pyramids and bipyramids,
-// boxes with a random corner notch, U-shaped extrusions.
+// boxes with a random corner notch, U-shaped extrusions. Each case tags its model kind and
+// outcome, and each kind must show up (coverage.hpp).
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -8,6 +9,7 @@
 #include <cmath>
 
 #include "classify/cycles.hpp"
+#include "coverage.hpp"
 #include "classify_models.hpp"
 
 using namespace funsheet;
@@ -33,6 +35,8 @@ rc::Gen<std::vector<std::array<double, 2>>> star_polygon(int min_n, int max_n) {
                         });
   });
 }
+
+bool gen_coin() { return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(0, 2)) == 1; }
 
 enum class Kind { extrusion, frustum, pyramid, bipyramid, notch, ushape };
 
@@ -80,11 +84,24 @@ rc::Gen<tmod::Soup> model_of(Kind kind, int max_valence) {
   }
 }
 
-rc::Gen<tmod::Soup> any_model(int max_valence) {
-  // (resize: rapidcheck scales inRange by the test size, which is 0 at first)
-  return rc::gen::resize(100, rc::gen::mapcat(rc::gen::element(Kind::extrusion, Kind::frustum, Kind::pyramid, Kind::bipyramid,
-                                          Kind::notch, Kind::ushape),
-                         [max_valence](Kind k) { return model_of(k, max_valence); }));
+const char* name(Kind k) {
+  static const char* names[] = {"extrusion", "frustum", "pyramid", "bipyramid", "notch", "ushape"};
+  return names[static_cast<int>(k)];
+}
+
+/// One of the six kinds, each with the same odds, its sizes drawn at the nominal size
+/// (rapidcheck scales inRange by the case size, which is 0 at first); tagged.
+tmod::Soup any_model(int max_valence) {
+  const Kind k = static_cast<Kind>(*rc::gen::resize(rc::kNominalSize, rc::gen::inRange(0, 6)));
+  RC_TAG(std::string("model: ") + name(k));
+  return *rc::gen::resize(rc::kNominalSize, model_of(k, max_valence));
+}
+
+/// Each kind in >= 5 % of the cases (1/6 expected).
+std::vector<test::MinShare> every_kind() {
+  std::vector<test::MinShare> v;
+  for (int k = 0; k < 6; ++k) v.push_back({{std::string("model: ") + name(static_cast<Kind>(k))}, 0.05});
+  return v;
 }
 
 bool all_valid(const BRep& b, const CurveTypes& t, Rules r) {
@@ -150,29 +167,36 @@ void check_solvers(const BRep& b, Rules rules) {
 
 }  // namespace
 
-RC_GTEST_PROP(ClassifyProps, ExactIsValidOrNamesAMinimalConflictPaperRules, ()) {
-  const tmod::Soup s = *any_model(6);
+FUNSHEET_PROP(ClassifyProps, ExactIsValidOrNamesAMinimalConflictPaperRules,
+              {.min_shares = every_kind() + std::vector<test::MinShare>{{{"satisfiable"}, 0.10},
+                                                                        {{"no valid assignment"}, 0.05}}}) {
+  const tmod::Soup s = any_model(6);
   check_solvers(s.brep(), Rules::paper);
 }
 
-RC_GTEST_PROP(ClassifyProps, ExactIsValidOrNamesAMinimalConflictDerivedRules, ()) {
+FUNSHEET_PROP(ClassifyProps, ExactIsValidOrNamesAMinimalConflictDerivedRules,
+              {.min_shares = every_kind() + std::vector<test::MinShare>{{{"satisfiable"}, 0.10},
+                                                                        {{"no valid assignment"}, 0.05}}}) {
   // Pyramids and bipyramids up to valence 7: valence 6 and 7 are outside the derived table
   // (kMaxDerivedValence), so those models must report their apexes as the conflict.
-  const tmod::Soup s = *any_model(7);
+  const tmod::Soup s = any_model(7);
   check_solvers(s.brep(), Rules::derived);
 }
 
-RC_GTEST_PROP(ClassifyProps, CyclesCoverEveryType2CurveOnceAndCutsLieOnTheirPlanes, ()) {
-  const tmod::Soup s = *any_model(5);
+FUNSHEET_PROP(ClassifyProps, CyclesCoverEveryType2CurveOnceAndCutsLieOnTheirPlanes,
+              {.min_shares = {{{"paper rules"}, 0.20}, {{"derived rules"}, 0.20}, {{"with cuts"}, 0.10}}}) {
+  const tmod::Soup s = any_model(5);
   BRep b = s.brep();
-  const Rules rules = *rc::gen::element(Rules::paper, Rules::derived);
+  const Rules rules = gen_coin() ? Rules::paper : Rules::derived;
   ExactResult ex = solve_exact(b, rules, Objective::changes);
   RC_PRE(ex.satisfiable);
+  RC_TAG(rules == Rules::paper ? "paper rules" : "derived rules");
   Decomposition d = decompose(b, ex.types);
   std::vector<int> seen(b.curves.size(), 0);
   for (const auto& cy : d.cycles)
     for (int c : cy.curves) ++seen[c];
   for (std::size_t c = 0; c < b.curves.size(); ++c) RC_ASSERT(seen[c] == (ex.types[c] == 2 ? 1 : 0));
+  RC_TAG(d.cuts.empty() ? "no cuts" : "with cuts");
   for (const auto& cut : d.cuts)
     for (const auto& poly : cut.polygons)
       for (const Vec3& p : poly) RC_ASSERT(std::abs(dot(cut.normal, p) - cut.offset) < 1e-6);
@@ -193,10 +217,13 @@ RC_GTEST_PROP(ClassifyProps, CyclesCoverEveryType2CurveOnceAndCutsLieOnTheirPlan
     if (d.cuts[k].kind == "extension" && d.cuts[k].problem.empty()) RC_ASSERT(in_level3[k] == 1);
 }
 
-RC_GTEST_PROP(ClassifyProps, MutatedModelsAreRefused, ()) {
-  tmod::Soup s = *any_model(5);
-  const std::size_t k = *rc::gen::inRange<std::size_t>(0, s.polygons.size());
-  const bool drop = *rc::gen::arbitrary<bool>();
+FUNSHEET_PROP(ClassifyProps, MutatedModelsAreRefused,
+              {.min_shares = every_kind() + std::vector<test::MinShare>{{{"a polygon dropped"}, 0.25},
+                                                                        {{"a polygon reversed"}, 0.25}}}) {
+  tmod::Soup s = any_model(5);
+  const std::size_t k = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange<std::size_t>(0, s.polygons.size()));
+  const bool drop = gen_coin();
+  RC_TAG(drop ? "a polygon dropped" : "a polygon reversed");
   if (drop)
     s.polygons.erase(s.polygons.begin() + static_cast<long>(k));  // a hole: not closed
   else

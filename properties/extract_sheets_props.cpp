@@ -1,7 +1,8 @@
 // Properties of extract_sheets (ops/extract_sheets.hpp, issue 10): extracting a set of
 // sheets at once is the order-free result of every successful sequence of single
 // extractions of the same sheets, and undoes a pillow. Default counts are CI-sized;
-// scripts/fuzz-ops runs them at >= 10,000 cases.
+// scripts/fuzz-ops runs them at more cases. Cases are tagged and the shares the properties
+// name are checked (coverage.hpp).
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -10,6 +11,7 @@
 #include <random>
 
 #include "dual/sheets.hpp"
+#include "coverage.hpp"
 #include "failure_dump.hpp"
 #include "extract_sequence.hpp"
 #include "generators.hpp"
@@ -31,27 +33,50 @@ namespace {
 /// A random mesh with sheets that can go: half of the cases pillow a random surface first.
 gen::LabelledMesh mesh_with_sheets() {
   gen::LabelledMesh M = *gen::any_mesh();
-  if (*rc::gen::arbitrary<bool>()) {
+  RC_TAG(gen::mesh_kind(M));
+  if (gen::coin()) {
     gen::Surface F = *gen::pillow_surface(M.mesh);
     RC_ASSERT(pillow(M.mesh, M.labels, F.F).ok());
     M.what += " pillowed (" + F.kind + ")";
+    RC_TAG("pillowed first");
   }
   return M;
 }
 
 }  // namespace
 
-RC_GTEST_PROP(ExtractSetProperties, EverySuccessfulSequenceGivesTheSet, ()) {
+// A set is accepted or refused for its quotient (extract_sheets judges self-intersecting and
+// self-touching sheets by the quotient too: self_crossing and doublets meshes put one in 3/4
+// of their sets, 30 % of the cases expected).
+FUNSHEET_PROP(ExtractSetProperties, EverySuccessfulSequenceGivesTheSet,
+              {.min_shares = test::Shares{{{"set: none"}, 0.10},
+                              {{"set: incompatible_entities"}, 0.10},
+                              {{"set: holds a self-intersecting sheet"}, 0.03},
+                              {{"set: holds a self-touching sheet"}, 0.03},
+                              {{"a sequence succeeds"}, 0.05},
+                              {{"2-4 sheets"}, 0.40}} +
+                             gen::every_mesh(0.05)}) {
   const gen::LabelledMesh M = mesh_with_sheets();
   const Topology t = build_topology(M.mesh);
   const Sheets S = primal_sheets(M.mesh, t);
-  // A random set of 1..4 sheets.
+  // A random set of 1..4 sheets; when the mesh has self-intersecting or self-touching sheets
+  // (Sheets' flags), 3/4 of the sets hold one of them.
   std::vector<Index> all(S.count());
   std::iota(all.begin(), all.end(), 0);
-  std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
+  std::mt19937 rng(gen::seed());
   std::shuffle(all.begin(), all.end(), rng);
-  const size_t k = *rc::gen::inRange<size_t>(1, std::min<size_t>(4, all.size()) + 1);
+  const bool special = gen::uniform(0, 4) > 0;
+  for (size_t i = 0; special && i < all.size(); ++i)
+    if (S.self_intersecting[all[i]] || S.self_touching[all[i]]) {
+      std::swap(all[0], all[i]);
+      break;
+    }
+  const size_t k = gen::uniform<size_t>(1, std::min<size_t>(4, all.size()) + 1);
   const std::vector<Index> set(all.begin(), all.begin() + k);
+  bool crossing = false, touching = false;
+  for (Index i : set) (S.self_intersecting[i] ? crossing : touching) |= S.self_intersecting[i] || S.self_touching[i];
+  if (crossing) RC_TAG("set: holds a self-intersecting sheet");
+  if (touching) RC_TAG("set: holds a self-touching sheet");
   FailureDump dump("extract_set", M.mesh, M.labels, {}, M.what);
   HexMesh m = M.mesh;
   FaceLabels L = M.labels;
@@ -87,10 +112,13 @@ RC_GTEST_PROP(ExtractSetProperties, EverySuccessfulSequenceGivesTheSet, ()) {
   RC_TAG(k == 1 ? "1 sheet" : "2-4 sheets");
 }
 
-RC_GTEST_PROP(ExtractSetProperties, ExtractingThePillowedSheetGivesBackTheMesh, ()) {
+FUNSHEET_PROP(ExtractSetProperties, ExtractingThePillowedSheetGivesBackTheMesh,
+              {.min_shares = test::Shares{{{"surface: patch", "surface: hexset-in", "surface: hexset-out"}, 0.30},
+                              {{"surface: hexset-in", "surface: hexset-out"}, 0.15}} +
+                             gen::every_mesh(0.05)}) {
   gen::LabelledMesh M = *gen::any_mesh();
   gen::Surface F = *gen::pillow_surface(M.mesh);
-  RC_TAG(F.kind);
+  RC_TAG(gen::mesh_kind(M), "surface: " + F.kind);
   FailureDump dump("extract_set_pillow", M.mesh, M.labels, F.F, M.what + " / " + F.kind);
   HexMesh m = M.mesh;
   FaceLabels L = M.labels;
@@ -107,6 +135,12 @@ RC_GTEST_PROP(ExtractSetProperties, ExtractingThePillowedSheetGivesBackTheMesh, 
   set.erase(std::unique(set.begin(), set.end()), set.end());
   const HexMesh pillowed = m;
   ExtractSetResult r = extract_sheets(m, L, t, S, set);
+  // F through a doublet's edge: see ExtractProperties.ExtractingThePillowedSheetsGivesBackTheMesh.
+  if (gen::low_valence_edge_on(build_topology(M.mesh), F.F) && r.refusal == ExtractRefusal::LowValenceEdge) {
+    RC_TAG("refused: would restore a doublet");
+    RC_ASSERT(m.hexes == pillowed.hexes);
+    return;
+  }
   RC_ASSERT(r.message == "");
   // Isomorphic to the original: its nodes come back (each class = a node and its twin, the
   // original, with the smaller id, names it), its hexes in their order, its labels.

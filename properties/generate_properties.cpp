@@ -25,6 +25,7 @@
 #include "mesh/validity.hpp"
 #include "model/read_model.hpp"
 #include "ops/extract.hpp"
+#include "coverage.hpp"
 #include "unit/plc_fixtures.hpp"
 
 using namespace funsheet;
@@ -32,24 +33,27 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// rapidcheck with a small default number of cases (each case runs the whole pipeline);
-/// RC_PARAMS="max_success=N" still overrides it.
+/// The families' and the rigid motions' properties run a default number of cases of their
+/// own (each case runs the whole pipeline), RC_PARAMS="max_success=N" overrides it; every
+/// case is tagged with the family member it drew and the volume bound, and each stated
+/// member must show up (coverage.hpp prints the distribution and the discards).
 template <class Property>
-void check_property(Property p, int cases) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  rc::detail::TestMetadata md;
-  md.id = std::string(info->test_suite_name()) + "/" + info->name();
-  md.description = info->name();
-  rc::detail::TestParams params = rc::detail::configuration().testParams;
-  const char* env = std::getenv("RC_PARAMS");
-  if (!env || !std::strstr(env, "max_success")) params.maxSuccess = cases;
-  auto result = rc::detail::checkTestable(p, md, params);
-  if (!result.template is<rc::detail::SuccessResult>()) {
-    std::ostringstream s;
-    rc::detail::printResultMessage(result, s);
-    FAIL() << s.str();
-  }
+void check_property(Property p, int cases, std::vector<test::MinShare> min_shares) {
+  test::check_covered(p, {.min_shares = std::move(min_shares), .default_cases = cases});
 }
+
+/// Each of `tags` in at least one case in 100 (with 40 cases: in one at least).
+std::vector<test::MinShare> each_appears(const std::vector<std::string>& tags) {
+  std::vector<test::MinShare> v;
+  for (const std::string& t : tags) v.push_back({{t}, 0.01});
+  return v;
+}
+/// The volume bounds draw_max_volume() draws.
+const std::vector<std::string> kVolumeTags{"coarsest tets", "max volume bbox/20", "max volume bbox/100",
+                                           "max volume bbox/400"};
+/// Each family member and volume bound is drawn with odds 1/4 or better: with 40 cases, one
+/// of them is missing by chance with probability below 4 x (3/4)^40 = 4e-5.
+constexpr int kFamilyCases = 40;
 
 struct Outcome {
   generate::GenerateResult r;
@@ -162,10 +166,24 @@ TEST_P(CorpusGenerate, FundamentalThenValidPositiveBlocksOnTheModel) {
   // (none at present: nonsweepable under the paper's table went through once the bisecting
   // cuts were turned off the other groove's curves)
   static const std::map<std::string, std::string> known_failures = {};
+  // Models that the classification (paper Sect. 3.1-3.3: its table and greedy) cannot
+  // classify, so not generator cases: listed with the reason, skipped only while they fail
+  // that way. Any other classification failure fails the test, and so does a listed model
+  // that classifies (remove it from the list).
+  static const std::map<std::string, std::string> known_classification_failures = {
+      {"house_corner_paper", "KNOWN_HOUSE_CORNER"},
+      {"notch_paper", "KNOWN_NOTCH"},
+      {"pentagonal_pyramid_paper", "KNOWN_PENTAGONAL"},
+  };
   auto known = known_failures.find(param);
+  auto known_class = known_classification_failures.find(param);
+  const bool classification_failed = o.error.find("classification failed") != std::string::npos;
+  if (known_class != known_classification_failures.end()) {
+    if (classification_failed) GTEST_SKIP() << param << ": known classification failure (" << known_class->second << "): " << o.error;
+    FAIL() << param << " is listed as a known classification failure (" << known_class->second
+           << ") but now classifies: remove it from the list" << (o.error.empty() ? "" : "; error: " + o.error);
+  }
   if (!o.error.empty()) {
-    if (o.error.find("classification failed") != std::string::npos)
-      GTEST_SKIP() << param << ": classification fails, not a generator case: " << o.error;
     if (known != known_failures.end())
       GTEST_SKIP() << param << ": known generator failure (" << known->second << "): " << o.error;
     FAIL() << param << ": " << o.error;
@@ -198,7 +216,13 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CorpusGenerate);
 
 // ---- model families --------------------------------------------------------------------------
 
-double draw(int lo_milli, int hi_milli) { return *rc::gen::inRange(lo_milli, hi_milli) / 1000.0; }
+/// A number in [lo, hi) thousandths, uniform whatever the case size (rc::gen::inRange alone
+/// scales its range with the case size: the first case would always get lo).
+double draw(int lo_milli, int hi_milli) {
+  return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(lo_milli, hi_milli)) / 1000.0;
+}
+/// An integer in [lo, hi), uniform whatever the case size.
+int draw_int(int lo, int hi) { return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(lo, hi)); }
 
 /// A right prism over the convex polygon with corners p (counter-clockwise seen from +z),
 /// between z = 0 and z = h.
@@ -276,7 +300,7 @@ TEST(GenerateFamilies, RandomBoxesGiveEightBlocks) {
     RC_ASSERT(acceptance(box, o.r) == "");
     RC_ASSERT(o.r.inserted == (std::array<int, 3>{6, 0, 0}));
     RC_ASSERT(o.r.blocks.num_hexes() == 8);
-  }, 5);
+  }, kFamilyCases, each_appears(kVolumeTags));
 }
 
 TEST(GenerateFamilies, RandomConvexPrismsGiveOneBlockPerVertex) {
@@ -285,7 +309,8 @@ TEST(GenerateFamilies, RandomConvexPrismsGiveOneBlockPerVertex) {
   // (Sect. 3.1): the n-gon split into n quads around its centre, times 2 layers = 2n
   // blocks, one per vertex.
   check_property([] {
-    int n = *rc::gen::inRange(3, 7);
+    const int n = draw_int(3, 7);
+    RC_TAG(std::to_string(n) + "-gon");
     std::vector<double> ang;
     for (int i = 0; i < n; ++i) ang.push_back(2 * std::numbers::pi * (i + draw(-250, 250)) / n);
     std::vector<std::array<double, 2>> p;
@@ -297,7 +322,7 @@ TEST(GenerateFamilies, RandomConvexPrismsGiveOneBlockPerVertex) {
     RC_ASSERT(acceptance(b, o.r) == "");
     RC_ASSERT(o.r.inserted == (std::array<int, 3>{n + 2, 0, 0}));
     RC_ASSERT(o.r.blocks.num_hexes() == 2 * n);
-  }, 5);
+  }, kFamilyCases, each_appears({"3-gon", "4-gon", "5-gon", "6-gon"}) + each_appears(kVolumeTags));
 }
 
 TEST(GenerateFamilies, RandomExtrudedLGivesTwentyFourBlocks) {
@@ -317,7 +342,7 @@ TEST(GenerateFamilies, RandomExtrudedLGivesTwentyFourBlocks) {
     RC_ASSERT(acceptance(L, o.r) == "");
     RC_ASSERT(o.r.inserted == (std::array<int, 3>{6, 2, 2}));
     RC_ASSERT(o.r.blocks.num_hexes() == 24);
-  }, 4);
+  }, kFamilyCases, each_appears(kVolumeTags));
 }
 
 TEST(GenerateFamilies, RandomExtrudedStaircasesGiveEightBlocksPerCell) {
@@ -331,7 +356,8 @@ TEST(GenerateFamilies, RandomExtrudedStaircasesGiveEightBlocksPerCell) {
   // column j holding k - j + 1 of them: k(k + 1)/2 boxes, each with one fun sheet along each
   // of its 6 sides, so 2 x 2 x 2 hexes each (as the cube): 4k(k + 1) blocks.
   check_property([] {
-    const int k = *rc::gen::inRange(2, 6);  // 2..5 steps
+    const int k = draw_int(2, 6);  // 2..5 steps
+    RC_TAG(std::to_string(k) + " steps");
     std::vector<double> X{0}, H(k + 2, 0);
     for (int i = 1; i <= k; ++i) X.push_back(X.back() + draw(500, 1500));
     H[k] = draw(300, 1000);
@@ -349,7 +375,7 @@ TEST(GenerateFamilies, RandomExtrudedStaircasesGiveEightBlocksPerCell) {
     RC_ASSERT(acceptance(b, o.r) == "");
     RC_ASSERT(o.r.inserted == (std::array<int, 3>{6, 2 * (k - 1), 2 * (k - 1)}));
     RC_ASSERT(o.r.blocks.num_hexes() == 4 * k * (k + 1));
-  }, 4);
+  }, kFamilyCases, each_appears({"2 steps", "3 steps", "4 steps", "5 steps"}) + each_appears(kVolumeTags));
 }
 
 TEST(GenerateFamilies, RandomTruncatedBoxesGiveOneBlockPerVertex) {
@@ -371,7 +397,7 @@ TEST(GenerateFamilies, RandomTruncatedBoxesGiveOneBlockPerVertex) {
     RC_ASSERT(acceptance(tb, o.r) == "");
     RC_ASSERT(o.r.inserted == (std::array<int, 3>{7, 0, 0}));
     RC_ASSERT(o.r.blocks.num_hexes() == 10);
-  }, 4);
+  }, kFamilyCases, each_appears(kVolumeTags));
 }
 
 TEST(GenerateFamilies, RandomCornerTruncationsGiveOneBlockPerVertex) {
@@ -383,10 +409,11 @@ TEST(GenerateFamilies, RandomCornerTruncationsGiveOneBlockPerVertex) {
   check_property([] {
     const std::array<double, 3> dim{draw(800, 2000), draw(800, 2000), draw(800, 2000)};
     std::vector<int> order{0, 1, 2, 3, 4, 5, 6, 7};
-    const int k = *rc::gen::inRange(1, 5);
+    const int k = draw_int(1, 5);
+    RC_TAG(std::to_string(k) + " cut corners");
     std::map<int, std::array<double, 3>> depth;  // per cut corner, per axis (fraction of the edge)
     for (int i = 0; i < k; ++i) {
-      const int j = *rc::gen::inRange(i, 8);
+      const int j = draw_int(i, 8);
       std::swap(order[i], order[j]);
       depth[order[i]] = {};
     }
@@ -398,7 +425,8 @@ TEST(GenerateFamilies, RandomCornerTruncationsGiveOneBlockPerVertex) {
     RC_ASSERT(acceptance(b, o.r) == "");
     RC_ASSERT(o.r.inserted == (std::array<int, 3>{6 + k, 0, 0}));
     RC_ASSERT(o.r.blocks.num_hexes() == 8 + 2 * k);
-  }, 4);
+  }, kFamilyCases,
+     each_appears({"1 cut corners", "2 cut corners", "3 cut corners", "4 cut corners"}) + each_appears(kVolumeTags));
 }
 
 TEST(GenerateExtraction, AnOrderThatGetsStuckIsOneValidContraction) {
@@ -485,11 +513,20 @@ TEST(GenerateFamilies, RigidMotionsAndTetDensitiesKeepTheDecomposition) {
     ASSERT_EQ(generate::result_status(o.r), "ok") << m.name;
     original[m.name] = {o.r.inserted, o.r.blocks.num_hexes(), o.r.blocks.num_nodes()};
   }
+  // Every model, moved and not, and every volume bound shows up: with 100 cases a model
+  // (odds 1/9) is missing by chance with probability below 9 x (8/9)^100 = 7e-5.
+  constexpr int kRigidCases = 100;
+  std::vector<std::string> rigid_tags(kVolumeTags);
+  for (const M& m : models) rigid_tags.push_back(m.name);
+  rigid_tags.push_back("moved");
+  rigid_tags.push_back("not moved");
   check_property([&] {
-    const M& m = models[*rc::gen::resize(rc::kNominalSize, rc::gen::inRange<size_t>(0, std::size(models)))];
+    const M& m = models[draw_int(0, static_cast<int>(std::size(models)))];
     BRep b = read_model((dir / (std::string(m.name) + ".off")).string());
     RC_TAG(m.name);
-    if (*rc::gen::arbitrary<bool>()) {
+    const bool moved = draw_int(0, 2) == 1;
+    RC_TAG(moved ? "moved" : "not moved");
+    if (moved) {
       // A uniformly random rotation (unit quaternion from three uniforms) and a translation.
       const double u1 = draw(0, 1000), u2 = draw(0, 1000), u3 = draw(0, 1000);
       const double x = std::sqrt(1 - u1) * std::sin(2 * std::numbers::pi * u2),
@@ -500,7 +537,6 @@ TEST(GenerateFamilies, RigidMotionsAndTetDensitiesKeepTheDecomposition) {
       std::vector<Vec3> P;
       for (const Vec3& p : b.points) P.push_back(move(p));
       b = build_brep(P, b.polygons, std::string(m.name) + " moved");
-      RC_TAG("moved");
     }
     Outcome o = run(b, m.rules, 1, draw_max_volume(b));
     RC_ASSERT(o.error == "");
@@ -508,5 +544,5 @@ TEST(GenerateFamilies, RigidMotionsAndTetDensitiesKeepTheDecomposition) {
     RC_ASSERT(o.r.inserted == original[m.name].inserted);
     RC_ASSERT(o.r.blocks.num_hexes() == original[m.name].blocks);
     RC_ASSERT(o.r.blocks.num_nodes() == original[m.name].nodes);
-  }, 12);
+  }, kRigidCases, each_appears(rigid_tags));
 }

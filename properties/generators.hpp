@@ -1,16 +1,26 @@
 #pragma once
 // Reusable rapidcheck generators of hex meshes and pillow surfaces (shared by the property
-// suites). Sizes are drawn by rapidcheck (so they shrink); fine-grained randomness (jitter,
-// growth orders) comes from a drawn seed, so a counterexample reproduces from RC_PARAMS.
+// suites). Kinds and sizes are drawn uniformly whatever rapidcheck's case size (uniform(),
+// over rc::gen::inRange resized to the nominal size: plain inRange scales its range with the
+// case size, 0 for the first case, so the first cases would always get the smallest mesh
+// and the first kind); they still shrink towards the low end. Fine-grained randomness
+// (jitter, growth orders) comes from a drawn seed, so a counterexample reproduces from
+// RC_PARAMS.
 //
 //   box_grid()        nx x ny x nz grid (1..4 each), random box size, interior jitter
 //   voxel_grid()      L shapes and unions of two overlapping boxes (always a manifold
 //                     polycube), boundary labelled per plane, interior jitter
 //   thex_mesh()       THex of TetGen's Delaunay tetrahedralization of random points
-//   any_mesh()        one of the three
-//   pillow_surface(m) one of: the whole boundary; a random boundary patch (fixed up to a
-//                     manifold); the boundary of a random face-connected hex set (fixed up
-//                     to a manifold, closed or bordered on the boundary), from a random side
+//   self_crossing()   Fig. 5 made random: a swept 2D quad mesh dual to a chord that crosses
+//                     itself (its sheet is self-intersecting) and random straight chords
+//   doublets()        a swept 2D grid with 1-2 doublets (a quad split along a diagonal by a
+//                     node in 2 quads only, as in spec/unit/ops_refusal_test.cpp): the two
+//                     sheets through each doublet touch themselves (Sheets::self_touching)
+//   any_mesh()        one of the five, each with the same odds; mesh_kind(what) names it
+//   pillow_surface(m) one of: the whole boundary (1/4); a random boundary patch (fixed up to
+//                     a manifold, 3/8); the boundary of a random face-connected hex set (fixed
+//                     up to a manifold, closed or bordered on the boundary), from a random
+//                     side (3/8); Surface::kind names it
 //
 // Every generated mesh carries FaceLabels: boundary faces get a surface label (box sides,
 // polycube planes, or THex's default 0).
@@ -25,6 +35,8 @@
 #include <string>
 #include <vector>
 
+#include "coverage.hpp"
+#include "mesh/examples.hpp"
 #include "mesh/grid.hpp"
 #include "mesh/hex_mesh.hpp"
 #include "mesh/labels.hpp"
@@ -34,6 +46,15 @@
 #include "ops/thex.hpp"
 
 namespace funsheet::gen {
+
+/// An integer uniform in [lo, hi) whatever the case size (shrinks towards lo).
+template <class T>
+T uniform(T lo, T hi) {
+  return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange<T>(lo, hi));
+}
+/// A fair coin and a full-range seed, whatever the case size.
+inline bool coin() { return uniform(0, 2) == 1; }
+inline unsigned seed() { return *rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<unsigned>()); }
 
 struct LabelledMesh {
   HexMesh mesh;
@@ -72,10 +93,9 @@ inline void jitter_interior(HexMesh& m, double amount, Vec3 cell, std::mt19937& 
 
 inline rc::Gen<LabelledMesh> box_grid() {
   return rc::gen::exec([] {
-    int nx = *rc::gen::inRange(1, 5), ny = *rc::gen::inRange(1, 5), nz = *rc::gen::inRange(1, 5);
-    Vec3 size{*rc::gen::inRange(5, 40) / 10.0, *rc::gen::inRange(5, 40) / 10.0,
-              *rc::gen::inRange(5, 40) / 10.0};
-    unsigned seed = *rc::gen::arbitrary<unsigned>();
+    int nx = uniform(1, 5), ny = uniform(1, 5), nz = uniform(1, 5);
+    Vec3 size{uniform(5, 40) / 10.0, uniform(5, 40) / 10.0, uniform(5, 40) / 10.0};
+    unsigned seed = gen::seed();
     LabelledMesh r;
     r.mesh = funsheet::box_grid(nx, ny, nz, size);
     r.labels = plane_labels(r.mesh);
@@ -93,8 +113,8 @@ inline rc::Gen<LabelledMesh> voxel_grid() {
     auto box = [] {
       std::array<int, 6> b;
       for (int a = 0; a < 3; ++a) {
-        b[a] = *rc::gen::inRange(0, 3);
-        b[a + 3] = *rc::gen::inRange(b[a] + 1, 5);
+        b[a] = uniform(0, 3);
+        b[a + 3] = uniform(b[a] + 1, 5);
       }
       return b;
     };
@@ -104,7 +124,7 @@ inline rc::Gen<LabelledMesh> voxel_grid() {
         B[a] = A[a];
         B[a + 3] = std::max(B[a + 3], A[a] + 1);
       }
-    bool l_shape = *rc::gen::arbitrary<bool>();
+    bool l_shape = coin();
     std::vector<std::array<int, 3>> cells;
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j)
@@ -118,13 +138,13 @@ inline rc::Gen<LabelledMesh> voxel_grid() {
                               : in(A) || in(B);
           if (keep) cells.push_back({i, j, k});
         }
-    unsigned seed = *rc::gen::arbitrary<unsigned>();
+    unsigned seed = gen::seed();
     LabelledMesh r;
     r.mesh = voxel_mesh(cells);
     r.labels = plane_labels(r.mesh);
     std::mt19937 rng(seed);
     jitter_interior(r.mesh, 0.15, {1, 1, 1}, rng);
-    r.what = std::string(l_shape ? "l_shape" : "two_boxes") + " of " +
+    r.what = std::string(l_shape ? "voxel_grid l_shape" : "voxel_grid two_boxes") + " of " +
              std::to_string(cells.size()) + " cells seed " + std::to_string(seed);
     return r;
   });
@@ -133,13 +153,12 @@ inline rc::Gen<LabelledMesh> voxel_grid() {
 /// A random tet mesh: Delaunay of a box's 8 corners and k random interior points.
 inline rc::Gen<TetMesh> random_tets() {
   return rc::gen::exec([] {
-    int k = *rc::gen::inRange(0, 20);
-    unsigned seed = *rc::gen::arbitrary<unsigned>();
+    int k = uniform(0, 20);
+    unsigned seed = gen::seed();
     std::mt19937 rng(seed);
     std::uniform_int_distribution<int> u(1, 999);
     std::vector<Vec3> pts;
-    Vec3 size{*rc::gen::inRange(5, 30) / 10.0, *rc::gen::inRange(5, 30) / 10.0,
-              *rc::gen::inRange(5, 30) / 10.0};
+    Vec3 size{uniform(5, 30) / 10.0, uniform(5, 30) / 10.0, uniform(5, 30) / 10.0};
     for (int c = 0; c < 8; ++c)
       pts.push_back({size.x * ref::kCorner[c][0], size.y * ref::kCorner[c][1],
                      size.z * ref::kCorner[c][2]});
@@ -162,8 +181,101 @@ inline rc::Gen<LabelledMesh> thex_mesh() {
   });
 }
 
+/// A swept planar quad mesh, labelled per plane (its outline is the domain rectangle), with
+/// interior jitter.
+inline LabelledMesh swept(const QuadMesh2& q, int layers, double height, unsigned seed, std::string what) {
+  LabelledMesh r;
+  r.mesh = extrude(q, layers, height);
+  r.labels = plane_labels(r.mesh);
+  std::mt19937 rng(seed);
+  jitter_interior(r.mesh, 0.05, {0.2, 0.2, height / layers}, rng);
+  r.what = std::move(what) + " " + std::to_string(layers) + " layers seed " + std::to_string(seed);
+  return r;
+}
+
+/// Fig. 5 made random: in a w x h domain, chord A enters through the top at x0, runs down to
+/// y0, left to x1, up to y1 and out through the right side, crossing itself at (x0, y1) (the
+/// hex there is in A's sheet twice: self-intersecting); a vertical chord L at x1 < xL < x0 and
+/// a horizontal chord H at y0 < yH < y1 cross the loop (as in Fig. 5: without them the region
+/// outside the loop would meet the crossing twice); more straight chords at random on the
+/// other lines. Swept through 1..3 layers.
+inline rc::Gen<LabelledMesh> self_crossing() {
+  return rc::gen::exec([] {
+    const int w = uniform(4, 8), h = uniform(4, 8);
+    const int x1 = uniform(1, w - 2), xL = uniform(x1 + 1, w - 1), x0 = uniform(xL + 1, w);
+    const int y0 = uniform(1, h - 2), yH = uniform(y0 + 1, h - 1), y1 = uniform(yH + 1, h);
+    std::vector<ChordPath> chords{{{x0, h}, {x0, y0}, {x1, y0}, {x1, y1}, {w, y1}},
+                                  {{xL, 0}, {xL, h}},
+                                  {{0, yH}, {w, yH}}};
+    int extra = 0;
+    for (int x = 1; x < w; ++x)
+      if (x != x1 && x != xL && x != x0 && coin()) chords.push_back({{x, 0}, {x, h}}), ++extra;
+    for (int y = 1; y < h; ++y)
+      if (y != y0 && y != yH && y != y1 && coin()) chords.push_back({{0, y}, {w, y}}), ++extra;
+    return swept(dual_quad_mesh(w, h, chords), uniform(1, 4), uniform(3, 12) / 10.0, seed(),
+                 "self_crossing " + std::to_string(w) + "x" + std::to_string(h) + " +" + std::to_string(extra) +
+                     " chords");
+  });
+}
+
+/// A 2D nx x ny grid in which 1 or 2 quads (a, b, c, d) are each replaced by the doublet
+/// (a, b, c, p), (a, p, c, d) along a random diagonal a-c, p a new node between the diagonal's
+/// middle and b: p is in 2 quads only, and the chords {ab, cp, da} and {bc, pa, cd} each come
+/// back to a node (a, resp. c) they already end at. Swept through 1..3 layers, their sheets
+/// are self-touching.
+inline rc::Gen<LabelledMesh> doublets() {
+  return rc::gen::exec([] {
+    const int nx = uniform(1, 5), ny = uniform(1, 5);
+    QuadMesh2 q;
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) q.nodes.push_back({static_cast<double>(i), static_cast<double>(j)});
+    auto node = [&](int i, int j) { return static_cast<Index>(j * (nx + 1) + i); };
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) q.quads.push_back({node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)});
+    const int count = std::min(nx * ny, uniform(1, 3));
+    std::vector<int> cells(nx * ny);
+    std::iota(cells.begin(), cells.end(), 0);
+    for (int k = 0; k < count; ++k) {
+      std::swap(cells[k], cells[uniform(k, nx * ny)]);
+      std::array<Index, 4> f = q.quads[cells[k]];
+      std::rotate(f.begin(), f.begin() + uniform(0, 4), f.end());  // a = f[0]: the diagonal a-c
+      const auto& A = q.nodes[f[0]];
+      const auto& B = q.nodes[f[1]];
+      const auto& C = q.nodes[f[2]];
+      const Index p = static_cast<Index>(q.nodes.size());
+      q.nodes.push_back({0.375 * (A[0] + C[0]) + 0.25 * B[0], 0.375 * (A[1] + C[1]) + 0.25 * B[1]});
+      q.quads[cells[k]] = {f[0], f[1], f[2], p};
+      q.quads.push_back({f[0], p, f[2], f[3]});
+    }
+    return swept(q, uniform(1, 4), uniform(3, 12) / 10.0, seed(),
+                 "doublets " + std::to_string(count) + " in " + std::to_string(nx) + "x" + std::to_string(ny));
+  });
+}
+
+/// The five mesh generators, each drawn with the same odds whatever the case size
+/// (rc::gen::oneOf draws its index with a size-scaled inRange: the first cases would always
+/// be box grids).
 inline rc::Gen<LabelledMesh> any_mesh() {
-  return rc::gen::oneOf(box_grid(), voxel_grid(), thex_mesh());
+  return rc::gen::exec([] {
+    switch (uniform(0, 5)) {
+      case 0: return *box_grid();
+      case 1: return *voxel_grid();
+      case 2: return *thex_mesh();
+      case 3: return *self_crossing();
+      default: return *doublets();
+    }
+  });
+}
+
+/// The generator's name of a mesh (first word of LabelledMesh::what), for tags.
+inline std::string mesh_kind(const LabelledMesh& m) { return "mesh: " + m.what.substr(0, m.what.find(' ')); }
+
+/// Each of any_mesh()'s five generators (20 % expected) in at least `share` of the cases.
+inline std::vector<test::MinShare> every_mesh(double share) {
+  std::vector<test::MinShare> v;
+  for (const char* k : {"box_grid", "voxel_grid", "thex", "self_crossing", "doublets"})
+    v.push_back({{std::string("mesh: ") + k}, share});
+  return v;
 }
 
 // ---- Pillow surfaces ----
@@ -344,27 +456,38 @@ inline Surface hexset_surface(const HexMesh& m, const Topology& t, int size, boo
   return s;
 }
 
-/// One of the three kinds, for a given mesh.
+/// Whether an edge of F's quads is an interior edge of m in fewer than 3 hexes (a doublet's
+/// edge, as in doublets()). Pillowing F puts new hexes around it; extracting them again would
+/// restore the low-valence edge, which extraction refuses (ExtractRefusal::LowValenceEdge).
+inline bool low_valence_edge_on(const Topology& t, const std::vector<HexFace>& F) {
+  for (const HexFace& q : F)
+    for (int le : ref::face_edges(q.local)) {
+      const Index e = t.hex_edges[q.hex][le];
+      if (!t.is_boundary_edge[e] && t.edge_hexes[e].size() < 3) return true;
+    }
+  return false;
+}
+
+/// One of the three kinds, for a given mesh: the whole boundary 1/4, a boundary patch 3/8,
+/// the boundary of a hex set 3/8 (inside or outside, half each), whatever the case size.
+/// A hex set whose fix-up swallows every hex is retried smaller from other seeds; when none
+/// is left (e.g. one hex) the case becomes a patch (Surface::kind says what it is).
 /// (The mesh is copied: rapidcheck re-runs generators to print a counterexample.)
 inline rc::Gen<Surface> pillow_surface(const HexMesh& m) {
   return rc::gen::exec([m] {
     Topology t = build_topology(m);
-    int kind = *rc::gen::inRange(0, 3);
-    unsigned seed = *rc::gen::arbitrary<unsigned>();
-    std::mt19937 rng(seed);
-    if (kind == 0) return whole_boundary(m, t);
-    if (kind == 1) {
-      int size = *rc::gen::inRange(1, static_cast<int>(t.boundary_faces.size()) + 1);
-      return boundary_patch(m, t, size, rng);
-    }
-    int size = *rc::gen::inRange(1, std::max(2, m.num_hexes() / 2 + 1));
-    bool inside = *rc::gen::arbitrary<bool>();
-    // The fix-up may swallow every hex; retry smaller sets from other seeds first.
+    const int kind = uniform(0, 8);
+    std::mt19937 rng(seed());
+    const int nb = static_cast<int>(t.boundary_faces.size());
+    if (kind < 2) return whole_boundary(m, t);
+    if (kind < 5) return boundary_patch(m, t, uniform(1, nb + 1), rng);
+    int size = uniform(1, std::max(2, m.num_hexes() / 2 + 1));
+    const bool inside = coin();
     for (int attempt = 0; attempt < 8; ++attempt, size = std::max(1, size / 2)) {
       Surface s = hexset_surface(m, t, size, inside, rng);
       if (!s.F.empty()) return s;
     }
-    return whole_boundary(m, t);
+    return boundary_patch(m, t, std::uniform_int_distribution<int>(1, nb)(rng), rng);
   });
 }
 

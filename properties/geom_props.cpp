@@ -1,13 +1,16 @@
 // Properties of refinement and smoothing (issue 3): refine(k) multiplies a grid's sheets by
 // k and its chords by k^2 and carries every label; smoothing a valid jittered grid keeps it
 // valid, never lowers the minimum scaled Jacobian and keeps boundary nodes on their
-// surfaces (vertices fixed); a grid with displaced interior nodes is untangled.
+// surfaces (vertices fixed); a grid with displaced interior nodes is untangled. Cases are
+// tagged and the shares named are checked (coverage.hpp); sizes are drawn uniformly
+// (gen::uniform), whatever rapidcheck's case size.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
 #include <random>
 
 #include "dual/sheets.hpp"
+#include "coverage.hpp"
 #include "failure_dump.hpp"
 #include "fundamental/fundamental.hpp"
 #include "generators.hpp"
@@ -75,11 +78,12 @@ HexMesh random_grid(int nx, int ny, int nz, double jitter, double shear, unsigne
 
 }  // namespace
 
-RC_GTEST_PROP(GeomProps, RefineMultipliesSheetsByKAndChordsByKSquared, ()) {
-  const int nx = *rc::gen::inRange(1, 5), ny = *rc::gen::inRange(1, 5),
-            nz = *rc::gen::inRange(1, 4), k = *rc::gen::inRange(1, 4);
-  const double jitter = *rc::gen::inRange(0, 20) / 100.0;
-  HexMesh m = random_grid(nx, ny, nz, jitter, 0.2, *rc::gen::arbitrary<unsigned>());
+FUNSHEET_PROP(GeomProps, RefineMultipliesSheetsByKAndChordsByKSquared,
+              {.min_shares = {{{"k = 1"}, 0.15}, {{"k = 2"}, 0.15}, {{"k = 3"}, 0.15}}}) {
+  const int nx = gen::uniform(1, 5), ny = gen::uniform(1, 5), nz = gen::uniform(1, 4), k = gen::uniform(1, 4);
+  RC_TAG("k = " + std::to_string(k));
+  const double jitter = gen::uniform(0, 20) / 100.0;
+  HexMesh m = random_grid(nx, ny, nz, jitter, 0.2, gen::seed());
   FaceLabels l = funsheet::testing::box_side_labels(m);
   Refined r = refine(m, l, k);
   Topology t = build_topology(r.mesh);
@@ -101,12 +105,13 @@ RC_GTEST_PROP(GeomProps, RefineMultipliesSheetsByKAndChordsByKSquared, ()) {
   for (int side = 0; side < 6; ++side) RC_ASSERT(after[side] == before[side] * k * k);
 }
 
-RC_GTEST_PROP(GeomProps, SmoothingKeepsValidGridsValidAndOnTheirSurfaces, ()) {
-  const int nx = *rc::gen::inRange(1, 5), ny = *rc::gen::inRange(1, 5),
-            nz = *rc::gen::inRange(1, 4);
-  const double jitter = *rc::gen::inRange(0, 30) / 100.0;
-  const double shear = *rc::gen::inRange(-60, 61) / 100.0;
-  HexMesh m = random_grid(nx, ny, nz, jitter, shear, *rc::gen::arbitrary<unsigned>());
+FUNSHEET_PROP(GeomProps, SmoothingKeepsValidGridsValidAndOnTheirSurfaces,
+              {.min_shares = {{{"jitter >= 0.15"}, 0.25}, {{"|shear| >= 0.3"}, 0.25}}}) {
+  const int nx = gen::uniform(1, 5), ny = gen::uniform(1, 5), nz = gen::uniform(1, 4);
+  const double jitter = gen::uniform(0, 30) / 100.0;
+  const double shear = gen::uniform(-60, 61) / 100.0;
+  RC_TAG(jitter >= 0.15 ? "jitter >= 0.15" : "jitter < 0.15", std::abs(shear) >= 0.3 ? "|shear| >= 0.3" : "|shear| < 0.3");
+  HexMesh m = random_grid(nx, ny, nz, jitter, shear, gen::seed());
   RC_PRE(summarize_quality(m).inverted == 0);
   FaceLabels l = funsheet::testing::box_side_labels(m);
   const HexMesh start = m;
@@ -122,18 +127,20 @@ RC_GTEST_PROP(GeomProps, SmoothingKeepsValidGridsValidAndOnTheirSurfaces, ()) {
   }
 }
 
-RC_GTEST_PROP(GeomProps, SmoothingUntanglesDisplacedInteriorNodes, ()) {
-  const int n = *rc::gen::inRange(3, 5);
+FUNSHEET_PROP(GeomProps, SmoothingUntanglesDisplacedInteriorNodes,
+              {.min_shares = {{{"inverted before"}, 0.20}, {{"n = 3"}, 0.25}, {{"n = 4"}, 0.25}}}) {
+  const int n = gen::uniform(3, 5);
   std::mt19937 rng0(1);
   HexMesh m = funsheet::testing::jittered_grid(n, n, n, {1, 1, 1}, 0.0, rng0);
-  std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
+  std::mt19937 rng(gen::seed());
   std::uniform_int_distribution<int> pick(1, n - 1);
   std::uniform_real_distribution<double> u(-1, 1);
-  const int moves = *rc::gen::inRange(1, n + 3);
+  const int moves = gen::uniform(1, n + 3);
   for (int k = 0; k < moves; ++k) {  // displace interior nodes by up to 1.5 cells per axis
     Index v = (pick(rng) * (n + 1) + pick(rng)) * (n + 1) + pick(rng);
     m.nodes[v] += Vec3{u(rng), u(rng), u(rng)} * (1.5 / n);
   }
+  RC_TAG("n = " + std::to_string(n), summarize_quality(m).inverted > 0 ? "inverted before" : "valid before");
   FaceLabels l = funsheet::testing::box_side_labels(m);
   Projector p = Projector::from_mesh(m, build_topology(m), l);
   SmoothReport r = smooth(m, l, p);
@@ -164,8 +171,8 @@ bool fundamental(const HexMesh& m, const FaceLabels& l) {
 rc::Gen<gen::Surface> curve_bordered_surface(const HexMesh& m, const FaceLabels& L) {
   return rc::gen::exec([m, L] {
     Topology t = build_topology(m);
-    const int kind = *rc::gen::inRange(0, 3);
-    std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
+    const int kind = gen::uniform(0, 3);
+    std::mt19937 rng(gen::seed());
     if (kind == 0) return gen::whole_boundary(m, t);
     if (kind == 1) {
       std::vector<int> sides;
@@ -175,17 +182,19 @@ rc::Gen<gen::Surface> curve_bordered_surface(const HexMesh& m, const FaceLabels&
       gen::Surface S{surface_quads(m, t, L, sides), "sides", true};
       return S;
     }
-    int size = *rc::gen::inRange(1, std::max(2, m.num_hexes() / 2 + 1));
-    gen::Surface S = gen::hexset_surface(m, t, size, *rc::gen::arbitrary<bool>(), rng);
+    int size = gen::uniform(1, std::max(2, m.num_hexes() / 2 + 1));
+    gen::Surface S = gen::hexset_surface(m, t, size, gen::coin(), rng);
     return S.F.empty() ? gen::whole_boundary(m, t) : S;
   });
 }
 
-RC_GTEST_PROP(GeomProps, PillowThenSmoothKeepsEveryHexPositiveOnGrids, ()) {
+FUNSHEET_PROP(GeomProps, PillowThenSmoothKeepsEveryHexPositiveOnGrids,
+              {.min_shares = {{{"surface: boundary"}, 0.15}, {{"surface: sides"}, 0.15},
+                              {{"surface: hexset-in", "surface: hexset-out"}, 0.10}}}) {
   gen::LabelledMesh M = *gen::box_grid();
   gen::Surface S = *curve_bordered_surface(M.mesh, M.labels);
   test::FailureDump dump("pillow_smooth", M.mesh, M.labels, S.F, M.what + " / " + S.kind);
-  RC_TAG(S.kind);
+  RC_TAG("surface: " + S.kind);
   HexMesh m = M.mesh;
   FaceLabels L = M.labels;
   RC_ASSERT(pillow(m, L, S.F).ok());
@@ -203,13 +212,14 @@ RC_GTEST_PROP(GeomProps, PillowThenSmoothKeepsEveryHexPositiveOnGrids, ()) {
   }
 }
 
-RC_GTEST_PROP(GeomProps, RefineKeepsFundamentality, ()) {
+FUNSHEET_PROP(GeomProps, RefineKeepsFundamentality,
+              {.min_shares = {{{"pillowed"}, 0.25}, {{"grid"}, 0.25}, {{"k = 2", "k = 3"}, 0.40}}}) {
   // A box grid is fundamental (6 level 1 sheets), and so is the grid with its whole
   // boundary pillowed (DESIGN §3); refining either by k keeps it fundamental.
   gen::LabelledMesh M = *gen::box_grid();
-  const bool pillowed = *rc::gen::arbitrary<bool>();
-  const int k = *rc::gen::inRange(1, 4);
-  RC_TAG(pillowed ? "pillowed" : "grid");
+  const bool pillowed = gen::coin();
+  const int k = gen::uniform(1, 4);
+  RC_TAG(pillowed ? "pillowed" : "grid", "k = " + std::to_string(k));
   HexMesh m = M.mesh;
   FaceLabels L = M.labels;
   if (pillowed) {

@@ -1,7 +1,9 @@
 // Properties of the operations (issue 3): THex, pillow, sheet extraction, on random meshes
 // and random pillow surfaces from generators.hpp. Default counts are CI-sized; scripts/fuzz-ops
-// runs them at >= 10,000 cases (RC_PARAMS), and a failure leaves the shrunk counterexample in
-// funsheet-failures/<property>.vtk (see failure_dump.hpp).
+// runs them at more cases (RC_PARAMS), and a failure leaves the shrunk counterexample in
+// funsheet-failures/<property>.vtk (see failure_dump.hpp). Every property tags its cases
+// (mesh generator, surface kind, sheet kind, refusal code) and states the shares its name
+// needs (coverage.hpp): a run that misses them fails.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -12,6 +14,7 @@
 #include <set>
 
 #include "dual/sheets.hpp"
+#include "coverage.hpp"
 #include "failure_dump.hpp"
 #include "fundamental/association.hpp"
 #include "fundamental/fundamental.hpp"
@@ -22,6 +25,7 @@
 
 using namespace funsheet;
 using funsheet::test::FailureDump;
+using funsheet::test::MinShare;
 
 namespace {
 
@@ -84,8 +88,12 @@ std::multiset<std::vector<Index>> sheet_sets(const Sheets& s) {
 
 // ---- THex ----
 
-RC_GTEST_PROP(ThexProperties, FourHexesPerTetOneSimpleSheetPerVertexAllPositive, ()) {
+FUNSHEET_PROP(ThexProperties, FourHexesPerTetOneSimpleSheetPerVertexAllPositive,
+              {.min_shares = {{{"interior points: 1-9"}, 0.20}, {{"interior points: 10-19"}, 0.20}}}) {
+  // (random_tets: a box's 8 corners and 0..19 random interior points, uniformly.)
   TetMesh tets = *gen::random_tets();
+  const size_t k = tets.nodes.size() - 8;
+  RC_TAG(k == 0 ? "interior points: 0" : k < 10 ? "interior points: 1-9" : "interior points: 10-19");
   ThexResult r = thex(tets);
   FailureDump dump("thex", r.mesh, r.labels, {}, std::to_string(tets.tets.size()) + " tets");
   RC_ASSERT(r.mesh.num_hexes() == 4 * static_cast<Index>(tets.tets.size()));
@@ -104,11 +112,21 @@ RC_GTEST_PROP(ThexProperties, FourHexesPerTetOneSimpleSheetPerVertexAllPositive,
 
 // ---- Pillow ----
 
-RC_GTEST_PROP(PillowProperties, ValidHexesPlusFSheetsPlusComponentsNewSheetSimple, ()) {
+namespace {
+/// pillow_surface()'s kinds: patches and hex-set boundaries (75 % expected) >= 30 %,
+/// hex sets (37.5 % expected, less where the fix-up swallows every hex) >= 15 %.
+const std::vector<MinShare> kPillowKinds{
+    {{"surface: patch", "surface: hexset-in", "surface: hexset-out"}, 0.30},
+    {{"surface: hexset-in", "surface: hexset-out"}, 0.15},
+    {{"surface: boundary"}, 0.10}};
+}  // namespace
+
+FUNSHEET_PROP(PillowProperties, ValidHexesPlusFSheetsPlusComponentsNewSheetSimple,
+              {.min_shares = kPillowKinds + gen::every_mesh(0.05)}) {
   gen::LabelledMesh M = *gen::any_mesh();
   gen::Surface S = *gen::pillow_surface(M.mesh);
   FailureDump dump("pillow", M.mesh, M.labels, S.F, M.what + " / " + S.kind);
-  RC_TAG(M.what.substr(0, M.what.find(' ')), S.kind);
+  RC_TAG(gen::mesh_kind(M), "surface: " + S.kind);
   Topology t0 = build_topology(M.mesh);
   const Index sheets0 = primal_sheets(M.mesh, t0).count();
   const int components = gen::quad_components(t0, face_ids(t0, S.F));
@@ -143,31 +161,41 @@ RC_GTEST_PROP(PillowProperties, ValidHexesPlusFSheetsPlusComponentsNewSheetSimpl
   RC_ASSERT(boundary_surface_labels(m, t, L) == surfaces0);
 }
 
-RC_GTEST_PROP(PillowProperties, PillowOfABoundarySurfaceCapturesIt, ()) {
-  // Pillow the whole boundary, one labelled surface, or a boundary patch. Def 9 is checked
-  // directly (with Hs the hexes having a face on the pillowed quads, i.e. after the pillow
-  // the boundary quads on F's original nodes: one sheet P holds every hex of Hs exactly
-  // once, through the edge group transversal to its face), and, for whole surfaces, with
-  // the checker's captures() on the association carried by the labels.
+FUNSHEET_PROP(PillowProperties, PillowOfABoundarySurfaceCapturesIt,
+              {.min_shares = test::Shares{{{"surface: boundary"}, 0.15},
+                              {{"surface: one labelled surface"}, 0.15},
+                              {{"surface: patch"}, 0.15}} +
+                             gen::every_mesh(0.05)}) {
+  // Pillow the whole boundary, one labelled surface, or a boundary patch (a third each).
+  // Def 9 is checked directly (with Hs the hexes having a face on the pillowed quads, i.e.
+  // after the pillow the boundary quads on F's original nodes: one sheet P holds every hex of
+  // Hs exactly once, through the edge group transversal to its face), and with the checker's
+  // captures() on the association carried by the labels, for every pillowed surface: each
+  // surface of the whole boundary, the labelled surface, or the patch made a surface of its
+  // own (its quads relabelled with a fresh surface id before the pillow).
   gen::LabelledMesh M = *gen::any_mesh();
   Topology t0 = build_topology(M.mesh);
-  std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
-  const int mode = *rc::gen::inRange(0, 3);
+  std::mt19937 rng(gen::seed());
+  const int mode = gen::uniform(0, 3);
   std::vector<int> surfaces;
   gen::Surface S;
+  const std::set<int> all = boundary_surface_labels(M.mesh, t0, M.labels);
   if (mode == 0) {
     S = gen::whole_boundary(M.mesh, t0);
-    for (int l : boundary_surface_labels(M.mesh, t0, M.labels)) surfaces.push_back(l);
+    surfaces.assign(all.begin(), all.end());
   } else if (mode == 1) {
-    std::set<int> all = boundary_surface_labels(M.mesh, t0, M.labels);
-    int l = *std::next(all.begin(), *rc::gen::inRange<size_t>(0, all.size()));
+    const int l = *std::next(all.begin(), gen::uniform<size_t>(0, all.size()));
     surfaces = {l};
     S.F = surface_quads(M.mesh, t0, M.labels, surfaces);
-    S.kind = "surface " + std::to_string(l);
+    S.kind = "one labelled surface";
     S.on_boundary = true;
   } else {
-    S = gen::boundary_patch(M.mesh, t0, *rc::gen::inRange(1, static_cast<int>(t0.boundary_faces.size()) + 1), rng);
+    S = gen::boundary_patch(M.mesh, t0, gen::uniform(1, static_cast<int>(t0.boundary_faces.size()) + 1), rng);
+    const int fresh = *all.rbegin() + 1;
+    for (const HexFace& q : S.F) M.labels[q.hex][q.local] = fresh;
+    surfaces = {fresh};
   }
+  RC_TAG(gen::mesh_kind(M), "surface: " + S.kind);
   RC_PRE(gen::quad_components(t0, face_ids(t0, S.F)) == 1);
   FailureDump dump("pillow_capture", M.mesh, M.labels, S.F, M.what + " / " + S.kind);
   std::set<std::array<Index, 4>> quads;
@@ -195,7 +223,7 @@ RC_GTEST_PROP(PillowProperties, PillowOfABoundarySurfaceCapturesIt, ()) {
     RC_ASSERT(s.multiplicity(q.hex, P) == 1);
     RC_ASSERT(L[q.hex][q.local] >= 0);  // the quads keep their surface labels
   }
-  // Def 9 by the checker (fundamental/fundamental.hpp) for every whole pillowed surface.
+  // Def 9 by the checker (fundamental/fundamental.hpp) for every pillowed surface.
   Chords c = primal_chords(m, t, s);
   Association assoc = association_from_labels(m, t, L);
   MeshOnModel g(m, t, s, c, assoc);
@@ -206,9 +234,14 @@ RC_GTEST_PROP(PillowProperties, PillowOfABoundarySurfaceCapturesIt, ()) {
   }
 }
 
-RC_GTEST_PROP(PillowProperties, WholeBoundaryOfAJitteredBoxStaysPositive, ()) {
+FUNSHEET_PROP(PillowProperties, WholeBoundaryOfAJitteredBoxStaysPositive,
+              {.min_shares = {{{"box: jittered interior nodes"}, 0.20}}}) {
+  // (Grids with 2 or more cells along every axis have interior nodes, which the generator
+  // jitters: 42 % expected.)
   gen::LabelledMesh M = *gen::box_grid();
   Topology t0 = build_topology(M.mesh);
+  const bool interior = std::count(t0.is_boundary_node.begin(), t0.is_boundary_node.end(), 0) > 0;
+  RC_TAG(interior ? "box: jittered interior nodes" : "box: no interior node");
   gen::Surface S = gen::whole_boundary(M.mesh, t0);
   FailureDump dump("pillow_positive", M.mesh, M.labels, S.F, M.what);
   HexMesh m = M.mesh;
@@ -230,135 +263,218 @@ struct Mutable {
   std::set<Index> border_nodes;
 };
 
-Mutable valid_interior_surface() {
-  Mutable x;
-  x.M = *rc::gen::oneOf(gen::box_grid(), gen::voxel_grid(), gen::thex_mesh());
-  x.t = build_topology(x.M.mesh);
-  std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
-  x.S = gen::hexset_surface(x.M.mesh, x.t, *rc::gen::inRange(1, 12), *rc::gen::arbitrary<bool>(), rng);
-  RC_PRE(!x.S.F.empty());
-  RC_PRE(check_pillow_set(x.M.mesh, x.t, x.S.F).ok());
+/// The quad set's bookkeeping for a valid pillow set S of x.M.
+void describe(Mutable& x) {
   x.faces = face_ids(x.t, x.S.F);
+  x.edge_count.clear();
+  x.border_nodes.clear();
   for (auto& q : x.S.F)
     for (int le : ref::face_edges(q.local)) ++x.edge_count[x.t.hex_edges[q.hex][le]];
   for (auto [e, c] : x.edge_count)
     if (c == 1) x.border_nodes.insert(x.t.edges[e].begin(), x.t.edges[e].end());
-  return x;
 }
+
+/// A mutation's candidates on a valid pillow set: quads to add or indices of x.faces to remove.
+using Candidates = std::vector<Index>;
+
+/// A random mesh (any_mesh) and on it the boundary of a random hex set (1..32 hexes, a random
+/// side) that check_pillow_set accepts and where `candidates` finds a mutation. Built rather
+/// than filtered: up to 24 hex sets (sizes, sides and growth orders from one drawn seed) are
+/// tried on a mesh, and up to 8 meshes are drawn, before the case is discarded (small meshes
+/// have no hex set with, e.g., a quad away from the border). Tags the mesh, the side and
+/// whether the set is closed.
+template <class Find>
+std::pair<Mutable, Candidates> mutable_surface(Find candidates) {
+  for (int mesh = 0; mesh < 8; ++mesh) {
+    Mutable x;
+    x.M = *gen::any_mesh();
+    x.t = build_topology(x.M.mesh);
+    std::mt19937 rng(gen::seed());
+    const int max_size = std::max(1, std::min<int>(32, x.M.mesh.num_hexes() - 1));
+    for (int attempt = 0; attempt < 24; ++attempt) {
+      const int size = std::uniform_int_distribution<int>(1, max_size)(rng);
+      x.S = gen::hexset_surface(x.M.mesh, x.t, size, rng() & 1, rng);
+      if (x.S.F.empty() || !check_pillow_set(x.M.mesh, x.t, x.S.F).ok()) continue;
+      describe(x);
+      Candidates c = candidates(x);
+      if (c.empty()) continue;
+      RC_TAG(gen::mesh_kind(x.M), "surface: " + x.S.kind,
+             x.border_nodes.empty() ? "surface: closed" : "surface: bordered on the boundary");
+      return {std::move(x), std::move(c)};
+    }
+  }
+  RC_DISCARD("no hex set of 8 meshes has a candidate for the mutation");
+}
+
+/// One of the candidates, uniformly whatever the case size.
+Index pick(const Candidates& c) { return c[gen::uniform<size_t>(0, c.size())]; }
 
 PillowRefusal check_faces(const Mutable& x, const std::vector<Index>& faces) {
   return check_pillow_set(x.M.mesh, x.t, orient_faces(x.M.mesh, x.t, faces, 0)).refusal;
 }
 
+/// Every mutation property: each mesh generator in >= 5 % of the cases (20 % expected, less
+/// for meshes that cannot give the mutation, e.g. one hex), discards <= 10 % (the default).
+const test::PropertySpec kMutationSpec{.min_shares = gen::every_mesh(0.05)};
+/// A hole needs a quad of F away from F's border, which lies on the mesh boundary: F must be
+/// closed or reach 2 quads deep into the volume, which thin meshes (one-layer sweeps) cannot
+/// give; thick THex meshes take most of these cases.
+const test::PropertySpec kHoleSpec{.min_shares = gen::every_mesh(0.02)};
+
 }  // namespace
 
-RC_GTEST_PROP(PillowMutations, AHoleIsRefusedAsHole, ()) {
-  Mutable x = valid_interior_surface();
+FUNSHEET_PROP(PillowMutations, AHoleIsRefusedAsHole, kHoleSpec) {
   // Remove a quad whose nodes are all inside F (off its border) and whose edges are not on
   // the mesh boundary: its 4 edges become a border loop inside the volume.
-  std::vector<size_t> cand;
-  for (size_t i = 0; i < x.faces.size(); ++i) {
-    const auto& q = x.t.faces[x.faces[i]];
-    bool ok = true;
-    for (Index n : q) ok = ok && !x.border_nodes.count(n);
-    for (int le : ref::face_edges(x.S.F[i].local))
-      ok = ok && !x.t.is_boundary_edge[x.t.hex_edges[x.S.F[i].hex][le]];
-    if (ok) cand.push_back(i);
-  }
-  RC_PRE(!cand.empty() && x.faces.size() > 1);
+  auto [x, cand] = mutable_surface([](const Mutable& x) {
+    Candidates c;
+    if (x.faces.size() < 2) return c;
+    for (size_t i = 0; i < x.faces.size(); ++i) {
+      const auto& q = x.t.faces[x.faces[i]];
+      bool ok = true;
+      for (Index n : q) ok = ok && !x.border_nodes.count(n);
+      for (int le : ref::face_edges(x.S.F[i].local))
+        ok = ok && !x.t.is_boundary_edge[x.t.hex_edges[x.S.F[i].hex][le]];
+      if (ok) c.push_back(static_cast<Index>(i));
+    }
+    return c;
+  });
   auto faces = x.faces;
-  faces.erase(faces.begin() + cand[*rc::gen::inRange<size_t>(0, cand.size())]);
+  faces.erase(faces.begin() + pick(cand));
   FailureDump dump("mutation_hole", x.M.mesh, x.M.labels, orient_faces(x.M.mesh, x.t, faces, 0), x.M.what);
   RC_ASSERT(check_faces(x, faces) == PillowRefusal::Hole);
 }
 
-RC_GTEST_PROP(PillowMutations, ADanglingQuadIsRefusedAsNonManifoldEdge, ()) {
-  Mutable x = valid_interior_surface();
+FUNSHEET_PROP(PillowMutations, ADanglingQuadIsRefusedAsNonManifoldEdge, kMutationSpec) {
   // A quad not in F on an edge that already has 2 quads of F.
-  std::set<Index> inF(x.faces.begin(), x.faces.end());
-  std::vector<Index> cand;
-  for (auto [e, c] : x.edge_count) {
-    if (c != 2) continue;
-    for (Index h : x.t.edge_hexes[e]) {
-      int le = x.t.local_edge(h, e);
-      for (int lf : ref::edge_faces(le)) {
-        Index f = x.t.hex_faces[h][lf];
-        if (!inF.count(f)) cand.push_back(f);
+  auto [x, cand] = mutable_surface([](const Mutable& x) {
+    std::set<Index> inF(x.faces.begin(), x.faces.end());
+    Candidates c;
+    for (auto [e, n] : x.edge_count) {
+      if (n != 2) continue;
+      for (Index h : x.t.edge_hexes[e]) {
+        int le = x.t.local_edge(h, e);
+        for (int lf : ref::edge_faces(le)) {
+          Index f = x.t.hex_faces[h][lf];
+          if (!inF.count(f)) c.push_back(f);
+        }
       }
     }
-  }
-  RC_PRE(!cand.empty());
+    return c;
+  });
   auto faces = x.faces;
-  faces.push_back(cand[*rc::gen::inRange<size_t>(0, cand.size())]);
+  faces.push_back(pick(cand));
   FailureDump dump("mutation_dangling", x.M.mesh, x.M.labels, orient_faces(x.M.mesh, x.t, faces, 0), x.M.what);
   RC_ASSERT(check_faces(x, faces) == PillowRefusal::NonManifoldEdge);
 }
 
-RC_GTEST_PROP(PillowMutations, APinchIsRefusedAsPinchedVertex, ()) {
-  Mutable x = valid_interior_surface();
+FUNSHEET_PROP(PillowMutations, APinchIsRefusedAsPinchedVertex, kMutationSpec) {
   // A quad sharing exactly one node with F.
-  std::set<Index> nodes;
-  for (Index f : x.faces) nodes.insert(x.t.faces[f].begin(), x.t.faces[f].end());
-  std::vector<Index> cand;
-  for (Index f = 0; f < x.t.num_faces(); ++f) {
-    int shared = 0;
-    for (Index n : x.t.faces[f]) shared += nodes.count(n);
-    if (shared == 1) cand.push_back(f);
-  }
-  RC_PRE(!cand.empty());
+  auto [x, cand] = mutable_surface([](const Mutable& x) {
+    std::set<Index> nodes;
+    for (Index f : x.faces) nodes.insert(x.t.faces[f].begin(), x.t.faces[f].end());
+    Candidates c;
+    for (Index f = 0; f < x.t.num_faces(); ++f) {
+      int shared = 0;
+      for (Index n : x.t.faces[f]) shared += nodes.count(n);
+      if (shared == 1) c.push_back(f);
+    }
+    return c;
+  });
   auto faces = x.faces;
-  faces.push_back(cand[*rc::gen::inRange<size_t>(0, cand.size())]);
+  faces.push_back(pick(cand));
   FailureDump dump("mutation_pinch", x.M.mesh, x.M.labels, orient_faces(x.M.mesh, x.t, faces, 0), x.M.what);
   RC_ASSERT(check_faces(x, faces) == PillowRefusal::PinchedVertex);
 }
 
-RC_GTEST_PROP(PillowMutations, AnInteriorFreeBorderIsRefusedAsSuch, ()) {
-  Mutable x = valid_interior_surface();
+FUNSHEET_PROP(PillowMutations, AnInteriorFreeBorderIsRefusedAsSuch, kMutationSpec) {
   // Remove a quad with exactly one edge on F's border whose other two nodes are inside F,
   // and with an edge inside the volume: F's border then leaves the boundary.
-  std::vector<size_t> cand;
-  for (size_t i = 0; i < x.faces.size(); ++i) {
-    const HexFace& q = x.S.F[i];
-    int border = 0, inside = 0;
-    std::set<Index> border_edge_nodes;
-    for (int le : ref::face_edges(q.local)) {
-      Index e = x.t.hex_edges[q.hex][le];
-      if (x.edge_count[e] == 1) {
-        ++border;
-        border_edge_nodes.insert(x.t.edges[e].begin(), x.t.edges[e].end());
+  auto [x, cand] = mutable_surface([](const Mutable& x) {
+    Candidates c;
+    if (x.faces.size() < 2) return c;
+    for (size_t i = 0; i < x.faces.size(); ++i) {
+      const HexFace& q = x.S.F[i];
+      int border = 0, inside = 0;
+      std::set<Index> border_edge_nodes;
+      for (int le : ref::face_edges(q.local)) {
+        Index e = x.t.hex_edges[q.hex][le];
+        if (x.edge_count.at(e) == 1) {
+          ++border;
+          border_edge_nodes.insert(x.t.edges[e].begin(), x.t.edges[e].end());
+        }
+        if (!x.t.is_boundary_edge[e]) ++inside;
       }
-      if (!x.t.is_boundary_edge[e]) ++inside;
+      if (border != 1 || inside == 0) continue;
+      bool ok = true;
+      for (Index n : x.t.faces[x.faces[i]])
+        if (!border_edge_nodes.count(n)) ok = ok && !x.border_nodes.count(n);
+      if (ok) c.push_back(static_cast<Index>(i));
     }
-    if (border != 1 || inside == 0) continue;
-    bool ok = true;
-    for (Index n : x.t.faces[x.faces[i]])
-      if (!border_edge_nodes.count(n)) ok = ok && !x.border_nodes.count(n);
-    if (ok) cand.push_back(i);
-  }
-  RC_PRE(!cand.empty() && x.faces.size() > 1);
+    return c;
+  });
   auto faces = x.faces;
-  faces.erase(faces.begin() + cand[*rc::gen::inRange<size_t>(0, cand.size())]);
+  faces.erase(faces.begin() + pick(cand));
   FailureDump dump("mutation_free_border", x.M.mesh, x.M.labels, orient_faces(x.M.mesh, x.t, faces, 0), x.M.what);
   RC_ASSERT(check_faces(x, faces) == PillowRefusal::InteriorFreeBorder);
 }
 
 // ---- Extraction ----
 
-RC_GTEST_PROP(ExtractProperties, RefusedAndUnchangedOrValidWithOtherSheetsPreserved, ()) {
+namespace {
+
+/// A random mesh, pillowed first half of the time (sheets that can go). Tags both.
+gen::LabelledMesh mesh_maybe_pillowed() {
   gen::LabelledMesh M = *gen::any_mesh();
-  // Half of the cases pillow a random surface first, for sheets that can go.
-  if (*rc::gen::arbitrary<bool>()) {
+  RC_TAG(gen::mesh_kind(M));
+  if (gen::coin()) {
     gen::Surface S = *gen::pillow_surface(M.mesh);
     RC_ASSERT(pillow(M.mesh, M.labels, S.F).ok());
+    M.what += " pillowed (" + S.kind + ")";
+    RC_TAG("pillowed first");
   }
+  return M;
+}
+
+/// A sheet of s: when s has self-intersecting or self-touching sheets (Sheets' flags; the
+/// self_crossing and doublets meshes have them), one of those 3/4 of the time, else any.
+/// Tags the kind drawn.
+Index draw_sheet(const Sheets& s) {
+  std::vector<Index> special;
+  for (Index i = 0; i < s.count(); ++i)
+    if (s.self_intersecting[i] || s.self_touching[i]) special.push_back(i);
+  const Index sheet = !special.empty() && gen::uniform(0, 4) > 0 ? special[gen::uniform<size_t>(0, special.size())]
+                                                                 : gen::uniform<Index>(0, s.count());
+  RC_TAG(s.self_intersecting[sheet] ? "sheet: self-intersecting"
+                                    : (s.self_touching[sheet] ? "sheet: self-touching" : "sheet: simple"));
+  return sheet;
+}
+
+}  // namespace
+
+// Accepted extractions, the two refusals of the sheet itself (Sheets' flags: self_crossing and
+// doublets meshes, 15 % each expected) and the commonest of the result, each in a stated share
+// of 500 cases (about 4 s); the others: IncrementalSequenceAgreesWithGlobalRebuild.
+FUNSHEET_PROP(ExtractProperties, RefusedAndUnchangedOrValidWithOtherSheetsPreserved,
+              {.min_shares = test::Shares{{{"refusal: none"}, 0.25},
+                              {{"refusal: self_intersecting"}, 0.05},
+                              {{"refusal: self_touching"}, 0.05},
+                              {{"refusal: incompatible_entities"}, 0.05},
+                              {{"sheet: simple"}, 0.30}} +
+                             gen::every_mesh(0.10),
+               .default_cases = 500}) {
+  gen::LabelledMesh M = mesh_maybe_pillowed();
   Topology t0 = build_topology(M.mesh);
   Sheets s0 = primal_sheets(M.mesh, t0);
-  Index sheet = *rc::gen::inRange<Index>(0, s0.count());
+  const Index sheet = draw_sheet(s0);
   FailureDump dump("extract", M.mesh, M.labels, {}, M.what + " sheet " + std::to_string(sheet));
   HexMesh m = M.mesh;
   FaceLabels L = M.labels;
   ExtractResult r = extract_sheet(m, L, sheet);
-  RC_TAG(to_string(r.refusal));
+  RC_TAG(std::string("refusal: ") + to_string(r.refusal));
+  // The sheet's own flags decide its first refusal (ops/extract.hpp).
+  if (s0.self_intersecting[sheet]) RC_ASSERT(r.refusal == ExtractRefusal::SelfIntersecting);
+  else if (s0.self_touching[sheet]) RC_ASSERT(r.refusal == ExtractRefusal::SelfTouching);
   // The local validity checks (the default) agree with validating the whole result.
   {
     HexMesh mg = M.mesh;
@@ -396,10 +512,15 @@ RC_GTEST_PROP(ExtractProperties, RefusedAndUnchangedOrValidWithOtherSheetsPreser
   RC_ASSERT(expected == sheet_sets(s));
 }
 
-RC_GTEST_PROP(ExtractProperties, ExtractingThePillowedSheetsGivesBackTheMesh, ()) {
+FUNSHEET_PROP(ExtractProperties, ExtractingThePillowedSheetsGivesBackTheMesh,
+              {.min_shares = kPillowKinds + gen::every_mesh(0.05)}) {
   gen::LabelledMesh M = *gen::any_mesh();
   gen::Surface S = *gen::pillow_surface(M.mesh);
+  RC_TAG(gen::mesh_kind(M), "surface: " + S.kind);
   FailureDump dump("extract_pillow", M.mesh, M.labels, S.F, M.what + " / " + S.kind);
+  // F through a doublet's edge (doublets meshes): the pillow gives that edge new hexes, and
+  // taking them away again is refused as low_valence_edge (extraction makes no doublet).
+  const bool doublet_on_F = gen::low_valence_edge_on(build_topology(M.mesh), S.F);
   HexMesh m = M.mesh;
   FaceLabels L = M.labels;
   PillowResult p = pillow(m, L, S.F);
@@ -415,6 +536,10 @@ RC_GTEST_PROP(ExtractProperties, ExtractingThePillowedSheetsGivesBackTheMesh, ()
     Topology t = build_topology(m);
     Sheets s = primal_sheets(m, t);
     ExtractResult x = extract_sheet(m, L, s.hex_sheet[pending[0].first][pending[0].second]);
+    if (doublet_on_F && x.refusal == ExtractRefusal::LowValenceEdge) {
+      RC_TAG("refused: would restore a doublet");
+      return;
+    }
     RC_ASSERT(x.message == "");
     std::vector<std::pair<Index, int>> next;
     for (auto [h, a] : pending)
@@ -436,21 +561,36 @@ RC_GTEST_PROP(ExtractProperties, ExtractingThePillowedSheetsGivesBackTheMesh, ()
     if (p.twin[n] == kNone) RC_ASSERT(m.nodes[cur[n]] == M.mesh.nodes[n]);
 }
 
-RC_GTEST_PROP(ExtractProperties, IncrementalSequenceAgreesWithGlobalRebuild, ()) {
+// The refusal codes the generators are meant to reach, each in a stated share of the cases
+// (a case is a sequence of 1..9 extractions; tagged with every code its steps met). 1000 cases
+// by default (about 10 s): the rarer codes (glues_boundary, collapses_thin_part,
+// invalid_result: 2-4 % of the cases) then show up with a margin. Not reached by these
+// generators: degenerate_hex, merges_sheets, removes_other_sheet, surface_lost, empty_result
+// (ops_refusal_test and ops_test build those cases by hand).
+FUNSHEET_PROP(ExtractProperties, IncrementalSequenceAgreesWithGlobalRebuild,
+              {.min_shares = test::Shares{{{"some refused"}, 0.20},
+                                          {{"1-2 accepted", "3+ accepted"}, 0.20},
+                                          {{"refusal: none"}, 0.20},
+                                          {{"refusal: self_intersecting"}, 0.05},
+                                          {{"refusal: self_touching"}, 0.05},
+                                          {{"refusal: incompatible_entities"}, 0.20},
+                                          {{"refusal: low_valence_edge"}, 0.05},
+                                          {{"refusal: duplicate_hex"}, 0.03},
+                                          {{"refusal: glues_boundary"}, 0.01},
+                                          {{"refusal: collapses_thin_part"}, 0.01},
+                                          {{"refusal: invalid_result"}, 0.005}} +
+                             gen::every_mesh(0.10),
+               .default_cases = 1000}) {
   // A random sequence of extractions, once on a DynamicHexMesh (the incremental path, built
   // once) and once on a HexMesh with the whole result rebuilt and validated after each step
   // (verify_globally). Every step: the same refusal code; when accepted, the compacted
   // dynamic mesh is the global result (nodes, hexes, labels), every live sheet of the
   // dynamic mesh is a sheet of the rebuilt mesh (same hexes), and the boundary face counts
   // per surface match a recount.
-  gen::LabelledMesh M = *rc::gen::oneOf(gen::thex_mesh(), gen::box_grid(), gen::voxel_grid());
-  if (*rc::gen::arbitrary<bool>()) {  // pillow first half of the time: sheets that can go
-    gen::Surface S = *gen::pillow_surface(M.mesh);
-    RC_ASSERT(pillow(M.mesh, M.labels, S.F).ok());
-  }
+  gen::LabelledMesh M = mesh_maybe_pillowed();
   FailureDump dump("extract_sequence", M.mesh, M.labels, {}, M.what);
-  const int steps = *rc::gen::inRange(1, 10);
-  std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
+  const int steps = gen::uniform(1, 10);
+  std::mt19937 rng(gen::seed());
   DynamicHexMesh d = make_dynamic(M.mesh, M.labels);
   HexMesh m = M.mesh;
   FaceLabels L = M.labels;
@@ -474,6 +614,7 @@ RC_GTEST_PROP(ExtractProperties, IncrementalSequenceAgreesWithGlobalRebuild, ())
     ExtractResult rg = extract_sheet(m, L, t, S, sg, global);
     ExtractResult rd = extract_sheet(d, sd);
     (rd.ok() ? accepted : refused) += 1;
+    RC_TAG(std::string("refusal: ") + to_string(rd.refusal));
     if (rg.refusal != rd.refusal)
       RC_FAIL("step " + std::to_string(step) + ": incremental '" + rd.message + "' / global '" +
               rg.message + "'");

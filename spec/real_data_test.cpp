@@ -9,11 +9,16 @@
 //   is 4 paths) and 1, 2 or 4 when it is closed (a cycle: the cover's monodromy); each sheet
 //   becomes the 2 sub-layers on its two sides, distinct when the sheet is two-sided - always
 //   so for a sheet without self-intersection in a domain whose boundary is one sphere (a
-//   ball: every properly embedded surface is two-sided), otherwise 1 or 2.
+//   ball: every properly embedded surface is two-sided), otherwise 1 or 2;
+// - capture (Def. 9) of every surface is computed here from the mesh alone (sheets as classes
+//   of parallel edges, Def. 3, by a union-find of this file) and compared with the checker's.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <numeric>
+#include <set>
 
 #include "checker_support.hpp"
 #include "io/mesh_io.hpp"
@@ -63,6 +68,76 @@ Counts counts(const HexMesh& m) {
   return k;
 }
 
+/// Sheets computed here (Def. 3), independently of primal_sheets: the edges of one parallel
+/// group of a hex (ref::kEdges, group g = edges along local axis g) are in one sheet, closed
+/// transitively over the hexes (a union-find over edges keyed by their sorted node pair).
+struct OwnSheets {
+  std::vector<std::array<Index, 3>> of;  // of[h][g]: class of hex h's group-g edges
+  int multiplicity(Index h, Index c) const { return (of[h][0] == c) + (of[h][1] == c) + (of[h][2] == c); }
+  /// The hexes of class c, ascending.
+  std::vector<Index> hexes(Index c) const {
+    std::vector<Index> v;
+    for (Index h = 0; h < static_cast<Index>(of.size()); ++h)
+      if (multiplicity(h, c) > 0) v.push_back(h);
+    return v;
+  }
+};
+
+OwnSheets own_sheets(const HexMesh& m) {
+  std::map<std::pair<Index, Index>, Index> id;
+  std::vector<Index> parent;
+  auto edge = [&](Index a, Index b) {
+    auto [it, fresh] = id.try_emplace({std::min(a, b), std::max(a, b)}, static_cast<Index>(parent.size()));
+    if (fresh) parent.push_back(it->second);
+    return it->second;
+  };
+  auto find = [&](Index x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<std::array<Index, 3>> first(m.hexes.size());
+  for (Index h = 0; h < m.num_hexes(); ++h)
+    for (int g = 0; g < 3; ++g) {
+      const auto& E = ref::kEdges;
+      first[h][g] = edge(m.hexes[h][E[4 * g][0]], m.hexes[h][E[4 * g][1]]);
+      for (int k = 1; k < 4; ++k)
+        parent[find(edge(m.hexes[h][E[4 * g + k][0]], m.hexes[h][E[4 * g + k][1]]))] = find(first[h][g]);
+    }
+  OwnSheets s;
+  s.of.resize(m.hexes.size());
+  for (Index h = 0; h < m.num_hexes(); ++h)
+    for (int g = 0; g < 3; ++g) s.of[h][g] = find(first[h][g]);
+  return s;
+}
+
+/// Def. 9 for surface s, from the mesh and the surface's faces only: H_s (the hexes with a
+/// face on s) lies in one sheet, each hex once, through the edge group transversal to its
+/// face on s (the group along the face's normal axis). `transversal` gets the distinct
+/// sheets through the faces' hexes that way; s is captured when it is one sheet and every
+/// hex of H_s is in it once.
+struct OwnCapture {
+  std::set<Index> transversal;
+  bool captures = false;
+  Index hexes = 0;  // |H_s|
+};
+
+OwnCapture own_capture(const Topology& t, const OwnSheets& S, const std::vector<int>& face_surface, int s) {
+  OwnCapture c;
+  std::set<Index> hs;
+  for (Index f : t.boundary_faces) {
+    if (face_surface[f] != s) continue;
+    const HexFace q = t.face_hexes[f][0];
+    c.transversal.insert(S.of[q.hex][ref::face_axis(q.local)]);
+    hs.insert(q.hex);
+  }
+  c.hexes = static_cast<Index>(hs.size());
+  if (c.transversal.size() != 1) return c;
+  const Index P = *c.transversal.begin();
+  c.captures = true;
+  for (Index h : hs) c.captures = c.captures && S.multiplicity(h, P) == 1;
+  return c;
+}
+
 bool combinatorially_valid(const HexMesh& m) {
   Topology t = build_topology(m);
   for (const auto& d : validate(m, t))
@@ -75,7 +150,7 @@ bool combinatorially_valid(const HexMesh& m) {
 TEST(RealData, CheckRunsOnEveryMeshAndRefinementPredictsCounts) {
   auto files = hex_files();
   if (files.empty()) GTEST_SKIP() << "no external hex meshes at " << hex_dir() << " (absent)";
-  int checked = 0, refined = 0, rejected = 0;
+  int checked = 0, refined = 0, rejected = 0, surfaces = 0, captured = 0;
   for (const fs::path& p : files) {
     SCOPED_TRACE(p.string());
     HexMesh m;
@@ -90,14 +165,28 @@ TEST(RealData, CheckRunsOnEveryMeshAndRefinementPredictsCounts) {
       ++rejected;
       continue;
     }
-    // The check itself (what `funsheet check` runs) completes and is self-consistent:
-    // a surface is captured exactly when its capturing sheet lists it among its levels.
+    // The check itself (what `funsheet check` runs) completes; its capture of every surface
+    // (Def. 9) is the one computed here from the mesh alone, and a captured surface is listed
+    // among its capturing sheet's levels.
     auto c = check_inferred(m);
     ++checked;
     const auto& L = c->report.levels;
+    const OwnSheets own = own_sheets(c->mesh);
     for (int s = 0; s < c->assoc.num_surfaces; ++s) {
+      SCOPED_TRACE("surface " + std::to_string(s));
+      const OwnCapture mine = own_capture(c->topo, own, c->assoc.face_surface, s);
       const Capture& k = L.surfaces[s];
+      EXPECT_EQ(k.captures, mine.captures) << k.reason();
+      EXPECT_EQ(k.hexes, mine.hexes);
+      // The checker's transversal sheets are the ones found here (compared as hex sets).
+      std::set<std::vector<Index>> theirs, ours;
+      for (Index P : transversal_sheets(*c->g, s)) theirs.insert(c->sheet_hexes(P));
+      for (Index P : mine.transversal) ours.insert(own.hexes(P));
+      EXPECT_EQ(theirs, ours);
+      captured += mine.captures;
+      ++surfaces;
       if (!k.captures) continue;
+      EXPECT_EQ(c->sheet_hexes(k.sheet), own.hexes(*mine.transversal.begin()));
       const auto& lv = L.sheets[k.sheet];
       bool listed = std::count(lv.level1.begin(), lv.level1.end(), s) + std::count(lv.level2.begin(), lv.level2.end(), s);
       EXPECT_TRUE(listed);
@@ -119,8 +208,12 @@ TEST(RealData, CheckRunsOnEveryMeshAndRefinementPredictsCounts) {
               << " chords -> " << b.chords << ", fundamental " << c->report.fundamental << "\n";
   }
   std::cout << "[real data] checked " << checked << ", refined " << refined << ", rejected "
-            << rejected << " of " << files.size() << " files\n";
+            << rejected << " of " << files.size() << " files; " << captured << " of " << surfaces
+            << " surfaces captured\n";
   EXPECT_GT(checked, 10);
+  // Both outcomes of the capture comparison occur on the real meshes.
+  EXPECT_GT(captured, 0);
+  EXPECT_LT(captured, surfaces);
 }
 
 // ogrid.vtk (gmds): an O-grid = the padded unit cube. Built here: core + 6 pads; 4 sheets

@@ -52,6 +52,21 @@ ExtractResult refuse(ExtractRefusal r, std::string msg) {
   return x;
 }
 
+}  // namespace
+
+bool input_had_low_valence_edge(const Topology& t, const Topology& t2, const std::vector<Index>& input_hex, Index e2) {
+  const size_t v = t2.edge_hexes[e2].size();
+  for (Index h2 : t2.edge_hexes[e2]) {
+    const Index h = input_hex[h2];
+    if (h == kNone) continue;
+    const Index e = t.hex_edges[h][t2.local_edge(h2, e2)];
+    if (!t.is_boundary_edge[e] && t.edge_hexes[e].size() <= v) return true;
+  }
+  return false;
+}
+
+namespace {
+
 /// The reference validation: the whole result rebuilt and checked (O(mesh)), with the
 /// verdicts in the priority the incremental path uses (degenerate, duplicate, invalid, low
 /// valence, sheets merging or vanishing, surfaces lost), so both give the same reason.
@@ -74,8 +89,12 @@ ExtractResult global_checks(const FaceLabels& labels, const Topology& t, const S
       return refuse(why, "collapsing " + name + " would leave an invalid mesh: " + worst->message);
     }
   }
+  std::vector<Index> input_hex(out.hexes.size(), kNone);
+  for (Index h = 0; h < static_cast<Index>(hex_map.size()); ++h)
+    if (hex_map[h] != kNone) input_hex[hex_map[h]] = h;
   for (Index e = 0; e < t2.num_edges(); ++e)
-    if (!t2.is_boundary_edge[e] && t2.edge_hexes[e].size() < 3)
+    if (!t2.is_boundary_edge[e] && t2.edge_hexes[e].size() < 3 &&
+        !input_had_low_valence_edge(t, t2, input_hex, e))
       return refuse(ExtractRefusal::LowValenceEdge,
                     "collapsing " + name + " would leave interior edge (nodes " +
                         std::to_string(t2.edges[e][0]) + ", " + std::to_string(t2.edges[e][1]) +
@@ -452,8 +471,35 @@ ExtractResult extract_sheet(DynamicHexMesh& d, Index s, const ExtractOptions& op
       return fail(ExtractRefusal::InvalidResult, "boundary node " + std::to_string(n) +
                                                      " would be pinched (" + std::to_string(comps) + " fans)");
   }
+  // An interior edge of the input already in fewer than 3 hexes (a doublet of the input)
+  // that stays so is not the collapse's doing: input_interior_valence(u, v) is edge (u, v)'s
+  // hex count before the collapse, 0 when it is a boundary edge.
+  auto input_interior_valence = [&](Index u, Index v) -> Index {
+    Index hexes = 0;
+    for (Index h : d.node_hexes[u]) {
+      int le = -1;
+      for (int k = 0; k < 12 && le < 0; ++k)
+        if (edge_key(d.hexes[h][ref::kEdges[k][0]], d.hexes[h][ref::kEdges[k][1]]) == edge_key(u, v)) le = k;
+      if (le < 0) continue;
+      ++hexes;
+      for (int f : ref::edge_faces(le))
+        if (boundary_face(h, f)) return 0;
+    }
+    return hexes;
+  };
+  auto input_had = [&](const std::array<Index, 2>& e, Index hexes) {
+    if (!is_snode(e[0]) && !is_snode(e[1])) return true;  // off the sheet: unchanged
+    for (Index h : A)
+      for (int k = 0; k < 12; ++k) {
+        const Index u = d.hexes[h][ref::kEdges[k][0]], v = d.hexes[h][ref::kEdges[k][1]];
+        if (edge_key(map_node(u), map_node(v)) != e) continue;
+        const Index before = input_interior_valence(u, v);
+        if (before > 0 && before <= hexes) return true;
+      }
+    return false;
+  };
   for (const auto& [e, hexes] : interior_valence)
-    if (hexes < 3)
+    if (hexes < 3 && !input_had(e, hexes))
       return refuse(ExtractRefusal::LowValenceEdge,
                     "collapsing " + name + " would leave interior edge (nodes " + std::to_string(e[0]) +
                         ", " + std::to_string(e[1]) + ") in " + std::to_string(hexes) + " hexes");

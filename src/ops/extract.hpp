@@ -46,7 +46,8 @@ enum class ExtractRefusal {
   DuplicateHex,          // two remaining hexes would have the same nodes
   InvalidResult,         // a face in 3 hexes, inconsistent orientation, non-manifold or
                          // pinched boundary
-  LowValenceEdge,        // an interior edge in fewer than 3 hexes
+  LowValenceEdge,        // an interior edge in fewer than 3 hexes that the input did not
+                         // have (an input doublet's edge left as it was is not refused)
   SurfaceLost,           // a surface label would lose all its faces
   MergesSheets,          // two other sheets would merge into one
   RemovesOtherSheet,     // another sheet lies entirely in this one's hexes and would vanish
@@ -56,6 +57,12 @@ enum class ExtractRefusal {
   EmptyResult,           // no hex would remain
 };
 const char* to_string(ExtractRefusal r);
+
+/// Whether interior edge e2 of a result (topology t2) was already an interior edge of the
+/// input (topology t) in as few hexes: through a hex at e2, input_hex[h2] (kNone for none)
+/// and the same local edge. Such an edge (a doublet of the input) is not refused as
+/// LowValenceEdge.
+bool input_had_low_valence_edge(const Topology& t, const Topology& t2, const std::vector<Index>& input_hex, Index e2);
 
 struct ExtractOptions {
   /// Sheets that must not be extracted (ids as primal_sheets numbers them), and/or a

@@ -286,11 +286,11 @@ std::vector<QuotientDefect> quotient_defects(const HexMesh& mesh, const FaceLabe
   }
   if (invalid) return out;  // the dual of an invalid mesh says nothing more
 
-  // Interior edges in fewer than 3 hexes.
+  // Interior edges in fewer than 3 hexes (unless the input had them: a doublet of the input).
   {
     size_t found = 0;
     for (Index e = 0; e < t2.num_edges() && found < cap; ++e)
-      if (!t2.is_boundary_edge[e] && t2.edge_hexes[e].size() < 3) {
+      if (!t2.is_boundary_edge[e] && t2.edge_hexes[e].size() < 3 && !input_had_low_valence_edge(t, t2, input_hex, e)) {
         ++found;
         out.push_back({ExtractRefusal::LowValenceEdge,
                        "the quotient would have interior edge (nodes " + node_name(t2.edges[e][0]) + ", " +
