@@ -167,21 +167,33 @@ TEST_P(CorpusGenerate, FundamentalThenValidPositiveBlocksOnTheModel) {
   // cuts were turned off the other groove's curves)
   static const std::map<std::string, std::string> known_failures = {};
   // Models that the classification (paper Sect. 3.1-3.3: its table and greedy) cannot
-  // classify, so not generator cases: listed with the reason, skipped only while they fail
-  // that way. Any other classification failure fails the test, and so does a listed model
-  // that classifies (remove it from the list).
-  static const std::map<std::string, std::string> known_classification_failures = {
-      {"house_corner_paper", "KNOWN_HOUSE_CORNER"},
-      {"notch_paper", "KNOWN_NOTCH"},
-      {"pentagonal_pyramid_paper", "KNOWN_PENTAGONAL"},
+  // classify, so not generator cases: listed with the reason and the failure expected, and
+  // skipped only while they fail that way. Any other classification failure fails the test,
+  // and so does a listed model that classifies or fails otherwise (update the list).
+  struct KnownClassificationFailure {
+    const char* reason;
+    const char* error;  // what the classification's error says
+  };
+  static const std::map<std::string, KnownClassificationFailure> known_classification_failures = {
+      {"house_corner_paper",
+       {"the paper's greedy (Sect. 3.3) loops at point 5; every valid assignment of the paper's table has "
+        "Type 3 on a convex 90 degree curve, which cannot be built (README, The generator)",
+        "classification failed: greedy loops: the assignment repeats when fixing vertex at point 5"}},
+      {"notch_paper",
+       {"the paper's greedy (Sect. 3.3) is order-dependent and loops at point 0 (the derived table "
+        "classifies it: notch_derived)",
+        "classification failed: greedy loops: the assignment repeats when fixing vertex at point 0"}},
+      {"pentagonal_pyramid_paper",
+       {"its apex has valence 5, outside the paper's vertex table: no valid assignment",
+        "classification failed: vertex at point 0 (valence 5) matches no vertex type whatever its curves' types"}},
   };
   auto known = known_failures.find(param);
   auto known_class = known_classification_failures.find(param);
-  const bool classification_failed = o.error.find("classification failed") != std::string::npos;
   if (known_class != known_classification_failures.end()) {
-    if (classification_failed) GTEST_SKIP() << param << ": known classification failure (" << known_class->second << "): " << o.error;
-    FAIL() << param << " is listed as a known classification failure (" << known_class->second
-           << ") but now classifies: remove it from the list" << (o.error.empty() ? "" : "; error: " + o.error);
+    if (o.error.find(known_class->second.error) != std::string::npos)
+      GTEST_SKIP() << param << ": known classification failure (" << known_class->second.reason << "): " << o.error;
+    FAIL() << param << " is listed as a known classification failure (" << known_class->second.reason
+           << ") but does not fail that way any more: update the list" << (o.error.empty() ? "" : "; error: " + o.error);
   }
   if (!o.error.empty()) {
     if (known != known_failures.end())

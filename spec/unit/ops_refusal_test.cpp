@@ -133,3 +133,51 @@ TEST(PillowRefusal, SideIllDefinedAtAFaceInThreeHexes) {
   EXPECT_EQ(m1.nodes, m.nodes);
   EXPECT_EQ(L, no_labels(m));
 }
+
+TEST(ExtractRefusal, AnInputDoubletLeftAsItWasIsNotRefused) {
+  // Found by ExtractProperties.IncrementalSequenceAgreesWithGlobalRebuild on a mesh of the
+  // doublets generator (properties/generators.hpp; shrunk to a 1 x 4 column, one layer): the
+  // global path refused an extraction as low_valence_edge for the doublet's interior edge,
+  // which the collapse does not touch, while the incremental path accepted it. An interior
+  // edge in 2 hexes that the input already had, left as it was, is not the collapse's doing:
+  // both paths accept. The column: unit quads of [0,1] x [0,4], the bottom one (a, b, c, d) =
+  // (0,0), (1,0), (1,1), (0,1) split along a-c by p (node 10) into the doublet (a, b, c, p),
+  // (a, p, c, d); swept through one layer (bottom nodes 0..10, top 11..21). p's vertical edge
+  // (10, 21) is interior, in 2 hexes. The sheet extracted: the top row's vertical edges.
+  QuadMesh2 q;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 1; ++i) q.nodes.push_back({static_cast<double>(i), static_cast<double>(j)});
+  q.nodes.push_back({0.625, 0.375});
+  q.quads = {{0, 1, 3, 10}, {0, 10, 3, 2}, {2, 3, 5, 4}, {4, 5, 7, 6}, {6, 7, 9, 8}};
+  const HexMesh m0 = extrude(q, 1, 1.0);
+  ASSERT_TRUE(combinatorially_valid(m0));
+  const Topology t0 = build_topology(m0);
+  const Index doublet = find_edge(m0, t0, 10, 21);
+  ASSERT_NE(doublet, kNone);
+  ASSERT_FALSE(t0.is_boundary_edge[doublet]);
+  ASSERT_EQ(t0.edge_hexes[doublet].size(), 2u);
+  const Sheets S = primal_sheets(m0, t0);
+  const Index s = S.edge_sheet[find_edge(m0, t0, 6, 8)];  // (0,3)-(0,4), bottom
+  for (bool global : {false, true}) {
+    HexMesh m = m0;
+    FaceLabels L = no_labels(m0);
+    ExtractOptions opt;
+    opt.verify_globally = global;
+    ExtractResult r = extract_sheet(m, L, s, opt);
+    ASSERT_TRUE(r.ok()) << (global ? "global: " : "incremental: ") << r.message;
+    EXPECT_EQ(m.num_hexes(), m0.num_hexes() - 1);
+    const Topology t = build_topology(m);
+    const Index e = find_edge(m, t, r.node_map[10], r.node_map[21]);
+    ASSERT_NE(e, kNone);
+    EXPECT_FALSE(t.is_boundary_edge[e]);
+    EXPECT_EQ(t.edge_hexes[e].size(), 2u);  // the doublet as it was
+  }
+  // Every sheet of the column gets the same verdict on both paths.
+  for (Index x = 0; x < S.count(); ++x) {
+    HexMesh a = m0, b = m0;
+    FaceLabels La = no_labels(m0), Lb = no_labels(m0);
+    ExtractOptions global;
+    global.verify_globally = true;
+    EXPECT_EQ(extract_sheet(a, La, x).refusal, extract_sheet(b, Lb, x, global).refusal) << "sheet " << x;
+  }
+}
