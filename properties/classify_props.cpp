@@ -167,16 +167,20 @@ void check_solvers(const BRep& b, Rules rules) {
 
 }  // namespace
 
+// (No valid assignment: 10-17 % of the models; 300 cases so that the stated 3 % holds.)
 FUNSHEET_PROP(ClassifyProps, ExactIsValidOrNamesAMinimalConflictPaperRules,
               {.min_shares = every_kind() + std::vector<test::MinShare>{{{"satisfiable"}, 0.10},
-                                                                        {{"no valid assignment"}, 0.05}}}) {
+                                                                        {{"no valid assignment"}, 0.03}},
+               .default_cases = 300}) {
   const tmod::Soup s = any_model(6);
   check_solvers(s.brep(), Rules::paper);
 }
 
+// (No valid assignment: 10-17 % of the models; 300 cases so that the stated 3 % holds.)
 FUNSHEET_PROP(ClassifyProps, ExactIsValidOrNamesAMinimalConflictDerivedRules,
               {.min_shares = every_kind() + std::vector<test::MinShare>{{{"satisfiable"}, 0.10},
-                                                                        {{"no valid assignment"}, 0.05}}}) {
+                                                                        {{"no valid assignment"}, 0.03}},
+               .default_cases = 300}) {
   // Pyramids and bipyramids up to valence 7: valence 6 and 7 are outside the derived table
   // (kMaxDerivedValence), so those models must report their apexes as the conflict.
   const tmod::Soup s = any_model(7);

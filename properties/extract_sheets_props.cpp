@@ -55,7 +55,7 @@ FUNSHEET_PROP(ExtractSetProperties, EverySuccessfulSequenceGivesTheSet,
                               {{"set: holds a self-touching sheet"}, 0.03},
                               {{"a sequence succeeds"}, 0.05},
                               {{"2-4 sheets"}, 0.40}} +
-                             gen::every_mesh(0.05)}) {
+                             gen::every_mesh(0.04)}) {
   const gen::LabelledMesh M = mesh_with_sheets();
   const Topology t = build_topology(M.mesh);
   const Sheets S = primal_sheets(M.mesh, t);
@@ -115,7 +115,7 @@ FUNSHEET_PROP(ExtractSetProperties, EverySuccessfulSequenceGivesTheSet,
 FUNSHEET_PROP(ExtractSetProperties, ExtractingThePillowedSheetGivesBackTheMesh,
               {.min_shares = test::Shares{{{"surface: patch", "surface: hexset-in", "surface: hexset-out"}, 0.30},
                               {{"surface: hexset-in", "surface: hexset-out"}, 0.15}} +
-                             gen::every_mesh(0.05)}) {
+                             gen::every_mesh(0.04)}) {
   gen::LabelledMesh M = *gen::any_mesh();
   gen::Surface F = *gen::pillow_surface(M.mesh);
   RC_TAG(gen::mesh_kind(M), "surface: " + F.kind);

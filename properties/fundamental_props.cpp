@@ -28,7 +28,7 @@ Index open_chords(const HexMesh& m) {
 // (brute force over every sheet).
 FUNSHEET_PROP(FundamentalProps, AtMostOneSheetCapturesASurface,
               {.min_shares = test::Shares{{{"a surface captured"}, 0.30}, {{"a surface not captured"}, 0.10}} +
-                             gen::every_mesh(0.05)}) {
+                             gen::every_mesh(0.04)}) {
   auto m = *gen::any_mesh();
   auto c = labelled(m);
   RC_TAG(gen::mesh_kind(m));

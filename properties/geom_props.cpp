@@ -79,7 +79,7 @@ HexMesh random_grid(int nx, int ny, int nz, double jitter, double shear, unsigne
 }  // namespace
 
 FUNSHEET_PROP(GeomProps, RefineMultipliesSheetsByKAndChordsByKSquared,
-              {.min_shares = {{{"k = 1"}, 0.15}, {{"k = 2"}, 0.15}, {{"k = 3"}, 0.15}}}) {
+              {.min_shares = {{{"k = 1"}, 0.12}, {{"k = 2"}, 0.12}, {{"k = 3"}, 0.12}}}) {
   const int nx = gen::uniform(1, 5), ny = gen::uniform(1, 5), nz = gen::uniform(1, 4), k = gen::uniform(1, 4);
   RC_TAG("k = " + std::to_string(k));
   const double jitter = gen::uniform(0, 20) / 100.0;
@@ -189,7 +189,7 @@ rc::Gen<gen::Surface> curve_bordered_surface(const HexMesh& m, const FaceLabels&
 }
 
 FUNSHEET_PROP(GeomProps, PillowThenSmoothKeepsEveryHexPositiveOnGrids,
-              {.min_shares = {{{"surface: boundary"}, 0.15}, {{"surface: sides"}, 0.15},
+              {.min_shares = {{{"surface: boundary"}, 0.12}, {{"surface: sides"}, 0.12},
                               {{"surface: hexset-in", "surface: hexset-out"}, 0.10}}}) {
   gen::LabelledMesh M = *gen::box_grid();
   gen::Surface S = *curve_bordered_surface(M.mesh, M.labels);

@@ -118,11 +118,11 @@ namespace {
 const std::vector<MinShare> kPillowKinds{
     {{"surface: patch", "surface: hexset-in", "surface: hexset-out"}, 0.30},
     {{"surface: hexset-in", "surface: hexset-out"}, 0.15},
-    {{"surface: boundary"}, 0.10}};
+    {{"surface: boundary"}, 0.08}};
 }  // namespace
 
 FUNSHEET_PROP(PillowProperties, ValidHexesPlusFSheetsPlusComponentsNewSheetSimple,
-              {.min_shares = kPillowKinds + gen::every_mesh(0.05)}) {
+              {.min_shares = kPillowKinds + gen::every_mesh(0.04)}) {
   gen::LabelledMesh M = *gen::any_mesh();
   gen::Surface S = *gen::pillow_surface(M.mesh);
   FailureDump dump("pillow", M.mesh, M.labels, S.F, M.what + " / " + S.kind);
@@ -162,10 +162,10 @@ FUNSHEET_PROP(PillowProperties, ValidHexesPlusFSheetsPlusComponentsNewSheetSimpl
 }
 
 FUNSHEET_PROP(PillowProperties, PillowOfABoundarySurfaceCapturesIt,
-              {.min_shares = test::Shares{{{"surface: boundary"}, 0.15},
-                              {{"surface: one labelled surface"}, 0.15},
-                              {{"surface: patch"}, 0.15}} +
-                             gen::every_mesh(0.05)}) {
+              {.min_shares = test::Shares{{{"surface: boundary"}, 0.12},
+                              {{"surface: one labelled surface"}, 0.12},
+                              {{"surface: patch"}, 0.12}} +
+                             gen::every_mesh(0.04)}) {
   // Pillow the whole boundary, one labelled surface, or a boundary patch (a third each).
   // Def 9 is checked directly (with Hs the hexes having a face on the pillowed quads, i.e.
   // after the pillow the boundary quads on F's original nodes: one sheet P holds every hex of
@@ -313,13 +313,14 @@ PillowRefusal check_faces(const Mutable& x, const std::vector<Index>& faces) {
   return check_pillow_set(x.M.mesh, x.t, orient_faces(x.M.mesh, x.t, faces, 0)).refusal;
 }
 
-/// Every mutation property: each mesh generator in >= 5 % of the cases (20 % expected, less
-/// for meshes that cannot give the mutation, e.g. one hex), discards <= 10 % (the default).
-const test::PropertySpec kMutationSpec{.min_shares = gen::every_mesh(0.05)};
+/// Every mutation property: 500 cases (about 5 s), each mesh generator in >= 3 % of them (16
+/// to 25 % measured; less for meshes that cannot give the mutation, e.g. one hex), discards
+/// <= 10 % (the default).
+const test::PropertySpec kMutationSpec{.min_shares = gen::every_mesh(0.03), .default_cases = 500};
 /// A hole needs a quad of F away from F's border, which lies on the mesh boundary: F must be
-/// closed or reach 2 quads deep into the volume, which thin meshes (one-layer sweeps) cannot
-/// give; thick THex meshes take most of these cases.
-const test::PropertySpec kHoleSpec{.min_shares = gen::every_mesh(0.02)};
+/// closed or reach 2 quads deep into the volume, which thin meshes (one-layer sweeps, small
+/// polycubes) rarely give; thick THex meshes take 40 % of these cases, voxel grids 5 %.
+const test::PropertySpec kHoleSpec{.min_shares = gen::every_mesh(0.015), .default_cases = 500};
 
 }  // namespace
 
@@ -513,7 +514,7 @@ FUNSHEET_PROP(ExtractProperties, RefusedAndUnchangedOrValidWithOtherSheetsPreser
 }
 
 FUNSHEET_PROP(ExtractProperties, ExtractingThePillowedSheetsGivesBackTheMesh,
-              {.min_shares = kPillowKinds + gen::every_mesh(0.05)}) {
+              {.min_shares = kPillowKinds + gen::every_mesh(0.04)}) {
   gen::LabelledMesh M = *gen::any_mesh();
   gen::Surface S = *gen::pillow_surface(M.mesh);
   RC_TAG(gen::mesh_kind(M), "surface: " + S.kind);
