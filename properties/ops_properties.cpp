@@ -566,8 +566,7 @@ FUNSHEET_PROP(ExtractProperties, ExtractingThePillowedSheetsGivesBackTheMesh,
 // (a case is a sequence of 1..9 extractions; tagged with every code its steps met). 1000 cases
 // by default (about 10 s): the rarer codes (glues_boundary, collapses_thin_part,
 // invalid_result: 2-4 % of the cases) then show up with a margin. Not reached by these
-// generators: degenerate_hex, merges_sheets, removes_other_sheet, surface_lost, empty_result
-// (ops_refusal_test and ops_test build those cases by hand).
+// generators: degenerate_hex, merges_sheets, removes_other_sheet, surface_lost, empty_result.
 FUNSHEET_PROP(ExtractProperties, IncrementalSequenceAgreesWithGlobalRebuild,
               {.min_shares = test::Shares{{{"some refused"}, 0.20},
                                           {{"1-2 accepted", "3+ accepted"}, 0.20},
