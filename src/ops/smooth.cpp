@@ -142,21 +142,37 @@ class Smoother {
         }
       }
     if (!carry_interior || moved == 0) return;
-    // Harmonic extension into the volume nodes, to a change below 1e-3 of the largest move.
-    for (int sweep = 0; sweep < 1000; ++sweep) {
-      double change = 0;
-      for (Index v = 0; v < m_.num_nodes(); ++v) {
-        if (kind_[v] != 3 || nbrs_[v].empty()) continue;
-        Vec3 mean{0, 0, 0};
-        for (Index w : nbrs_[v]) mean += d[w];
-        mean = mean / static_cast<double>(nbrs_[v].size());
-        change = std::max(change, norm(mean - d[v]));
-        d[v] = mean;
+    // Harmonic extension of the boundary's moves: first within each surface, from the moves
+    // of its curves' nodes (each surface node the mean of its neighbours on the surface, then
+    // back onto it: a plane beside a hole's rim follows the rim), then into the volume from
+    // every boundary node's move. Jacobi sweeps, to a change below 1e-3 of the largest move.
+    std::vector<Vec3> start(m_.nodes.size());
+    for (Index v = 0; v < m_.num_nodes(); ++v) start[v] = m_.nodes[v] - d[v];  // before projecting
+    auto harmonic = [&](int kind) {
+      for (int sweep = 0; sweep < 1000; ++sweep) {
+        double change = 0;
+        for (Index v = 0; v < m_.num_nodes(); ++v) {
+          if (kind_[v] != kind || nbrs_[v].empty()) continue;
+          Vec3 mean{0, 0, 0};
+          for (Index w : nbrs_[v]) mean += d[w];
+          mean = mean / static_cast<double>(nbrs_[v].size());
+          change = std::max(change, norm(mean - d[v]));
+          d[v] = mean;
+        }
+        if (change < 1e-3 * moved) break;
       }
-      if (change < 1e-3 * moved) break;
-    }
+    };
     for (Index v = 0; v < m_.num_nodes(); ++v)
-      if (kind_[v] == 3) m_.nodes[v] += d[v];
+      if (kind_[v] == 2) d[v] = Vec3{0, 0, 0};
+    harmonic(2);
+    for (Index v = 0; v < m_.num_nodes(); ++v)
+      if (kind_[v] == 2) {
+        m_.nodes[v] = constrain(v, start[v] + d[v]);
+        d[v] = m_.nodes[v] - start[v];
+      }
+    harmonic(3);
+    for (Index v = 0; v < m_.num_nodes(); ++v)
+      if (kind_[v] == 3) m_.nodes[v] = start[v] + d[v];
   }
 
   // Local quantities of node v: over its incident hexes, the minimum and the sum of their
