@@ -33,6 +33,14 @@ add_library(TetGen::tet UNKNOWN IMPORTED)
 set_target_properties(TetGen::tet PROPERTIES IMPORTED_LOCATION "${TETGEN_LIBRARY}"
   INTERFACE_INCLUDE_DIRECTORIES "${TETGEN_INCLUDE_DIR}"
   INTERFACE_COMPILE_DEFINITIONS TETLIBRARY)
+# Exodus II (libexodusii-dev) on netCDF (libnetcdf-dev): no CMake config either.
+find_path(EXODUS_INCLUDE_DIR exodusII.h REQUIRED)
+find_library(EXODUS_LIBRARY NAMES exoIIv2c REQUIRED)
+find_library(NETCDF_LIBRARY NAMES netcdf REQUIRED)
+add_library(Exodus::exodus UNKNOWN IMPORTED)
+set_target_properties(Exodus::exodus PROPERTIES IMPORTED_LOCATION "${EXODUS_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${EXODUS_INCLUDE_DIR}"
+  INTERFACE_LINK_LIBRARIES "${NETCDF_LIBRARY}")
 find_package(Threads REQUIRED)
 if(FUNSHEET_BUILD_TESTS)
   find_package(GTest REQUIRED)                   # libgtest-dev

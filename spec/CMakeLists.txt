@@ -19,3 +19,11 @@ endfunction()
 
 funsheet_test_suite(spec_tests spec ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 funsheet_test_suite(unit_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+
+# Real clients (issue 13): Debian's meshio and Gmsh read every format funsheet writes, and
+# funsheet reads what meshio writes. /usr/bin/python3 (Debian's modules); exit 77 = skipped,
+# only when meshio, netCDF4 or gmsh cannot be imported (scripts/install-deps installs them).
+add_test(NAME clients.meshio_gmsh
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/clients/meshio_gmsh_test.py
+          $<TARGET_FILE:funsheet> ${PROJECT_SOURCE_DIR})
+set_tests_properties(clients.meshio_gmsh PROPERTIES LABELS clients SKIP_RETURN_CODE 77 TIMEOUT 900)

@@ -59,10 +59,18 @@ TEST(GenerateCli, HouseWritesBlocksMeshReportAndSteps) {
   EXPECT_EQ(r.err, "");  // --quiet
   ASSERT_TRUE(fs::exists(out / "report.json"));
   nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
-  // The classification object is classify --json's.
+  // The classification object is classify --json's; both took the default chain's first
+  // link (the paper's greedy and table) and say so in the same fields.
   CmdResult c = run_funsheet("classify " + corpus("house.off") + " --json");
   ASSERT_EQ(c.code, 0) << c.err;
-  EXPECT_EQ(j["classification"], nlohmann::json::parse(c.out));
+  nlohmann::json cj = nlohmann::json::parse(c.out);
+  for (const char* k : {"classification_choice", "classification_chain", "solver_used", "rule_used"}) {
+    EXPECT_EQ(j[k], cj[k]) << k;
+    cj.erase(k);
+  }
+  EXPECT_EQ(j["classification"], cj);
+  EXPECT_EQ(j["rule_used"], "paper");
+  EXPECT_EQ(j["classification_chain"].size(), 1u);
   // Fig. 15/16: 3 level 1 sheets (roof, walls, bottom), two cuts pillowed from both sides.
   EXPECT_EQ(j["fun_sheets"]["level1"], 3);
   EXPECT_EQ(j["fun_sheets"]["level2"], 0);

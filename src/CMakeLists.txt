@@ -15,7 +15,7 @@ function(funsheet_module name)
 endfunction()
 
 funsheet_module(mesh DEPS Threads::Threads)
-funsheet_module(io DEPS funsheet_mesh)
+funsheet_module(io DEPS funsheet_mesh Exodus::exodus)
 funsheet_module(dual DEPS funsheet_mesh)
 funsheet_module(model DEPS funsheet_mesh CGAL::CGAL OpenMeshCore)
 funsheet_module(fundamental DEPS funsheet_dual funsheet_model)

@@ -21,6 +21,42 @@ Solver parse_solver(const std::string& s) {
   throw Error("unknown solver '" + s + "' (greedy or exact)");
 }
 
+std::string plan_problem(const Classification& c) {
+  if (!c.valid) {
+    std::string why = c.options.solver == Solver::greedy ? c.greedy.failure : "no valid assignment";
+    return "classification failed: " + (why.empty() ? std::string("invalid vertices remain") : why);
+  }
+  const Decomposition& d = c.decomposition;
+  if (!d.problems.empty()) return "classification failed: " + d.problems.front();
+  for (size_t k = 0; k < d.cuts.size(); ++k)
+    if (!d.cuts[k].problem.empty()) return "cut " + std::to_string(k) + ": " + d.cuts[k].problem;
+  return "";
+}
+
+std::vector<ClassifyOptions> default_chain() {
+  ClassifyOptions greedy_paper, exact_paper, exact_derived;
+  exact_paper.solver = Solver::exact;
+  exact_derived.solver = Solver::exact;
+  exact_derived.rules = Rules::derived;
+  return {greedy_paper, exact_paper, exact_derived};
+}
+
+const char* solver_name(Solver s) { return s == Solver::greedy ? "greedy" : "exact"; }
+const char* rules_name(Rules r) { return r == Rules::paper ? "paper" : "derived"; }
+std::string chain_name(const ClassifyOptions& o) {
+  return std::string(solver_name(o.solver)) + "/" + rules_name(o.rules);
+}
+
+nlohmann::json chain_json(const std::vector<ChainAttempt>& attempts) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const ChainAttempt& t : attempts)
+    a.push_back({{"solver", solver_name(t.options.solver)},
+                 {"rules", rules_name(t.options.rules)},
+                 {"outcome", t.outcome},
+                 {"reason", t.reason}});
+  return a;
+}
+
 Classification classify(const BRep& b, const ClassifyOptions& o) {
   Classification c;
   c.options = o;

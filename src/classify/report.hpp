@@ -36,6 +36,32 @@ nlohmann::json report_json(const BRep& brep, const Classification& c, bool trace
 /// vertices and curves named by input point indices.
 std::string trace_text(const BRep& brep, const Classification& c);
 
+/// Why a classification gives no buildable plan (the checks of the generator's step 1,
+/// generate::plan_from_classification): "" when it does, else one line, "classification
+/// failed: ..." (invalid vertices left, with the greedy's reason, or a decomposition
+/// problem) or "cut K: ..." (a cut's problem), the first one found.
+std::string plan_problem(const Classification& c);
+
+/// The default chain (docs/classification-default.md), used by `classify` and `generate`
+/// when neither --solver nor --rules is given: the paper's greedy with the paper's table,
+/// then the exact solver (Z3) with the paper's table, then the exact solver with the
+/// derived table. The first whose classification gives a buildable plan is taken.
+std::vector<ClassifyOptions> default_chain();
+
+/// "greedy/paper", "exact/derived", ...
+std::string chain_name(const ClassifyOptions& o);
+const char* solver_name(Solver s);
+const char* rules_name(Rules r);
+
+/// One link of the chain as tried: its options, whether it was used, and why not.
+struct ChainAttempt {
+  ClassifyOptions options;
+  std::string outcome;  // "used", "no_plan" (plan_problem), or a later stage's refusal
+  std::string reason;   // empty for "used"
+};
+/// report.json's "classification_chain": [{solver, rules, outcome, reason}].
+nlohmann::json chain_json(const std::vector<ChainAttempt>& attempts);
+
 Objective parse_objective(const std::string& s);  // throws Error on an unknown name
 Rules parse_rules(const std::string& s);
 Solver parse_solver(const std::string& s);

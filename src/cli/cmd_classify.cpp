@@ -1,6 +1,7 @@
 // funsheet classify MODEL: the paper's classification of curves and vertices (Sect. 3.1,
 // 3.3), cycles, cuts and the fun sheets to insert.
 #include <iostream>
+#include <optional>
 
 #include "classify/report.hpp"
 #include "cli/command.hpp"
@@ -10,22 +11,58 @@ namespace {
 using namespace funsheet;
 
 struct Args {
-  std::string model, solver = "greedy", objective = "changes", rules = "paper";
+  std::string model, solver, objective = "changes", rules;  // solver, rules: "" = default chain
   bool all = false, json = false, trace = false;
 };
 
 void run(const Args& a) {
+  // Neither --solver nor --rules: the default chain (classify::default_chain), the first
+  // link whose classification gives a buildable plan; either one alone: the other at its
+  // own default (greedy, paper).
+  const bool chain = a.solver.empty() && a.rules.empty();
   classify::ClassifyOptions o;
-  o.solver = classify::parse_solver(a.solver);
+  o.solver = classify::parse_solver(a.solver.empty() ? "greedy" : a.solver);
   o.objective = classify::parse_objective(a.objective);
-  o.rules = classify::parse_rules(a.rules);
+  o.rules = classify::parse_rules(a.rules.empty() ? "paper" : a.rules);
   o.all = a.all;
   if (a.all && o.solver != classify::Solver::exact) throw Error("--all needs --solver exact");
   BRep b = read_model(a.model);
-  classify::Classification c = classify::classify(b, o);
-  if (a.json) {
-    std::cout << classify::report_json(b, c, a.trace).dump(2) << "\n";
+  std::vector<classify::ChainAttempt> attempts;
+  classify::Classification c;
+  if (!chain) {
+    c = classify::classify(b, o);
+    attempts.push_back({o, "used", ""});
   } else {
+    // When no link gives a plan, the first link's (the paper's) classification is shown.
+    std::optional<classify::Classification> first;
+    for (classify::ClassifyOptions l : classify::default_chain()) {
+      l.objective = o.objective;
+      classify::Classification t = classify::classify(b, l);
+      std::string why = classify::plan_problem(t);
+      attempts.push_back({l, why.empty() ? "used" : "no_plan", why});
+      if (!first) first = t;
+      if (why.empty()) {
+        c = std::move(t);
+        break;
+      }
+    }
+    if (attempts.back().outcome != "used") c = std::move(*first);
+    o = c.options;
+  }
+  if (a.json) {
+    nlohmann::json j = classify::report_json(b, c, a.trace);
+    j["classification_choice"] = chain ? "default chain" : "explicit";
+    j["classification_chain"] = classify::chain_json(attempts);
+    j["solver_used"] = classify::solver_name(o.solver);
+    j["rule_used"] = classify::rules_name(o.rules);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    if (chain) {
+      std::cout << "classification: " << classify::chain_name(o) << " (default chain";
+      for (const auto& t : attempts)
+        if (t.outcome != "used") std::cout << "; " << classify::chain_name(t.options) << ": " << t.reason;
+      std::cout << ")\n";
+    }
     if (a.trace && o.solver == classify::Solver::greedy) std::cout << classify::trace_text(b, c);
     for (std::size_t v = 0; v < b.vertices.size(); ++v)
       std::cout << "vertex " << b.vertices[v].point << ": "
@@ -67,7 +104,7 @@ cli::Command reg{"classify", "Classify a model's curves and vertices (paper Sect
                  [](CLI::App& app) {
                    auto a = std::make_shared<Args>();
                    app.add_option("model", a->model, "model file (OFF/OBJ/STL/PLY)")->required();
-                   app.add_option("--solver", a->solver, "greedy (the paper's) or exact (Z3)");
+                   app.add_option("--solver", a->solver, "greedy (the paper's) or exact (Z3); with neither --solver nor --rules: the default chain greedy/paper, exact/paper, exact/derived, first that gives a plan");
                    app.add_option("--objective", a->objective, "exact: changes, angles or none");
                    app.add_flag("--all", a->all, "exact: list every optimal assignment");
                    app.add_option("--rules", a->rules, "vertex table: paper or derived");

@@ -17,7 +17,7 @@ using namespace funsheet;
 namespace fs = std::filesystem;
 
 struct Args {
-  std::string model, outdir, solver = "greedy", rules = "paper", format = "vtk";
+  std::string model, outdir, solver, rules, format = "vtk";  // solver, rules: "" = default chain
   int refine = 4;
   bool steps = false, quiet = false;
   double tet_quality = 0, max_volume = 0;
@@ -27,7 +27,8 @@ std::string extension(const std::string& format) {
   if (format == "vtk") return ".vtk";
   if (format == "msh") return ".msh";
   if (format == "mesh") return ".mesh";
-  throw Error("unknown --format '" + format + "' (vtk, msh or mesh)");
+  if (format == "exo") return ".exo";
+  throw Error("unknown --format '" + format + "' (vtk, msh, mesh or exo)");
 }
 
 void write_json(const std::string& path, const nlohmann::json& j) {
@@ -37,9 +38,12 @@ void write_json(const std::string& path, const nlohmann::json& j) {
 void run(const Args& a) {
   // Options first: an impossible option fails before any work.
   const std::string ext = extension(a.format);
+  // Neither --solver nor --rules: the default chain. Either one: it, with the other at its
+  // own default (greedy, paper), exactly as before the chain existed.
+  const bool chain = a.solver.empty() && a.rules.empty();
   classify::ClassifyOptions co;
-  co.solver = classify::parse_solver(a.solver);
-  co.rules = classify::parse_rules(a.rules);
+  co.solver = classify::parse_solver(a.solver.empty() ? "greedy" : a.solver);
+  co.rules = classify::parse_rules(a.rules.empty() ? "paper" : a.rules);
   if (a.refine < 1 || a.refine > 64) throw Error("--refine must be between 1 and 64 (got " + std::to_string(a.refine) + ")");
   if (a.tet_quality < 0 || (a.tet_quality > 0 && a.tet_quality < 1.0))
     throw Error("--tet-quality must be a radius-edge bound >= 1 (TetGen -q), got " + std::to_string(a.tet_quality));
@@ -56,9 +60,24 @@ void run(const Args& a) {
 
   BRep model = read_model(a.model);
   generate::Plan plan;
-  generate::GenerateResult r = generate::generate(model, co, go, &plan);
+  generate::GenerateResult r;
+  std::vector<classify::ChainAttempt> attempts;
+  if (chain) {
+    generate::ChainResult c = generate::generate_with_chain(model, go);
+    plan = std::move(c.plan);
+    r = std::move(c.result);
+    co = c.used;
+    attempts = std::move(c.attempts);
+  } else {
+    r = generate::generate(model, co, go, &plan);
+    attempts.push_back({co, "used", ""});
+  }
   nlohmann::json report = generate::make_report(plan, r, go);
   report["model"] = a.model;
+  report.update(generate::chain_report(attempts, co, chain));
+  if (!a.quiet)
+    std::cerr << "funsheet generate: classification " << classify::chain_name(co)
+              << (chain ? " (default chain)" : " (--solver/--rules)") << "\n";
 
   // Output, at the end.
   std::error_code ec;
@@ -75,8 +94,15 @@ void run(const Args& a) {
     }
   }
   if (r.failure.empty()) {
-    io::write_hex_mesh((out / ("blocks" + ext)).string(), r.blocks);
-    io::write_hex_mesh((out / ("mesh" + ext)).string(), r.refined);
+    // Both carry their boundary quads by model surface, each hex's block and (Exodus) the
+    // node sets of the model's curves and vertices (docs/formats.md).
+    std::vector<int> own(r.blocks.hexes.size());
+    for (size_t h = 0; h < own.size(); ++h) own[h] = static_cast<int>(h);
+    std::vector<int> parent(r.refined_block.begin(), r.refined_block.end());
+    io::write_hex_mesh((out / ("blocks" + ext)).string(), r.blocks, {}, {},
+                       generate::output_tags(model, r.blocks, r.block_labels, std::move(own)));
+    io::write_hex_mesh((out / ("mesh" + ext)).string(), r.refined, {}, {},
+                       generate::output_tags(model, r.refined, r.refined_labels, std::move(parent)));
   }
   write_json((out / "report.json").string(), report);
   if (!r.failure.empty()) {
@@ -105,10 +131,10 @@ cli::Command reg{"generate", "Generate a block-structured hex mesh (paper Sect. 
                    app.add_option("model", a->model, "model file (OFF/OBJ/STL/PLY)")->required();
                    app.add_option("-o,--output", a->outdir, "output folder")->required();
                    app.add_option("--refine", a->refine, "split each block into K^3 hexes (default 4)");
-                   app.add_option("--solver", a->solver, "classification: greedy (the paper's) or exact (Z3)");
-                   app.add_option("--rules", a->rules, "vertex table: paper or derived");
+                   app.add_option("--solver", a->solver, "classification: greedy (the paper's) or exact (Z3); with neither --solver nor --rules: the default chain greedy/paper, exact/paper, exact/derived (docs/classification-default.md)");
+                   app.add_option("--rules", a->rules, "vertex table: paper or derived (alone: with --solver greedy)");
                    app.add_flag("--steps", a->steps, "write one VTK per stage into OUTDIR/steps");
-                   app.add_option("--format", a->format, "blocks/mesh format: vtk, msh or mesh");
+                   app.add_option("--format", a->format, "blocks/mesh format: vtk, msh, mesh or exo (Exodus II); docs/formats.md");
                    app.add_flag("--quiet", a->quiet, "no progress lines on stderr");
                    app.add_option("--tet-quality", a->tet_quality, "TetGen radius-edge bound (-q), e.g. 2");
                    app.add_option("--max-volume", a->max_volume, "TetGen volume bound (-a)");

@@ -14,9 +14,16 @@ LabelledMesh read_labelled_mesh(const std::string& path, double feature_angle_de
   LabelledMesh r;
   io::Warnings warnings;
   io::Fields fields;
-  r.mesh = io::read_hex_mesh(path, &warnings, &fields);
+  io::MeshTags tags;
+  r.mesh = io::read_hex_mesh(path, &warnings, &fields, &tags);
   for (const auto& w : warnings) std::cerr << "funsheet: warning: " << w << "\n";
   r.labels = io::labels_from_fields(fields, r.mesh, path);
+  // Else the tagged boundary quads (generate's blocks.* and mesh.*, docs/formats.md), when
+  // they cover the whole boundary.
+  if (r.labels.empty() && !tags.quads.empty()) {
+    Topology t = build_topology(r.mesh);
+    if (tags.quads.size() == t.boundary_faces.size()) r.labels = io::labels_from_tags(r.mesh, tags);
+  }
   r.labels_from_file = !r.labels.empty();
   if (!r.labels_from_file) {
     Topology t = build_topology(r.mesh);

@@ -2,8 +2,9 @@
 // Hex meshes with their face labels (geometric association, mesh/labels.hpp) in files, for
 // the operation commands (thex, pillow, extract). Convention: six integer VTK cell arrays
 // "face_label_0" .. "face_label_5", array k = the label of local face k (VTK order,
-// reference_hex.hpp) of each hex. A mesh without it (or not VTK) gets labels from
-// its boundary by the feature angle (ops/node_entities.hpp: surfaces 0, 1, ...).
+// reference_hex.hpp) of each hex. A mesh without them whose tagged boundary quads
+// (io/tags.hpp) cover its boundary gets the quads' surfaces; any other gets labels from its
+// boundary by the feature angle (ops/node_entities.hpp: surfaces 0, 1, ...).
 #include <string>
 #include <vector>
 

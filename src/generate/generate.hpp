@@ -18,18 +18,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "classify/report.hpp"
 #include "generate/plc.hpp"
 #include "io/mesh_io.hpp"
+#include "io/tags.hpp"
 #include "mesh/hex_mesh.hpp"
 #include "mesh/labels.hpp"
 #include "ops/quality.hpp"
 
 namespace funsheet {
 struct BRep;
-namespace classify {
-struct Classification;
-struct ClassifyOptions;
-}  // namespace classify
 }
 
 namespace funsheet::generate {
@@ -126,6 +124,7 @@ struct GenerateResult {
   // Step 6.
   HexMesh refined;
   FaceLabels refined_labels;
+  std::vector<Index> refined_block;  // per refined hex: the block (hex of `blocks`) it came from
   QualitySummary refined_quality;
   double hausdorff = 0;  // two-sided, sampled: refined boundary vs the model's surfaces
   int smooth_sweeps_blocks = 0, smooth_sweeps_refined = 0;
@@ -153,6 +152,27 @@ Plan plan_from_classification(const BRep& model, const classify::Classification&
 GenerateResult generate(const BRep& model, const classify::ClassifyOptions& copt,
                         const GenerateOptions& opt, Plan* plan = nullptr);
 
+/// What the default classification chain gave (docs/classification-default.md).
+struct ChainResult {
+  Plan plan;
+  GenerateResult result;
+  classify::ClassifyOptions used;
+  std::vector<classify::ChainAttempt> attempts;  // in chain order, up to the one used
+};
+
+/// Steps 1-6 with each link of classify::default_chain() in turn: a link whose
+/// classification gives no plan (classify::plan_problem), whose pipeline stops (step 4), or
+/// whose result's status is not "ok" is passed over, and the first with status "ok" is used.
+/// When none is ok, the first that wrote blocks is used (else the first that stopped), so
+/// the caller reports it as usual. Throws Error when no link gives a plan.
+ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt);
+
+/// report.json's fields on the classification used: "classification_choice" ("default
+/// chain" or "explicit"), "classification_chain" ([{solver, rules, outcome, reason}]),
+/// "solver_used" and "rule_used" (the vertex table: "paper" or "derived").
+nlohmann::json chain_report(const std::vector<classify::ChainAttempt>& attempts,
+                            const classify::ClassifyOptions& used, bool default_chain);
+
 /// Steps 2-6 for a given plan. Throws Error for bad input (invalid PLC, TetGen failure);
 /// a refused pillow or a mesh that is not fundamental after step 4 is not an exception:
 /// the result says so in `failure` (and `violations`), and steps 5-6 are not run.
@@ -164,6 +184,13 @@ std::string tetgen_switches(const GenerateOptions& opt);
 /// report.json (README "generate"): classification, fun sheets per level, the fundamental
 /// mesh, extraction, blocks, block mesh and refined mesh quality, timings.
 nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const GenerateOptions& opt);
+
+/// The tags written with blocks.* and mesh.* (docs/formats.md): the boundary quads of
+/// `labels` by model surface, `block` per hex (block mesh: its own index; refined mesh: the
+/// block it came from), and one node set per model curve ("curve_c": the nodes on it, its
+/// end vertices' included) and vertex ("vertex_v"), each node matched to the nearest model
+/// curve between its two surfaces / the nearest model vertex.
+io::MeshTags output_tags(const BRep& model, const HexMesh& mesh, const FaceLabels& labels, std::vector<int> block);
 
 /// Counts of sheets per level (a sheet with several levels counts in each), and whether
 /// the mesh is fundamental, with Def. 14's violations: the checks of steps 4 and 5.

@@ -14,15 +14,10 @@ Plan plan_from_classification(const BRep& model, const classify::Classification&
   const std::string src = model.source.empty() ? std::string("model") : model.source;
   Plan plan;
   plan.classification = classify::report_json(model, c, false);
-  if (!c.valid) {
-    std::string why = c.options.solver == classify::Solver::greedy ? c.greedy.failure : "no valid assignment";
-    throw Error(src + ": classification failed: " + (why.empty() ? std::string("invalid vertices remain") : why));
-  }
+  if (std::string why = classify::plan_problem(c); !why.empty()) throw Error(src + ": " + why);
   const classify::Decomposition& d = c.decomposition;
-  if (!d.problems.empty()) throw Error(src + ": classification failed: " + d.problems.front());
   for (size_t k = 0; k < d.cuts.size(); ++k) {
     const classify::Cut& cut = d.cuts[k];
-    if (!cut.problem.empty()) throw Error(src + ": cut " + std::to_string(k) + ": " + cut.problem);
     for (const auto& poly : cut.polygons) plan.cuts.push_back({poly, static_cast<int>(k), cut.normal});
   }
   for (size_t i = 0; i < d.fun_sheets.size(); ++i) {

@@ -32,6 +32,7 @@ void refine_step(const BRep& model, const Projector& targets, const GenerateOpti
   Refined rf = refine(R.blocks, R.block_labels, opt.refine);
   R.refined = std::move(rf.mesh);
   R.refined_labels = std::move(rf.labels);
+  R.refined_block = std::move(rf.parent);  // a refined hex's block is the block it splits
   // The refined mesh is the trilinear split of smoothed blocks: a few sweeps suffice.
   SmoothOptions so2 = so;
   so2.iterations = std::min(so.iterations, opt.smooth_iterations_refined);

@@ -10,7 +10,9 @@
 // - Quadrilaterals, Triangles, Edges, Corners, Ridges, Required*, Normals, Tangents and the
 //   other known blocks are skipped by their exact record size. HexaLab's Quadrilaterals
 //   blocks that also list interior faces (Gear.mesh, Lego_L0.mesh) are harmless: the
-//   boundary is derived from the hexes, so any quads are only reported as skipped.
+//   boundary is derived from the hexes, so any quads are only reported as skipped; a caller
+//   asking for tags (io/tags.hpp) gets the quads on boundary faces with ref >= 1 (surface =
+//   ref - 1), the others are left out with a warning.
 // - A tet read keeps Triangles as tagged surface triangles, the tag being the ref.
 // - Unknown keywords followed by a count: skipped line by line with a warning. A missing
 //   End is accepted with a warning (the counts all matched, but the file may be cut).
@@ -46,6 +48,7 @@ RawMesh parse_medit(const Text& text) {
   RawMesh raw;
   raw.node_base = 1;
   raw.cell_word = "element";
+  raw.quad_name = "Quadrilaterals";
   bool have_version = false, have_dim = false, have_vertices = false, have_end = false;
   int64_t hexes_block = 0, tets_block = 0, tris_block = 0;
   for (;;) {
@@ -96,7 +99,7 @@ RawMesh parse_medit(const Text& text) {
       for (int64_t e = 0; e < n; ++e) {
         Hex h;
         for (Index& v : h) v = to_index(sc, sc.integer("hexahedron node index"), 1);
-        sc.integer("hexahedron reference");
+        raw.hex_tags.push_back(sc.integer("hexahedron reference"));
         raw.hexes.push_back(h);
         raw.hex_ids.push_back(++hexes_block);
       }
@@ -109,6 +112,16 @@ RawMesh parse_medit(const Text& text) {
         sc.integer("tetrahedron reference");
         raw.tets.push_back(t);
         raw.tet_ids.push_back(++tets_block);
+      }
+    } else if (iequals(kw, "Quadrilaterals")) {
+      // Kept as tagged quads (ref = surface + 1; io/tags.hpp) for a caller that asks for
+      // tags; skipped otherwise (to_hex_mesh).
+      sc.check_count(n, 10, "quadrilaterals");
+      for (int64_t e = 0; e < n; ++e) {
+        std::array<Index, 4> q;
+        for (Index& v : q) v = to_index(sc, sc.integer("quadrilateral node index"), 1);
+        raw.quad_tags.push_back(sc.integer("quadrilateral reference"));
+        raw.quads.push_back(q);
       }
     } else if (iequals(kw, "Triangles")) {
       sc.check_count(n, 8, "triangles");
@@ -152,7 +165,7 @@ RawMesh parse_medit(const Text& text) {
 // Writer: MeshVersionFormatted 2 (double precision), refs 0 on vertices and volume cells,
 // a tet mesh's tagged triangles as Triangles with their tag as ref.
 
-void write_medit(std::ostream& os, const HexMesh* hex, const TetMesh* tet) {
+void write_medit(std::ostream& os, const HexMesh* hex, const TetMesh* tet, const MeshTags* tags) {
   const std::vector<Vec3>& nodes = hex ? hex->nodes : tet->nodes;
   if (tet && tet->triangle_tags.size() != tet->tagged_triangles.size())
     throw Error("tet mesh: " + std::to_string(tet->triangle_tags.size()) + " triangle tags for " +
@@ -177,7 +190,20 @@ void write_medit(std::ostream& os, const HexMesh* hex, const TetMesh* tet) {
       flush();
     }
   };
-  if (hex) cells("Hexahedra", hex->hexes, nullptr);
+  if (hex && tags) {
+    // Tags (docs/formats.md): quads with ref = model surface + 1, hexes with ref = block + 1.
+    std::vector<std::array<Index, 4>> quads;
+    std::vector<int> quad_refs, hex_refs;
+    for (const BoundaryQuad& q : tags->quads) {
+      quads.push_back(q.nodes);
+      quad_refs.push_back(q.surface + 1);
+    }
+    for (size_t h = 0; h < hex->hexes.size(); ++h) hex_refs.push_back(tags->block.empty() ? 1 : tags->block[h] + 1);
+    cells("Quadrilaterals", quads, &quad_refs);
+    cells("Hexahedra", hex->hexes, &hex_refs);
+  } else if (hex) {
+    cells("Hexahedra", hex->hexes, nullptr);
+  }
   if (tet) {
     cells("Triangles", tet->tagged_triangles, &tet->triangle_tags);
     cells("Tetrahedra", tet->tets, nullptr);

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <memory>
 
+#include "io/face_labels.hpp"
 #include "io/raw_mesh.hpp"
 
 namespace funsheet::io {
@@ -87,6 +88,7 @@ detail::RawMesh parse_raw(std::string_view bytes, Format format, const std::stri
     case Format::Vtk: return detail::parse_vtk(text, fields);
     case Format::Msh: return detail::parse_msh(text);
     case Format::Medit: return detail::parse_medit(text);
+    case Format::Exo: text.fail("Exodus II is read from a file, not from memory");
   }
   text.fail("unknown format");
 }
@@ -98,24 +100,47 @@ Format format_from_path(const std::string& path) {
   if (ext == ".vtk") return Format::Vtk;
   if (ext == ".msh") return Format::Msh;
   if (ext == ".mesh") return Format::Medit;
-  if (ext.empty()) throw Error(path + ": no file extension (expected .vtk, .msh or .mesh)");
-  throw Error(path + ": unknown extension '" + ext + "' (expected .vtk, .msh or .mesh)");
+  if (ext == ".exo") return Format::Exo;
+  if (ext.empty()) throw Error(path + ": no file extension (expected .vtk, .msh, .mesh or .exo)");
+  throw Error(path + ": unknown extension '" + ext + "' (expected .vtk, .msh, .mesh or .exo)");
 }
 
 HexMesh parse_hex_mesh(std::string_view bytes, Format format, const std::string& name, Warnings* warnings,
-                       Fields* fields) {
+                       Fields* fields, MeshTags* tags) {
   if (fields) *fields = {};
-  return detail::to_hex_mesh(parse_raw(bytes, format, name, fields), name, warnings);
+  std::vector<Index> renumbered;
+  HexMesh m = detail::to_hex_mesh(parse_raw(bytes, format, name, fields), name, warnings, tags, &renumbered);
+  // A renumbered hex's local faces 4 and 5 trade places: so do its face labels (face_labels.hpp).
+  if (fields && !renumbered.empty()) {
+    Field *f4 = nullptr, *f5 = nullptr;
+    for (Field& f : fields->cell) {
+      if (f.name == face_label_field_name(4)) f4 = &f;
+      if (f.name == face_label_field_name(5)) f5 = &f;
+    }
+    if (f4 && f5 && f4->values.size() == m.hexes.size() && f5->values.size() == m.hexes.size())
+      for (Index h : renumbered) std::swap(f4->values[h], f5->values[h]);
+  }
+  return m;
 }
 
 TetMesh parse_tet_mesh(std::string_view bytes, Format format, const std::string& name, Warnings* warnings) {
   return detail::to_tet_mesh(parse_raw(bytes, format, name, nullptr), name, warnings);
 }
 
-HexMesh read_hex_mesh(const std::string& path, Warnings* warnings, Fields* fields) {
+HexMesh read_hex_mesh(const std::string& path, Warnings* warnings, Fields* fields, MeshTags* tags) {
   Format f = format_from_path(path);
+  if (f == Format::Exo) {
+    if (fields) *fields = {};
+    FileBytes file(path);  // the same one-line errors for a missing file or a folder
+    if (file.bytes().empty()) throw Error(path + ": empty file");
+    return detail::to_hex_mesh(detail::read_exodus(path), path, warnings, tags);
+  }
   FileBytes file(path);
-  return parse_hex_mesh(file.bytes(), f, path, warnings, fields);
+  return parse_hex_mesh(file.bytes(), f, path, warnings, fields, tags);
+}
+
+HexMesh read_hex_mesh(const std::string& path, Warnings* warnings, Fields* fields) {
+  return read_hex_mesh(path, warnings, fields, nullptr);
 }
 
 HexMesh read_hex_mesh(const std::string& path, Warnings* warnings) {
@@ -124,11 +149,12 @@ HexMesh read_hex_mesh(const std::string& path, Warnings* warnings) {
 
 TetMesh read_tet_mesh(const std::string& path, Warnings* warnings) {
   Format f = format_from_path(path);
+  if (f == Format::Exo) throw Error(path + ": Exodus II is read as a hex mesh only");
   FileBytes file(path);
   return parse_tet_mesh(file.bytes(), f, path, warnings);
 }
 
-void atomic_write(const std::string& path, const std::function<void(std::ostream&)>& body) {
+void atomic_write_file(const std::string& path, const std::function<void(const std::string&)>& body) {
   namespace fs = std::filesystem;
   fs::path target(path);
   fs::path dir = target.parent_path();
@@ -145,18 +171,22 @@ void atomic_write(const std::string& path, const std::function<void(std::ostream
   ::close(fd);
   const std::string tmp(name.data());
   try {
-    {
-      std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-      if (!os) throw Error(path + ": cannot write: " + std::strerror(errno));
-      body(os);
-      os.flush();
-      if (!os) throw Error(path + ": write failed: " + std::strerror(errno));
-    }
+    body(tmp);
     if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path + ": cannot write: " + std::strerror(errno));
   } catch (...) {
     std::remove(tmp.c_str());
     throw;
   }
+}
+
+void atomic_write(const std::string& path, const std::function<void(std::ostream&)>& body) {
+  atomic_write_file(path, [&](const std::string& tmp) {
+    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
+    if (!os) throw Error(path + ": cannot write: " + std::strerror(errno));
+    body(os);
+    os.flush();
+    if (!os) throw Error(path + ": write failed: " + std::strerror(errno));
+  });
 }
 
 /// A writer refuses what no reader would accept back: node indices out of range, non-finite
@@ -173,22 +203,49 @@ void check_writable(const std::string& path, const std::vector<Vec3>& nodes, con
                     " out of range (" + std::to_string(nodes.size()) + " nodes)");
 }
 
-void write_hex_mesh(const std::string& path, const HexMesh& mesh, const Fields& fields, const WriteOptions& o) {
+namespace {
+void write_hex(const std::string& path, const HexMesh& mesh, const Fields& fields, const WriteOptions& o,
+               const MeshTags* tags) {
   Format f = format_from_path(path);
   check_writable(path, mesh.nodes, mesh.hexes, "hex");
+  if (tags) {
+    if (!tags->block.empty() && tags->block.size() != mesh.hexes.size())
+      throw Error(path + ": cannot write: " + std::to_string(tags->block.size()) + " block ids for " +
+                  std::to_string(mesh.hexes.size()) + " hexes");
+    for (const BoundaryQuad& q : tags->quads)
+      if (q.hex < 0 || q.hex >= mesh.num_hexes() || q.face < 0 || q.face > 5 || q.surface < 0)
+        throw Error(path + ": cannot write: a boundary quad names no face of a hex, or a negative surface");
+  }
+  if (f == Format::Exo) {
+    static const MeshTags none;
+    atomic_write_file(path, [&](const std::string& tmp) { detail::write_exodus(tmp, mesh, tags ? *tags : none); });
+    return;
+  }
   atomic_write(path, [&](std::ostream& os) {
     switch (f) {
-      case Format::Vtk: detail::write_vtk(os, &mesh, nullptr, fields, o.binary); break;
-      case Format::Msh: detail::write_msh(os, &mesh, nullptr, o.msh_version); break;
-      case Format::Medit: detail::write_medit(os, &mesh, nullptr); break;
+      case Format::Vtk: detail::write_vtk(os, &mesh, nullptr, fields, o.binary, tags); break;
+      case Format::Msh: detail::write_msh(os, &mesh, nullptr, o.msh_version, tags); break;
+      case Format::Medit: detail::write_medit(os, &mesh, nullptr, tags); break;
+      case Format::Exo: break;
     }
   });
+}
+}  // namespace
+
+void write_hex_mesh(const std::string& path, const HexMesh& mesh, const Fields& fields, const WriteOptions& o) {
+  write_hex(path, mesh, fields, o, nullptr);
+}
+
+void write_hex_mesh(const std::string& path, const HexMesh& mesh, const Fields& fields, const WriteOptions& o,
+                    const MeshTags& tags) {
+  write_hex(path, mesh, fields, o, &tags);
 }
 
 void write_tet_mesh(const std::string& path, const TetMesh& mesh, const Fields& fields, const WriteOptions& o) {
   Format f = format_from_path(path);
   check_writable(path, mesh.nodes, mesh.tets, "tet");
   check_writable(path, mesh.nodes, mesh.tagged_triangles, "tagged triangle");
+  if (f == Format::Exo) throw Error(path + ": cannot write: Exodus II is written for hex meshes only");
   if (mesh.triangle_tags.size() != mesh.tagged_triangles.size())
     throw Error(path + ": cannot write: " + std::to_string(mesh.triangle_tags.size()) + " triangle tags for " +
                 std::to_string(mesh.tagged_triangles.size()) + " tagged triangles");
@@ -197,6 +254,7 @@ void write_tet_mesh(const std::string& path, const TetMesh& mesh, const Fields& 
       case Format::Vtk: detail::write_vtk(os, nullptr, &mesh, fields, o.binary); break;
       case Format::Msh: detail::write_msh(os, nullptr, &mesh, o.msh_version); break;
       case Format::Medit: detail::write_medit(os, nullptr, &mesh); break;
+      case Format::Exo: break;
     }
   });
 }

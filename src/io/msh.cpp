@@ -12,11 +12,15 @@
 //   (elementary) entity: MSH 4.1 the element block's entity tag, MSH 2 the second tag. It is
 //   the model surface the triangle lies on, which is what the definitions need (physical
 //   groups may merge several surfaces, and are absent unless the user defined them).
+//   Quadrangles, likewise, are tagged boundary quads (surface = entity tag - 1, as funsheet
+//   writes them; io/tags.hpp) for a caller that asks for tags, and hexes' entity tags their
+//   blocks (block = entity tag - 1).
 // - Binary MSH, MSH 4.0 and 3.0 are rejected with the conversion command to use.
 // - Sections other than $MeshFormat, $Nodes and $Elements are skipped ($Entities,
 //   $PhysicalNames, $Comments, $NodeData...).
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <ostream>
 
 #include "io/raw_mesh.hpp"
@@ -221,6 +225,7 @@ struct MshParser {
     if (is_hex(type)) {
       raw.hexes.push_back({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]});
       raw.hex_ids.push_back(id);
+      raw.hex_tags.push_back(entity);  // its volume entity: block + 1 as funsheet writes it
       higher_order += type != 5;
     } else if (is_tet(type)) {
       raw.tets.push_back({v[0], v[1], v[2], v[3]});
@@ -230,6 +235,10 @@ struct MshParser {
       raw.tris.push_back({v[0], v[1], v[2]});
       raw.tri_ids.push_back(id);
       raw.tri_tags.push_back(entity >= INT32_MIN && entity <= INT32_MAX ? static_cast<int>(entity) : 0);
+    } else if (type == 3) {  // 4-node quadrangle: a tagged boundary quad (entity = surface + 1)
+      raw.quads.push_back({v[0], v[1], v[2], v[3]});
+      raw.quad_tags.push_back(entity);
+      raw.quad_name = et.name;
     } else if (et.dim >= 0 && et.dim < 3) {
       ++raw.skipped[et.name];
     } else if (et.dim == 3) {
@@ -336,8 +345,124 @@ RawMesh parse_msh(const Text& text) {
 // tagged triangles go first, one surface entity per distinct tag (MSH 2.2: physical and
 // elementary tag both = the tag), then the volume elements in volume entity 1.
 
-void write_msh(std::ostream& os, const HexMesh* hex, const TetMesh* tet, int version) {
+namespace {
+
+/// A hex mesh with its tags (docs/formats.md): one surface entity per model surface s
+/// (entity and physical tag s + 1, physical name "surface_s") holding its boundary quads, and
+/// one volume entity per block b (tag b + 1, physical name "block_b") holding its hexes.
+/// Hexes are element tags 1..H in mesh order, quads H+1.. in the order of `tags.quads`.
+void write_msh_tagged(std::ostream& os, const HexMesh& mesh, const MeshTags& tags, int version) {
+  const std::vector<int> blocks = block_ids(tags, mesh.hexes.size());
+  const std::vector<int> surfaces = surface_ids(tags);
+  auto block_of = [&](size_t h) { return tags.block.empty() ? 0 : tags.block[h]; };
+  // Hexes per block and quads per surface, each list in mesh / tags order.
+  std::map<int, std::vector<size_t>> hexes_of, quads_of;
+  for (size_t h = 0; h < mesh.hexes.size(); ++h) hexes_of[block_of(h)].push_back(h);
+  for (size_t q = 0; q < tags.quads.size(); ++q) quads_of[tags.quads[q].surface].push_back(q);
+  const size_t nhex = mesh.hexes.size(), total = nhex + tags.quads.size();
+
+  std::string out;
+  auto flush = [&] {
+    if (out.size() > (1u << 20)) { os.write(out.data(), static_cast<std::streamsize>(out.size())); out.clear(); }
+  };
+  auto real3 = [&](const Vec3& p) {
+    append_real(out, p.x); out += ' ';
+    append_real(out, p.y); out += ' ';
+    append_real(out, p.z);
+  };
+  auto hex_line = [&](size_t h) {
+    append_int(out, int64_t(h) + 1);
+    for (Index v : mesh.hexes[h]) { out += ' '; append_int(out, int64_t(v) + 1); }
+    out += '\n';
+    flush();
+  };
+  auto quad_line = [&](size_t q) {
+    append_int(out, int64_t(nhex + q) + 1);
+    for (Index v : tags.quads[q].nodes) { out += ' '; append_int(out, int64_t(v) + 1); }
+    out += '\n';
+    flush();
+  };
+  out += version == 41 ? "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n" : "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
+  out += "$PhysicalNames\n" + std::to_string(surfaces.size() + blocks.size()) + "\n";
+  for (int s : surfaces) out += "2 " + std::to_string(s + 1) + " \"surface_" + std::to_string(s) + "\"\n";
+  for (int b : blocks) out += "3 " + std::to_string(b + 1) + " \"block_" + std::to_string(b) + "\"\n";
+  out += "$EndPhysicalNames\n";
+  if (version == 41) {
+    auto bbox = [&](auto&& for_each_node) {
+      Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+      for_each_node([&](Index v) {
+        const Vec3& p = mesh.nodes[v];
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+      });
+      if (lo.x > hi.x) lo = hi = Vec3{};
+      real3(lo); out += ' '; real3(hi);
+    };
+    out += "$Entities\n0 0 " + std::to_string(surfaces.size()) + " " + std::to_string(blocks.size()) + "\n";
+    for (int s : surfaces) {
+      append_int(out, s + 1); out += ' ';
+      bbox([&](auto&& f) { for (size_t q : quads_of[s]) for (Index v : tags.quads[q].nodes) f(v); });
+      out += " 1 " + std::to_string(s + 1) + " 0\n";
+    }
+    for (int b : blocks) {
+      append_int(out, b + 1); out += ' ';
+      bbox([&](auto&& f) { for (size_t h : hexes_of[b]) for (Index v : mesh.hexes[h]) f(v); });
+      out += " 1 " + std::to_string(b + 1) + " 0\n";
+    }
+    out += "$EndEntities\n";
+    // Every node in one block, on the first volume entity (Gmsh reads nodes of any entity).
+    const size_t n = mesh.nodes.size();
+    out += "$Nodes\n1 " + std::to_string(n) + " 1 " + std::to_string(n) + "\n";
+    out += "3 " + std::to_string(blocks.empty() ? 1 : blocks.front() + 1) + " 0 " + std::to_string(n) + "\n";
+    for (size_t i = 0; i < n; ++i) { append_int(out, int64_t(i) + 1); out += '\n'; flush(); }
+    for (const Vec3& p : mesh.nodes) { real3(p); out += '\n'; flush(); }
+    out += "$EndNodes\n$Elements\n";
+    out += std::to_string(blocks.size() + surfaces.size()) + " " + std::to_string(total) + " 1 " +
+           std::to_string(total) + "\n";
+    for (int b : blocks) {
+      out += "3 " + std::to_string(b + 1) + " 5 " + std::to_string(hexes_of[b].size()) + "\n";
+      for (size_t h : hexes_of[b]) hex_line(h);
+    }
+    for (int s : surfaces) {
+      out += "2 " + std::to_string(s + 1) + " 3 " + std::to_string(quads_of[s].size()) + "\n";
+      for (size_t q : quads_of[s]) quad_line(q);
+    }
+    out += "$EndElements\n";
+  } else {
+    out += "$Nodes\n" + std::to_string(mesh.nodes.size()) + "\n";
+    for (size_t i = 0; i < mesh.nodes.size(); ++i) {
+      append_int(out, int64_t(i) + 1); out += ' ';
+      real3(mesh.nodes[i]); out += '\n';
+      flush();
+    }
+    out += "$EndNodes\n$Elements\n" + std::to_string(total) + "\n";
+    // MSH 2.2: "id type 2 physical elementary nodes...", both tags the entity's.
+    for (size_t h = 0; h < nhex; ++h) {
+      const std::string t = std::to_string(block_of(h) + 1);
+      append_int(out, int64_t(h) + 1);
+      out += " 5 2 " + t + " " + t;
+      for (Index v : mesh.hexes[h]) { out += ' '; append_int(out, int64_t(v) + 1); }
+      out += '\n';
+      flush();
+    }
+    for (size_t q = 0; q < tags.quads.size(); ++q) {
+      const std::string t = std::to_string(tags.quads[q].surface + 1);
+      append_int(out, int64_t(nhex + q) + 1);
+      out += " 3 2 " + t + " " + t;
+      for (Index v : tags.quads[q].nodes) { out += ' '; append_int(out, int64_t(v) + 1); }
+      out += '\n';
+      flush();
+    }
+    out += "$EndElements\n";
+  }
+  os.write(out.data(), static_cast<std::streamsize>(out.size()));
+}
+
+}  // namespace
+
+void write_msh(std::ostream& os, const HexMesh* hex, const TetMesh* tet, int version, const MeshTags* tags) {
   if (version != 41 && version != 22) throw Error("MSH version " + std::to_string(version) + " cannot be written (41 or 22)");
+  if (hex && tags) return write_msh_tagged(os, *hex, *tags, version);
   const std::vector<Vec3>& nodes = hex ? hex->nodes : tet->nodes;
   const size_t nvol = hex ? hex->hexes.size() : tet->tets.size();
   const int k = hex ? 8 : 4;

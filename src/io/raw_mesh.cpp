@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "io/raw_mesh.hpp"
+#include "mesh/validity.hpp"
 
 namespace funsheet::io::detail {
 namespace {
@@ -107,7 +108,8 @@ std::vector<int> tags_from_feature_lines(const RawMesh& raw) {
 
 }  // namespace
 
-HexMesh to_hex_mesh(RawMesh&& raw, const std::string& name, Warnings* w) {
+HexMesh to_hex_mesh(RawMesh&& raw, const std::string& name, Warnings* w, MeshTags* tags,
+                    std::vector<Index>* renumbered) {
   // Quirk decision (mixed cells): a hex mesh file holding other volume cells (tetrahedra,
   // prisms, pyramids, ...) is rejected, naming them: dropping them would silently change the
   // domain, and the dual of a mixed mesh is not the paper's. Lower-dimensional cells (the
@@ -125,11 +127,46 @@ HexMesh to_hex_mesh(RawMesh&& raw, const std::string& name, Warnings* w) {
   for (size_t h = 0; h < raw.hexes.size(); ++h) check_cell(raw.hexes[h], raw.hex_ids[h], "hexahedron", raw, name);
   if (!raw.tris.empty()) raw.skipped["triangles"] += static_cast<int64_t>(raw.tris.size());
   if (!raw.lines.empty()) raw.skipped["line segments"] += static_cast<int64_t>(raw.lines.size());
+  // Quads are tags only when asked for and the file tags them; else skipped, as before.
+  const bool quads_as_tags = tags && raw.quad_tags.size() == raw.quads.size();
+  if (!quads_as_tags && !raw.quads.empty()) raw.skipped[raw.quad_name] += static_cast<int64_t>(raw.quads.size());
   warn_common(raw, name, w);
   warn_unreferenced(raw.hexes, raw.nodes.size(), name, w);
   HexMesh m;
   m.nodes = std::move(raw.nodes);
   m.hexes = std::move(raw.hexes);
+  // Quirk decision (mirrored node order, gmds notch_blocks.vtk / notch_hexa.vtk): renumbered,
+  // said once with the count; a tangled mesh is left as it is (validity.hpp).
+  std::vector<Index> flipped = renumber_mirrored_hexes(m);
+  if (!flipped.empty())
+    emit(w, name, std::to_string(flipped.size()) + " of " + std::to_string(m.hexes.size()) +
+                      " hexes are numbered mirrored (every corner Jacobian negative): renumbered on reading "
+                      "(nodes 4 5 6 7 0 1 2 3)");
+  if (renumbered) *renumbered = flipped;
+  if (tags) {
+    *tags = {};
+    if (raw.hex_tags.size() == m.hexes.size()) {
+      bool ok = true;
+      for (int64_t t : raw.hex_tags) ok = ok && t - raw.hex_tag_base >= 0 && t - raw.hex_tag_base < INT32_MAX;
+      if (ok)
+        for (int64_t t : raw.hex_tags) tags->block.push_back(static_cast<int>(t - raw.hex_tag_base));
+    }
+    if (quads_as_tags) {
+      std::vector<std::array<Index, 4>> quads;
+      std::vector<int> surface;
+      for (size_t q = 0; q < raw.quads.size(); ++q) {
+        const int64_t s = raw.quad_tags[q] - raw.quad_tag_base;
+        if (s < 0 || s >= kCutLabelBase) continue;  // untagged (e.g. Medit ref 0)
+        quads.push_back(raw.quads[q]);
+        surface.push_back(static_cast<int>(s));
+      }
+      size_t unmatched = 0;
+      tags->quads = tags_from_quads(m, quads, surface, name, &unmatched).quads;
+      if (unmatched)
+        emit(w, name, std::to_string(unmatched) + " of " + std::to_string(quads.size()) +
+                          " tagged quads are not boundary faces of the hexes: not read as tags");
+    }
+  }
   return m;
 }
 

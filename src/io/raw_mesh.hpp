@@ -10,6 +10,7 @@
 
 #include "io/mesh_io.hpp"
 #include "io/scan.hpp"
+#include "io/tags.hpp"
 #include "mesh/hex_mesh.hpp"
 
 namespace funsheet::io::detail {
@@ -27,6 +28,14 @@ struct RawMesh {
   std::vector<int> tri_tags;  // parallel to tris when tris_tagged
   bool tris_tagged = false;
   std::vector<std::array<Index, 2>> lines;  // feature segments (VTK_LINE), used to infer tags
+  /// Quads with the file's tag of each (io/tags.hpp: surface = tag - quad_tag_base), and the
+  /// file's tag of each hex (block = tag - hex_tag_base) where the format has one. Handed
+  /// out as MeshTags when the caller asks; otherwise the quads are skipped cells, counted
+  /// under quad_name.
+  std::vector<std::array<Index, 4>> quads;
+  std::vector<int64_t> quad_tags, hex_tags;
+  int quad_tag_base = 1, hex_tag_base = 1;
+  std::string quad_name = "quads";
   /// Volume cells that are neither hexahedra nor tetrahedra, by description, with counts.
   std::map<std::string, int64_t> other_volume;
   /// Lower-dimensional cells that were skipped, by description, with counts.
@@ -60,19 +69,29 @@ inline void check_finite(const Scanner& sc, const Vec3& p, int64_t node_number) 
             std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
 }
 
-HexMesh to_hex_mesh(RawMesh&& raw, const std::string& name, Warnings* warnings);
+/// `tags` (may be null): the file's tagged quads and hex tags (io/tags.hpp), quads whose
+/// surface would be negative left out; null: quads are skipped cells as before.
+/// Hexes numbered mirrored are renumbered (mesh/validity.hpp), with one warning; their
+/// indices are stored in *renumbered when given.
+HexMesh to_hex_mesh(RawMesh&& raw, const std::string& name, Warnings* warnings, MeshTags* tags = nullptr,
+                    std::vector<Index>* renumbered = nullptr);
 TetMesh to_tet_mesh(RawMesh&& raw, const std::string& name, Warnings* warnings);
 
 // The format parsers (vtk.cpp, msh.cpp, medit.cpp). `fields` may be null.
 RawMesh parse_vtk(const Text& text, Fields* fields);
 RawMesh parse_msh(const Text& text);
 RawMesh parse_medit(const Text& text);
+RawMesh read_exodus(const std::string& path);  // exodus.cpp: the library reads the file itself
 
-// The format writers; `tet` is null for a hex mesh and `hex` null for a tet mesh.
+// The format writers; `tet` is null for a hex mesh and `hex` null for a tet mesh. `tags`
+// (hex meshes only, may be null) adds the boundary quads and block ids (io/tags.hpp).
 void write_vtk(std::ostream& os, const HexMesh* hex, const TetMesh* tet, const Fields& fields,
-               bool binary);
-void write_msh(std::ostream& os, const HexMesh* hex, const TetMesh* tet, int version);
-void write_medit(std::ostream& os, const HexMesh* hex, const TetMesh* tet);
+               bool binary, const MeshTags* tags = nullptr);
+void write_msh(std::ostream& os, const HexMesh* hex, const TetMesh* tet, int version,
+               const MeshTags* tags = nullptr);
+void write_medit(std::ostream& os, const HexMesh* hex, const TetMesh* tet, const MeshTags* tags = nullptr);
+/// Exodus II (exodus.cpp) writes a file by name, not a stream (the library owns the file).
+void write_exodus(const std::string& path, const HexMesh& hex, const MeshTags& tags);
 
 /// Shortest decimal text that reads back to exactly the same double.
 inline void append_real(std::string& out, double v) {

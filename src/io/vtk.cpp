@@ -14,7 +14,10 @@
 // - Other volume cells (pyramid, wedge, tetra in a hex mesh...) : rejected with counts by
 //   type (gmds several_types.vtk mixes a tetra, a pyramid, a voxel and a hexahedron: rejected).
 // - Vertices, lines, triangles, quads and polygons: skipped with a warning (tet meshes keep
-//   triangles as tagged surface triangles, tags from an integer CELL_DATA array).
+//   triangles as tagged surface triangles, tags from an integer CELL_DATA array; a caller
+//   asking for a hex mesh's tags gets its quads with that array's tags, io/tags.hpp).
+// - A hex mesh's cell arrays are returned with one value per hexahedron (the values of the
+//   other cells are dropped).
 // - Point and cell data: numeric arrays are returned as Fields; string arrays are rejected.
 #include <algorithm>
 #include <bit>
@@ -429,6 +432,7 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
 
   // Classify the cells (see the quirk decisions at the top of this file).
   int64_t tetra_typed_hexes = 0, voxels = 0, quadratic = 0;
+  std::vector<int64_t> quad_cells;
   for (int64_t c = 0; c < cells.count(); ++c) {
     const Index* v = cells.conn.data() + cells.offsets[c];
     const int64_t k = cells.offsets[c + 1] - cells.offsets[c];
@@ -485,6 +489,11 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
         if (k != 2) wrong_count();
         raw.lines.push_back({v[0], v[1]});
         break;
+      case 9:  // a boundary quad: tagged by surface_tag (io/tags.hpp) or skipped (to_hex_mesh)
+        if (k != 4) wrong_count();
+        raw.quads.push_back({v[0], v[1], v[2], v[3]});
+        quad_cells.push_back(c);
+        break;
       default:
         if (lower_dimensional(t)) ++raw.skipped[cell_type_name(t)];
         else ++raw.other_volume[cell_type_name(t)];
@@ -513,6 +522,31 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
       raw.tri_tags.push_back(v >= INT32_MIN && v <= INT32_MAX ? static_cast<int>(v) : 0);
     }
   }
+  // Quads' tags: the same array (surface_tag is funsheet's 0-based model surface id; the
+  // other conventions number from 1); hexes' blocks: "block_id" (0-based).
+  raw.quad_name = cell_type_name(9);
+  if (tag_field && !raw.quads.empty()) {
+    raw.quad_tag_base = iequals(tag_field->name, "surface_tag") ? 0 : 1;
+    for (int64_t c : quad_cells) {
+      double v = tag_field->values[static_cast<size_t>(c)];
+      raw.quad_tags.push_back(v >= INT32_MIN && v <= INT32_MAX ? static_cast<int64_t>(v) : -1);
+    }
+  }
+  for (const Field& f : fields.cell)
+    if (f.integer && f.components == 1 && iequals(f.name, "block_id") && raw.hex_tags.empty()) {
+      raw.hex_tag_base = 0;
+      for (int64_t id : raw.hex_ids) raw.hex_tags.push_back(static_cast<int64_t>(f.values[static_cast<size_t>(id)]));
+    }
+  // A hex mesh's cell arrays are handed out per hex: the values on other cells (the boundary
+  // quads funsheet writes after the hexes, skipped cells) are dropped.
+  if (raw.tets.empty() && !raw.hexes.empty() && static_cast<int64_t>(raw.hexes.size()) != cells.count())
+    for (Field& f : fields.cell) {
+      std::vector<double> v;
+      v.reserve(raw.hexes.size() * static_cast<size_t>(f.components));
+      for (int64_t id : raw.hex_ids)
+        for (int c = 0; c < f.components; ++c) v.push_back(f.values[static_cast<size_t>(id) * f.components + c]);
+      f.values = std::move(v);
+    }
   if (fields_out) *fields_out = std::move(fields);
   return raw;
 }
@@ -596,11 +630,16 @@ void check_fields(const std::vector<Field>& fs, size_t count, const char* what) 
 
 }  // namespace
 
-void write_vtk(std::ostream& os, const HexMesh* hex, const TetMesh* tet, const Fields& fields, bool binary) {
+void write_vtk(std::ostream& os, const HexMesh* hex, const TetMesh* tet, const Fields& fields, bool binary,
+               const MeshTags* tags) {
   const std::vector<Vec3>& nodes = hex ? hex->nodes : tet->nodes;
   const size_t ncells_main = hex ? hex->hexes.size() : tet->tets.size();
   const size_t ntris = tet ? tet->tagged_triangles.size() : 0;
-  const size_t ncells = ncells_main + ntris;
+  // Tags (docs/formats.md): the boundary quads as VTK_QUAD cells after the hexes, with the
+  // cell arrays block_id (hexes) and surface_tag (quads), -1 on the other kind.
+  if (tags && !hex) tags = nullptr;
+  const size_t nquads = tags ? tags->quads.size() : 0;
+  const size_t ncells = ncells_main + ntris + nquads;
   check_fields(fields.cell, ncells_main, hex ? "hexes" : "tets");
   check_fields(fields.point, nodes.size(), "nodes");
   Out out(os, binary);
@@ -614,7 +653,8 @@ void write_vtk(std::ostream& os, const HexMesh* hex, const TetMesh* tet, const F
   }
   out.end_block();
   const size_t k = hex ? 8 : 4;
-  out.text("CELLS " + std::to_string(ncells) + " " + std::to_string(ncells_main * (k + 1) + ntris * 4) + "\n");
+  out.text("CELLS " + std::to_string(ncells) + " " +
+           std::to_string(ncells_main * (k + 1) + ntris * 4 + nquads * 5) + "\n");
   for (size_t c = 0; c < ncells_main; ++c) {
     out.int_value(static_cast<int64_t>(k), false);
     for (size_t a = 0; a < k; ++a) out.int_value(hex ? hex->hexes[c][a] : tet->tets[c][a], a + 1 == k);
@@ -623,11 +663,15 @@ void write_vtk(std::ostream& os, const HexMesh* hex, const TetMesh* tet, const F
     out.int_value(3, false);
     for (int a = 0; a < 3; ++a) out.int_value(tet->tagged_triangles[t][a], a == 2);
   }
+  for (size_t q = 0; q < nquads; ++q) {
+    out.int_value(4, false);
+    for (int a = 0; a < 4; ++a) out.int_value(tags->quads[q].nodes[a], a == 3);
+  }
   out.end_block();
   out.text("CELL_TYPES " + std::to_string(ncells) + "\n");
-  for (size_t c = 0; c < ncells; ++c) out.int_value(c < ncells_main ? (hex ? 12 : 10) : 5, true);
+  for (size_t c = 0; c < ncells; ++c) out.int_value(c < ncells_main ? (hex ? 12 : 10) : tet ? 5 : 9, true);
   out.end_block();
-  if (!fields.cell.empty() || ntris) {
+  if (!fields.cell.empty() || ntris || tags) {
     out.text("CELL_DATA " + std::to_string(ncells) + "\n");
     if (ntris) {
       if (tet->triangle_tags.size() != ntris)
@@ -635,6 +679,15 @@ void write_vtk(std::ostream& os, const HexMesh* hex, const TetMesh* tet, const F
                     std::to_string(ntris) + " tagged triangles");
       out.text("SCALARS surface_tag int 1\nLOOKUP_TABLE default\n");
       for (size_t c = 0; c < ncells; ++c) out.int_value(c < ncells_main ? -1 : tet->triangle_tags[c - ncells_main], true);
+      out.end_block();
+    }
+    if (tags) {
+      out.text("SCALARS block_id int 1\nLOOKUP_TABLE default\n");
+      for (size_t c = 0; c < ncells; ++c)
+        out.int_value(c >= ncells_main ? -1 : tags->block.empty() ? 0 : tags->block[c], true);
+      out.end_block();
+      out.text("SCALARS surface_tag int 1\nLOOKUP_TABLE default\n");
+      for (size_t c = 0; c < ncells; ++c) out.int_value(c < ncells_main ? -1 : tags->quads[c - ncells_main].surface, true);
       out.end_block();
     }
     for (const Field& f : fields.cell) write_field(out, f, ncells_main, ncells, binary);

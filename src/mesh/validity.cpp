@@ -174,3 +174,28 @@ std::vector<Diagnostic> validate(const HexMesh& m, const Topology& t, size_t cap
 }
 
 }  // namespace funsheet
+
+namespace funsheet {
+
+std::vector<Index> renumber_mirrored_hexes(HexMesh& mesh) {
+  std::vector<Index> mirrored;
+  for (Index h = 0; h < mesh.num_hexes(); ++h) {
+    bool all_negative = true;
+    for (int c = 0; c < 8 && all_negative; ++c) all_negative = corner_jacobian(mesh, h, c) < 0;
+    if (all_negative) mirrored.push_back(h);
+  }
+  if (mirrored.empty()) return {};
+  HexMesh renumbered = mesh;
+  for (Index h : mirrored) {
+    const Hex& a = mesh.hexes[h];
+    renumbered.hexes[h] = {a[4], a[5], a[6], a[7], a[0], a[1], a[2], a[3]};
+  }
+  // Accepted only if it leaves the orientation consistent (validate's face check).
+  Topology t = build_topology(renumbered);
+  for (const Diagnostic& d : validate(renumbered, t, 1))
+    if (d.problem == Problem::InconsistentOrientation) return {};
+  mesh = std::move(renumbered);
+  return mirrored;
+}
+
+}  // namespace funsheet

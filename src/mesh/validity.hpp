@@ -35,6 +35,15 @@ bool is_combinatorial(Problem p);
 std::vector<Diagnostic> validate(const HexMesh& mesh, const Topology& topo,
                                  size_t max_per_kind = 100);
 
+/// Mirrored node order (common in writers: gmds' notch_blocks.vtk numbers 4 of its 7 hexes
+/// so): a hex whose 8 corner Jacobians are all negative is a positive hex listed in the
+/// mirror order. Renumbers every such hex (bottom and top swapped: 4 5 6 7 0 1 2 3) when
+/// afterwards no two hexes traverse a shared face in the same direction, and returns them;
+/// changes nothing and returns none otherwise (a really tangled mesh keeps its
+/// diagnostics). Local faces 4 and 5 of a renumbered hex trade places (0-3 keep theirs).
+/// Sheets, chords and fundamentality (Defs. 3-14) do not depend on it.
+std::vector<Index> renumber_mirrored_hexes(HexMesh& mesh);
+
 /// Determinant of the corner frame at local corner c of hex h (Verdict's convention; see
 /// ref::kJacobianFrame), and at the centre (c = 8: the determinant of the three principal
 /// axes over 64, the Jacobian of the trilinear map at the centre, as Verdict's hex_jacobian).

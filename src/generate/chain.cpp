@@ -1,0 +1,82 @@
+// The default classification chain of `generate` (generate.hpp, docs/classification-default.md):
+// the paper's greedy with the paper's table (Sect. 3.3), then the exact solver with the
+// paper's table, then the exact solver with the derived table; each link runs steps 1-6 and
+// the first whose blocks come out with status "ok" is used.
+#include "classify/report.hpp"
+#include "generate/generate.hpp"
+#include "generate/steps.hpp"
+#include "model/brep.hpp"
+
+#include <optional>
+
+namespace funsheet::generate {
+
+ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
+  const std::string src = model.source.empty() ? std::string("model") : model.source;
+  ChainResult out;
+  std::optional<ChainResult> fallback;  // the first link that wrote blocks, or that stopped
+  std::string no_plan;                  // every link's step 1 problem, for the final error
+  for (const classify::ClassifyOptions& o : classify::default_chain()) {
+    const std::string name = classify::chain_name(o);
+    classify::ChainAttempt attempt{o, "", ""};
+    detail::say(opt, "step 1: classification " + name + " (default chain)");
+    detail::Stopwatch t0;
+    classify::Classification c = classify::classify(model, o);
+    if (std::string why = classify::plan_problem(c); !why.empty()) {
+      attempt.outcome = "no_plan";
+      attempt.reason = why;
+      out.attempts.push_back(attempt);
+      no_plan += (no_plan.empty() ? "" : "; ") + name + ": " + why;
+      detail::say(opt, "step 1: " + name + " gives no plan (" + why + "); next in the chain");
+      continue;
+    }
+    Plan plan = plan_from_classification(model, c);  // cannot throw now: plan_problem is empty
+    const double tc = detail::seconds_since(t0.wall0), cc = detail::cpu_seconds() - t0.cpu0;
+    detail::say(opt, "step 1: classified (" + name + "); " + std::to_string(plan.cuts.size()) +
+                         " cut polygons, " + std::to_string(plan.sheets.size()) + " fun sheets to insert");
+    GenerateResult r = generate_from_plan(model, plan, opt);
+    r.timings_s.insert(r.timings_s.begin(), {"classify", tc});
+    r.timings_cpu_s.insert(r.timings_cpu_s.begin(), {"classify", cc});
+    const std::string status = result_status(r);
+    if (status == "ok") {
+      attempt.outcome = "used";
+      out.attempts.push_back(attempt);
+      out.used = o;
+      out.plan = std::move(plan);
+      out.result = std::move(r);
+      return out;
+    }
+    attempt.outcome = status;
+    attempt.reason = !r.failure.empty() ? r.failure : "status " + status;
+    out.attempts.push_back(attempt);
+    detail::say(opt, "step 1: " + name + " gives status " + status + "; next in the chain");
+    // Among links that are not ok, one that wrote blocks beats one whose pipeline stopped.
+    if (!fallback || (!fallback->result.failure.empty() && r.failure.empty())) {
+      fallback = ChainResult{};
+      fallback->used = o;
+      fallback->plan = std::move(plan);
+      fallback->result = std::move(r);
+    }
+  }
+  if (!fallback)
+    throw Error(src + ": no link of the default classification chain gives a plan (" + no_plan +
+                "); see docs/classification-default.md");
+  // None is ok: the fallback is used, and every attempt is listed as it went.
+  fallback->attempts = std::move(out.attempts);
+  for (classify::ChainAttempt& a : fallback->attempts)
+    if (a.options.solver == fallback->used.solver && a.options.rules == fallback->used.rules) {
+      a.reason = a.reason + "; used, since no link gives status ok";
+      a.outcome = "used";
+    }
+  return std::move(*fallback);
+}
+
+nlohmann::json chain_report(const std::vector<classify::ChainAttempt>& attempts, const classify::ClassifyOptions& used,
+                            bool default_chain) {
+  return {{"classification_choice", default_chain ? "default chain" : "explicit"},
+          {"classification_chain", classify::chain_json(attempts)},
+          {"solver_used", classify::solver_name(used.solver)},
+          {"rule_used", classify::rules_name(used.rules)}};
+}
+
+}  // namespace funsheet::generate
