@@ -80,6 +80,12 @@ def boundary_faces(hexes):
     return {k for k, n in count.items() if n == 1}
 
 
+def names_of(var):
+    """Exodus name strings (fixed-width, NUL-padded characters)."""
+    var.set_auto_mask(False)
+    return [b"".join(c).decode().rstrip("\x00") for c in var[:]]
+
+
 def read_tagged(path, fmt):
     """(points, hexes, quad -> surface, per-hex block) as meshio (and netCDF4 for Exodus side
     sets, which meshio does not read) gives them."""
@@ -88,27 +94,28 @@ def read_tagged(path, fmt):
     quads, blocks = {}, []
     if fmt == "vtk":
         for _, d, i in blocks_of(m, "quad"):
-            for q, s in zip(d, m.cell_data["surface_tag"][i]):
+            for q, s in zip(d, np.ravel(m.cell_data["surface_tag"][i])):
                 quads[tuple(sorted(map(int, q)))] = int(s)
         for _, d, i in blocks_of(m, "hexahedron"):
-            blocks += [int(b) for b in m.cell_data["block_id"][i]]
+            blocks += [int(b) for b in np.ravel(m.cell_data["block_id"][i])]
     elif fmt in ("msh", "mesh"):
         key = "gmsh:physical" if fmt == "msh" else "medit:ref"
         for _, d, i in blocks_of(m, "quad"):
-            for q, s in zip(d, m.cell_data[key][i]):
+            for q, s in zip(d, np.ravel(m.cell_data[key][i])):
                 quads[tuple(sorted(map(int, q)))] = int(s) - 1
         for _, d, i in blocks_of(m, "hexahedron"):
-            blocks += [int(b) - 1 for b in m.cell_data[key][i]]
+            blocks += [int(b) - 1 for b in np.ravel(m.cell_data[key][i])]
         if fmt == "msh":
-            names = {v[0]: (k, v[1]) for k, v in m.field_data.items()}
-            check(all(names[s + 1] == (f"surface_{s}", 2) for s in set(quads.values())), "msh physical surface names")
+            names = {(int(v[0]), int(v[1])): k for k, v in m.field_data.items()}  # (tag, dim) -> name
+            check(all(names.get((s + 1, 2)) == f"surface_{s}" for s in set(quads.values())), "msh physical surface names")
+            check(all(names.get((b + 1, 3)) == f"block_{b}" for b in set(blocks)), "msh physical volume names")
     else:  # exo: element blocks in meshio; side sets and the element map from netCDF4
         with netCDF4.Dataset(path) as nc:
             emap = np.asarray(nc.variables["elem_num_map"][:]) - 1
-            names = [b"".join(c).decode() for c in nc.variables["eb_names"][:]]
+            names = names_of(nc.variables["eb_names"])
             for k, (_, d, _) in enumerate(blocks_of(m, "hexahedron")):
                 blocks += [int(names[k].split("_")[1])] * len(d)
-            ss_names = [b"".join(c).decode() for c in nc.variables["ss_names"][:]]
+            ss_names = names_of(nc.variables["ss_names"])
             for k, name in enumerate(ss_names):
                 elems = np.asarray(nc.variables[f"elem_ss{k + 1}"][:]) - 1
                 sides = np.asarray(nc.variables[f"side_ss{k + 1}"][:]) - 1
@@ -189,23 +196,32 @@ def main():
     src = meshio.read(os.path.join(out["vtk"], "mesh.vtk"))
     hexd = [c for c in src.cells if c.type == "hexahedron"][0].data
     quadd = [c for c in src.cells if c.type == "quad"][0].data
-    stags = [d for c, d in zip(src.cells, src.cell_data["surface_tag"]) if c.type == "quad"][0]
-    btags = [d for c, d in zip(src.cells, src.cell_data["block_id"]) if c.type == "hexahedron"][0]
+    stags = np.ravel([d for c, d in zip(src.cells, src.cell_data["surface_tag"]) if c.type == "quad"][0])
+    btags = np.ravel([d for c, d in zip(src.cells, src.cell_data["block_id"]) if c.type == "hexahedron"][0])
+    # One cell block per surface and per block, as meshio itself reads Gmsh files (its MSH 4.1
+    # writer takes one entity per cell block).
+    surf_ids, block_ids = sorted(set(map(int, stags))), sorted(set(map(int, btags)))
+    cells = [("quad", quadd[stags == t]) for t in surf_ids] + [("hexahedron", hexd[btags == b]) for b in block_ids]
+    per_block = [np.full(int((stags == t).sum()), t) for t in surf_ids] + \
+                [np.full(int((btags == b).sum()), -1) for b in block_ids]
+    block_per = [np.full(int((stags == t).sum()), -1) for t in surf_ids] + \
+                [np.full(int((btags == b).sum()), b) for b in block_ids]
+    tag1 = [np.full(int((stags == t).sum()), t + 1) for t in surf_ids] + \
+           [np.full(int((btags == b).sum()), b + 1) for b in block_ids]
+    gmsh_data = dict(cell_data={"gmsh:physical": tag1, "gmsh:geometrical": tag1})
     written = {
         # meshio's own conventions per format; funsheet's readers take them as documented.
-        "meshio.vtk": ("vtk", dict(cell_data={"surface_tag": [stags, np.full(len(hexd), -1)],
-                                              "block_id": [np.full(len(quadd), -1), btags]}), True),
-        "meshio41.msh": ("gmsh", dict(cell_data={"gmsh:physical": [stags + 1, btags + 1],
-                                                 "gmsh:geometrical": [stags + 1, btags + 1]}), True),
-        "meshio22.msh": ("gmsh22", dict(cell_data={"gmsh:physical": [stags + 1, btags + 1],
-                                                   "gmsh:geometrical": [stags + 1, btags + 1]}), True),
-        "meshio.mesh": ("medit", dict(cell_data={"medit:ref": [stags + 1, btags + 1]}), True),
+        "meshio.vtk": ("vtk", dict(cell_data={"surface_tag": per_block, "block_id": block_per}), True),
+        # meshio's MSH 4.1 writer also needs each node's entity
+        "meshio41.msh": ("gmsh", dict(gmsh_data, point_data={"gmsh:dim_tags": np.tile([3, 1], (len(src.points), 1))}),
+                         True),
+        "meshio22.msh": ("gmsh22", gmsh_data, True),
+        "meshio.mesh": ("medit", dict(cell_data={"medit:ref": tag1}), True),
         "meshio.exo": ("exodus", dict(), False),  # meshio writes no side sets
     }
     for name, (fmt, extra, tagged) in written.items():
         path = os.path.join(tmp, name)
-        mm = meshio.Mesh(src.points, [("quad", quadd), ("hexahedron", hexd)] if tagged else [("hexahedron", hexd)],
-                         **extra)
+        mm = meshio.Mesh(src.points, cells if tagged else [("hexahedron", hexd)], **extra)
         kwargs = {"binary": False} if fmt in ("vtk", "gmsh", "gmsh22") else {}
         meshio.write(path, mm, file_format=fmt, **kwargs)
         back = os.path.join(tmp, name + ".back.vtk")

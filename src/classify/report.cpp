@@ -34,11 +34,12 @@ std::string plan_problem(const Classification& c) {
 }
 
 std::vector<ClassifyOptions> default_chain() {
-  ClassifyOptions greedy_paper, exact_paper, exact_derived;
+  ClassifyOptions greedy_paper, exact_paper, exact_derived, greedy_derived;
   exact_paper.solver = Solver::exact;
   exact_derived.solver = Solver::exact;
   exact_derived.rules = Rules::derived;
-  return {greedy_paper, exact_paper, exact_derived};
+  greedy_derived.rules = Rules::derived;
+  return {greedy_paper, exact_paper, exact_derived, greedy_derived};
 }
 
 const char* solver_name(Solver s) { return s == Solver::greedy ? "greedy" : "exact"; }

@@ -45,7 +45,10 @@ std::string plan_problem(const Classification& c);
 /// The default chain (docs/classification-default.md), used by `classify` and `generate`
 /// when neither --solver nor --rules is given: the paper's greedy with the paper's table,
 /// then the exact solver (Z3) with the paper's table, then the exact solver with the
-/// derived table. The first whose classification gives a buildable plan is taken.
+/// derived table, then the greedy with the derived table (house_corner: the exact solver's
+/// fewest-changes assignment under the derived table asks a convex curve's surface to be
+/// extended into the solid, where the greedy's does not). The first whose classification
+/// gives a buildable plan is taken.
 std::vector<ClassifyOptions> default_chain();
 
 /// "greedy/paper", "exact/derived", ...

@@ -34,7 +34,7 @@ std::unique_ptr<Analysis> analyse(const AnalysisOptions& o) {
   a->options = o;
   io::Warnings w;
   a->mesh = io::read_hex_mesh(o.mesh_path, &w);
-  for (auto& x : w) a->warnings.push_back(o.mesh_path + ": " + x);
+  for (auto& x : w) a->warnings.push_back(x);  // each already names the file
   if (a->mesh.hexes.empty()) throw Error(o.mesh_path + ": the mesh has no hexahedron");
   if (!(o.feature_angle > 0 && o.feature_angle <= 180))
     throw Error("--feature-angle " + std::to_string(o.feature_angle) + ": must be in (0, 180]");
