@@ -4,7 +4,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
+#include <array>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -191,4 +194,121 @@ TEST(GenerateCli, BadInputIsOneLineAndNoOutput) {
     EXPECT_FALSE(fs::exists(out)) << args;
   }
   fs::remove(bad);
+}
+
+// ---- Issue 13: the default classification chain, and tags in the outputs ----
+
+namespace {
+/// The (solver/rules, outcome) of each link report.json lists.
+std::vector<std::string> chain_of(const nlohmann::json& j) {
+  std::vector<std::string> v;
+  for (const auto& a : j["classification_chain"])
+    v.push_back(a["solver"].get<std::string>() + "/" + a["rules"].get<std::string>() + ":" +
+                a["outcome"].get<std::string>());
+  return v;
+}
+}  // namespace
+
+TEST(GenerateChain, NoFlagBuildsTheNotchAndSaysWhichClassificationItUsed) {
+  // The paper's greedy loops on the notch, the exact solver finds no plan under the paper's
+  // table: the default chain goes on to the exact solver under the derived table.
+  fs::path out = scratch("notch_default");
+  CmdResult r = run_funsheet("generate " + corpus("notch.off") + " -o " + out.string() + " --refine 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["classification_choice"], "default chain");
+  EXPECT_EQ(chain_of(j), (std::vector<std::string>{"greedy/paper:no_plan", "exact/paper:no_plan", "exact/derived:used"}));
+  EXPECT_NE(j["classification_chain"][0]["reason"].get<std::string>().find("greedy loops"), std::string::npos);
+  EXPECT_EQ(j["solver_used"], "exact");
+  EXPECT_EQ(j["rule_used"], "derived");
+  EXPECT_EQ(j["classification"]["rules"], "derived");
+  // The progress lines say it too.
+  EXPECT_NE(r.err.find("greedy/paper gives no plan"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("classification exact/derived (default chain)"), std::string::npos) << r.err;
+  fs::remove_all(out);
+}
+
+TEST(GenerateChain, NoFlagBuildsHouseCornerWithTheFourthLink) {
+  fs::path out = scratch("house_corner_default");
+  CmdResult r = run_funsheet("generate " + corpus("house_corner.off") + " -o " + out.string() + " --refine 1 --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(chain_of(j), (std::vector<std::string>{"greedy/paper:no_plan", "exact/paper:no_plan",
+                                                   "exact/derived:no_plan", "greedy/derived:used"}));
+  EXPECT_EQ(j["rule_used"], "derived");
+  fs::remove_all(out);
+}
+
+TEST(GenerateChain, ExplicitOptionsKeepTheirMeaning) {
+  // --rules paper alone is the paper's greedy with the paper's table, which loops on the
+  // notch: it fails as it always did, no chain.
+  fs::path out = scratch("notch_paper");
+  CmdResult r = run_funsheet("generate " + corpus("notch.off") + " -o " + out.string() + " --rules paper --quiet");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("greedy loops"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("chain"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // --rules derived alone: the greedy with the derived table.
+  r = run_funsheet("generate " + corpus("notch.off") + " -o " + out.string() + " --rules derived --refine 1 --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["classification_choice"], "explicit");
+  EXPECT_EQ(chain_of(j), (std::vector<std::string>{"greedy/derived:used"}));
+  EXPECT_EQ(j["solver_used"], "greedy");
+  fs::remove_all(out);
+}
+
+TEST(GenerateChain, ClassifyUsesTheSameChain) {
+  CmdResult r = run_funsheet("classify " + corpus("notch.off") + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(chain_of(j), (std::vector<std::string>{"greedy/paper:no_plan", "exact/paper:no_plan", "exact/derived:used"}));
+  EXPECT_EQ(j["rule_used"], "derived");
+  r = run_funsheet("classify " + corpus("notch.off"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("classification: exact/derived (default chain; greedy/paper: ", 0), 0u) << r.out;
+  // No link gives a plan: one failure, exit 1, the paper's classification shown.
+  r = run_funsheet("classify " + corpus("pentagonal_pyramid.off") + " --json");
+  EXPECT_EQ(r.code, 1);
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["classification_chain"].size(), 4u);
+  EXPECT_EQ(j["rule_used"], "paper");
+}
+
+TEST(GenerateTags, EveryFormatCarriesTheBoundaryQuadsAndBlocks) {
+  for (const char* fmt : {"vtk", "msh", "mesh", "exo"}) {
+    SCOPED_TRACE(fmt);
+    fs::path out = scratch(std::string("house_tags_") + fmt);
+    CmdResult r = run_funsheet("generate " + corpus("house.off") + " -o " + out.string() + " --refine 2 --quiet --format " + fmt);
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const char* stem : {"blocks", "mesh"}) {
+      funsheet::io::MeshTags tags;
+      funsheet::io::Warnings w;
+      const std::string path = (out / (std::string(stem) + "." + fmt)).string();
+      funsheet::HexMesh m = funsheet::io::read_hex_mesh(path, &w, nullptr, &tags);
+      EXPECT_TRUE(w.empty()) << w.front();
+      const bool blocks = std::string(stem) == "blocks";
+      ASSERT_EQ(m.num_hexes(), blocks ? 24 : 24 * 8);
+      // Every boundary face is a tagged quad; the house has 9 surfaces.
+      std::map<std::array<funsheet::Index, 4>, int> faces;
+      for (const auto& h : m.hexes)
+        for (const auto& f : std::array<std::array<int, 4>, 6>{{{0, 4, 7, 3}, {1, 2, 6, 5}, {0, 1, 5, 4}, {3, 7, 6, 2}, {0, 3, 2, 1}, {4, 5, 6, 7}}}) {
+          std::array<funsheet::Index, 4> k{h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
+          std::sort(k.begin(), k.end());
+          ++faces[k];
+        }
+      size_t boundary = 0;
+      for (auto& [k, n] : faces) boundary += n == 1;
+      EXPECT_EQ(tags.quads.size(), boundary);
+      std::set<int> surfaces;
+      for (const auto& q : tags.quads) surfaces.insert(q.surface);
+      EXPECT_EQ(surfaces, (std::set<int>{0, 1, 2, 3, 4, 5, 6, 7, 8}));
+      ASSERT_EQ(tags.block.size(), static_cast<size_t>(m.num_hexes()));
+      for (size_t h = 0; h < tags.block.size(); ++h)
+        EXPECT_EQ(tags.block[h], blocks ? static_cast<int>(h) : static_cast<int>(h / 8)) << h;
+    }
+    fs::remove_all(out);
+  }
 }

@@ -14,7 +14,7 @@ namespace funsheet::cli {
 using nlohmann::json;
 
 void add_analysis_options(CLI::App& app, AnalysisOptions& o) {
-  app.add_option("MESH", o.mesh_path, "hex mesh (.vtk, .msh, .mesh)")->required();
+  app.add_option("MESH", o.mesh_path, "hex mesh (.vtk, .msh, .mesh, .exo)")->required();
   app.add_option("--model", o.model_path,
                  "geometric model (OFF/OBJ/STL/PLY, or VTK tet mesh boundary); default: "
                  "surfaces inferred from the mesh boundary by the feature angle");

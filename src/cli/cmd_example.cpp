@@ -105,7 +105,7 @@ Command reg{"example", "Write one of the paper's example meshes with sheets and 
               static std::string name, out;
               static bool list = false, json = false;
               app.add_option("name", name, "example name (see --list)");
-              app.add_option("-o,--output", out, "output mesh (.vtk, .msh, .mesh)");
+              app.add_option("-o,--output", out, "output mesh (.vtk, .msh, .mesh, .exo)");
               app.add_flag("--list", list, "list the examples and the figure each illustrates");
               app.add_flag("--json", json, "print counts (sheets, chords, validity, quality) as JSON");
               app.callback([] {

@@ -189,7 +189,7 @@ void extract_set(const ExtractArgs& a) {
 funsheet::cli::Command reg{
     "extract", "Extract (collapse) a sheet of a hex mesh", [](CLI::App& app) {
       auto a = std::make_shared<ExtractArgs>();
-      app.add_option("MESH", a->in, "hex mesh (.vtk with face_label_0..5, .msh, .mesh)")->required();
+      app.add_option("MESH", a->in, "hex mesh (.vtk with face_label_0..5, or tagged boundary quads in .vtk, .msh, .mesh, .exo)")->required();
       auto* sheet = app.add_option("--sheet", a->sheet, "primal sheet id");
       auto* sheets = app.add_option("--sheets", a->sheets, "primal sheet ids, extracted at once (one contraction)")
                          ->delimiter(',')

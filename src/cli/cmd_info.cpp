@@ -19,7 +19,7 @@ funsheet::cli::Command reg{
     "info", "Read a hex mesh and print its counts (nodes, hexes, edges, faces, sheets, chords)",
     [](CLI::App& app) {
       auto a = std::make_shared<InfoArgs>();
-      app.add_option("MESH", a->in, "hex mesh (.vtk, .msh, .mesh)")->required();
+      app.add_option("MESH", a->in, "hex mesh (.vtk, .msh, .mesh, .exo)")->required();
       app.add_flag("--timings", a->timings, "print the seconds of each phase to stderr");
       app.add_flag("--read-only", a->read_only, "only read the file (benchmarks)");
       app.callback([a] {

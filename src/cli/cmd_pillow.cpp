@@ -98,7 +98,7 @@ void read_faces_file(const std::string& path, const HexMesh& m, const Topology& 
 funsheet::cli::Command reg{
     "pillow", "Insert a sheet along a quad set (pillowing)", [](CLI::App& app) {
       auto a = std::make_shared<PillowArgs>();
-      app.add_option("MESH", a->in, "hex mesh (.vtk with face_label_0..5, .msh, .mesh)")->required();
+      app.add_option("MESH", a->in, "hex mesh (.vtk with face_label_0..5, or tagged boundary quads in .vtk, .msh, .mesh, .exo)")->required();
       auto* faces = app.add_option("--faces", a->faces, "faces file (lines 'a b c d [hex]')");
       auto* boundary = app.add_flag("--boundary", a->boundary, "pillow the whole boundary");
       auto* surface = app.add_option("--surface", a->surfaces, "labels whose faces form the set");

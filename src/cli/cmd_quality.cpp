@@ -18,7 +18,7 @@ funsheet::cli::Command reg{
     "quality", "Print the scaled Jacobian quality of a hex mesh (Verdict's definitions)",
     [](CLI::App& app) {
       auto a = std::make_shared<QualityArgs>();
-      app.add_option("MESH", a->in, "hex mesh (.vtk, .msh, .mesh)")->required();
+      app.add_option("MESH", a->in, "hex mesh (.vtk, .msh, .mesh, .exo)")->required();
       app.add_flag("--json", a->json, "print a JSON object instead of text");
       app.callback([a] {
         using namespace funsheet;

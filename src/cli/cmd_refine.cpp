@@ -20,9 +20,9 @@ funsheet::cli::Command reg{
     "refine", "Split every hex into K x K x K hexes (conforming, labels carried)",
     [](CLI::App& app) {
       auto a = std::make_shared<RefineArgs>();
-      app.add_option("MESH", a->in, "hex mesh (.vtk, .msh, .mesh)")->required();
+      app.add_option("MESH", a->in, "hex mesh (.vtk, .msh, .mesh, .exo)")->required();
       app.add_option("-k", a->k, "subdivisions per hex edge (>= 1)")->required();
-      app.add_option("-o,--output", a->out, "output mesh (.vtk, .msh, .mesh)")->required();
+      app.add_option("-o,--output", a->out, "output mesh (.vtk, .msh, .mesh, .exo)")->required();
       app.add_flag("--json", a->json, "print a JSON summary");
       app.callback([a] {
         using namespace funsheet;

@@ -48,8 +48,8 @@ funsheet::cli::Command reg{
     "smooth", "Untangle and smooth a hex mesh, nodes kept on their surface/curve/vertex",
     [](CLI::App& app) {
       auto a = std::make_shared<SmoothArgs>();
-      app.add_option("MESH", a->in, "hex mesh (.vtk, .msh, .mesh)")->required();
-      app.add_option("-o,--output", a->out, "output mesh (.vtk, .msh, .mesh)")->required();
+      app.add_option("MESH", a->in, "hex mesh (.vtk, .msh, .mesh, .exo)")->required();
+      app.add_option("-o,--output", a->out, "output mesh (.vtk, .msh, .mesh, .exo)")->required();
       app.add_option("--model", a->model, "the model (OFF/OBJ/STL/PLY) to project onto");
       app.add_option("--iterations", a->iterations, "at most this many sweeps (default 100)");
       app.add_option("--method", a->method, "optimize (default) or laplacian");

@@ -4,8 +4,9 @@
 // each one's index in the mesh + 1; one side set per model surface s (id s + 1, named
 // "surface_s") of (element, side) pairs; one node set per entry of MeshTags::node_sets (ids
 // 1.., named as given: "curve_c", "vertex_v"). Read: every element block (HEX8/HEX/HEXAHEDRON,
-// 8 nodes; any other type is refused, as in the other readers), in block order, and the side
-// sets as tagged quads (the side set's id - 1 as surface, as written).
+// 8 nodes; any other type is refused, as in the other readers), in the element number map's
+// order when it is a permutation (else block order), each hex's block = its element block's
+// id - 1, and the side sets as tagged quads (surface = the side set's id - 1, as written).
 #include <exodusII.h>
 
 #include <algorithm>
@@ -175,9 +176,36 @@ RawMesh read_exodus(const std::string& path) {
       }
       raw.hexes.push_back(h);
       raw.hex_ids.push_back(elem + e + 1);
+      raw.hex_tags.push_back(b);  // block id b + 1 as funsheet writes it (hex_tag_base 1)
     }
     if (per > 8) raw.notes.push_back(t + " elements read as linear hexahedra (corner nodes only)");
     elem += n;
+  }
+  // Mesh order: the element number map, when it is a permutation of 1..N, gives each
+  // element's place (funsheet writes it so); side sets are read from the file's order below.
+  std::vector<Hex> file_order = raw.hexes;
+  if (!raw.hexes.empty() && static_cast<int64_t>(raw.hexes.size()) == elems) {
+    std::vector<int> map(raw.hexes.size());
+    if (ex_get_elem_num_map(f.id, map.data()) >= 0) {
+      std::vector<char> seen(map.size(), 0);
+      bool perm = true;
+      for (int v : map) {
+        perm = perm && v >= 1 && v <= elems && !seen[v - 1];
+        if (perm) seen[v - 1] = 1;
+      }
+      if (perm) {
+        std::vector<Hex> hexes(raw.hexes.size());
+        std::vector<int64_t> tags(raw.hexes.size()), ids(raw.hexes.size());
+        for (size_t e = 0; e < map.size(); ++e) {
+          hexes[map[e] - 1] = raw.hexes[e];
+          tags[map[e] - 1] = raw.hex_tags[e];
+          ids[map[e] - 1] = raw.hex_ids[e];
+        }
+        raw.hexes = std::move(hexes);
+        raw.hex_tags = std::move(tags);
+        raw.hex_ids = std::move(ids);
+      }
+    }
   }
   std::vector<int> side_ids(nside_sets);
   if (nside_sets) check(ex_get_side_set_ids(f.id, side_ids.data()), path, "ex_get_side_set_ids");
@@ -187,10 +215,10 @@ RawMesh read_exodus(const std::string& path) {
     std::vector<int> es(n), ss(n);
     if (n) check(ex_get_side_set(f.id, s, es.data(), ss.data()), path, "ex_get_side_set");
     for (int k = 0; k < n; ++k) {
-      if (es[k] < 1 || es[k] > static_cast<int>(raw.hexes.size()) || ss[k] < 1 || ss[k] > 6)
+      if (es[k] < 1 || es[k] > static_cast<int>(file_order.size()) || ss[k] < 1 || ss[k] > 6)
         throw Error(path + ": side set " + std::to_string(s) + ": (element " + std::to_string(es[k]) + ", side " +
                     std::to_string(ss[k]) + ") is not a side of a hexahedron of the file");
-      const Hex& h = raw.hexes[es[k] - 1];
+      const Hex& h = file_order[es[k] - 1];
       std::array<Index, 4> q;
       for (int a = 0; a < 4; ++a) q[a] = h[ref::kFaces[kFaceOfExodusSide[ss[k] - 1]][a]];
       raw.quads.push_back(q);

@@ -120,18 +120,15 @@ HexMesh to_hex_mesh(RawMesh&& raw, const std::string& name, Warnings* w, MeshTag
     throw Error(name + ": not a hexahedral mesh: besides " + std::to_string(raw.hexes.size()) +
                 " hexahedra it has " + list_counts(other) +
                 " (mixed meshes are not supported: every cell must be a hexahedron)");
-  if (raw.hexes.empty())
+  if (raw.hexes.empty()) {
+    std::map<std::string, int64_t> lower = raw.skipped;
+    if (!raw.quads.empty()) lower[raw.quad_name] += static_cast<int64_t>(raw.quads.size());
     throw Error(name + ": empty mesh: no hexahedra" +
-                (raw.skipped.empty() ? std::string()
-                                     : " (only lower-dimensional cells: " + list_counts(raw.skipped) + ")"));
+                (lower.empty() ? std::string() : " (only lower-dimensional cells: " + list_counts(lower) + ")"));
+  }
   for (size_t h = 0; h < raw.hexes.size(); ++h) check_cell(raw.hexes[h], raw.hex_ids[h], "hexahedron", raw, name);
   if (!raw.tris.empty()) raw.skipped["triangles"] += static_cast<int64_t>(raw.tris.size());
   if (!raw.lines.empty()) raw.skipped["line segments"] += static_cast<int64_t>(raw.lines.size());
-  // Quads are tags only when asked for and the file tags them; else skipped, as before.
-  const bool quads_as_tags = tags && raw.quad_tags.size() == raw.quads.size();
-  if (!quads_as_tags && !raw.quads.empty()) raw.skipped[raw.quad_name] += static_cast<int64_t>(raw.quads.size());
-  warn_common(raw, name, w);
-  warn_unreferenced(raw.hexes, raw.nodes.size(), name, w);
   HexMesh m;
   m.nodes = std::move(raw.nodes);
   m.hexes = std::move(raw.hexes);
@@ -139,10 +136,13 @@ HexMesh to_hex_mesh(RawMesh&& raw, const std::string& name, Warnings* w, MeshTag
   // said once with the count; a tangled mesh is left as it is (validity.hpp).
   std::vector<Index> flipped = renumber_mirrored_hexes(m);
   if (!flipped.empty())
-    emit(w, name, std::to_string(flipped.size()) + " of " + std::to_string(m.hexes.size()) +
-                      " hexes are numbered mirrored (every corner Jacobian negative): renumbered on reading "
-                      "(nodes 4 5 6 7 0 1 2 3)");
+    raw.notes.push_back(std::to_string(flipped.size()) + " of " + std::to_string(m.hexes.size()) +
+                        " hexes are numbered mirrored (every corner Jacobian negative): renumbered on reading "
+                        "(nodes 4 5 6 7 0 1 2 3)");
   if (renumbered) *renumbered = flipped;
+  // Quads are tags only when asked for and the file tags them (a tag giving a surface >= 0);
+  // the others are skipped cells, as they always were.
+  int64_t untagged = static_cast<int64_t>(raw.quads.size());
   if (tags) {
     *tags = {};
     if (raw.hex_tags.size() == m.hexes.size()) {
@@ -151,7 +151,7 @@ HexMesh to_hex_mesh(RawMesh&& raw, const std::string& name, Warnings* w, MeshTag
       if (ok)
         for (int64_t t : raw.hex_tags) tags->block.push_back(static_cast<int>(t - raw.hex_tag_base));
     }
-    if (quads_as_tags) {
+    if (raw.quad_tags.size() == raw.quads.size()) {
       std::vector<std::array<Index, 4>> quads;
       std::vector<int> surface;
       for (size_t q = 0; q < raw.quads.size(); ++q) {
@@ -160,13 +160,17 @@ HexMesh to_hex_mesh(RawMesh&& raw, const std::string& name, Warnings* w, MeshTag
         quads.push_back(raw.quads[q]);
         surface.push_back(static_cast<int>(s));
       }
+      untagged -= static_cast<int64_t>(quads.size());
       size_t unmatched = 0;
       tags->quads = tags_from_quads(m, quads, surface, name, &unmatched).quads;
       if (unmatched)
-        emit(w, name, std::to_string(unmatched) + " of " + std::to_string(quads.size()) +
-                          " tagged quads are not boundary faces of the hexes: not read as tags");
+        raw.notes.push_back(std::to_string(unmatched) + " of " + std::to_string(quads.size()) +
+                            " tagged quads are not boundary faces of the hexes: not read as tags");
     }
   }
+  if (untagged) raw.skipped[raw.quad_name] += untagged;
+  warn_common(raw, name, w);
+  warn_unreferenced(m.hexes, m.nodes.size(), name, w);
   return m;
 }
 
@@ -185,6 +189,7 @@ TetMesh to_tet_mesh(RawMesh&& raw, const std::string& name, Warnings* w) {
         l[1] >= static_cast<Index>(raw.nodes.size()))
       throw Error(name + ": a line cell has a node out of range (the file has " +
                   std::to_string(raw.nodes.size()) + " nodes)");
+  if (!raw.quads.empty()) raw.skipped[raw.quad_name] += static_cast<int64_t>(raw.quads.size());
   const bool infer = !raw.tris.empty() && !raw.tris_tagged && !raw.lines.empty();
   if (!infer && !raw.lines.empty()) raw.skipped["line segments"] += static_cast<int64_t>(raw.lines.size());
   warn_common(raw, name, w);
