@@ -186,10 +186,13 @@ TEST_F(CliGeom, SmoothAgainstTheCubeModel) {
 }
 
 TEST_F(CliGeom, SmoothRequireValidFailsWithoutOutput) {
-  // A single mirrored hex: every node is a box corner (a vertex, fixed), so it stays
-  // inverted; --require-valid then exits 1 and writes nothing.
-  HexMesh m = box_grid(1, 1, 1);
-  for (auto& p : m.nodes) p.z = -p.z;
+  // A hex folded back over its neighbour (its far side moved inside the first hex): every
+  // node is a corner of the boundary (a vertex, fixed), so it stays inverted; --require-valid
+  // then exits 1 and writes nothing. (A single mirrored hex would not do: the readers
+  // renumber a mirrored hex, docs/formats.md.)
+  HexMesh m = box_grid(2, 1, 1, {2, 1, 1});
+  for (auto& p : m.nodes)
+    if (p.x > 1.5) p.x = 0.5;
   io::write_hex_mesh(path("inv.vtk"), m);
   CmdResult r = run("smooth " + path("inv.vtk") + " -o " + path("s.vtk") + " --require-valid --json", dir);
   EXPECT_EQ(r.code, 1);

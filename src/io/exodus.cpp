@@ -25,7 +25,7 @@ namespace {
 // 2: 2 3 7 6, 3: 3 4 8 7, 4: 1 5 8 4, 5: 1 4 3 2, 6: 5 6 7 8; on VTK's node order (the same
 // as Exodus' HEX8) these are ref::kFaces 2, 1, 3, 0, 4, 5.
 constexpr std::array<int, 6> kExodusSideOfFace{4, 2, 1, 3, 5, 6};
-constexpr std::array<int, 6> kFaceOfExodusSide{3, 1, 0, 2, 4, 5};
+constexpr std::array<int, 6> kFaceOfExodusSide{2, 1, 3, 0, 4, 5};
 
 /// Closes the file on every path out.
 struct ExoFile {
@@ -222,7 +222,7 @@ RawMesh read_exodus(const std::string& path) {
       std::array<Index, 4> q;
       for (int a = 0; a < 4; ++a) q[a] = h[ref::kFaces[kFaceOfExodusSide[ss[k] - 1]][a]];
       raw.quads.push_back(q);
-      raw.quad_tags.push_back(s - 1);
+      raw.quad_tags.push_back(s);  // surface s - 1 (quad_tag_base 1)
     }
   }
   return raw;
