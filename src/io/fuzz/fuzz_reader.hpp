@@ -18,6 +18,13 @@ inline int fuzz_reader(const uint8_t* data, size_t size, funsheet::io::Format fo
     io::parse_hex_mesh(bytes, format, name, &w, &f);
   } catch (const Error&) {
   }
+  try {  // with tags: the quads matched to boundary faces, block ids (io/tags.hpp)
+    io::Warnings w;
+    io::Fields f;
+    io::MeshTags t;
+    io::parse_hex_mesh(bytes, format, name, &w, &f, &t);
+  } catch (const Error&) {
+  }
   try {
     io::parse_tet_mesh(bytes, format, name);
   } catch (const Error&) {

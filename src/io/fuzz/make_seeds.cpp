@@ -1,10 +1,12 @@
 // Writes the seed corpus of the fuzz targets: small meshes in every format and variant the
-// writers produce (hex and tet, VTK ASCII and binary with fields, MSH 4.1 and 2.2, Medit).
+// writers produce (hex and tet, VTK ASCII and binary with fields, MSH 4.1 and 2.2, Medit;
+// hex meshes with and without tags).
 // Usage: make_seeds DIR (creates DIR/vtk, DIR/msh, DIR/medit).
 #include <filesystem>
 #include <iostream>
 
 #include "io/mesh_io.hpp"
+#include "io/tags.hpp"
 
 int main(int argc, char** argv) {
   using namespace funsheet;
@@ -42,5 +44,13 @@ int main(int argc, char** argv) {
   io::write_tet_mesh(p("msh", "tet22.msh"), tet, {}, {false, 22});
   io::write_hex_mesh(p("medit", "hex.mesh"), hex);
   io::write_tet_mesh(p("medit", "tet.mesh"), tet);
+  // With tags (io/tags.hpp): boundary quads labelled by local face, one block per hex.
+  FaceLabels labels(hex.hexes.size(), {0, 1, 2, 3, 4, 5});
+  const io::MeshTags tags = io::boundary_tags(hex, labels, {0, 1});
+  io::write_hex_mesh(p("vtk", "hex_tags.vtk"), hex, {}, {false, 41}, tags);
+  io::write_hex_mesh(p("vtk", "hex_tags_binary.vtk"), hex, {}, {true, 41}, tags);
+  io::write_hex_mesh(p("msh", "hex_tags41.msh"), hex, {}, {false, 41}, tags);
+  io::write_hex_mesh(p("msh", "hex_tags22.msh"), hex, {}, {false, 22}, tags);
+  io::write_hex_mesh(p("medit", "hex_tags.mesh"), hex, {}, {}, tags);
   return 0;
 }
