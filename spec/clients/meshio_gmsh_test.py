@@ -16,6 +16,7 @@ reason; scripts/install-deps installs them (python3-meshio, python3-netcdf4, pyt
 """
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -35,7 +36,7 @@ try:
 except ImportError as e:  # pragma: no cover
     MISSING.append(f"gmsh ({e})")
 if MISSING:
-    print("skipped: /usr/bin/python3 lacks " + ", ".join(MISSING) +
+    print(f"skipped: {sys.executable} lacks " + ", ".join(MISSING) +
           " (scripts/install-deps installs python3-meshio python3-netcdf4 python3-gmsh)")
     sys.exit(77)
 
@@ -128,8 +129,7 @@ def read_tagged(path, fmt):
     return np.asarray(m.points), hexes, quads, blocks
 
 
-def main():
-    tmp = tempfile.mkdtemp(prefix="funsheet-clients-")
+def main(tmp):
     model = os.path.join(SRC, "corpus", MODEL + ".off")
     out = {}
     for fmt in FORMATS:
@@ -243,4 +243,8 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    TMP = tempfile.mkdtemp(prefix="funsheet-clients-")
+    try:
+        sys.exit(main(TMP))
+    finally:
+        shutil.rmtree(TMP, ignore_errors=True)
