@@ -104,7 +104,7 @@ cli::Command reg{"classify", "Classify a model's curves and vertices (paper Sect
                  [](CLI::App& app) {
                    auto a = std::make_shared<Args>();
                    app.add_option("model", a->model, "model file (OFF/OBJ/STL/PLY)")->required();
-                   app.add_option("--solver", a->solver, "greedy (the paper's) or exact (Z3); with neither --solver nor --rules: the default chain greedy/paper, exact/paper, exact/derived, first that gives a plan");
+                   app.add_option("--solver", a->solver, "greedy (the paper's) or exact (Z3); with neither --solver nor --rules: the default chain greedy/paper, exact/paper, exact/derived, greedy/derived: the first that gives a plan");
                    app.add_option("--objective", a->objective, "exact: changes, angles or none");
                    app.add_flag("--all", a->all, "exact: list every optimal assignment");
                    app.add_option("--rules", a->rules, "vertex table: paper or derived");

@@ -131,7 +131,7 @@ cli::Command reg{"generate", "Generate a block-structured hex mesh (paper Sect. 
                    app.add_option("model", a->model, "model file (OFF/OBJ/STL/PLY)")->required();
                    app.add_option("-o,--output", a->outdir, "output folder")->required();
                    app.add_option("--refine", a->refine, "split each block into K^3 hexes (default 4)");
-                   app.add_option("--solver", a->solver, "classification: greedy (the paper's) or exact (Z3); with neither --solver nor --rules: the default chain greedy/paper, exact/paper, exact/derived (docs/classification-default.md)");
+                   app.add_option("--solver", a->solver, "classification: greedy (the paper's) or exact (Z3); with neither --solver nor --rules: the default chain greedy/paper, exact/paper, exact/derived, greedy/derived (docs/classification-default.md)");
                    app.add_option("--rules", a->rules, "vertex table: paper or derived (alone: with --solver greedy)");
                    app.add_flag("--steps", a->steps, "write one VTK per stage into OUTDIR/steps");
                    app.add_option("--format", a->format, "blocks/mesh format: vtk, msh, mesh or exo (Exodus II); docs/formats.md");

@@ -1,7 +1,8 @@
 // The default classification chain of `generate` (generate.hpp, docs/classification-default.md):
 // the paper's greedy with the paper's table (Sect. 3.3), then the exact solver with the
-// paper's table, then the exact solver with the derived table; each link runs steps 1-6 and
-// the first whose blocks come out with status "ok" is used.
+// paper's table, then the exact solver with the derived table, then the greedy with the
+// derived table (classify::default_chain); each link runs steps 1-6 and the first whose
+// blocks come out with status "ok" is used.
 #include "classify/report.hpp"
 #include "generate/generate.hpp"
 #include "generate/steps.hpp"
