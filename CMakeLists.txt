@@ -38,6 +38,14 @@ set_target_properties(TetGen::tet PROPERTIES IMPORTED_LOCATION "${TETGEN_LIBRARY
 find_path(GMSH_INCLUDE_DIR gmshc.h REQUIRED)
 add_library(Gmsh::headers INTERFACE IMPORTED)
 set_target_properties(Gmsh::headers PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${GMSH_INCLUDE_DIR}")
+# Exodus II (libexodusii-dev) on netCDF (libnetcdf-dev): no CMake config either.
+find_path(EXODUS_INCLUDE_DIR exodusII.h REQUIRED)
+find_library(EXODUS_LIBRARY NAMES exoIIv2c REQUIRED)
+find_library(NETCDF_LIBRARY NAMES netcdf REQUIRED)
+add_library(Exodus::exodus UNKNOWN IMPORTED)
+set_target_properties(Exodus::exodus PROPERTIES IMPORTED_LOCATION "${EXODUS_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${EXODUS_INCLUDE_DIR}"
+  INTERFACE_LINK_LIBRARIES "${NETCDF_LIBRARY}")
 find_package(Threads REQUIRED)
 if(FUNSHEET_BUILD_TESTS)
   find_package(GTest REQUIRED)                   # libgtest-dev
