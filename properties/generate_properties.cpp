@@ -161,7 +161,7 @@ TEST_P(CorpusGenerate, FundamentalThenValidPositiveBlocksOnTheModel) {
   // paper's table).
   nlohmann::json expected = derived ? ex["derived_rules"] : ex.value("expected", nlohmann::json::object());
   Outcome o = run(b, derived ? classify::Rules::derived : classify::Rules::paper);
-  // Known generator failures, listed in README.md ("The generator"): expected to fail until
+  // Known generator failures, listed in docs/generator.md: expected to fail until
   // fixed; the test fails as soon as one of them passes, so the list cannot go stale.
   // (none at present: nonsweepable under the paper's table went through once the bisecting
   // cuts were turned off the other groove's curves)
@@ -177,7 +177,7 @@ TEST_P(CorpusGenerate, FundamentalThenValidPositiveBlocksOnTheModel) {
   static const std::map<std::string, KnownClassificationFailure> known_classification_failures = {
       {"house_corner_paper",
        {"the paper's greedy (Sect. 3.3) loops at point 5; every valid assignment of the paper's table has "
-        "Type 3 on a convex 90 degree curve, which cannot be built (README, The generator)",
+        "Type 3 on a convex 90 degree curve, which cannot be built (docs/generator.md)",
         "classification failed: greedy loops: the assignment repeats when fixing vertex at point 5"}},
       {"notch_paper",
        {"the paper's greedy (Sect. 3.3) is order-dependent and loops at point 0 (the derived table "
@@ -555,7 +555,7 @@ TEST(GenerateFamilies, RigidMotionsAndTetDensitiesKeepTheDecomposition) {
     }
     Outcome o = run(b, m.rules, 1, draw_max_volume(b));
     RC_ASSERT(o.error == "");
-    // A known generator failure, not fixed (README, "Fuzzing pillow and extract"): moved,
+    // A known generator failure, not fixed (docs/operations.md, "Fuzzing pillow and extract"): moved,
     // nonsweepable can stop in step 4, a level 2 sheet's pillow set refused as
     // interior_free_border (a cut's quads end at an interior edge where another cut crosses).
     // Only that failure is let through, tagged so its share shows; anything else fails.

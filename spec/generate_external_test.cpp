@@ -56,7 +56,7 @@ const External kModels[] = {
     // = 9 level 1 sheets), the two curves chain through the 4-valent vertex (the opposite
     // curve is Type 2 too) into one open cycle, closed by one cut: 2 level 3 sheets.
     // (Under --rules derived, where both stay Type 3, step 4 is not fundamental: four level 2
-    // sheets meet at that vertex; README, "On models written by others".)
+    // sheets meet at that vertex; docs/generator.md, "On models written by others".)
     {"nightmare_of_polycubes/conjoined_twins.stl", "paper", 9, 0, 2, -1},
 };
 
@@ -112,7 +112,7 @@ INSTANTIATE_TEST_SUITE_P(Models, GenerateExternal, ::testing::ValuesIn(kModels),
 
 }  // namespace
 
-// The status word and exit code of a written result (README "generator"): a result is
+// The status word and exit code of a written result (docs/generator.md): a result is
 // "ok" only when nothing stays and nothing is inverted. Built by hand: the fields the
 // status reads.
 #include "generate/generate.hpp"

@@ -57,7 +57,7 @@ inline double polygon_area(const std::vector<Vec3>& p) {
 }
 
 /// A rigid motion: the rotation of the unit quaternion (x, y, z, w), then the translation t,
-/// in doubles (as the README's "Rigid motions" measurement moves the corpus models).
+/// in doubles (as docs/generator.md's "Rigid motions" measurement moves the corpus models).
 struct RigidMotion {
   double x, y, z, w;
   Vec3 t;

@@ -125,7 +125,7 @@ TEST(Plc, CrossingCutsOfARotatedHouseMeetAlongOneSegment) {
 
 TEST(Plc, RotatedHouseCornerHasItsFiveCutsAndAValidPlc) {
   // corpus/house_corner.off (Fig. 17) under the derived table, moved by three rigid motions
-  // that our measurement found refused (README, "Rigid motions"). The first two: a triangle
+  // that our measurement found refused (docs/generator.md, "Rigid motions"). The first two: a triangle
   // of the cycle cut 0 crossed one of an extension cut that ends on cut 0's plane (its edge
   // on the crossing line, which the crossing step must count as inside it). The third: a
   // third cycle cut, the same plane as the first, whose section kept one corner within

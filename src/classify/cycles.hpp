@@ -121,8 +121,8 @@ Section section_all(const Solid& solid, const std::array<Vec3, 3>& plane);
 bool segment_on_surface(const BRep& brep, int s, const Vec3& a, const Vec3& b);
 }  // namespace detail
 
-/// The sheets that fun sheets alone do not provide (not in the paper; README, "Curved
-/// parts"). A circle (a closed curve without vertices: a cylinder's rim, a hole's edge) bounds
+/// The sheets that fun sheets alone do not provide (not in the paper; docs/models.md,
+/// "CAD parts"). A circle (a closed curve without vertices: a cylinder's rim, a hole's edge) bounds
 /// surfaces that have no corner there, so the fun sheets along them have no triple
 /// intersections and no hex stays between them: a cylinder's three level 1 sheets contract to
 /// nothing. For every axis of circles (coaxial circles share one), two perpendicular planes

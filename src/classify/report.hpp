@@ -1,6 +1,6 @@
 #pragma once
 // The classification as one JSON object (funsheet classify --json; embedded in the
-// generator's report.json). Schema: README "Classification".
+// generator's report.json). Schema: docs/classification.md.
 #include <nlohmann/json.hpp>
 #include <string>
 

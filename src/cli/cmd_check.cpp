@@ -20,7 +20,7 @@ funsheet::cli::Command reg{
     [](CLI::App& app) {
       auto a = std::make_shared<CheckArgs>();
       funsheet::cli::add_analysis_options(app, a->analysis);
-      app.add_flag("--json", a->json, "print one JSON object (schema in README)");
+      app.add_flag("--json", a->json, "print one JSON object (schema in docs/checking.md)");
       app.add_option("--vtk", a->vtk,
                      "write the mesh with sheet/chord ids, fun-sheet levels, validity, scaled "
                      "Jacobian (cells) and geometric association (points) to this VTK file");

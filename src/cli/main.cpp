@@ -1,4 +1,4 @@
-// funsheet: the command-line front end. See README.md for the commands.
+// funsheet: the command-line front end. See docs/commands.md for the commands.
 #include <algorithm>
 #include <iostream>
 
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    // A usage error: one line and exit 2, as for any other bad input (README, exit codes).
+    // A usage error: one line and exit 2, as for any other bad input (docs/commands.md, exit codes).
     std::cerr << "funsheet: error: " << e.what() << " (see --help)\n";
     return 2;
   } catch (const Error& e) {

@@ -183,7 +183,7 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
 /// The TetGen switches used (besides the wrapper's mandatory "pQ").
 std::string tetgen_switches(const GenerateOptions& opt);
 
-/// report.json (README "generate"): classification, fun sheets per level, the fundamental
+/// report.json (docs/generator.md): classification, fun sheets per level, the fundamental
 /// mesh, extraction, blocks, block mesh and refined mesh quality, timings.
 nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const GenerateOptions& opt);
 

@@ -1,4 +1,4 @@
-// The generator's checks and report.json (generate.hpp; README "generate").
+// The generator's checks and report.json (generate.hpp; docs/generator.md).
 #include "dual/sheets.hpp"
 #include "fundamental/association.hpp"
 #include "fundamental/fundamental.hpp"

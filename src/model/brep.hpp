@@ -2,7 +2,7 @@
 // A 3D geometric object in BRep form (paper Def. 7): surfaces S, curves C, vertices V, built
 // from a polyhedral solid. Plain arrays; ids are positions in the vectors.
 //
-// Conventions (see README "Models"):
+// Conventions (see docs/models.md):
 // - points/polygons are the input file's, index for index (OFF: vertex i of the file is
 //   points[i]; exactly coincident points are welded onto the first one).
 // - polygons are oriented counter-clockwise seen from outside (checked on reading).
