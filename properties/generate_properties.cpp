@@ -555,15 +555,6 @@ TEST(GenerateFamilies, RigidMotionsAndTetDensitiesKeepTheDecomposition) {
     }
     Outcome o = run(b, m.rules, 1, draw_max_volume(b));
     RC_ASSERT(o.error == "");
-    // A known generator failure, not fixed (docs/operations.md, "Fuzzing pillow and extract"): moved,
-    // nonsweepable can stop in step 4, a level 2 sheet's pillow set refused as
-    // interior_free_border (a cut's quads end at an interior edge where another cut crosses).
-    // Only that failure is let through, tagged so its share shows; anything else fails.
-    if (std::string(m.name) == "nonsweepable" && moved && o.r.failure.find("step 4 stopped") == 0 &&
-        o.r.failure.find("(interior_free_border)") != std::string::npos) {
-      RC_TAG("known failure: nonsweepable moved, step 4 interior_free_border");
-      return;
-    }
     RC_ASSERT(acceptance(b, o.r) == "");
     RC_ASSERT(o.r.inserted == original[&m].inserted);
     RC_ASSERT(o.r.blocks.num_hexes() == original[&m].blocks);

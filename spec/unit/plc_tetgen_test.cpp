@@ -1,7 +1,14 @@
 // TetGen on the generator's PLC: the retry on a rotated PLC when TetGen 1.5.0 crashes
-// (ops/tetgen.hpp, TetgenOptions::retry_rotated).
+// and the rerun without facet merging when TetGen lists stale facet triangles
+// (ops/tetgen.hpp, TetgenOptions::retry_rotated, retry_unmerged).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <set>
+
+#include "classify/classify.hpp"
+#include "generate/generate.hpp"
 #include "generate/plc.hpp"
 #include "model/read_model.hpp"
 #include "ops/tetgen.hpp"
@@ -43,4 +50,83 @@ TEST(PlcTetgen, ACrashOfTetgenIsRetriedOnARotatedPlc) {
   for (const auto& T : m.tets)
     vol += dot(m.nodes[T[1]] - m.nodes[T[0]], cross(m.nodes[T[2]] - m.nodes[T[0]], m.nodes[T[3]] - m.nodes[T[0]])) / 6;
   EXPECT_NEAR(std::abs(vol), 1.0, 1e-9);
+}
+
+TEST(PlcTetgen, StaleFacetTrianglesAreRedoneWithoutMerging) {
+  // nonsweepable.off under scripts/measure-robustness's rigid motion seed 14 (a case the
+  // rigid-motion property found), derived table, volume bound bbox/20. The cut facets are
+  // planar only up to rounding; TetGen 1.5.0 merges the coplanar triangles of a cut and its
+  // sliver splitting then puts a point into a merged edge without updating the facet: it
+  // lists triangles on a cut that are not faces of its tetrahedra (THex would leave their
+  // quads unlabelled and step 4 refused a level 2 pillow as interior_free_border). The
+  // wrapper detects it and runs TetGen again with -M (TetgenOptions::retry_unmerged).
+  const std::vector<Vec3> P{
+      {8.807047791322358, -4.577695468793537, -4.884489731339217},
+      {10.918016021987661, -2.7718090861244797, -3.75197593362536},
+      {12.119585335014543, -5.09642420342322, -2.2848713898322885},
+      {10.00861710434924, -6.902310586092278, -3.4173851875461456},
+      {10.567742062089973, -5.156434554493332, -7.243518505129284},
+      {12.678710292755277, -3.350548171824275, -6.111004707415427},
+      {13.880279605782158, -5.675163289123017, -4.643900163622355},
+      {11.769311375116853, -7.481049671792073, -5.776413961336212},
+      {10.968265166432266, -5.931306260259579, -6.754483657198261},
+      {10.381367076176396, -5.738393231692981, -5.968140732601571},
+      {10.781890180518689, -6.513264937459228, -5.479105884670547},
+      {11.36878827077456, -6.706177966025827, -6.2654488092672365},
+      {13.079233397097571, -4.125419877590522, -5.621969859484404},
+      {12.4923353068417, -3.9325068490239237, -4.835626934887714},
+      {12.892858411183994, -4.7073785547901705, -4.34659208695669},
+      {13.479756501439864, -4.900291583356769, -5.132935011553379},
+      {9.510703868210793, -3.9757333412371842, -4.506985132101264},
+      {10.097601958466665, -4.168646369803783, -5.293328056697954},
+      {10.801258035355099, -3.5666842422474305, -4.915823457460002},
+      {10.214359945099227, -3.3737712136808318, -4.129480532863313},
+      {10.712273181237673, -6.300348458535925, -3.0398805883081934},
+      {11.299171271493545, -6.493261487102524, -3.8262235129048827},
+      {12.002827348381981, -5.891299359546172, -3.44871891366693},
+      {11.41592925812611, -5.698386330979573, -2.6623759890702408},
+  };
+  const std::vector<std::vector<Index>> F{
+      {3, 0, 4, 8, 9, 10, 11, 7}, {1, 2, 6, 15, 14, 13, 12, 5}, {0, 16, 17, 18, 19, 1, 5, 4}, {2, 23, 22, 21, 20, 3, 7, 6}, {4, 5, 12, 8}, {11, 15, 6, 7}, {13, 9, 8, 12}, {10, 14, 15, 11}, {9, 13, 14, 10}, {0, 3, 20, 16}, {19, 23, 2, 1}, {16, 20, 21, 17}, {23, 19, 18, 22}, {17, 21, 22, 18}};
+  const BRep b = build_brep(P, F, "nonsweepable moved (seed 14)");
+  classify::ClassifyOptions co;
+  co.rules = classify::Rules::derived;
+  const generate::Plan plan = generate::plan_from_classification(b, classify::classify(b, co));
+  const generate::Plc g = generate::build_plc(b, plan.cuts);
+  funsheet::Plc in;
+  in.points = g.points;
+  for (const auto& t : g.triangles) in.facets.push_back({t[0], t[1], t[2]});
+  for (int m : g.markers) in.facet_markers.push_back(m + 1);
+  TetgenOptions once{"a5.92337"};
+  once.retry_unmerged = false;
+  try {
+    tetrahedralize_plc(in, once);
+    GTEST_SKIP() << "TetGen no longer lists stale facet triangles on this PLC: the retry is not exercised here";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a face of its tetrahedra"), std::string::npos) << e.what();
+  }
+  std::string used;
+  const TetMesh m = tetrahedralize_plc(in, TetgenOptions{"a5.92337"}, &used);
+  EXPECT_EQ(used, "Ma5.92337");
+  // Every listed triangle is a face of a tetrahedron (counted here from the tets alone).
+  std::set<std::array<Index, 3>> faces;
+  for (const auto& T : m.tets)
+    for (int k = 0; k < 4; ++k) {
+      std::array<Index, 3> f{T[(k + 1) % 4], T[(k + 2) % 4], T[(k + 3) % 4]};
+      std::sort(f.begin(), f.end());
+      faces.insert(f);
+    }
+  for (const auto& t : m.tagged_triangles) {
+    std::array<Index, 3> f{t[0], t[1], t[2]};
+    std::sort(f.begin(), f.end());
+    EXPECT_TRUE(faces.count(f)) << t[0] << " " << t[1] << " " << t[2];
+  }
+  // And the generator builds the unmoved model's 168 blocks from it.
+  generate::GenerateOptions go;
+  go.refine = 1;
+  go.max_volume = 5.9233690588659;
+  const generate::GenerateResult r = generate::generate_from_plan(b, plan, go);
+  EXPECT_EQ(generate::result_status(r), "ok") << r.failure;
+  EXPECT_EQ(r.blocks.num_hexes(), 168);
+  EXPECT_EQ(r.tetgen_switches.substr(0, 1), "M");
 }

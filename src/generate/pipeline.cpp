@@ -70,7 +70,9 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
   Stopwatch t0;
   R.plc = build_plc(model, plan.cuts);
   R.tetgen_switches = tetgen_switches(opt);
-  TetMesh tm = tetrahedralize(R.plc, R.tetgen_switches, src);
+  std::string used_switches;  // the requested ones, or those of TetGen's retry (ops/tetgen.hpp)
+  TetMesh tm = tetrahedralize(R.plc, R.tetgen_switches, src, &used_switches);
+  R.tetgen_switches = used_switches;
   R.tets = static_cast<Index>(tm.tets.size());
   {
     std::set<int> seen(tm.triangle_tags.begin(), tm.triangle_tags.end());

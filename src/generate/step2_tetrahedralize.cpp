@@ -19,7 +19,7 @@ std::string tetgen_switches(const GenerateOptions& opt) {
 
 namespace detail {
 
-TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::string& src) {
+TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::string& src, std::string* used) {
   funsheet::Plc in;
   in.points = plc.points;
   for (size_t t = 0; t < plc.triangles.size(); ++t) {
@@ -30,7 +30,7 @@ TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::s
   o.switches = switches;
   TetMesh tm;
   try {
-    tm = tetrahedralize_plc(in, o);
+    tm = tetrahedralize_plc(in, o, used);
   } catch (const Error& e) {
     throw Error(src + ": " + e.what() + " (switches pQ" + switches + ")");
   }

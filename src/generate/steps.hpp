@@ -56,8 +56,9 @@ StageMesh hex_stage(std::string name, const HexMesh& m, const FaceLabels& labels
 
 // ---- step 2 ----
 /// TetGen on the PLC (facet markers shifted by one: TetGen's 0 is "no marker"); every face
-/// of the result carries its PLC marker.
-TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::string& src);
+/// of the result carries its PLC marker. `used` (when given) receives the switches of the run
+/// returned (ops/tetgen.hpp: "M" + switches after a retry).
+TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::string& src, std::string* used = nullptr);
 
 // ---- step 3 ----
 /// A cut's plane (its first polygon's), for the side of a hex.

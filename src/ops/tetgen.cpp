@@ -6,9 +6,13 @@
 #include <tetgen.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <set>
 
 namespace funsheet {
 
@@ -199,9 +203,86 @@ TetMesh tetrahedralize_points(const std::vector<Vec3>& points, const TetgenOptio
 
 namespace {
 TetMesh tetrahedralize_plc_once(const Plc& plc, const TetgenOptions& opt);
+
+/// The first of TetGen's output triangles (faces on facets) that is not a face of its
+/// tetrahedra, or -1.
+long stale_triangle(const TetMesh& m) {
+  std::set<std::array<Index, 3>> faces;
+  for (const auto& t : m.tets)
+    for (int k = 0; k < 4; ++k) {
+      std::array<Index, 3> f;
+      for (int j = 0, n = 0; j < 4; ++j)
+        if (j != k) f[n++] = t[j];
+      std::sort(f.begin(), f.end());
+      faces.insert(f);
+    }
+  for (size_t i = 0; i < m.tagged_triangles.size(); ++i) {
+    std::array<Index, 3> f{m.tagged_triangles[i][0], m.tagged_triangles[i][1], m.tagged_triangles[i][2]};
+    std::sort(f.begin(), f.end());
+    if (!faces.count(f)) return static_cast<long>(i);
+  }
+  return -1;
 }
 
-TetMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& opt) {
+/// How many tetrahedra are flat: |6 volume| <= 1e-12 (longest edge)^3, four points that are
+/// coplanar up to rounding (THex would make degenerate hexes of them).
+size_t flat_tets(const TetMesh& m) {
+  size_t n = 0;
+  for (const auto& t : m.tets) {
+    const Vec3 &a = m.nodes[t[0]], &b = m.nodes[t[1]], &c = m.nodes[t[2]], &d = m.nodes[t[3]];
+    double l2 = 0;
+    for (const Vec3& e : {b - a, c - a, d - a, c - b, d - b, d - c}) l2 = std::max(l2, dot(e, e));
+    const double v6 = std::abs(dot(b - a, cross(c - a, d - a)));
+    if (v6 <= 1e-12 * l2 * std::sqrt(l2)) ++n;
+  }
+  return n;
+}
+
+/// tetrahedralize_plc_once, and on a TetGen crash the same PLC under rigid rotations.
+TetMesh tetrahedralize_plc_retrying(const Plc& plc, const TetgenOptions& opt);
+}  // namespace
+
+TetMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& opt, std::string* used_switches) {
+  // The PLC's points are doubles, so the points of a facet of a rotated model are coplanar
+  // only up to rounding, and TetGen (exact predicates) may make flat tetrahedra of four of
+  // them (e.g. the corners of a square of a cut). Its mesh optimization then splits such a
+  // sliver (splitsliver: a point near the midpoint of its edge, inserted into the edge's star)
+  // at any edge that is neither a segment nor on the hull, and TetGen 1.5.0 merges adjacent
+  // coplanar facets with the same marker (-p, unless -M or -Y), so the edge between two
+  // triangles of one cut is no segment: the point goes into a cut facet's edge without the
+  // facet's subfaces being updated. TetGen then lists triangles on the facet that are not
+  // faces of its tetrahedra (the tetrahedra there have the square's other diagonal), which
+  // THex would leave unlabelled (a cut with a hole). Such a result, or one with a flat
+  // tetrahedron, is redone with -M: every facet edge then stays a segment, which splitsliver
+  // never splits (and the refinement of a volume bound splits more: more tetrahedra). The
+  // first result is kept when the second is not better and its triangles are faces.
+  if (used_switches) *used_switches = opt.switches;
+  TetMesh m = tetrahedralize_plc_retrying(plc, opt);
+  long bad = stale_triangle(m);
+  if ((bad < 0 && flat_tets(m) == 0) || !opt.retry_unmerged) {
+    if (bad < 0) return m;
+  } else {
+    TetgenOptions again = opt;
+    again.switches = "M" + opt.switches;
+    TetMesh m2 = tetrahedralize_plc_retrying(plc, again);
+    const long bad2 = stale_triangle(m2);
+    if (bad2 < 0 && (flat_tets(m2) == 0 || bad >= 0)) {
+      if (used_switches) *used_switches = again.switches;
+      return m2;
+    }
+    if (bad < 0) return m;
+    m = std::move(m2);
+    bad = bad2;
+  }
+  const auto& t = m.tagged_triangles[static_cast<size_t>(bad)];
+  throw Error("tetrahedralize: TetGen's triangle " + std::to_string(bad) + " (points " + std::to_string(t[0]) +
+              ", " + std::to_string(t[1]) + ", " + std::to_string(t[2]) + ", marker " +
+              std::to_string(m.triangle_tags[static_cast<size_t>(bad)]) +
+              ") on a facet is not a face of its tetrahedra" + (opt.retry_unmerged ? " (also with -M)" : ""));
+}
+
+namespace {
+TetMesh tetrahedralize_plc_retrying(const Plc& plc, const TetgenOptions& opt) {
   // TetGen 1.5.0 trips an assertion (finddirection: `nonconvex') on some nearly degenerate
   // inputs, e.g. a rotated box whose faces are planar only up to rounding. The same PLC
   // turned by a rigid rotation usually goes through: up to three fixed rotations about its
@@ -236,7 +317,6 @@ TetMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& opt) {
   }
 }
 
-namespace {
 TetMesh tetrahedralize_plc_once(const Plc& plc, const TetgenOptions& opt) {
   if (plc.points.size() < 4 || plc.facets.size() < 4)
     throw Error("tetrahedralize: a PLC needs at least 4 points and 4 facets");

@@ -26,13 +26,19 @@ struct TetgenOptions {
   /// PLCs: when TetGen crashes (TetGen 1.5.0 asserts on some nearly degenerate inputs), try
   /// again on the PLC turned by up to three fixed rigid rotations (see tetgen.cpp).
   bool retry_rotated = true;
+  /// PLCs: when TetGen lists a triangle on a facet that is not a face of its tetrahedra, or
+  /// makes a flat tetrahedron (points coplanar up to rounding; see tetgen.cpp), run it again
+  /// with -M (no merging of coplanar facets).
+  bool retry_unmerged = true;
 };
 
 /// The Delaunay tetrahedralization of a point set (its convex hull). No triangle tags.
 TetMesh tetrahedralize_points(const std::vector<Vec3>& points, const TetgenOptions& opt = {});
 
 /// A constrained tetrahedralization of a PLC: boundary triangles and triangles of internal
-/// facets are listed in tagged_triangles with their facet's marker.
-TetMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& opt = {});
+/// facets are listed in tagged_triangles with their facet's marker, each one a face of the
+/// tetrahedra (checked; Error otherwise). `used_switches`, when given, receives the extra
+/// switches of the run returned (opt.switches, or "M" + them after a retry).
+TetMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& opt = {}, std::string* used_switches = nullptr);
 
 }  // namespace funsheet
