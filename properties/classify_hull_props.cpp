@@ -64,7 +64,8 @@ FUNSHEET_PROP(ClassifyHullProps, DerivedExactIsValidOrNamesConflictsAndBeatsTheG
   int max_val = 0;
   for (const auto& v : b.vertices) max_val = std::max(max_val, v.valence());
   RC_TAG(max_val <= kMaxDerivedValence ? "valences in the derived table" : "a valence above it");
-  ExactResult ex = solve_exact(b, Rules::derived, Objective::changes);
+  // The greedy searches the paper's domain: compared on the same one.
+  ExactResult ex = solve_exact(b, Rules::derived, Objective::changes, false, Domain::table);
   GreedyResult gr = solve_greedy(b, Rules::derived);
   if (gr.ended) RC_ASSERT(invalid_vertices(b, gr.types, Rules::derived).empty());
   if (ex.satisfiable) {

@@ -7,8 +7,10 @@
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "classify/cycles.hpp"
+#include "classify/report.hpp"
 #include "coverage.hpp"
 #include "classify_models.hpp"
 
@@ -137,7 +139,9 @@ int satisfiable_by_brute_force(const BRep& b, const std::vector<int>& vs, Rules 
 }
 
 void check_solvers(const BRep& b, Rules rules) {
-  ExactResult ex = solve_exact(b, rules, Objective::changes);
+  // The greedy searches the paper's domain (allowed_types): compared with the exact solver
+  // on the same domain.
+  ExactResult ex = solve_exact(b, rules, Objective::changes, false, Domain::table);
   GreedyResult gr = solve_greedy(b, rules);
   RC_TAG(ex.satisfiable ? "satisfiable" : "no valid assignment", gr.ended ? "greedy ended" : "greedy stopped");
   if (gr.ended) RC_ASSERT(all_valid(b, gr.types, rules));  // the greedy's answer is valid
@@ -146,7 +150,7 @@ void check_solvers(const BRep& b, Rules rules) {
     RC_ASSERT(ex.cost == count_changes(ex.types, initial_types(b)));
     if (gr.ended) {
       RC_ASSERT(ex.cost <= objective_cost(b, gr.types, Objective::changes));
-      ExactResult ea = solve_exact(b, rules, Objective::angles);
+      ExactResult ea = solve_exact(b, rules, Objective::angles, false, Domain::table);
       RC_ASSERT(ea.satisfiable);
       RC_ASSERT(ea.cost <= objective_cost(b, gr.types, Objective::angles) + 1e-9);
     }
@@ -192,7 +196,10 @@ FUNSHEET_PROP(ClassifyProps, CyclesCoverEveryType2CurveOnceAndCutsLieOnTheirPlan
   const tmod::Soup s = any_model(5);
   BRep b = s.brep();
   const Rules rules = gen_coin() ? Rules::paper : Rules::derived;
+  // The buildable optimum, or where there is none (e.g. the notch under the paper's table)
+  // the paper's domain's.
   ExactResult ex = solve_exact(b, rules, Objective::changes);
+  if (!ex.satisfiable) ex = solve_exact(b, rules, Objective::changes, false, Domain::table);
   RC_PRE(ex.satisfiable);
   RC_TAG(rules == Rules::paper ? "paper rules" : "derived rules");
   Decomposition d = decompose(b, ex.types);
@@ -240,4 +247,49 @@ FUNSHEET_PROP(ClassifyProps, MutatedModelsAreRefused,
     RC_ASSERT(std::string(e.what()).find("test model") == 0);  // names the model
   }
   RC_ASSERT(refused);
+}
+
+// Issue 12 item 4: the exact solver searches the buildable domain (Type 3 only on concave
+// curves). It must remove nothing the generator builds: every valid assignment of the
+// paper's domain whose plan has no problem lies in the buildable domain (equivalently, one
+// with Type 3 on a convex curve never gives a plan); and where both domains reach the same
+// optimum, the buildable optima are exactly the table's optima that lie in the domain.
+FUNSHEET_PROP(ClassifyProps, BuildabilityRemovesNoAssignmentTheGeneratorBuilds,
+              {.min_shares = every_kind() + std::vector<test::MinShare>{{{"a valid assignment outside the domain"}, 0.10},
+                                                                        {{"an assignment with a plan"}, 0.50},
+                                                                        {{"optima compared"}, 0.20}}}) {
+  const tmod::Soup s = any_model(5);
+  BRep b = s.brep();
+  const Rules rules = gen_coin() ? Rules::paper : Rules::derived;
+  ClassifyOptions o;
+  o.rules = rules;
+  // The table's optima (what an unconstrained solver proposes) and a few arbitrary valid
+  // assignments.
+  ExactResult table = solve_exact(b, rules, Objective::changes, true, Domain::table, 16);
+  ExactResult any = solve_exact(b, rules, Objective::none, true, Domain::table, 6);
+  std::set<CurveTypes> tried(table.solutions.begin(), table.solutions.end());
+  tried.insert(any.solutions.begin(), any.solutions.end());
+  bool outside = false, planned = false;
+  for (const CurveTypes& t : tried) {
+    const bool in = in_domain(b, t, Domain::buildable);
+    outside = outside || !in;
+    const std::string why = plan_problem(classification_of(b, t, o));
+    planned = planned || why.empty();
+    if (why.empty()) RC_ASSERT(in);
+  }
+  if (outside) RC_TAG("a valid assignment outside the domain");
+  if (planned) RC_TAG("an assignment with a plan");
+  ExactResult built = solve_exact(b, rules, Objective::changes, true, Domain::buildable, 16);
+  if (built.satisfiable) {
+    RC_ASSERT(table.satisfiable);
+    RC_ASSERT(built.cost >= table.cost);
+    for (const CurveTypes& t : built.solutions) RC_ASSERT(in_domain(b, t, Domain::buildable));
+    if (built.cost == table.cost && !table.truncated && !built.truncated) {
+      RC_TAG("optima compared");
+      std::set<CurveTypes> want;
+      for (const CurveTypes& t : table.solutions)
+        if (in_domain(b, t, Domain::buildable)) want.insert(t);
+      RC_ASSERT(std::set<CurveTypes>(built.solutions.begin(), built.solutions.end()) == want);
+    }
+  }
 }

@@ -183,14 +183,24 @@ TEST(VertexTypesOnModels, NotchedBoxWithOneConcaveCurveType2HasV3D) {
 TEST(Greedy, LoopsOnTheNotchedBoxWithThePapersTableWhereTheExactSolverSucceeds) {
   // The paper's table lacks (3,1,1): fixing the three ends of the concave curves one by one
   // pushes the conflict around the inner corner (V3D <-> (2,2,3)) and the assignment repeats;
-  // the order-dependence the paper warns about. The exact solver finds a valid assignment.
+  // the order-dependence the paper warns about. The exact solver, over the greedy's domain,
+  // finds a valid assignment; none is buildable (corpus/README.md, notch.off): the solver's
+  // default domain says so at classification, naming the concave corner and two neighbours.
   BRep b = tmod::notched_box().brep();
   GreedyResult g = solve_greedy(b, Rules::paper);
   EXPECT_FALSE(g.ended);
   EXPECT_NE(g.failure.find("loops"), std::string::npos) << g.failure;
-  ExactResult ex = solve_exact(b, Rules::paper, Objective::changes);
+  ExactResult ex = solve_exact(b, Rules::paper, Objective::changes, false, Domain::table);
   ASSERT_TRUE(ex.satisfiable);
   EXPECT_TRUE(invalid_vertices(b, ex.types, Rules::paper).empty());
+  EXPECT_FALSE(in_domain(b, ex.types, Domain::buildable));
+  ClassifyOptions o;
+  o.solver = Solver::exact;
+  Classification c = funsheet::classify::classify(b, o);
+  EXPECT_FALSE(c.valid);
+  EXPECT_TRUE(c.only_unbuildable);
+  EXPECT_EQ(c.exact.conflict.size(), 3u);
+  EXPECT_NE(plan_problem(c).find("no buildable assignment"), std::string::npos) << plan_problem(c);
 }
 
 // ---- Fig. 12: propagation along the pyramid's edge ------------------------------------------
@@ -347,9 +357,12 @@ TEST(Fig15, TwoOpenCyclesClosedOnTheBottomAndTheirCuts) {
 // differ from 1, each costing 4 changes: optimum 8. p = 3 (or q = 3) makes the bottom corner
 // (3,1,1), invalid, so p, q are in {1, 2}; r = 3 is allowed (V4B (1,3) / V4C (2,3) at the
 // eaves). Optimal (p,q,r): (2,2,1) [the paper's], (2,1,2), (2,1,3), (1,2,2), (1,2,3): five.
+// Those are the paper's domain (Type 3 on any curve). Every curve of the house is convex, where
+// Type 3 cannot be built (its surfaces do not enter the solid): in the buildable domain r = 3
+// is gone and three optima remain.
 TEST(Fig15Exact, FewestChangesIsEightWithFiveOptima) {
   BRep b = read_model(house_path());
-  ExactResult r = solve_exact(b, Rules::paper, Objective::changes, true);
+  ExactResult r = solve_exact(b, Rules::paper, Objective::changes, true, Domain::table);
   ASSERT_TRUE(r.satisfiable);
   EXPECT_EQ(r.cost, 8);
   std::set<CurveTypes> want;
@@ -362,6 +375,29 @@ TEST(Fig15Exact, FewestChangesIsEightWithFiveOptima) {
   }
   EXPECT_EQ(std::set<CurveTypes>(r.solutions.begin(), r.solutions.end()), want);
   EXPECT_FALSE(r.truncated);
+}
+
+TEST(Fig15Exact, ThreeOfTheFiveOptimaAreBuildable) {
+  BRep b = read_model(house_path());
+  ExactResult r = solve_exact(b, Rules::paper, Objective::changes, true);  // Domain::buildable
+  ASSERT_TRUE(r.satisfiable);
+  EXPECT_EQ(r.cost, 8);
+  std::set<CurveTypes> want;
+  for (auto [p, q, e] : std::vector<std::array<int, 3>>{{2, 2, 1}, {2, 1, 2}, {1, 2, 2}}) {
+    CurveTypes t(b.curves.size(), 1);
+    for (auto [x, y] : std::vector<std::pair<Index, Index>>{{A, B}, {A, D}, {B, F}, {D, H}}) t[curve(b, x, y)] = p;
+    for (auto [x, y] : std::vector<std::pair<Index, Index>>{{A, C}, {A, E}, {C, G}, {E, I}}) t[curve(b, x, y)] = q;
+    for (auto [x, y] : std::vector<std::pair<Index, Index>>{{B, C}, {C, D}, {D, E}, {B, E}}) t[curve(b, x, y)] = e;
+    want.insert(t);
+  }
+  EXPECT_EQ(std::set<CurveTypes>(r.solutions.begin(), r.solutions.end()), want);
+  // And the two left out are exactly the ones the generator cannot build.
+  ExactResult all = solve_exact(b, Rules::paper, Objective::changes, true, Domain::table);
+  for (const CurveTypes& t : all.solutions) {
+    ClassifyOptions o;
+    const std::string why = plan_problem(classification_of(b, t, o));
+    EXPECT_EQ(want.count(t) == 1, why.empty()) << why;
+  }
 }
 
 // Angles: dihedrals 120 (roof ridges), 135 (eaves), 90 (walls, bottom). Cost |d/t - 90|:
@@ -504,11 +540,17 @@ TEST(ClassifyCli, JsonOfTheHouse) {
   EXPECT_EQ(j["trace"][3]["vertex"], C);
 }
 
-TEST(ClassifyCli, ExactAllListsTheFiveOptima) {
+TEST(ClassifyCli, ExactAllListsTheThreeBuildableOptimaAndTheTablesFive) {
   std::string out;
   ASSERT_EQ(run("classify " + house_path() + " --json --solver exact --all", &out), 0);
   auto j = nlohmann::json::parse(out);
   EXPECT_EQ(j["cost"], 8);
+  EXPECT_EQ(j["domain"], "buildable");
+  EXPECT_EQ(j["solutions"].size(), 3u);
+  ASSERT_EQ(run("classify " + house_path() + " --json --solver exact --all --domain table", &out), 0);
+  j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["cost"], 8);
+  EXPECT_EQ(j["domain"], "table");
   EXPECT_EQ(j["solutions"].size(), 5u);
 }
 

@@ -63,7 +63,9 @@ TEST_P(CorpusClassify, PaperRulesAsDerivedByHand) {
   std::set<int> want;
   for (auto& i : r["initial_invalid"]) want.insert(i.get<int>());
   EXPECT_EQ(points_of(b, invalid_vertices(b, init, Rules::paper)), want);
-  ExactResult e = solve_exact(b, Rules::paper, Objective::changes, r.contains("optimal_assignments"));
+  // min_changes and optimal_assignments are derived over the paper's domain (Type 2 or 3 on
+  // any curve); paper_rules.buildable over the buildable one (Type 3 only on concave curves).
+  ExactResult e = solve_exact(b, Rules::paper, Objective::changes, r.contains("optimal_assignments"), Domain::table);
   EXPECT_EQ(e.satisfiable, r["valid_assignment_exists"].get<bool>());
   if (!e.satisfiable) {
     EXPECT_FALSE(e.conflict.empty());
@@ -78,6 +80,26 @@ TEST_P(CorpusClassify, PaperRulesAsDerivedByHand) {
     EXPECT_FALSE(e.truncated);
     EXPECT_EQ(e.solutions.size(), r["optimal_assignments"].get<std::size_t>());
   }
+}
+
+TEST_P(CorpusClassify, PaperRulesBuildableAssignments) {
+  auto [b, x] = load(GetParam());
+  if (!x["paper_rules"].contains("buildable")) GTEST_SKIP() << "corpus/README.md derives no buildable count";
+  const json& r = x["paper_rules"]["buildable"];
+  ExactResult e = solve_exact(b, Rules::paper, Objective::changes, true);  // Domain::buildable
+  EXPECT_EQ(e.satisfiable, r["assignment_exists"].get<bool>());
+  if (!e.satisfiable) {
+    // The minimal conflict is the set derived in corpus/README.md, or one of them.
+    std::set<int> got = points_of(b, e.conflict);
+    bool match = false;
+    for (const auto& c : r["conflicts"]) match = match || got == c.get<std::set<int>>();
+    EXPECT_TRUE(match) << "conflict of " << got.size() << " vertices not among the derived ones";
+    return;
+  }
+  EXPECT_TRUE(in_domain(b, e.types, Domain::buildable));
+  EXPECT_EQ(e.cost, r["min_changes"].get<double>());
+  EXPECT_FALSE(e.truncated);
+  EXPECT_EQ(e.solutions.size(), r["optimal_assignments"].get<std::size_t>());
 }
 
 TEST_P(CorpusClassify, DerivedRulesWhereDesignImpliesThem) {

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
 #include <algorithm>
 #include <array>
@@ -229,14 +230,17 @@ TEST(GenerateChain, NoFlagBuildsTheNotchAndSaysWhichClassificationItUsed) {
   fs::remove_all(out);
 }
 
-TEST(GenerateChain, NoFlagBuildsHouseCornerWithTheFourthLink) {
+TEST(GenerateChain, NoFlagBuildsHouseCornerWithTheThirdLink) {
+  // The paper's table has no buildable assignment (corpus/README.md, house_corner.off): the
+  // exact solver says so at classification, and the derived table's buildable optimum builds.
   fs::path out = scratch("house_corner_default");
   CmdResult r = run_funsheet("generate " + corpus("house_corner.off") + " -o " + out.string() + " --refine 1 --quiet");
   ASSERT_EQ(r.code, 0) << r.err;
   nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
   EXPECT_EQ(j["status"], "ok");
-  EXPECT_EQ(chain_of(j), (std::vector<std::string>{"greedy/paper:no_plan", "exact/paper:no_plan",
-                                                   "exact/derived:no_plan", "greedy/derived:used"}));
+  EXPECT_EQ(chain_of(j), (std::vector<std::string>{"greedy/paper:no_plan", "exact/paper:no_plan", "exact/derived:used"}));
+  EXPECT_NE(j["classification_chain"][1]["reason"].get<std::string>().find("no buildable assignment"), std::string::npos)
+      << j["classification_chain"][1]["reason"];
   EXPECT_EQ(j["rule_used"], "derived");
   fs::remove_all(out);
 }
@@ -269,12 +273,22 @@ TEST(GenerateChain, ClassifyUsesTheSameChain) {
   r = run_funsheet("classify " + corpus("notch.off"));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("classification: exact/derived (default chain; greedy/paper: ", 0), 0u) << r.out;
-  // No link gives a plan: one failure, exit 1, the paper's classification shown.
-  r = run_funsheet("classify " + corpus("pentagonal_pyramid.off") + " --json");
-  EXPECT_EQ(r.code, 1);
+  // No link gives a plan: one failure, exit 1, the paper's classification shown. A pyramid
+  // over a hexagon: its 6-valent apex is in neither table (kMaxDerivedValence = 5).
+  fs::path hex = scratch("hexagonal_pyramid.off");
+  {
+    std::ofstream f(hex);
+    f << "OFF\n7 7 0\n";
+    for (int k = 0; k < 6; ++k) f << std::cos(k * M_PI / 3) << " " << std::sin(k * M_PI / 3) << " 0\n";
+    f << "0 0 1\n6 5 4 3 2 1 0\n";
+    for (int k = 0; k < 6; ++k) f << "3 " << k << " " << (k + 1) % 6 << " 6\n";
+  }
+  r = run_funsheet("classify " + hex.string() + " --json");
+  EXPECT_EQ(r.code, 1) << r.err;
   j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["classification_chain"].size(), 4u);
   EXPECT_EQ(j["rule_used"], "paper");
+  fs::remove(hex);
 }
 
 TEST(GenerateTags, EveryFormatCarriesTheBoundaryQuadsAndBlocks) {

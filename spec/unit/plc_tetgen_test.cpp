@@ -1,6 +1,7 @@
 // TetGen on the generator's PLC: the retry on a rotated PLC when TetGen 1.5.0 crashes
 // and the rerun without facet merging when TetGen lists stale facet triangles
-// (ops/tetgen.hpp, TetgenOptions::retry_rotated, retry_unmerged).
+// and TetGen stopped after a time limit
+// (ops/tetgen.hpp, TetgenOptions::retry_rotated, retry_unmerged, time_limit_s).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -129,4 +130,61 @@ TEST(PlcTetgen, StaleFacetTrianglesAreRedoneWithoutMerging) {
   EXPECT_EQ(generate::result_status(r), "ok") << r.failure;
   EXPECT_EQ(r.blocks.num_hexes(), 168);
   EXPECT_EQ(r.tetgen_switches.substr(0, 1), "M");
+}
+
+TEST(PlcTetgen, ALoopOfTetgenIsStoppedAndRetriedOnARotatedPlc) {
+  // nonsweepable.off under a rigid motion the rigid-motion property drew (seed
+  // 2590475900087985311), paper's table, coarsest tets: TetGen 1.5.0 loops for ever in
+  // recoversegments -> finddirection on its PLC. The child process is stopped after
+  // TetgenOptions::time_limit_s and the PLC retried turned, as for a crash.
+  const std::vector<Vec3> P{
+      {-0.68000000000000005, -3.3250000000000002, -2.6960000000000002},
+      {1.2994006798716611, -1.6801494102434855, -4.2375704608941014},
+      {-0.95403715635859665, -0.17897207090374367, -5.5292687670394454},
+      {-2.933437836230258, -1.8238226606602583, -3.9876983061453437},
+      {-0.61682669258697054, -1.3147927636110501, -0.4700000000000002},
+      {1.3625739872846907, 0.33005782614546453, -2.0115704608941014},
+      {-0.89086384894556714, 1.8312351654852064, -3.3032687670394449},
+      {-2.8702645288172284, 0.18638457572869171, -1.7616983061453437},
+      {-1.3679726379970565, -0.81440031716446937, -0.90056610204844789},
+      {-1.389030407134733, -1.4844693959607862, -1.6425661020484479},
+      {-2.140176352544819, -0.98407694951420543, -2.073132204096896},
+      {-2.1191185834071424, -0.31400787071788905, -1.3311322040968958},
+      {0.61142804187460487, 0.83045027259204485, -2.4421365629425495},
+      {0.59037027273692833, 0.1603811937957289, -3.1841365629425495},
+      {-0.16077567267315762, 0.66077364024230967, -3.6147026649909972},
+      {-0.13971790353548119, 1.3308427190386256, -2.8727026649909972},
+      {-0.020199773376113006, -2.776716470081162, -3.2098568202980342},
+      {0.00085799576156353474, -2.1066473912848451, -2.4678568202980342},
+      {0.66065822238545058, -1.5583638613660069, -2.9817136405960678},
+      {0.63960045324777404, -2.2284329401623237, -3.7237136405960678},
+      {-2.2736376096063711, -1.2755391307414201, -4.5015551264433773},
+      {-2.2525798404686945, -0.60547005194510328, -3.7595551264433773},
+      {-1.5927796138448072, -0.057186522026265063, -4.2734119467414118},
+      {-1.6138373829824837, -0.72725560082258189, -5.0154119467414109},
+  };
+  const std::vector<std::vector<Index>> F{
+      {3, 0, 4, 8, 9, 10, 11, 7}, {1, 2, 6, 15, 14, 13, 12, 5}, {0, 16, 17, 18, 19, 1, 5, 4}, {2, 23, 22, 21, 20, 3, 7, 6}, {4, 5, 12, 8}, {11, 15, 6, 7}, {13, 9, 8, 12}, {10, 14, 15, 11}, {9, 13, 14, 10}, {0, 3, 20, 16}, {19, 23, 2, 1}, {16, 20, 21, 17}, {23, 19, 18, 22}, {17, 21, 22, 18}};
+  const BRep b = build_brep(P, F, "nonsweepable moved (a TetGen loop)");
+  const generate::Plan plan = generate::plan_from_classification(b, classify::classify(b, classify::ClassifyOptions{}));
+  const generate::Plc g = generate::build_plc(b, plan.cuts);
+  funsheet::Plc in;
+  in.points = g.points;
+  for (const auto& t : g.triangles) in.facets.push_back({t[0], t[1], t[2]});
+  for (int m : g.markers) in.facet_markers.push_back(m + 1);
+  TetgenOptions once{"Y"};
+  once.retry_rotated = false;
+  once.time_limit_s = 3;
+  try {
+    tetrahedralize_plc(in, once);
+    GTEST_SKIP() << "TetGen no longer loops on this PLC: the time limit is not exercised here";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("ran longer than 3 s"), std::string::npos) << e.what();
+  }
+  generate::GenerateOptions go;
+  go.refine = 1;
+  go.tetgen_time_limit_s = 3;
+  const generate::GenerateResult r = generate::generate_from_plan(b, plan, go);
+  EXPECT_EQ(generate::result_status(r), "ok") << r.failure;
+  EXPECT_EQ(r.blocks.num_hexes(), 48);  // the unmoved model's, paper's table
 }

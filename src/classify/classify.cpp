@@ -19,6 +19,31 @@ std::vector<int> allowed_types(const BRep& b, int c) {
   return {2, 3};
 }
 
+std::vector<int> buildable_types(const BRep& b, int c) {
+  if (b.curves[c].convex) return {1, 2};
+  return {2, 3};
+}
+
+std::vector<int> curve_domain(const BRep& b, int c, Domain d) {
+  return d == Domain::table ? allowed_types(b, c) : buildable_types(b, c);
+}
+
+const char* domain_name(Domain d) { return d == Domain::table ? "table" : "buildable"; }
+
+Domain parse_domain(const std::string& name) {
+  if (name == "table") return Domain::table;
+  if (name == "buildable") return Domain::buildable;
+  throw Error("unknown type domain '" + name + "' (table or buildable)");
+}
+
+bool in_domain(const BRep& b, const CurveTypes& t, Domain d) {
+  for (std::size_t c = 0; c < t.size(); ++c) {
+    const auto dom = curve_domain(b, static_cast<int>(c), d);
+    if (std::find(dom.begin(), dom.end(), t[c]) == dom.end()) return false;
+  }
+  return true;
+}
+
 std::vector<int> vertex_pattern(const BRep& b, int v, const CurveTypes& types) {
   std::vector<int> p;
   for (int c : b.vertices[v].curves) p.push_back(types[c]);

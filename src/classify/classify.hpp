@@ -19,6 +19,24 @@ CurveTypes initial_types(const BRep& brep);
 /// hexahedron cannot fill a reflex dihedral angle, its corner angles are < 180 degrees).
 std::vector<int> allowed_types(const BRep& brep, int curve);
 
+/// The types a curve may take when the assignment must be buildable by the generator:
+/// {1, 2} for a convex curve, {2, 3} for a concave one. Type 3 asks for the curve's two
+/// surfaces to be continued into the solid (extension cuts, level 2 sheets, Sect. 3.2); at a
+/// convex curve the surfaces' continuations leave the solid at once (its dihedral angle is
+/// below 180 degrees), so a Type 3 convex curve has no cut (classify/cycles.cpp: "the
+/// surface's plane does not enter the solid").
+std::vector<int> buildable_types(const BRep& brep, int curve);
+
+/// The set of types a solver searches: `table` is the paper's (allowed_types), `buildable`
+/// only what the generator can build (buildable_types; the exact solver's default).
+enum class Domain { table, buildable };
+std::vector<int> curve_domain(const BRep& brep, int curve, Domain domain);
+const char* domain_name(Domain d);
+Domain parse_domain(const std::string& name);  // "table" | "buildable"; Error otherwise
+
+/// Whether every curve's type lies in `domain`.
+bool in_domain(const BRep& brep, const CurveTypes& types, Domain domain);
+
 /// The types of a vertex's curves, in the vertex's cyclic order.
 std::vector<int> vertex_pattern(const BRep& brep, int vertex, const CurveTypes& types);
 
@@ -87,13 +105,13 @@ struct ExactResult {
 };
 
 /// The "global topology constraint satisfaction system" (Sect. 3 step 2), solved exactly
-/// with Z3: one integer per curve in allowed_types, one disjunction per vertex (its table's
+/// with Z3: one integer per curve in curve_domain(domain), one disjunction per vertex (its table's
 /// patterns, every rotation/reflection); minimises the objective (Z3 Optimize). With
 /// `all`, enumerates every assignment of optimal cost (at most max_solutions). When no
 /// assignment exists, `conflict` is a minimal unsatisfiable set of vertex constraints
 /// (Z3's unsat core over per-vertex assumptions, then shrunk one vertex at a time).
 ExactResult solve_exact(const BRep& brep, Rules rules, Objective objective, bool all = false,
-                        int max_solutions = 1000);
+                        Domain domain = Domain::buildable, int max_solutions = 1000);
 
 /// Curves whose type differs between two assignments.
 int count_changes(const CurveTypes& a, const CurveTypes& b);

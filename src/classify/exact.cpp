@@ -25,19 +25,19 @@ z3::expr vertex_constraint(z3::context& ctx, const BRep& b, int v, Rules rules,
 
 }  // namespace
 
-ExactResult solve_exact(const BRep& b, Rules rules, Objective objective, bool all, int max_solutions) {
+ExactResult solve_exact(const BRep& b, Rules rules, Objective objective, bool all, Domain domain, int max_solutions) {
   ExactResult res;
   z3::context ctx;
   const int nc = static_cast<int>(b.curves.size());
   const int nv = static_cast<int>(b.vertices.size());
   const CurveTypes init = initial_types(b);
   std::vector<z3::expr> x;
-  z3::expr_vector domain(ctx);
+  z3::expr_vector domains(ctx);
   for (int c = 0; c < nc; ++c) {
     x.push_back(ctx.int_const(("t" + std::to_string(c)).c_str()));
     z3::expr_vector in(ctx);
-    for (int t : allowed_types(b, c)) in.push_back(x[c] == t);
-    domain.push_back(z3::mk_or(in));
+    for (int t : curve_domain(b, c, domain)) in.push_back(x[c] == t);
+    domains.push_back(z3::mk_or(in));
   }
   std::vector<z3::expr> vc;
   for (int v = 0; v < nv; ++v) vc.push_back(vertex_constraint(ctx, b, v, rules, x));
@@ -45,7 +45,7 @@ ExactResult solve_exact(const BRep& b, Rules rules, Objective objective, bool al
   // Satisfiability first, with one assumption literal per vertex (for the unsat core).
   {
     z3::solver s(ctx);
-    s.add(z3::mk_and(domain));
+    s.add(z3::mk_and(domains));
     z3::expr_vector lits(ctx);
     std::vector<z3::expr> lit;
     for (int v = 0; v < nv; ++v) {
@@ -84,7 +84,7 @@ ExactResult solve_exact(const BRep& b, Rules rules, Objective objective, bool al
         terms.push_back(z3::ite(x[c] == init[c], ctx.int_val(0), ctx.int_val(1)));
       } else {
         z3::expr e = ctx.int_val(0);
-        for (int t : allowed_types(b, c))
+        for (int t : curve_domain(b, c, domain))
           e = z3::ite(x[c] == t, ctx.int_val(static_cast<int64_t>(angle_cost_milli(b, c, t))), e);
         terms.push_back(e);
       }
@@ -98,7 +98,7 @@ ExactResult solve_exact(const BRep& b, Rules rules, Objective objective, bool al
   };
 
   z3::optimize opt(ctx);
-  opt.add(z3::mk_and(domain));
+  opt.add(z3::mk_and(domains));
   for (int v = 0; v < nv; ++v) opt.add(vc[v]);
   if (objective != Objective::none) opt.minimize(cost);
   if (opt.check() != z3::sat) throw Error(b.source + ": Z3 failed to optimise the classification");
@@ -109,7 +109,7 @@ ExactResult solve_exact(const BRep& b, Rules rules, Objective objective, bool al
 
   if (all) {
     z3::solver s(ctx);
-    s.add(z3::mk_and(domain));
+    s.add(z3::mk_and(domains));
     for (int v = 0; v < nv; ++v) s.add(vc[v]);
     s.add(cost == ctx.int_val(best));
     while (s.check() == z3::sat) {

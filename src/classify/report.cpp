@@ -23,7 +23,11 @@ Solver parse_solver(const std::string& s) {
 
 std::string plan_problem(const Classification& c) {
   if (!c.valid) {
-    std::string why = c.options.solver == Solver::greedy ? c.greedy.failure : "no valid assignment";
+    std::string why = c.options.solver == Solver::greedy ? c.greedy.failure
+                      : c.only_unbuildable
+                          ? "no buildable assignment: every valid one puts Type 3 on a convex curve, "
+                            "whose surfaces do not enter the solid (--domain table lists them)"
+                          : "no valid assignment";
     return "classification failed: " + (why.empty() ? std::string("invalid vertices remain") : why);
   }
   const Decomposition& d = c.decomposition;
@@ -60,17 +64,29 @@ nlohmann::json chain_json(const std::vector<ChainAttempt>& attempts) {
 
 Classification classify(const BRep& b, const ClassifyOptions& o) {
   Classification c;
+  if (o.solver == Solver::greedy) {
+    GreedyResult g = solve_greedy(b, o.rules);
+    c = classification_of(b, g.types, o);
+    c.valid = c.valid && g.ended;
+    c.greedy = std::move(g);
+  } else {
+    ExactResult e = solve_exact(b, o.rules, o.objective, o.all, o.domain);
+    c = classification_of(b, e.satisfiable ? e.types : initial_types(b), o);
+    c.valid = c.valid && e.satisfiable;
+    if (!e.satisfiable && o.domain == Domain::buildable)
+      c.only_unbuildable = solve_exact(b, o.rules, Objective::none, false, Domain::table).satisfiable;
+    c.exact = std::move(e);
+  }
+  if (!c.valid) c.decomposition = {};
+  return c;
+}
+
+Classification classification_of(const BRep& b, const CurveTypes& types, const ClassifyOptions& o) {
+  Classification c;
   c.options = o;
   c.initial = initial_types(b);
-  if (o.solver == Solver::greedy) {
-    c.greedy = solve_greedy(b, o.rules);
-    c.types = c.greedy.types;
-    c.valid = c.greedy.ended;
-  } else {
-    c.exact = solve_exact(b, o.rules, o.objective, o.all);
-    c.valid = c.exact.satisfiable;
-    c.types = c.valid ? c.exact.types : c.initial;
-  }
+  c.types = types;
+  c.valid = invalid_vertices(b, types, o.rules).empty();
   if (c.valid) {
     c.decomposition = decompose(b, c.types);
     // Sect. 3.3 step 4: a virtual curve closing an open cycle that runs along a model curve
@@ -142,13 +158,14 @@ nlohmann::json report_json(const BRep& b, const Classification& c, bool trace) {
     if (!c.greedy.ended) j["failure"] = c.greedy.failure;
   } else {
     j["objective"] = objective_name(c.options.objective);
+    j["domain"] = domain_name(c.options.domain);
     if (c.exact.satisfiable) {
       j["cost"] = c.exact.cost;
     } else {
       json conf = json::array();
       for (int v : c.exact.conflict) conf.push_back(b.vertices[v].point);
       j["conflict"] = conf;
-      j["failure"] = "no valid assignment";
+      j["failure"] = c.only_unbuildable ? "no buildable assignment" : "no valid assignment";
     }
     if (c.options.all) {
       j["solutions"] = c.exact.solutions;

@@ -15,6 +15,7 @@ struct ClassifyOptions {
   Objective objective = Objective::changes;  // exact solver
   bool all = false;                          // exact solver: every optimal assignment
   Rules rules = Rules::paper;
+  Domain domain = Domain::buildable;         // exact solver: the types it searches
 };
 
 struct Classification {
@@ -24,10 +25,16 @@ struct Classification {
   GreedyResult greedy;            // solver greedy
   ExactResult exact;              // solver exact
   Decomposition decomposition;    // only when valid
+  bool only_unbuildable = false;  // exact, buildable domain: none, but the table domain has one
 };
 
 /// Runs the chosen solver and, when the assignment is valid, the cycles/cuts/fun sheets.
 Classification classify(const BRep& brep, const ClassifyOptions& options);
+
+/// The classification with the given types (the solver's part done): valid when every
+/// vertex matches the table; then the cycles, cuts and fun sheets (decompose) and the closure
+/// of Sect. 3.3 step 4. `classify` runs a solver and then this.
+Classification classification_of(const BRep& brep, const CurveTypes& types, const ClassifyOptions& options);
 
 /// The JSON object; `trace` adds the greedy's steps.
 nlohmann::json report_json(const BRep& brep, const Classification& c, bool trace);

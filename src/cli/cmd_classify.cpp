@@ -12,6 +12,7 @@ using namespace funsheet;
 
 struct Args {
   std::string model, solver, objective = "changes", rules;  // solver, rules: "" = default chain
+  std::string domain = "buildable";
   bool all = false, json = false, trace = false;
 };
 
@@ -25,6 +26,7 @@ void run(const Args& a) {
   o.objective = classify::parse_objective(a.objective);
   o.rules = classify::parse_rules(a.rules.empty() ? "paper" : a.rules);
   o.all = a.all;
+  o.domain = classify::parse_domain(a.domain);
   if (a.all && o.solver != classify::Solver::exact) throw Error("--all needs --solver exact");
   BRep b = read_model(a.model);
   std::vector<classify::ChainAttempt> attempts;
@@ -37,6 +39,7 @@ void run(const Args& a) {
     std::optional<classify::Classification> first;
     for (classify::ClassifyOptions l : classify::default_chain()) {
       l.objective = o.objective;
+      l.domain = o.domain;
       classify::Classification t = classify::classify(b, l);
       std::string why = classify::plan_problem(t);
       attempts.push_back({l, why.empty() ? "used" : "no_plan", why});
@@ -74,7 +77,9 @@ void run(const Args& a) {
       if (o.solver == classify::Solver::greedy) {
         std::cout << "invalid: " << c.greedy.failure << "\n";
       } else {
-        std::cout << "no valid assignment; conflicting vertices:";
+        std::cout << (c.only_unbuildable ? "no buildable assignment (Type 3 only on concave curves; "
+                                           "--domain table finds valid ones); conflicting vertices:"
+                                         : "no valid assignment; conflicting vertices:");
         for (int v : c.exact.conflict) std::cout << " " << b.vertices[v].point;
         std::cout << "\n";
       }
@@ -107,6 +112,7 @@ cli::Command reg{"classify", "Classify a model's curves and vertices (paper Sect
                    app.add_option("--solver", a->solver, "greedy (the paper's) or exact (Z3); with neither --solver nor --rules: the default chain greedy/paper, exact/paper, exact/derived, greedy/derived: the first that gives a plan");
                    app.add_option("--objective", a->objective, "exact: changes, angles or none");
                    app.add_flag("--all", a->all, "exact: list every optimal assignment");
+                   app.add_option("--domain", a->domain, "exact: the types a curve may take: buildable (Type 1 or 2 on a convex curve, 2 or 3 on a concave one: what the generator builds; the default) or table (the paper's: Type 3 on convex curves too)");
                    app.add_option("--rules", a->rules, "vertex table: paper or derived");
                    app.add_flag("--json", a->json, "print one JSON object");
                    app.add_flag("--trace", a->trace, "print the greedy's steps");

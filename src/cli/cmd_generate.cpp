@@ -20,7 +20,7 @@ struct Args {
   std::string model, outdir, solver, rules, format = "vtk";  // solver, rules: "" = default chain
   int refine = 4;
   bool steps = false, quiet = false;
-  double tet_quality = 0, max_volume = 0;
+  double tet_quality = 0, max_volume = 0, tetgen_time_limit = 30;
 };
 
 std::string extension(const std::string& format) {
@@ -55,6 +55,8 @@ void run(const Args& a) {
   go.refine = a.refine;
   go.tet_quality = a.tet_quality;
   go.max_volume = a.max_volume;
+  if (a.tetgen_time_limit < 0) throw Error("--tetgen-time-limit must be 0 (none) or positive seconds");
+  go.tetgen_time_limit_s = a.tetgen_time_limit;
   go.keep_stages = a.steps;
   if (!a.quiet) go.progress = [](const std::string& s) { std::cerr << "funsheet generate: " << s << "\n"; };
 
@@ -138,6 +140,7 @@ cli::Command reg{"generate", "Generate a block-structured hex mesh (paper Sect. 
                    app.add_flag("--quiet", a->quiet, "no progress lines on stderr");
                    app.add_option("--tet-quality", a->tet_quality, "TetGen radius-edge bound (-q), e.g. 2");
                    app.add_option("--max-volume", a->max_volume, "TetGen volume bound (-a)");
+                   app.add_option("--tetgen-time-limit", a->tetgen_time_limit, "seconds TetGen may run before it is stopped and retried on the PLC turned by a rigid rotation (TetGen 1.5.0 can loop on nearly degenerate input); 0: no limit; default 30");
                    app.callback([a] { run(*a); });
                  }};
 }  // namespace

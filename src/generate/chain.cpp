@@ -16,7 +16,7 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
   const std::string src = model.source.empty() ? std::string("model") : model.source;
   ChainResult out;
   std::optional<ChainResult> fallback;  // the first link that wrote blocks, or that stopped
-  std::string no_plan;                  // every link's step 1 problem, for the final error
+  std::string no_plan;                  // every link's step 1 problem or error, for the final error
   for (const classify::ClassifyOptions& o : classify::default_chain()) {
     const std::string name = classify::chain_name(o);
     classify::ChainAttempt attempt{o, "", ""};
@@ -35,7 +35,18 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
     const double tc = detail::seconds_since(t0.wall0), cc = detail::cpu_seconds() - t0.cpu0;
     detail::say(opt, "step 1: classified (" + name + "); " + std::to_string(plan.cuts.size()) +
                          " cut polygons, " + std::to_string(plan.sheets.size()) + " fun sheets to insert");
-    GenerateResult r = generate_from_plan(model, plan, opt);
+    GenerateResult r;
+    try {
+      r = generate_from_plan(model, plan, opt);
+    } catch (const Error& e) {
+      // Steps 2-6 refused this link's plan (e.g. its cuts make an invalid PLC): the next.
+      attempt.outcome = "error";
+      attempt.reason = e.what();
+      out.attempts.push_back(attempt);
+      no_plan += (no_plan.empty() ? "" : "; ") + name + ": " + e.what();
+      detail::say(opt, "steps 2-6: " + name + " fails (" + std::string(e.what()) + "); next in the chain");
+      continue;
+    }
     r.timings_s.insert(r.timings_s.begin(), {"classify", tc});
     r.timings_cpu_s.insert(r.timings_cpu_s.begin(), {"classify", cc});
     const std::string status = result_status(r);
@@ -60,7 +71,7 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
     }
   }
   if (!fallback)
-    throw Error(src + ": no link of the default classification chain gives a plan (" + no_plan +
+    throw Error(src + ": no link of the default classification chain gives blocks (" + no_plan +
                 "); see docs/classification-default.md");
   // None is ok: the fallback is used, and every attempt is listed as it went.
   fallback->attempts = std::move(out.attempts);

@@ -59,6 +59,7 @@ struct GenerateOptions {
   int refine = 4;           // step 6: each block split into refine^3 hexes
   double tet_quality = 0;   // TetGen -q (radius-edge bound), 0 = off
   double max_volume = 0;    // TetGen -a (volume bound), 0 = off
+  double tetgen_time_limit_s = 30;  // TetGen stopped after this (then retried rotated); 0 = none
   bool keep_stages = false; // keep one mesh per stage (--steps)
   int smooth_iterations = 100;          // block mesh (untangling)
   int smooth_iterations_refined = 30;  // refined mesh

@@ -71,7 +71,7 @@ GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const Gen
   R.plc = build_plc(model, plan.cuts);
   R.tetgen_switches = tetgen_switches(opt);
   std::string used_switches;  // the requested ones, or those of TetGen's retry (ops/tetgen.hpp)
-  TetMesh tm = tetrahedralize(R.plc, R.tetgen_switches, src, &used_switches);
+  TetMesh tm = tetrahedralize(R.plc, R.tetgen_switches, src, &used_switches, opt.tetgen_time_limit_s);
   R.tetgen_switches = used_switches;
   R.tets = static_cast<Index>(tm.tets.size());
   {

@@ -19,7 +19,8 @@ std::string tetgen_switches(const GenerateOptions& opt) {
 
 namespace detail {
 
-TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::string& src, std::string* used) {
+TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::string& src, std::string* used,
+                       double time_limit_s) {
   funsheet::Plc in;
   in.points = plc.points;
   for (size_t t = 0; t < plc.triangles.size(); ++t) {
@@ -28,6 +29,7 @@ TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::s
   }
   TetgenOptions o;
   o.switches = switches;
+  o.time_limit_s = time_limit_s;
   TetMesh tm;
   try {
     tm = tetrahedralize_plc(in, o, used);

@@ -58,7 +58,8 @@ StageMesh hex_stage(std::string name, const HexMesh& m, const FaceLabels& labels
 /// TetGen on the PLC (facet markers shifted by one: TetGen's 0 is "no marker"); every face
 /// of the result carries its PLC marker. `used` (when given) receives the switches of the run
 /// returned (ops/tetgen.hpp: "M" + switches after a retry).
-TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::string& src, std::string* used = nullptr);
+TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::string& src, std::string* used = nullptr,
+                       double time_limit_s = 30);
 
 // ---- step 3 ----
 /// A cut's plane (its first polygon's), for the side of a hex.

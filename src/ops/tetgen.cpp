@@ -87,7 +87,7 @@ struct TetgenCrash : Error {
 
 /// Runs `fill_and_run` (which fills a tetgenio and calls tetrahedralize) in a child process.
 template <class Run>
-TetMesh run_isolated(const char* what, Run run) {
+TetMesh run_isolated(const char* what, Run run, double time_limit_s) {
   int fds[2];
   if (::pipe(fds) != 0) throw Error(std::string(what) + ": cannot create a pipe for TetGen");
   std::FILE* log = std::tmpfile();  // TetGen's own messages (stdout, and stderr for an assertion)
@@ -101,6 +101,7 @@ TetMesh run_isolated(const char* what, Run run) {
   }
   if (pid == 0) {  // child
     ::close(fds[0]);
+    if (time_limit_s > 0) ::alarm(static_cast<unsigned>(std::ceil(time_limit_s)));  // SIGALRM ends it
     if (log) ::dup2(fileno(log), 1);
     if (log) ::dup2(fileno(log), 2);  // and an assertion's message: into the error, not the terminal
     Writer w;
@@ -144,6 +145,9 @@ TetMesh run_isolated(const char* what, Run run) {
     }
     std::fclose(log);
   }
+  if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
+    throw TetgenCrash(std::string(what) + ": TetGen ran longer than " + std::to_string(static_cast<int>(std::ceil(time_limit_s))) +
+                      " s on this input (TetgenOptions::time_limit_s) and was stopped");
   if (WIFSIGNALED(status))
     throw TetgenCrash(std::string(what) + ": TetGen crashed (signal " +
                       std::to_string(WTERMSIG(status)) + ") on this input" +
@@ -193,7 +197,7 @@ TetMesh tetrahedralize_points(const std::vector<Vec3>& points, const TetgenOptio
     std::vector<char> s(sw.begin(), sw.end());
     s.push_back(0);
     tetrahedralize(s.data(), &in, &out);
-  });
+  }, opt.time_limit_s);
   // Point sets carry no surface labels: drop TetGen's hull triangles (all marker 0 or 1).
   m.tagged_triangles.clear();
   m.triangle_tags.clear();
@@ -359,7 +363,7 @@ TetMesh tetrahedralize_plc_once(const Plc& plc, const TetgenOptions& opt) {
     std::vector<char> s(sw.begin(), sw.end());
     s.push_back(0);
     tetrahedralize(s.data(), &in, &out);
-  });
+  }, opt.time_limit_s);
   if (m.tets.empty()) throw Error("tetrahedralize: TetGen produced no tetrahedra");
   return m;
 }

@@ -30,6 +30,11 @@ struct TetgenOptions {
   /// makes a flat tetrahedron (points coplanar up to rounding; see tetgen.cpp), run it again
   /// with -M (no merging of coplanar facets).
   bool retry_unmerged = true;
+  /// Seconds TetGen may run (its child process is then killed; 0: no limit). TetGen 1.5.0
+  /// can also loop for ever on such inputs (recoversegments -> finddirection), which then
+  /// counts as a crash: a PLC is retried rotated. 30 s is far above any run of the corpus or
+  /// of the external models (the longest take a few seconds; TetGen makes about 10^5 tets/s).
+  double time_limit_s = 30;
 };
 
 /// The Delaunay tetrahedralization of a point set (its convex hull). No triangle tags.
