@@ -326,3 +326,35 @@ TEST(GenerateTags, EveryFormatCarriesTheBoundaryQuadsAndBlocks) {
     fs::remove_all(out);
   }
 }
+
+// The corpus' CAD parts (corpus/cad, docs/models.md "CAD parts"): generate from STEP gives the
+// planned block counts with status ok, and `funsheet check` finds the blocks and the refined
+// mesh fundamental with respect to the CAD itself (Def. 8 on the exact surfaces: block faces
+// are chords of the curved ones, fundamental/association.cpp).
+TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
+  struct Part {
+    const char* name;
+    int blocks;
+    bool fundamental_on_cad;  // filleted_box: a block face spans the whole fillet (docs/models.md)
+  };
+  for (const Part& p : {Part{"cylinder", 10, true}, Part{"plate_hole", 24, true}, Part{"l_bracket", 39, true},
+                        Part{"filleted_box", 6, false}}) {
+    SCOPED_TRACE(p.name);
+    const std::string step = corpus(std::string("cad/") + p.name + ".step");
+    fs::path out = scratch(std::string("cad_") + p.name);
+    CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --refine 2 --quiet");
+    ASSERT_EQ(r.code, 0) << r.err;
+    nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+    EXPECT_EQ(j["status"], "ok");
+    EXPECT_EQ(j["blocks"], p.blocks);
+    if (p.fundamental_on_cad)
+      for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) {
+        SCOPED_TRACE(mesh);
+        r = run_funsheet("check " + (out / mesh).string() + " --model " + step + " --json");
+        ASSERT_EQ(r.code, 0) << r.err;
+        nlohmann::json c = nlohmann::json::parse(r.out);
+        EXPECT_TRUE(c["fundamental"].get<bool>()) << c["violations"].dump();
+      }
+    fs::remove_all(out);
+  }
+}

@@ -10,6 +10,7 @@
 #include "mesh/reference_hex.hpp"
 #include "mesh/union_find.hpp"
 #include "model/brep.hpp"
+#include "model/cad.hpp"
 
 namespace funsheet {
 
@@ -233,39 +234,54 @@ Association associate_with_model(const HexMesh& m, const Topology& t, const BRep
                                  double tol) {
   const std::string src = g.source.empty() ? "model" : g.source;
   if (g.surfaces.empty()) throw Error(src + ": the model has no surfaces");
-  if (tol <= 0) {
-    Vec3 lo = g.points.at(0), hi = lo;
-    for (const Vec3& x : g.points) {
-      lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
-      hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
-    }
-    tol = 1e-3 * norm(hi - lo);
+  Vec3 lo = g.points.at(0), hi = lo;
+  for (const Vec3& x : g.points) {
+    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
   }
+  const double diagonal = norm(hi - lo);
+  if (tol <= 0) tol = 1e-3 * diagonal;
   std::vector<Polygon3> poly;
   for (const auto& ids : g.polygons) poly.push_back(make_polygon(g, ids));
   const int ns = static_cast<int>(g.surfaces.size());
-  auto surface_distance = [&](const Vec3& x, int s) {
+  // A CAD model's polygons are Gmsh's facets of its curved faces, off the exact surface by
+  // their sagitta (model/cad.hpp: 16 per full turn, 2 % of a radius), while a mesh's nodes
+  // lie on the exact surface (projected there): distances are the exact ones (Gmsh's closest
+  // points), the facets only preselecting within a slack of 5 % of the diagonal.
+  const CadGeometry* cad = g.cad.get();
+  const double slack = cad ? 0.05 * diagonal : 0;
+  // The distance from x to surface s, when it is at most `within` (else 1e300 or more).
+  auto surface_distance = [&](const Vec3& x, int s, double within) {
     double d = 1e300;
     for (Index p : g.surfaces[s].polygons)
-      if (near_box(x, poly[p], tol)) d = std::min(d, polygon_distance(x, poly[p]));
+      if (near_box(x, poly[p], within + slack)) d = std::min(d, polygon_distance(x, poly[p]));
+    if (cad && d <= within + slack) d = norm(x - cad->closest_on_surface(s, x));
     return d;
   };
 
   // Faces: the surface nearest to the face's centroid among those within tol of all four
-  // nodes and the centroid.
+  // nodes and within the chord allowance of the centroid: max(tol, kChord x the face's longer
+  // diagonal). On a plane the centroid of a face whose nodes lie on it is on it too; on a
+  // curved surface a face is a chord, and its centroid is off the surface by up to
+  // r (1 - cos(a/2)) for an arc a of radius r (a coarse block face spans 90 degrees of a
+  // cylinder: 0.29 r, 0.21 of its diagonal r sqrt 2). kChord = 0.3 admits arcs up to about 120
+  // degrees, and rejects a face whose nodes lie on a surface but which cuts across it (its
+  // centroid off by about half its size).
+  constexpr double kChord = 0.3;
   std::vector<int> face_surface(t.num_faces(), -1);
   std::vector<Index> lost;
   std::vector<char> surface_used(ns, 0);
   for (Index f : t.boundary_faces) {
     const auto& q = t.faces[f];
     Vec3 c = (m.nodes[q[0]] + m.nodes[q[1]] + m.nodes[q[2]] + m.nodes[q[3]]) / 4.0;
+    const double chord = std::max(tol, kChord * std::max(norm(m.nodes[q[2]] - m.nodes[q[0]]), norm(m.nodes[q[3]] - m.nodes[q[1]])));
     int best = -1;
     double best_d = 1e300;
     for (int s = 0; s < ns; ++s) {
-      double d = surface_distance(c, s);
-      if (d > tol || d >= best_d) continue;
+      double d = surface_distance(c, s, chord);
+      if (d > chord || d >= best_d) continue;
       bool all = true;
-      for (Index n : q) all = all && surface_distance(m.nodes[n], s) <= tol;
+      for (Index n : q) all = all && surface_distance(m.nodes[n], s, tol) <= tol;
       if (all) best = s, best_d = d;
     }
     face_surface[f] = best;
@@ -291,17 +307,20 @@ Association associate_with_model(const HexMesh& m, const Topology& t, const BRep
     for (Index f : ef[e]) s.push_back(a.face_surface[f]);
     const Vec3 &p = m.nodes[t.edges[e][0]], &q = m.nodes[t.edges[e][1]];
     Vec3 mid = (p + q) / 2.0;
+    const double chord = std::max(tol, kChord * norm(q - p));  // as for faces: an edge is a chord of a curved curve
     for (size_t c = 0; c < g.curves.size(); ++c) {
       const auto& k = g.curves[c];
-      auto on = [&](const Vec3& x) {
+      auto on = [&](const Vec3& x, double within) {
         double d = 1e300;
         for (size_t i = 0; i + 1 < k.points.size(); ++i)
           d = std::min(d, segment_distance(x, g.points[k.points[i]], g.points[k.points[i + 1]]));
-        return d <= tol;
+        Vec3 o;
+        if (cad && d <= within + slack && cad->closest_on_curve(k.surfaces[0], k.surfaces[1], x, o)) d = norm(x - o);
+        return d <= within;
       };
       bool sides = std::find(s.begin(), s.end(), k.surfaces[0]) != s.end() &&
                    std::find(s.begin(), s.end(), k.surfaces[1]) != s.end();
-      if (sides && on(p) && on(q) && on(mid)) {
+      if (sides && on(p, tol) && on(q, tol) && on(mid, chord)) {
         a.edge_curve[e] = static_cast<int>(c);
         curve_used[c] = 1;
         break;
