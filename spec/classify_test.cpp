@@ -360,19 +360,27 @@ TEST(Fig15, TwoOpenCyclesClosedOnTheBottomAndTheirCuts) {
 // Those are the paper's domain (Type 3 on any curve). Every curve of the house is convex, where
 // Type 3 cannot be built (its surfaces do not enter the solid): in the buildable domain r = 3
 // is gone and three optima remain.
+
+// The house's assignments with (p, q, r) on the three groups of curves named above, every
+// other curve Type 1.
+static std::set<CurveTypes> house_assignments(const BRep& b, const std::vector<std::array<int, 3>>& pqr) {
+  std::set<CurveTypes> out;
+  for (auto [p, q, e] : pqr) {
+    CurveTypes t(b.curves.size(), 1);
+    for (auto [x, y] : std::vector<std::pair<Index, Index>>{{A, B}, {A, D}, {B, F}, {D, H}}) t[curve(b, x, y)] = p;
+    for (auto [x, y] : std::vector<std::pair<Index, Index>>{{A, C}, {A, E}, {C, G}, {E, I}}) t[curve(b, x, y)] = q;
+    for (auto [x, y] : std::vector<std::pair<Index, Index>>{{B, C}, {C, D}, {D, E}, {B, E}}) t[curve(b, x, y)] = e;
+    out.insert(t);
+  }
+  return out;
+}
+
 TEST(Fig15Exact, FewestChangesIsEightWithFiveOptima) {
   BRep b = read_model(house_path());
   ExactResult r = solve_exact(b, Rules::paper, Objective::changes, true, Domain::table);
   ASSERT_TRUE(r.satisfiable);
   EXPECT_EQ(r.cost, 8);
-  std::set<CurveTypes> want;
-  for (auto [p, q, e] : std::vector<std::array<int, 3>>{{2, 2, 1}, {2, 1, 2}, {2, 1, 3}, {1, 2, 2}, {1, 2, 3}}) {
-    CurveTypes t(b.curves.size(), 1);
-    for (auto [x, y] : std::vector<std::pair<Index, Index>>{{A, B}, {A, D}, {B, F}, {D, H}}) t[curve(b, x, y)] = p;
-    for (auto [x, y] : std::vector<std::pair<Index, Index>>{{A, C}, {A, E}, {C, G}, {E, I}}) t[curve(b, x, y)] = q;
-    for (auto [x, y] : std::vector<std::pair<Index, Index>>{{B, C}, {C, D}, {D, E}, {B, E}}) t[curve(b, x, y)] = e;
-    want.insert(t);
-  }
+  const std::set<CurveTypes> want = house_assignments(b, {{2, 2, 1}, {2, 1, 2}, {2, 1, 3}, {1, 2, 2}, {1, 2, 3}});
   EXPECT_EQ(std::set<CurveTypes>(r.solutions.begin(), r.solutions.end()), want);
   EXPECT_FALSE(r.truncated);
 }
@@ -382,14 +390,7 @@ TEST(Fig15Exact, ThreeOfTheFiveOptimaAreBuildable) {
   ExactResult r = solve_exact(b, Rules::paper, Objective::changes, true);  // Domain::buildable
   ASSERT_TRUE(r.satisfiable);
   EXPECT_EQ(r.cost, 8);
-  std::set<CurveTypes> want;
-  for (auto [p, q, e] : std::vector<std::array<int, 3>>{{2, 2, 1}, {2, 1, 2}, {1, 2, 2}}) {
-    CurveTypes t(b.curves.size(), 1);
-    for (auto [x, y] : std::vector<std::pair<Index, Index>>{{A, B}, {A, D}, {B, F}, {D, H}}) t[curve(b, x, y)] = p;
-    for (auto [x, y] : std::vector<std::pair<Index, Index>>{{A, C}, {A, E}, {C, G}, {E, I}}) t[curve(b, x, y)] = q;
-    for (auto [x, y] : std::vector<std::pair<Index, Index>>{{B, C}, {C, D}, {D, E}, {B, E}}) t[curve(b, x, y)] = e;
-    want.insert(t);
-  }
+  const std::set<CurveTypes> want = house_assignments(b, {{2, 2, 1}, {2, 1, 2}, {1, 2, 2}});
   EXPECT_EQ(std::set<CurveTypes>(r.solutions.begin(), r.solutions.end()), want);
   // And the two left out are exactly the ones the generator cannot build.
   ExactResult all = solve_exact(b, Rules::paper, Objective::changes, true, Domain::table);

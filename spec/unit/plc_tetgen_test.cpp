@@ -15,6 +15,18 @@
 #include "ops/tetgen.hpp"
 
 using namespace funsheet;
+
+namespace {
+/// TetGen's input for the generator's PLC, facet markers shifted by `shift` (the generator
+/// shifts by 1: TetGen's 0 is "no marker").
+funsheet::Plc tetgen_input(const generate::Plc& g, int shift = 1) {
+  funsheet::Plc in;
+  in.points = g.points;
+  for (const auto& t : g.triangles) in.facets.push_back({t[0], t[1], t[2]});
+  for (int m : g.markers) in.facet_markers.push_back(m + shift);
+  return in;
+}
+}  // namespace
 TEST(PlcTetgen, ACrashOfTetgenIsRetriedOnARotatedPlc) {
   // A unit cube turned by a random rotation (a case the rigid-motion property found): the
   // faces are planar only up to rounding, and TetGen 1.5.0 asserts (finddirection:
@@ -32,10 +44,7 @@ TEST(PlcTetgen, ACrashOfTetgenIsRetriedOnARotatedPlc) {
                                           {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   BRep b = build_brep(P, F, "rotated cube");
   generate::Plc g = generate::build_plc(b, {});
-  funsheet::Plc in;
-  in.points = g.points;
-  for (const auto& t : g.triangles) in.facets.push_back({t[0], t[1], t[2]});
-  in.facet_markers = g.markers;
+  funsheet::Plc in = tetgen_input(g, 0);
   TetgenOptions once{"Y"};
   once.retry_rotated = false;
   try {
@@ -94,10 +103,7 @@ TEST(PlcTetgen, StaleFacetTrianglesAreRedoneWithoutMerging) {
   co.rules = classify::Rules::derived;
   const generate::Plan plan = generate::plan_from_classification(b, classify::classify(b, co));
   const generate::Plc g = generate::build_plc(b, plan.cuts);
-  funsheet::Plc in;
-  in.points = g.points;
-  for (const auto& t : g.triangles) in.facets.push_back({t[0], t[1], t[2]});
-  for (int m : g.markers) in.facet_markers.push_back(m + 1);
+  funsheet::Plc in = tetgen_input(g);
   TetgenOptions once{"a5.92337"};
   once.retry_unmerged = false;
   try {
@@ -168,10 +174,7 @@ TEST(PlcTetgen, ALoopOfTetgenIsStoppedAndRetriedOnARotatedPlc) {
   const BRep b = build_brep(P, F, "nonsweepable moved (a TetGen loop)");
   const generate::Plan plan = generate::plan_from_classification(b, classify::classify(b, classify::ClassifyOptions{}));
   const generate::Plc g = generate::build_plc(b, plan.cuts);
-  funsheet::Plc in;
-  in.points = g.points;
-  for (const auto& t : g.triangles) in.facets.push_back({t[0], t[1], t[2]});
-  for (int m : g.markers) in.facet_markers.push_back(m + 1);
+  funsheet::Plc in = tetgen_input(g);
   TetgenOptions once{"Y"};
   once.retry_rotated = false;
   once.time_limit_s = 3;
