@@ -50,6 +50,9 @@ struct CadOptions {
   double max_size_fraction = 0.1;   // Gmsh's Mesh.MeshSizeMax, as a fraction of the bbox diagonal
 };
 
+/// A file's extension without the dot, in lower case ("" when it has none).
+std::string lower_extension(const std::string& path);
+
 /// True for .step/.stp/.iges/.igs/.brep (any case).
 bool is_cad_path(const std::string& path);
 

@@ -51,14 +51,6 @@ class Quiet {
   int out_ = -1, err_ = -1;
 };
 
-std::string lower_ext(const std::string& path) {
-  auto dot = path.find_last_of('.');
-  auto slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string e = path.substr(dot + 1);
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
 
 double angle_deg(const Vec3& a, const Vec3& b) {
   const double c = dot(a, b) / (norm(a) * norm(b));
@@ -164,8 +156,17 @@ std::string probe_in_child(const std::string& path, const CadOptions& opt) {
 
 }  // namespace
 
+std::string lower_extension(const std::string& path) {
+  auto dot = path.find_last_of('.');
+  auto slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string e = path.substr(dot + 1);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
 bool is_cad_path(const std::string& path) {
-  const std::string e = lower_ext(path);
+  const std::string e = lower_extension(path);
   return e == "step" || e == "stp" || e == "iges" || e == "igs" || e == "brep";
 }
 
@@ -198,7 +199,7 @@ BRep read_cad(const std::string& path, const ModelOptions& model_options, const 
     gmsh_c::occ_import_shapes(path, false);
     gmsh_c::occ_synchronize();
   } catch (const Error& e) {
-    fail("not a readable " + lower_ext(path) + " file (" + e.what() + ")");
+    fail("not a readable " + lower_extension(path) + " file (" + e.what() + ")");
   }
   const gmsh_c::DimTags volumes = gmsh_c::get_entities(3), surfaces = gmsh_c::get_entities(2);
   if (volumes.empty())

@@ -11,32 +11,36 @@
 namespace funsheet::gmsh_c {
 namespace {
 
+/// Every entry point funsheet resolves.
+#define FUNSHEET_GMSH_FUNCTIONS(X) \
+  X(gmshFree) \
+  X(gmshInitialize) \
+  X(gmshFinalize) \
+  X(gmshOptionSetNumber) \
+  X(gmshModelAdd) \
+  X(gmshModelSetCurrent) \
+  X(gmshModelRemove) \
+  X(gmshModelOccImportShapes) \
+  X(gmshModelOccSynchronize) \
+  X(gmshModelGetEntities) \
+  X(gmshModelGetBoundary) \
+  X(gmshModelGetBoundingBox) \
+  X(gmshModelMeshGenerate) \
+  X(gmshModelMeshGetNodes) \
+  X(gmshModelMeshGetElementsByType) \
+  X(gmshModelGetAdjacencies) \
+  X(gmshModelGetParametrizationBounds) \
+  X(gmshModelReparametrizeOnSurface) \
+  X(gmshModelGetNormal) \
+  X(gmshModelGetValue) \
+  X(gmshModelGetClosestPoint) \
+  X(gmshModelGetType) \
+  X(gmshLoggerGetLastError)
+
 /// The entry points, resolved once; each pointer has the type of its gmshc.h prototype.
 struct Api {
 #define FUNSHEET_GMSH(name) decltype(&::name) name = nullptr;
-  FUNSHEET_GMSH(gmshFree)
-  FUNSHEET_GMSH(gmshInitialize)
-  FUNSHEET_GMSH(gmshFinalize)
-  FUNSHEET_GMSH(gmshOptionSetNumber)
-  FUNSHEET_GMSH(gmshModelAdd)
-  FUNSHEET_GMSH(gmshModelSetCurrent)
-  FUNSHEET_GMSH(gmshModelRemove)
-  FUNSHEET_GMSH(gmshModelOccImportShapes)
-  FUNSHEET_GMSH(gmshModelOccSynchronize)
-  FUNSHEET_GMSH(gmshModelGetEntities)
-  FUNSHEET_GMSH(gmshModelGetBoundary)
-  FUNSHEET_GMSH(gmshModelGetBoundingBox)
-  FUNSHEET_GMSH(gmshModelMeshGenerate)
-  FUNSHEET_GMSH(gmshModelMeshGetNodes)
-  FUNSHEET_GMSH(gmshModelMeshGetElementsByType)
-  FUNSHEET_GMSH(gmshModelGetAdjacencies)
-  FUNSHEET_GMSH(gmshModelGetParametrizationBounds)
-  FUNSHEET_GMSH(gmshModelReparametrizeOnSurface)
-  FUNSHEET_GMSH(gmshModelGetNormal)
-  FUNSHEET_GMSH(gmshModelGetValue)
-  FUNSHEET_GMSH(gmshModelGetClosestPoint)
-  FUNSHEET_GMSH(gmshModelGetType)
-  FUNSHEET_GMSH(gmshLoggerGetLastError)
+  FUNSHEET_GMSH_FUNCTIONS(FUNSHEET_GMSH)
 #undef FUNSHEET_GMSH
 };
 
@@ -95,29 +99,7 @@ void ensure_loaded() {
                 ::dlerror());
   Api& a = api();
 #define FUNSHEET_GMSH(name) resolve(lib, a.name, #name);
-  FUNSHEET_GMSH(gmshFree)
-  FUNSHEET_GMSH(gmshInitialize)
-  FUNSHEET_GMSH(gmshFinalize)
-  FUNSHEET_GMSH(gmshOptionSetNumber)
-  FUNSHEET_GMSH(gmshModelAdd)
-  FUNSHEET_GMSH(gmshModelSetCurrent)
-  FUNSHEET_GMSH(gmshModelRemove)
-  FUNSHEET_GMSH(gmshModelOccImportShapes)
-  FUNSHEET_GMSH(gmshModelOccSynchronize)
-  FUNSHEET_GMSH(gmshModelGetEntities)
-  FUNSHEET_GMSH(gmshModelGetBoundary)
-  FUNSHEET_GMSH(gmshModelGetBoundingBox)
-  FUNSHEET_GMSH(gmshModelMeshGenerate)
-  FUNSHEET_GMSH(gmshModelMeshGetNodes)
-  FUNSHEET_GMSH(gmshModelMeshGetElementsByType)
-  FUNSHEET_GMSH(gmshModelGetAdjacencies)
-  FUNSHEET_GMSH(gmshModelGetParametrizationBounds)
-  FUNSHEET_GMSH(gmshModelReparametrizeOnSurface)
-  FUNSHEET_GMSH(gmshModelGetNormal)
-  FUNSHEET_GMSH(gmshModelGetValue)
-  FUNSHEET_GMSH(gmshModelGetClosestPoint)
-  FUNSHEET_GMSH(gmshModelGetType)
-  FUNSHEET_GMSH(gmshLoggerGetLastError)
+  FUNSHEET_GMSH_FUNCTIONS(FUNSHEET_GMSH)
 #undef FUNSHEET_GMSH
   int ierr = 0;
   a.gmshInitialize(0, nullptr, 0, &ierr);

@@ -25,14 +25,6 @@ void read_medit_tet_boundary(const std::string& path, std::vector<Vec3>& points,
 
 namespace {
 
-std::string lower_ext(const std::string& path) {
-  auto dot = path.find_last_of('.');
-  auto slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string e = path.substr(dot + 1);
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
 
 // OFF: "[C|N|ST...]OFF", then "nv nf ne", nv lines "x y z [...]", nf lines "n i1 .. in [...]".
 // '#' starts a comment. Counts may follow the keyword on its line.
@@ -163,7 +155,7 @@ void read_openmesh(const std::string& path, std::vector<Vec3>& pts, std::vector<
   {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw Error(path + ": cannot open");
-    if (lower_ext(path) == "stl") check_stl_complete(path, probe);
+    if (lower_extension(path) == "stl") check_stl_complete(path, probe);
   }
   PolyMesh mesh;
   OpenMesh::IO::Options o;
@@ -171,7 +163,7 @@ void read_openmesh(const std::string& path, std::vector<Vec3>& pts, std::vector<
   omlog().disable();
   omout().disable();
   bool ok;
-  if (lower_ext(path) == "obj") {
+  if (lower_extension(path) == "obj") {
     // OpenMesh does not join OBJ continuation lines ("\" at the end of a line): do it here.
     std::ifstream in(path);
     std::string text, line;
@@ -194,7 +186,7 @@ void read_openmesh(const std::string& path, std::vector<Vec3>& pts, std::vector<
   omlog().enable();
   omout().enable();
   if (!ok || mesh.n_faces() == 0)
-    throw Error(path + ": cannot read a surface (empty, malformed or truncated ." + lower_ext(path) + " file)");
+    throw Error(path + ": cannot read a surface (empty, malformed or truncated ." + lower_extension(path) + " file)");
   pts.resize(mesh.n_vertices());
   for (auto v : mesh.vertices()) {
     auto p = mesh.point(v);
@@ -211,7 +203,7 @@ void read_openmesh(const std::string& path, std::vector<Vec3>& pts, std::vector<
 
 BRep read_model(const std::string& path, const ModelOptions& options) {
   if (is_cad_path(path)) return read_cad(path, options);
-  std::string ext = lower_ext(path);
+  std::string ext = lower_extension(path);
   std::vector<Vec3> pts;
   std::vector<std::vector<Index>> polys;
   std::vector<int> tags;
