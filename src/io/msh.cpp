@@ -347,6 +347,24 @@ RawMesh parse_msh(const Text& text) {
 
 namespace {
 
+/// Writes the buffered text `out` to `os` once it holds a megabyte (the writers build
+/// their text in memory and hand it over in large pieces).
+void flush_if_large(std::ostream& os, std::string& out) {
+  if (out.size() > (1u << 20)) {
+    os.write(out.data(), static_cast<std::streamsize>(out.size()));
+    out.clear();
+  }
+}
+
+/// "x y z" of a point.
+void append_real3(std::string& out, const Vec3& p) {
+  append_real(out, p.x);
+  out += ' ';
+  append_real(out, p.y);
+  out += ' ';
+  append_real(out, p.z);
+}
+
 /// A hex mesh with its tags (docs/formats.md): one surface entity per model surface s
 /// (entity and physical tag s + 1, physical name "surface_s") holding its boundary quads, and
 /// one volume entity per block b (tag b + 1, physical name "block_b") holding its hexes.
@@ -362,25 +380,17 @@ void write_msh_tagged(std::ostream& os, const HexMesh& mesh, const MeshTags& tag
   const size_t nhex = mesh.hexes.size(), total = nhex + tags.quads.size();
 
   std::string out;
-  auto flush = [&] {
-    if (out.size() > (1u << 20)) { os.write(out.data(), static_cast<std::streamsize>(out.size())); out.clear(); }
-  };
-  auto real3 = [&](const Vec3& p) {
-    append_real(out, p.x); out += ' ';
-    append_real(out, p.y); out += ' ';
-    append_real(out, p.z);
-  };
   auto hex_line = [&](size_t h) {
     append_int(out, int64_t(h) + 1);
     for (Index v : mesh.hexes[h]) { out += ' '; append_int(out, int64_t(v) + 1); }
     out += '\n';
-    flush();
+    flush_if_large(os, out);
   };
   auto quad_line = [&](size_t q) {
     append_int(out, int64_t(nhex + q) + 1);
     for (Index v : tags.quads[q].nodes) { out += ' '; append_int(out, int64_t(v) + 1); }
     out += '\n';
-    flush();
+    flush_if_large(os, out);
   };
   out += version == 41 ? "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n" : "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
   out += "$PhysicalNames\n" + std::to_string(surfaces.size() + blocks.size()) + "\n";
@@ -396,7 +406,7 @@ void write_msh_tagged(std::ostream& os, const HexMesh& mesh, const MeshTags& tag
         hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
       });
       if (lo.x > hi.x) lo = hi = Vec3{};
-      real3(lo); out += ' '; real3(hi);
+      append_real3(out, lo); out += ' '; append_real3(out, hi);
     };
     out += "$Entities\n0 0 " + std::to_string(surfaces.size()) + " " + std::to_string(blocks.size()) + "\n";
     for (int s : surfaces) {
@@ -414,8 +424,8 @@ void write_msh_tagged(std::ostream& os, const HexMesh& mesh, const MeshTags& tag
     const size_t n = mesh.nodes.size();
     out += "$Nodes\n1 " + std::to_string(n) + " 1 " + std::to_string(n) + "\n";
     out += "3 " + std::to_string(blocks.empty() ? 1 : blocks.front() + 1) + " 0 " + std::to_string(n) + "\n";
-    for (size_t i = 0; i < n; ++i) { append_int(out, int64_t(i) + 1); out += '\n'; flush(); }
-    for (const Vec3& p : mesh.nodes) { real3(p); out += '\n'; flush(); }
+    for (size_t i = 0; i < n; ++i) { append_int(out, int64_t(i) + 1); out += '\n'; flush_if_large(os, out); }
+    for (const Vec3& p : mesh.nodes) { append_real3(out, p); out += '\n'; flush_if_large(os, out); }
     out += "$EndNodes\n$Elements\n";
     out += std::to_string(blocks.size() + surfaces.size()) + " " + std::to_string(total) + " 1 " +
            std::to_string(total) + "\n";
@@ -432,8 +442,8 @@ void write_msh_tagged(std::ostream& os, const HexMesh& mesh, const MeshTags& tag
     out += "$Nodes\n" + std::to_string(mesh.nodes.size()) + "\n";
     for (size_t i = 0; i < mesh.nodes.size(); ++i) {
       append_int(out, int64_t(i) + 1); out += ' ';
-      real3(mesh.nodes[i]); out += '\n';
-      flush();
+      append_real3(out, mesh.nodes[i]); out += '\n';
+      flush_if_large(os, out);
     }
     out += "$EndNodes\n$Elements\n" + std::to_string(total) + "\n";
     // MSH 2.2: "id type 2 physical elementary nodes...", both tags the entity's.
@@ -443,7 +453,7 @@ void write_msh_tagged(std::ostream& os, const HexMesh& mesh, const MeshTags& tag
       out += " 5 2 " + t + " " + t;
       for (Index v : mesh.hexes[h]) { out += ' '; append_int(out, int64_t(v) + 1); }
       out += '\n';
-      flush();
+      flush_if_large(os, out);
     }
     for (size_t q = 0; q < tags.quads.size(); ++q) {
       const std::string t = std::to_string(tags.quads[q].surface + 1);
@@ -451,7 +461,7 @@ void write_msh_tagged(std::ostream& os, const HexMesh& mesh, const MeshTags& tag
       out += " 3 2 " + t + " " + t;
       for (Index v : tags.quads[q].nodes) { out += ' '; append_int(out, int64_t(v) + 1); }
       out += '\n';
-      flush();
+      flush_if_large(os, out);
     }
     out += "$EndElements\n";
   }
@@ -481,14 +491,6 @@ void write_msh(std::ostream& os, const HexMesh* hex, const TetMesh* tet, int ver
     if (surface_tags.empty() || surface_tags.back() != tet->triangle_tags[i]) surface_tags.push_back(tet->triangle_tags[i]);
 
   std::string out;
-  auto flush = [&] {
-    if (out.size() > (1u << 20)) { os.write(out.data(), static_cast<std::streamsize>(out.size())); out.clear(); }
-  };
-  auto real3 = [&](const Vec3& p) {
-    append_real(out, p.x); out += ' ';
-    append_real(out, p.y); out += ' ';
-    append_real(out, p.z);
-  };
   const size_t total = tris.size() + nvol;
   if (version == 41) {
     out += "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
@@ -501,7 +503,7 @@ void write_msh(std::ostream& os, const HexMesh* hex, const TetMesh* tet, int ver
         hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
       });
       if (lo.x > hi.x) lo = hi = Vec3{};
-      real3(lo); out += ' '; real3(hi);
+      append_real3(out, lo); out += ' '; append_real3(out, hi);
     };
     out += "$Entities\n0 0 " + std::to_string(surface_tags.size()) + " 1\n";
     size_t pos = 0;
@@ -518,8 +520,8 @@ void write_msh(std::ostream& os, const HexMesh* hex, const TetMesh* tet, int ver
     out += " 0 0\n$EndEntities\n";
     out += "$Nodes\n1 " + std::to_string(nodes.size()) + " 1 " + std::to_string(nodes.size()) + "\n";
     out += "3 1 0 " + std::to_string(nodes.size()) + "\n";
-    for (size_t i = 0; i < nodes.size(); ++i) { append_int(out, int64_t(i) + 1); out += '\n'; flush(); }
-    for (const Vec3& p : nodes) { real3(p); out += '\n'; flush(); }
+    for (size_t i = 0; i < nodes.size(); ++i) { append_int(out, int64_t(i) + 1); out += '\n'; flush_if_large(os, out); }
+    for (const Vec3& p : nodes) { append_real3(out, p); out += '\n'; flush_if_large(os, out); }
     out += "$EndNodes\n$Elements\n";
     out += std::to_string(surface_tags.size() + 1) + " " + std::to_string(total) + " 1 " + std::to_string(total) + "\n";
     int64_t id = 1;
@@ -532,7 +534,7 @@ void write_msh(std::ostream& os, const HexMesh* hex, const TetMesh* tet, int ver
         append_int(out, id++);
         for (Index v : tris[order[i]]) { out += ' '; append_int(out, int64_t(v) + 1); }
         out += '\n';
-        flush();
+        flush_if_large(os, out);
       }
       pos = end;
     }
@@ -541,15 +543,15 @@ void write_msh(std::ostream& os, const HexMesh* hex, const TetMesh* tet, int ver
       append_int(out, id++);
       for (int a = 0; a < k; ++a) { out += ' '; append_int(out, int64_t(hex ? hex->hexes[c][a] : tet->tets[c][a]) + 1); }
       out += '\n';
-      flush();
+      flush_if_large(os, out);
     }
     out += "$EndElements\n";
   } else {
     out += "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n" + std::to_string(nodes.size()) + "\n";
     for (size_t i = 0; i < nodes.size(); ++i) {
       append_int(out, int64_t(i) + 1); out += ' ';
-      real3(nodes[i]); out += '\n';
-      flush();
+      append_real3(out, nodes[i]); out += '\n';
+      flush_if_large(os, out);
     }
     out += "$EndNodes\n$Elements\n" + std::to_string(total) + "\n";
     int64_t id = 1;
@@ -560,14 +562,14 @@ void write_msh(std::ostream& os, const HexMesh* hex, const TetMesh* tet, int ver
       append_int(out, tet->triangle_tags[i]);
       for (Index v : tris[i]) { out += ' '; append_int(out, int64_t(v) + 1); }
       out += '\n';
-      flush();
+      flush_if_large(os, out);
     }
     for (size_t c = 0; c < nvol; ++c) {
       append_int(out, id++);
       out += ' ' + std::to_string(type) + " 2 1 1";
       for (int a = 0; a < k; ++a) { out += ' '; append_int(out, int64_t(hex ? hex->hexes[c][a] : tet->tets[c][a]) + 1); }
       out += '\n';
-      flush();
+      flush_if_large(os, out);
     }
     out += "$EndElements\n";
   }
