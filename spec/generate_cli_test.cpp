@@ -331,6 +331,9 @@ TEST(GenerateTags, EveryFormatCarriesTheBoundaryQuadsAndBlocks) {
 // planned block counts with status ok, and `funsheet check` finds the blocks and the refined
 // mesh fundamental with respect to the CAD itself (Def. 8 on the exact surfaces: block faces
 // are chords of the curved ones, fundamental/association.cpp).
+// Issue 12's bar for the CAD parts, with the default options: status ok, no inverted hex,
+// refined min scaled Jacobian >= 0.3, Hausdorff distance to the CAD below 1e-3 of the
+// bounding-box diagonal (the refined mesh's nodes span the part's box).
 TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
   struct Part {
     const char* name;
@@ -342,11 +345,20 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
     SCOPED_TRACE(p.name);
     const std::string step = corpus(std::string("cad/") + p.name + ".step");
     fs::path out = scratch(std::string("cad_") + p.name);
-    CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --refine 2 --quiet");
+    CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --quiet");
     ASSERT_EQ(r.code, 0) << r.err;
     nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
     EXPECT_EQ(j["status"], "ok");
     EXPECT_EQ(j["blocks"], p.blocks);
+    EXPECT_EQ(j["refined"]["inverted"], 0);
+    EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), 0.3);
+    const funsheet::HexMesh m = funsheet::io::read_hex_mesh((out / "mesh.vtk").string());
+    funsheet::Vec3 lo = m.nodes[0], hi = m.nodes[0];
+    for (const auto& q : m.nodes) {
+      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)};
+      hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
+    }
+    EXPECT_LT(j["refined"]["hausdorff"].get<double>(), 1e-3 * funsheet::norm(hi - lo));
     if (p.fundamental_on_cad)
       for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) {
         SCOPED_TRACE(mesh);

@@ -2,7 +2,9 @@
 // sheets x k and chords x k^2, labels carried with their areas.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <set>
 
 #include "dual/sheets.hpp"
 #include "geom_generators.hpp"
@@ -10,6 +12,7 @@
 #include "mesh/topology.hpp"
 #include "mesh/validity.hpp"
 #include "ops/quality.hpp"
+#include "ops/projection.hpp"
 #include "ops/refine.hpp"
 
 using namespace funsheet;
@@ -119,4 +122,74 @@ TEST(Refine, RefusesBadArguments) {
   HexMesh m = box_grid(1, 1, 1);
   EXPECT_THROW(refine(m, {}, 0), Error);
   EXPECT_THROW(refine(m, FaceLabels(3), 2), Error);
+}
+
+// Block-structured refinement: one count per primal sheet (Def. 3). The grid's sheets are
+// its layers, so the result is the anisotropic grid: every hex still a box (scaled Jacobian
+// 1), conforming (no node twice), and each sheet s of the input now count[s] sheets.
+TEST(Refine, PerSheetDivisionsGiveTheAnisotropicGrid) {
+  HexMesh m = box_grid(2, 3, 2, {2, 3, 2});
+  Topology t = build_topology(m);
+  Sheets s = primal_sheets(m, t);
+  ASSERT_EQ(s.count(), 7);
+  std::vector<int> count(s.count());
+  for (Index i = 0; i < s.count(); ++i) count[i] = 1 + static_cast<int>(i) % 3;
+  const Divisions d = divisions_from_sheets(s, count);
+  Refined r = refine(m, funsheet::testing::box_side_labels(m), d);
+  size_t hexes = 0;
+  for (const auto& n : d) hexes += static_cast<size_t>(n[0]) * n[1] * n[2];
+  EXPECT_EQ(r.mesh.num_hexes(), static_cast<Index>(hexes));
+  Topology rt = build_topology(r.mesh);
+  EXPECT_TRUE(validate(r.mesh, rt).empty());
+  auto key = [](const Vec3& p) { return std::array<long, 3>{std::lround(p.x * 1e9), std::lround(p.y * 1e9), std::lround(p.z * 1e9)}; };
+  std::set<std::array<long, 3>> a;
+  for (auto& p : r.mesh.nodes) a.insert(key(p));
+  EXPECT_EQ(a.size(), r.mesh.nodes.size());
+  EXPECT_DOUBLE_EQ(summarize_quality(r.mesh).min_scaled_jacobian, 1.0);
+  int total = 0;
+  for (int c : count) total += c;
+  EXPECT_EQ(primal_sheets(r.mesh, rt).count(), total);
+  // Counts that disagree across a shared face are refused by divisions_from_sheets' sizes.
+  EXPECT_THROW(divisions_from_sheets(s, std::vector<int>(3, 2)), Error);
+  EXPECT_THROW(refine(m, {}, Divisions(2, {2, 2, 2})), Error);
+  EXPECT_THROW(refine(m, {}, Divisions(m.hexes.size(), {2, 0, 2})), Error);
+}
+
+// place_on_model: a unit cube block whose top side is a dome z = 1 + 0.2 sin(pi x) sin(pi y)
+// (the targets: a fine grid's boundary, labelled by side like the block). The refined nodes
+// of the top face end on the dome, the interior follows it (transfinite interpolation), and
+// no hex inverts; the trilinear split alone leaves the top face flat.
+TEST(Refine, PlaceOnModelPutsTheBlockFacesOnTheirSurface) {
+  const double kPi = 3.14159265358979323846;
+  auto dome = [&](double x, double y) { return 1 + 0.2 * std::sin(kPi * x) * std::sin(kPi * y); };
+  HexMesh fine = box_grid(24, 24, 4);
+  for (auto& p : fine.nodes) p.z *= dome(p.x, p.y);
+  const FaceLabels fine_labels = funsheet::testing::box_side_labels(box_grid(24, 24, 4));
+  Topology ft = build_topology(fine);
+  Projector targets = Projector::from_mesh(fine, ft, fine_labels);
+
+  HexMesh block = box_grid(1, 1, 1);
+  const FaceLabels labels = funsheet::testing::box_side_labels(block);
+  const Divisions d(1, {6, 6, 6});
+  Refined flat = refine(block, labels, d);
+  Refined r = refine(block, labels, d);
+  place_on_model(r, block, d, targets);
+  std::set<Index> top;  // the top layer's upper corners (sub-hexes (i, j, l) in order, i fastest)
+  for (Index h = 5 * 36; h < 6 * 36; ++h)
+    for (int c = 4; c < 8; ++c) top.insert(r.mesh.hexes[h][c]);
+  double worst_flat = 0, worst = 0;
+  for (Index v : top) {
+    const Vec3& p = r.mesh.nodes[v];
+    worst = std::max(worst, std::abs(p.z - dome(p.x, p.y)));
+    const Vec3& q = flat.mesh.nodes[v];
+    worst_flat = std::max(worst_flat, std::abs(q.z - dome(q.x, q.y)));
+  }
+  EXPECT_GT(worst_flat, 0.19);  // the trilinear split: the top face on the plane z = 1
+  EXPECT_LT(worst, 0.01);       // on the dome, within the fine grid's facets
+  const QualitySummary q = summarize_quality(r.mesh);
+  EXPECT_EQ(q.inverted, 0);
+  EXPECT_GT(q.min_scaled_jacobian, 0.8);
+  // The middle node of the block lies between the floor and the dome's top: the interior bent.
+  const Vec3 mid = r.mesh.nodes[r.mesh.hexes[(3 * 6 + 3) * 6 + 3][0]];
+  EXPECT_NEAR(mid.z, 0.5 * dome(0.5, 0.5), 0.02);
 }

@@ -20,7 +20,7 @@ struct Args {
   std::string model, outdir, solver, rules, format = "vtk";  // solver, rules: "" = default chain
   int refine = 4;
   bool steps = false, quiet = false;
-  double tet_quality = 0, max_volume = 0, tetgen_time_limit = 30;
+  double tet_quality = 0, max_volume = 0, tetgen_time_limit = 30, hausdorff_tolerance = 1e-3, max_refined_hexes = 100000;
 };
 
 std::string extension(const std::string& format) {
@@ -53,6 +53,11 @@ void run(const Args& a) {
 
   generate::GenerateOptions go;
   go.refine = a.refine;
+  if (!(a.hausdorff_tolerance >= 0))
+    throw Error("--hausdorff-tolerance must be 0 (off) or a positive fraction of the bounding-box diagonal");
+  go.hausdorff_tolerance = a.hausdorff_tolerance;
+  if (!(a.max_refined_hexes >= 1)) throw Error("--max-refined-hexes must be at least 1");
+  go.max_refined_hexes = a.max_refined_hexes;
   go.tet_quality = a.tet_quality;
   go.max_volume = a.max_volume;
   if (a.tetgen_time_limit < 0) throw Error("--tetgen-time-limit must be 0 (none) or positive seconds");
@@ -130,9 +135,11 @@ void run(const Args& a) {
 cli::Command reg{"generate", "Generate a block-structured hex mesh (paper Sect. 3, steps 1-6)",
                  [](CLI::App& app) {
                    auto a = std::make_shared<Args>();
-                   app.add_option("model", a->model, "model file (OFF/OBJ/STL/PLY)")->required();
+                   app.add_option("model", a->model, "model file (OFF/OBJ/STL/PLY, tet VTK/Medit, STEP/IGES/BREP)")->required();
                    app.add_option("-o,--output", a->outdir, "output folder")->required();
-                   app.add_option("--refine", a->refine, "split each block into K^3 hexes (default 4)");
+                   app.add_option("--refine", a->refine, "divide every sheet of the block mesh at least K times: each block into at least K^3 hexes (default 4)");
+                   app.add_option("--hausdorff-tolerance", a->hausdorff_tolerance, "divide the sheets along curved curves and surfaces further, until the refined mesh is within this fraction of the bounding-box diagonal of the model (default 1e-3; 0: K^3 per block)");
+                   app.add_option("--max-refined-hexes", a->max_refined_hexes, "the further divisions for --hausdorff-tolerance stop at this many refined hexes (default 100000)");
                    app.add_option("--solver", a->solver, "classification: greedy (the paper's) or exact (Z3); with neither --solver nor --rules: the default chain greedy/paper, exact/paper, exact/derived, greedy/derived (docs/classification-default.md)");
                    app.add_option("--rules", a->rules, "vertex table: paper or derived (alone: with --solver greedy)");
                    app.add_flag("--steps", a->steps, "write one VTK per stage into OUTDIR/steps");

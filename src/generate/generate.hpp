@@ -56,7 +56,11 @@ struct Plan {
 };
 
 struct GenerateOptions {
-  int refine = 4;           // step 6: each block split into refine^3 hexes
+  int refine = 4;           // step 6: each sheet of the block mesh divided at least this often
+  /// Step 6: the curved sheets are divided further until the refined mesh is within this
+  /// fraction of the model's bounding-box diagonal (Hausdorff); 0 = refine^3 per block.
+  double hausdorff_tolerance = 1e-3;
+  double max_refined_hexes = 100000;  // step 6: the further divisions stop at this many hexes
   double tet_quality = 0;   // TetGen -q (radius-edge bound), 0 = off
   double max_volume = 0;    // TetGen -a (volume bound), 0 = off
   double tetgen_time_limit_s = 30;  // TetGen stopped after this (then retried rotated); 0 = none
@@ -130,6 +134,9 @@ struct GenerateResult {
   std::vector<Index> refined_block;  // per refined hex: the block (hex of `blocks`) it came from
   QualitySummary refined_quality;
   double hausdorff = 0;  // two-sided, sampled: refined boundary vs the model's surfaces
+  std::vector<int> sheet_divisions;  // per primal sheet of `blocks`: its divisions in `refined`
+  int refine_rounds = 0;             // refinements made to meet the Hausdorff tolerance
+  double hausdorff_bound = 0;        // the tolerance in model units (0: none)
   int smooth_sweeps_blocks = 0, smooth_sweeps_refined = 0;
   std::vector<std::pair<std::string, double>> timings_s;      // wall clock, per stage
   std::vector<std::pair<std::string, double>> timings_cpu_s;  // CPU (this process), per stage

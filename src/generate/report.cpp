@@ -113,7 +113,11 @@ nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const Gene
                     {"min_scaled_jacobian", r.refined_quality.min_scaled_jacobian},
                     {"mean_scaled_jacobian", r.refined_quality.mean_scaled_jacobian},
                     {"inverted", r.refined_quality.inverted},
-                    {"hausdorff", r.hausdorff}};
+                    {"hausdorff", r.hausdorff},
+                    {"hausdorff_tolerance", opt.hausdorff_tolerance},
+                    {"hausdorff_within_tolerance", r.hausdorff_bound <= 0 || r.hausdorff <= r.hausdorff_bound},
+                    {"rounds", r.refine_rounds},
+                    {"sheet_divisions", r.sheet_divisions}};
   }
   for (const auto* times : {&r.timings_s, &r.timings_cpu_s}) {
     json t = json::object();

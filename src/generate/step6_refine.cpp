@@ -3,17 +3,75 @@
 // the model (ops/smooth.hpp), each block is split into k^3 hexes, and the refined mesh is
 // smoothed again and measured (quality; Hausdorff distance to the model).
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <set>
 
+#include "dual/sheets.hpp"
 #include "generate/steps.hpp"
+#include "mesh/reference_hex.hpp"
 #include "mesh/topology.hpp"
 #include "model/brep.hpp"
+#include "model/cad.hpp"
 #include "ops/projection.hpp"
 #include "ops/refine.hpp"
 #include "ops/smooth.hpp"
 
 namespace funsheet::generate::detail {
+
+namespace {
+
+// The divisions of each primal sheet of the block mesh (Def. 3) for a refined mesh within
+// `tolerance` of the model: a block edge on a curve (or across a surface) whose chord lies a
+// sagitta s off it needs about sqrt(s / tolerance) divisions, since the sagitta of a smooth
+// arc falls with the square of its divisions; a sheet takes the most any of its edges needs,
+// and at least k. tolerance <= 0: k everywhere.
+std::vector<int> sheet_divisions(const HexMesh& blocks, const Topology& t, const Sheets& sheets,
+                                 const FaceLabels& labels, const Projector& targets, int k, double tolerance,
+                                 std::vector<double>& sagitta) {
+  std::vector<int> count(sheets.count(), k);
+  sagitta.assign(sheets.count(), 0);
+  if (labels.empty()) return count;
+  std::vector<std::vector<int>> edge_surfaces(t.num_edges());
+  for (Index f : t.boundary_faces) {
+    const HexFace& hf = t.face_hexes[f][0];
+    const int l = labels[hf.hex][hf.local];
+    if (l < 0 || is_cut_label(l)) continue;
+    for (int e : ref::face_edges(hf.local)) {
+      auto& s = edge_surfaces[t.hex_edges[hf.hex][e]];
+      if (std::find(s.begin(), s.end(), l) == s.end()) s.push_back(l);
+    }
+  }
+  for (Index e = 0; e < t.num_edges(); ++e) {
+    auto s = edge_surfaces[e];
+    std::sort(s.begin(), s.end());
+    const Vec3 a = blocks.nodes[t.edges[e][0]], b = blocks.nodes[t.edges[e][1]];
+    double sag = 0;
+    for (double u : {0.25, 0.5, 0.75}) {
+      const Vec3 p = a + (b - a) * u;
+      if (s.size() == 1 && targets.has_surface(s[0])) sag = std::max(sag, norm(targets.project_to_surface(s[0], p) - p));
+      if (s.size() == 2 && targets.has_curve(s[0], s[1])) sag = std::max(sag, norm(targets.project_to_curve(s[0], s[1], p) - p));
+    }
+    const Index sh = sheets.edge_sheet[e];
+    sagitta[sh] = std::max(sagitta[sh], sag);
+    if (tolerance > 0 && sag > 0) {
+      const double need = std::ceil(std::sqrt(1.2 * sag / tolerance));
+      count[sh] = std::max(count[sh], static_cast<int>(std::min(need, 64.0)));
+    }
+  }
+  return count;
+}
+
+double bbox_diagonal(const BRep& model) {
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const Vec3& p : model.points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  return model.points.empty() ? 0 : norm(hi - lo);
+}
+
+}  // namespace
 
 void refine_step(const BRep& model, const Projector& targets, const GenerateOptions& opt, GenerateResult& R) {
   Stopwatch t0;
@@ -29,31 +87,79 @@ void refine_step(const BRep& model, const Projector& targets, const GenerateOpti
                " inverted");
   if (opt.keep_stages) R.stages.push_back(hex_stage("05_blocks", R.blocks, R.block_labels));
   t0 = Stopwatch{};
-  Refined rf = refine(R.blocks, R.block_labels, opt.refine);
-  R.refined = std::move(rf.mesh);
-  R.refined_labels = std::move(rf.labels);
-  R.refined_block = std::move(rf.parent);  // a refined hex's block is the block it splits
-  // The refined mesh is the trilinear split of smoothed blocks: a few sweeps suffice.
-  SmoothOptions so2 = so;
-  so2.iterations = std::min(so.iterations, opt.smooth_iterations_refined);
-  so2.carry_interior = true;  // the sub-hexes follow their block's curved faces
-  SmoothReport sr2 = smooth(R.refined, R.refined_labels, targets, so2);
-  R.smooth_sweeps_refined = sr2.sweeps;
+  // Each sheet of the block mesh divided alike (so the refinement conforms), as many times
+  // as the Hausdorff tolerance asks where the blocks' edges follow curved curves or surfaces.
+  const Topology bt = build_topology(R.blocks);
+  const Sheets sheets = primal_sheets(R.blocks, bt);
+  const double tolerance = opt.hausdorff_tolerance * bbox_diagonal(model);
+  std::vector<double> sagitta;
+  std::vector<int> count =
+      sheet_divisions(R.blocks, bt, sheets, R.block_labels, targets, opt.refine, tolerance, sagitta);
+  // Within the budget of hexes: the extra divisions scaled down alike where they would exceed it.
+  auto hexes_of = [&](const std::vector<int>& c) {
+    double n = 0;
+    for (const auto& h : sheets.hex_sheet) n += double(c[h[0]]) * c[h[1]] * c[h[2]];
+    return n;
+  };
+  auto within_budget = [&](const std::vector<int>& wanted, const std::vector<int>& base) {
+    if (hexes_of(wanted) <= opt.max_refined_hexes) return wanted;
+    double lo = 0, hi = 1;
+    std::vector<int> c = base;
+    for (int it = 0; it < 20; ++it) {
+      const double a = (lo + hi) / 2;
+      std::vector<int> t = base;
+      for (size_t s = 0; s < t.size(); ++s) t[s] = base[s] + static_cast<int>(std::floor((wanted[s] - base[s]) * a));
+      if (hexes_of(t) <= opt.max_refined_hexes) lo = a, c = t;
+      else hi = a;
+    }
+    return c;
+  };
+  const std::vector<int> base(count.size(), opt.refine);
+  count = within_budget(count, base);
+  for (int round = 0;; ++round) {
+    const Divisions d = divisions_from_sheets(sheets, count);
+    Refined rf = refine(R.blocks, R.block_labels, d);
+    place_on_model(rf, R.blocks, d, targets);
+    R.refined = std::move(rf.mesh);
+    R.refined_labels = std::move(rf.labels);
+    R.refined_block = std::move(rf.parent);  // a refined hex's block is the block it splits
+    // The nodes are on the model already (place_on_model): a few sweeps even them out.
+    SmoothOptions so2 = so;
+    so2.iterations = std::min(so.iterations, opt.smooth_iterations_refined);
+    SmoothReport sr2 = smooth(R.refined, R.refined_labels, targets, so2);
+    R.smooth_sweeps_refined = sr2.sweeps;
+    R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);
+    R.refine_rounds = round + 1;
+    if (tolerance <= 0 || R.hausdorff <= tolerance || round == 2) break;
+    // The estimate fell short: divide the curved sheets further, by the measured ratio.
+    const double f = std::sqrt(R.hausdorff / tolerance) * 1.1;
+    std::vector<int> wanted = count;
+    for (Index s = 0; s < sheets.count(); ++s)
+      if (sagitta[s] > 0) wanted[s] = std::min(64, static_cast<int>(std::ceil(count[s] * f)));
+    wanted = within_budget(wanted, count);
+    if (wanted == count) break;  // at 64 divisions or at the budget
+    count = wanted;
+  }
+  R.sheet_divisions = count;
+  R.hausdorff_bound = tolerance;
   R.refined_quality = summarize_quality(R.refined);
   lap(R, "refine_smooth", t0);
-  t0 = Stopwatch{};
-  R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);
-  lap(R, "hausdorff", t0);
-  say(opt, "step 6: refined x" + std::to_string(opt.refine) + ": " + std::to_string(R.refined.num_hexes()) +
-               " hexes, min scaled Jacobian " + std::to_string(R.refined_quality.min_scaled_jacobian) + ", mean " +
-               std::to_string(R.refined_quality.mean_scaled_jacobian) + ", Hausdorff " + std::to_string(R.hausdorff));
+  const auto [lo, hi] = std::minmax_element(count.begin(), count.end());
+  say(opt, "step 6: refined (" + std::to_string(count.empty() ? 0 : *lo) + ".." +
+               std::to_string(count.empty() ? 0 : *hi) + " divisions per block sheet): " +
+               std::to_string(R.refined.num_hexes()) + " hexes, min scaled Jacobian " +
+               std::to_string(R.refined_quality.min_scaled_jacobian) + ", mean " +
+               std::to_string(R.refined_quality.mean_scaled_jacobian) + ", Hausdorff " + std::to_string(R.hausdorff) +
+               (tolerance > 0 && R.hausdorff > tolerance
+                    ? " (above the tolerance " + std::to_string(tolerance) + ": the hex budget or 64 divisions reached)"
+                    : ""));
   if (opt.keep_stages) R.stages.push_back(hex_stage("06_refined", R.refined, R.refined_labels));
 }
 
 /// Two-sided Hausdorff distance between the mesh's boundary and the model's surfaces,
 /// sampled: every boundary node and quad centre to the nearest model surface, and samples
-/// of every model polygon (corners, edge midpoints, a barycentric grid of its triangles) to
-/// the nearest boundary quad.
+/// of every model polygon (corners, edge midpoints, a barycentric grid of its triangles) or,
+/// for a CAD part, of its exact faces and edges, to the nearest boundary quad.
 double hausdorff_to_model(const HexMesh& m, const FaceLabels& labels, const BRep& model, const Projector& targets) {
   Topology t = build_topology(m);
   double d = 0;
@@ -87,6 +193,13 @@ double hausdorff_to_model(const HexMesh& m, const FaceLabels& labels, const BRep
       if (mesh_targets.has_surface(l)) best = std::min(best, norm(mesh_targets.project_to_surface(l, p) - p));
     return best;
   };
+  if (model.cad) {
+    // A CAD part: samples of its exact, trimmed faces (its facets lie off them by a chord,
+    // and beyond a hole's rim a facet's chord is not on the face at all).
+    for (int s : surfaces)
+      for (const Vec3& p : model.cad->surface_samples(s, 24)) d = std::max(d, to_mesh(p));
+    return d;
+  }
   for (size_t pi = 0; pi < model.polygons.size(); ++pi) {
     std::vector<Vec3> poly;
     for (Index v : model.polygons[pi]) poly.push_back(model.points[v]);

@@ -40,6 +40,9 @@ class CadGeometry {
   virtual bool closest_on_curve(int a, int b, const Vec3& p, Vec3& out) const = 0;
   /// The CAD's kind of each face of surface s ("Plane", "Cylinder", "BSpline surface", ...).
   virtual std::vector<std::string> surface_kinds(int s) const = 0;
+  /// Points on surface s itself (within its faces' trimming, not on their facets): about
+  /// n x n per face and n + 1 along each of its edges.
+  virtual std::vector<Vec3> surface_samples(int s, int n) const = 0;
   /// The CAD face tags of surface s.
   virtual std::vector<int> surface_faces(int s) const = 0;
 };

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -73,8 +74,54 @@ class GmshGeometry final : public CadGeometry {
     }
   }
 
+  /// The closest point over the faces of s. A face's closest point is that of its untrimmed
+  /// surface, so a point outside the face's bounding box (a plane continued beyond its fillet)
+  /// is not the face's: then the face's nearest point is on its edges.
   Vec3 closest_on_surface(int s, const Vec3& p) const override {
-    return closest(2, faces.at(s), p);
+    gmsh_c::model_set_current(model);
+    Vec3 best = p;
+    double d = -1;
+    for (int f : faces.at(s)) {
+      Vec3 c = closest(2, {f}, p);
+      const std::array<Vec3, 2>& box = face_box(f);
+      const double m = 1e-6 * norm(box[1] - box[0]) + 1e-9;
+      if (c.x < box[0].x - m || c.y < box[0].y - m || c.z < box[0].z - m || c.x > box[1].x + m ||
+          c.y > box[1].y + m || c.z > box[1].z + m)
+        c = closest(1, face_edges(f), p);
+      const double dc = norm(c - p);
+      if (d < 0 || dc < d) d = dc, best = c;
+    }
+    return best;
+  }
+  /// Points of the trimmed faces: a grid of n x n in each face's parameter box, the points
+  /// Gmsh finds inside the face (its trimming) mapped onto it, and n along each edge.
+  std::vector<Vec3> surface_samples(int s, int n) const override {
+    gmsh_c::model_set_current(model);
+    std::vector<Vec3> out;
+    auto add = [&](int dim, int tag, const std::vector<double>& params) {
+      const std::vector<double> xyz = gmsh_c::get_value(dim, tag, params);
+      for (size_t i = 0; i + 2 < xyz.size(); i += 3) out.push_back({xyz[i], xyz[i + 1], xyz[i + 2]});
+    };
+    std::vector<double> lo, hi;
+    for (int f : faces.at(s)) {
+      gmsh_c::get_parametrization_bounds(2, f, lo, hi);
+      if (lo.size() < 2 || hi.size() < 2) continue;
+      std::vector<double> uv;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const std::vector<double> q = {lo[0] + (hi[0] - lo[0]) * (i + 0.5) / n, lo[1] + (hi[1] - lo[1]) * (j + 0.5) / n};
+          if (gmsh_c::is_inside(2, f, q) > 0) uv.insert(uv.end(), q.begin(), q.end());
+        }
+      if (!uv.empty()) add(2, f, uv);
+      for (int e : face_edges(f)) {
+        gmsh_c::get_parametrization_bounds(1, e, lo, hi);
+        if (lo.empty() || hi.empty()) continue;
+        std::vector<double> t;
+        for (int i = 0; i <= n; ++i) t.push_back(lo[0] + (hi[0] - lo[0]) * i / n);
+        add(1, e, t);
+      }
+    }
+    return out;
   }
   bool closest_on_curve(int a, int b, const Vec3& p, Vec3& out) const override {
     auto it = edges.find({std::min(a, b), std::max(a, b)});
@@ -86,6 +133,24 @@ class GmshGeometry final : public CadGeometry {
   std::vector<int> surface_faces(int s) const override { return faces.at(s); }
 
  private:
+  mutable std::map<int, std::array<Vec3, 2>> boxes_;          // per face, its bounding box
+  const std::array<Vec3, 2>& face_box(int f) const {
+    auto [it, fresh] = boxes_.try_emplace(f);
+    if (fresh) {
+      const std::vector<double> b = gmsh_c::get_bounding_box(2, f);
+      if (b.size() == 6) it->second = {Vec3{b[0], b[1], b[2]}, Vec3{b[3], b[4], b[5]}};
+      else it->second = {Vec3{-1e300, -1e300, -1e300}, Vec3{1e300, 1e300, 1e300}};
+    }
+    return it->second;
+  }
+  mutable std::map<int, std::vector<int>> boundary_edges_;  // per face, its edges
+  const std::vector<int>& face_edges(int f) const {
+    auto [it, fresh] = boundary_edges_.try_emplace(f);
+    if (fresh)
+      for (const auto& [dim, tag] : gmsh_c::get_boundary({{2, f}}, false, false, false))
+        if (dim == 1) it->second.push_back(std::abs(tag));
+    return it->second;
+  }
   Vec3 closest(int dim, const std::vector<int>& tags, const Vec3& p) const {
     gmsh_c::model_set_current(model);
     Vec3 best = p;

@@ -34,6 +34,7 @@ namespace {
   X(gmshModelGetNormal) \
   X(gmshModelGetValue) \
   X(gmshModelGetClosestPoint) \
+  X(gmshModelIsInside) \
   X(gmshModelGetType) \
   X(gmshLoggerGetLastError)
 
@@ -273,6 +274,14 @@ std::vector<double> get_closest_point(int dim, int tag, const std::vector<double
   std::vector<double> r = take(c, nc);
   take(p, np);
   check(ierr, "Gmsh closest point");
+  return r;
+}
+
+int is_inside(int dim, int tag, const std::vector<double>& params) {
+  std::vector<double> in = params;
+  int ierr = 0;
+  const int r = api().gmshModelIsInside(dim, tag, in.data(), in.size(), &ierr);
+  check(ierr, "Gmsh inside test");
   return r;
 }
 

@@ -44,6 +44,9 @@ std::vector<double> get_normal(int surface, const std::vector<double>& uv);
 std::vector<double> get_value(int dim, int tag, const std::vector<double>& params);
 /// Closest points of entity (dim, tag) to the points `xyz` (x, y, z triplets).
 std::vector<double> get_closest_point(int dim, int tag, const std::vector<double>& xyz);
+/// How many of the parametric points (u, v pairs for a face) lie inside the entity (a face:
+/// within its trimming).
+int is_inside(int dim, int tag, const std::vector<double>& params);
 std::string get_type(int dim, int tag);
 
 }  // namespace funsheet::gmsh_c

@@ -3,65 +3,111 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <string>
+#include <tuple>
 
+#include "dual/sheets.hpp"
 #include "mesh/reference_hex.hpp"
+#include "mesh/topology.hpp"
+#include "ops/node_entities.hpp"
+#include "ops/projection.hpp"
 
 namespace funsheet {
 
 namespace {
 
 // A lattice point of a hex is identified, independently of the hex, by its trilinear weights
-// on the global nodes: integer weights summing to k^3, zero on the corners it does not depend
-// on. A point on an edge depends on 2 nodes, on a face on 4, inside on 8. Two hexes sharing
-// a face give its points the same weights, hence the same key: the refinement conforms.
-using Key = std::array<std::pair<Index, long>, 4>;
+// on the global nodes as reduced fractions, zero on the corners it does not depend on: a point
+// on an edge depends on 2 nodes, on a face on 4, inside on 8. Two hexes sharing a face split
+// it alike, so they give its points the same weights, hence the same key: the refinement
+// conforms.
+using Weight = std::tuple<Index, long, long>;  // node, numerator, denominator
+using Key = std::array<Weight, 4>;
+
+void check_count(int n) {
+  if (n < 1) throw Error("refine: k must be >= 1 (got " + std::to_string(n) + ")");
+  if (n > 64) throw Error("refine: k = " + std::to_string(n) + " is too large (at most 64)");
+}
+
+// Index of sub-hex (i, j, l) of a hex split into n, and the lattice node at (i, j, l).
+struct Lattice {
+  std::array<int, 3> n;
+  Index first;  // first sub-hex of the block
+  const HexMesh* mesh;
+  Index node(int i, int j, int l) const {
+    const int q[3] = {i, j, l};
+    int s[3], c[3];
+    for (int a = 0; a < 3; ++a) {
+      s[a] = std::min(q[a], n[a] - 1);
+      c[a] = q[a] - s[a];
+    }
+    const Index sub = first + (static_cast<Index>(s[2]) * n[1] + s[1]) * n[0] + s[0];
+    for (int k = 0; k < 8; ++k)
+      if (ref::kCorner[k][0] == c[0] && ref::kCorner[k][1] == c[1] && ref::kCorner[k][2] == c[2])
+        return mesh->hexes[sub][k];
+    return kNone;
+  }
+};
 
 }  // namespace
 
 Refined refine(const HexMesh& mesh, const FaceLabels& labels, int k) {
-  if (k < 1) throw Error("refine: k must be >= 1 (got " + std::to_string(k) + ")");
-  if (k > 64) throw Error("refine: k = " + std::to_string(k) + " is too large (at most 64)");
+  check_count(k);
+  return refine(mesh, labels, Divisions(mesh.hexes.size(), {k, k, k}));
+}
+
+Refined refine(const HexMesh& mesh, const FaceLabels& labels, const Divisions& d) {
+  if (d.size() != mesh.hexes.size())
+    throw Error("refine: " + std::to_string(d.size()) + " division counts for " +
+                std::to_string(mesh.hexes.size()) + " hexes");
   if (!labels.empty() && labels.size() != mesh.hexes.size())
     throw Error("refine: " + std::to_string(labels.size()) + " face labels for " +
                 std::to_string(mesh.hexes.size()) + " hexes");
-  const long k3 = static_cast<long>(k) * k * k;
+  size_t total = 0;
+  for (const auto& n : d) {
+    for (int a = 0; a < 3; ++a) check_count(n[a]);
+    total += static_cast<size_t>(n[0]) * n[1] * n[2];
+  }
   Refined r;
   r.mesh.nodes = mesh.nodes;  // corners keep their ids
-  r.mesh.hexes.reserve(mesh.hexes.size() * k3);
-  r.parent.reserve(mesh.hexes.size() * k3);
-  if (!labels.empty()) r.labels.reserve(mesh.hexes.size() * k3);
+  r.mesh.hexes.reserve(total);
+  r.parent.reserve(total);
+  if (!labels.empty()) r.labels.reserve(total);
   std::map<Key, Index> shared;  // edge and face points
 
-  std::vector<Index> lattice((k + 1) * (k + 1) * (k + 1));
-  auto at = [&](int i, int j, int l) -> Index& { return lattice[(l * (k + 1) + j) * (k + 1) + i]; };
-
+  std::vector<Index> lattice;
   for (Index h = 0; h < mesh.num_hexes(); ++h) {
     const Hex& x = mesh.hexes[h];
-    for (int l = 0; l <= k; ++l)
-      for (int j = 0; j <= k; ++j)
-        for (int i = 0; i <= k; ++i) {
+    const auto [n0, n1, n2] = d[h];
+    const long den = static_cast<long>(n0) * n1 * n2;
+    lattice.assign(static_cast<size_t>(n0 + 1) * (n1 + 1) * (n2 + 1), kNone);
+    auto at = [&](int i, int j, int l) -> Index& { return lattice[(l * (n1 + 1) + j) * (n0 + 1) + i]; };
+    for (int l = 0; l <= n2; ++l)
+      for (int j = 0; j <= n1; ++j)
+        for (int i = 0; i <= n0; ++i) {
           const int q[3] = {i, j, l};
-          // Weight of corner c: product over axes of q (corner coordinate 1) or k - q (0).
-          std::array<std::pair<Index, long>, 8> w;
-          w.fill({std::numeric_limits<Index>::max(), 0});  // unused slots sort last
+          // Weight of corner c: product over axes a of q[a] (corner coordinate 1) or n[a] - q[a].
+          std::array<Weight, 8> w;
+          w.fill({std::numeric_limits<Index>::max(), 0, 1});  // unused slots sort last
           int nz = 0;
           Vec3 p{0, 0, 0};
           for (int c = 0; c < 8; ++c) {
             long wc = 1;
-            for (int a = 0; a < 3; ++a) wc *= ref::kCorner[c][a] ? q[a] : k - q[a];
+            for (int a = 0; a < 3; ++a) wc *= ref::kCorner[c][a] ? q[a] : d[h][a] - q[a];
             if (wc == 0) continue;
-            w[nz++] = {x[c], wc};
-            p += mesh.nodes[x[c]] * (double(wc) / double(k3));
+            const long g = std::gcd(wc, den);
+            w[nz++] = {x[c], wc / g, den / g};
+            p += mesh.nodes[x[c]] * (double(wc) / double(den));
           }
           Index id;
           if (nz == 1) {
-            id = w[0].first;  // an input corner
+            id = std::get<0>(w[0]);  // an input corner
           } else if (nz == 8) {
             id = r.mesh.add_node(p);  // strictly inside: seen by this hex only
           } else {
             Key key;
-            key.fill({kNone, 0});
+            key.fill({kNone, 0, 1});
             std::sort(w.begin(), w.end());
             std::copy(w.begin(), w.begin() + nz, key.begin());
             auto [it, fresh] = shared.try_emplace(key, kNone);
@@ -70,9 +116,9 @@ Refined refine(const HexMesh& mesh, const FaceLabels& labels, int k) {
           }
           at(i, j, l) = id;
         }
-    for (int l = 0; l < k; ++l)
-      for (int j = 0; j < k; ++j)
-        for (int i = 0; i < k; ++i) {
+    for (int l = 0; l < n2; ++l)
+      for (int j = 0; j < n1; ++j)
+        for (int i = 0; i < n0; ++i) {
           Hex s;
           for (int c = 0; c < 8; ++c)
             s[c] = at(i + ref::kCorner[c][0], j + ref::kCorner[c][1], l + ref::kCorner[c][2]);
@@ -85,13 +131,154 @@ Refined refine(const HexMesh& mesh, const FaceLabels& labels, int k) {
             std::array<int, 6> lab;
             for (int a = 0; a < 3; ++a) {
               lab[2 * a] = q[a] == 0 ? labels[h][2 * a] : kNoLabel;
-              lab[2 * a + 1] = q[a] == k - 1 ? labels[h][2 * a + 1] : kNoLabel;
+              lab[2 * a + 1] = q[a] == d[h][a] - 1 ? labels[h][2 * a + 1] : kNoLabel;
             }
             r.labels.push_back(lab);
           }
         }
   }
   return r;
+}
+
+Divisions divisions_from_sheets(const Sheets& sheets, const std::vector<int>& sheet_count) {
+  if (sheet_count.size() != static_cast<size_t>(sheets.count()))
+    throw Error("refine: " + std::to_string(sheet_count.size()) + " sheet counts for " +
+                std::to_string(sheets.count()) + " sheets");
+  Divisions d(sheets.hex_sheet.size());
+  for (size_t h = 0; h < d.size(); ++h)
+    for (int g = 0; g < 3; ++g) d[h][g] = sheet_count[sheets.hex_sheet[h][g]];
+  return d;
+}
+
+void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const Projector& targets) {
+  if (r.labels.empty()) return;  // no surfaces: the trilinear placement stands
+  HexMesh& m = r.mesh;
+  const Topology topo = build_topology(m);
+  const std::vector<std::vector<int>> ent = node_surface_labels(m, topo, r.labels);
+  // The closest point of node v's entity to p (p itself in the volume, at a vertex, or where
+  // the targets lack the entity).
+  auto project = [&](Index v, const Vec3& p) {
+    const auto& s = ent[v];
+    if (s.size() == 1 && targets.has_surface(s[0])) return targets.project_to_surface(s[0], p);
+    if (s.size() == 2 && targets.has_curve(s[0], s[1])) return targets.project_to_curve(s[0], s[1], p);
+    return p;
+  };
+  std::vector<char> placed(m.nodes.size(), 0);
+  for (Index v = 0; v < blocks.num_nodes(); ++v) placed[v] = 1;  // block corners stay
+
+  std::vector<Lattice> lat(blocks.hexes.size());
+  for (Index h = 0, first = 0; h < blocks.num_hexes(); ++h) {
+    lat[h] = {d[h], first, &m};
+    first += static_cast<Index>(d[h][0]) * d[h][1] * d[h][2];
+  }
+
+  // 1. Block edges: their inner nodes at equal arc length along the projection of the chord.
+  for (Index h = 0; h < blocks.num_hexes(); ++h) {
+    const Lattice& L = lat[h];
+    for (int e = 0; e < 12; ++e) {
+      const int g = ref::edge_group(e);
+      const int n = L.n[g];
+      if (n < 2) continue;
+      const auto& c0 = ref::kCorner[ref::kEdges[e][0]];
+      auto node = [&](int t) {
+        int q[3] = {c0[0] * L.n[0], c0[1] * L.n[1], c0[2] * L.n[2]};
+        q[g] = t;
+        return L.node(q[0], q[1], q[2]);
+      };
+      if (placed[node(1)]) continue;  // shared with a block done before
+      const Index mid = node(n / 2);
+      const Vec3 a = m.nodes[node(0)], b = m.nodes[node(n)];
+      if (ent[mid].empty()) {
+        for (int t = 1; t < n; ++t) placed[node(t)] = 1;
+        continue;
+      }
+      const int M = 16 * n;
+      std::vector<Vec3> s(M + 1);
+      for (int k = 0; k <= M; ++k) s[k] = k == 0 ? a : k == M ? b : project(mid, a + (b - a) * (double(k) / M));
+      // The measure spread evenly: arc length, plus as much again for turning where the
+      // projection bends (a fillet between flats gets its share of the nodes).
+      std::vector<double> seg(M + 1, 0), turn(M + 1, 0);
+      double total_len = 0, total_turn = 0;
+      for (int k = 1; k <= M; ++k) {
+        seg[k] = norm(s[k] - s[k - 1]);
+        total_len += seg[k];
+        if (k < M) {
+          const Vec3 u = s[k] - s[k - 1], w = s[k + 1] - s[k];
+          const double nu = norm(u), nw = norm(w);
+          if (nu > 0 && nw > 0) turn[k] = std::acos(std::clamp(dot(u, w) / (nu * nw), -1.0, 1.0));
+          total_turn += turn[k];
+        }
+      }
+      if (!(total_len > 0)) continue;  // a degenerate block edge: left as it is
+      std::vector<double> len(M + 1, 0);
+      const bool bends = total_turn > 1e-3 && total_len > 0;
+      for (int k = 1; k <= M; ++k)
+        len[k] = len[k - 1] + seg[k] / total_len +
+                 (bends ? 0.5 * (turn[k - 1] + (k < M ? turn[k] : 0)) / total_turn : 0);
+      for (int t = 1; t < n; ++t) {
+        const double target = len[M] * t / n;
+        int k = static_cast<int>(std::upper_bound(len.begin(), len.end(), target) - len.begin());
+        k = std::clamp(k, 1, M);
+        const double span = len[k] - len[k - 1];
+        const double f = span > 0 ? (target - len[k - 1]) / span : 0;
+        const Index v = node(t);
+        m.nodes[v] = project(v, s[k - 1] + (s[k] - s[k - 1]) * f);
+        placed[v] = 1;
+      }
+    }
+  }
+
+  // 2. Block faces: Coons patches of their four edges, projected onto the face's surface.
+  for (Index h = 0; h < blocks.num_hexes(); ++h) {
+    const Lattice& L = lat[h];
+    for (int f = 0; f < 6; ++f) {
+      const int a = ref::face_axis(f), u = (a + 1) % 3, w = (a + 2) % 3;
+      const int nu = L.n[u], nw = L.n[w];
+      if (nu < 2 || nw < 2) continue;
+      const int fixed = (f % 2) ? L.n[a] : 0;
+      auto node = [&](int i, int k) {
+        int q[3];
+        q[a] = fixed, q[u] = i, q[w] = k;
+        return L.node(q[0], q[1], q[2]);
+      };
+      if (placed[node(1, 1)]) continue;
+      auto P = [&](int i, int k) { return m.nodes[node(i, k)]; };
+      for (int k = 1; k < nw; ++k)
+        for (int i = 1; i < nu; ++i) {
+          const double s = double(i) / nu, t = double(k) / nw;
+          const Vec3 p = P(i, 0) * (1 - t) + P(i, nw) * t + P(0, k) * (1 - s) + P(nu, k) * s -
+                         (P(0, 0) * ((1 - s) * (1 - t)) + P(nu, 0) * (s * (1 - t)) + P(0, nw) * ((1 - s) * t) +
+                          P(nu, nw) * (s * t));
+          const Index v = node(i, k);
+          m.nodes[v] = project(v, p);
+          placed[v] = 1;
+        }
+    }
+  }
+
+  // 3. Block interiors: transfinite interpolation of the six faces.
+  for (Index h = 0; h < blocks.num_hexes(); ++h) {
+    const Lattice& L = lat[h];
+    const auto [n0, n1, n2] = L.n;
+    auto X = [&](int i, int j, int l) { return m.nodes[L.node(i, j, l)]; };
+    for (int l = 1; l < n2; ++l)
+      for (int j = 1; j < n1; ++j)
+        for (int i = 1; i < n0; ++i) {
+          const double u = double(i) / n0, v = double(j) / n1, w = double(l) / n2;
+          const double U[2] = {1 - u, u}, V[2] = {1 - v, v}, W[2] = {1 - w, w};
+          const int I[2] = {0, n0}, J[2] = {0, n1}, K[2] = {0, n2};
+          Vec3 p{0, 0, 0};
+          for (int x = 0; x < 2; ++x) p += X(I[x], j, l) * U[x] + X(i, J[x], l) * V[x] + X(i, j, K[x]) * W[x];
+          for (int x = 0; x < 2; ++x)
+            for (int y = 0; y < 2; ++y)
+              p -= X(I[x], J[y], l) * (U[x] * V[y]) + X(i, J[x], K[y]) * (V[x] * W[y]) +
+                   X(I[x], j, K[y]) * (U[x] * W[y]);
+          for (int x = 0; x < 2; ++x)
+            for (int y = 0; y < 2; ++y)
+              for (int z = 0; z < 2; ++z) p += X(I[x], J[y], K[z]) * (U[x] * V[y] * W[z]);
+          m.nodes[L.node(i, j, l)] = p;
+        }
+  }
 }
 
 }  // namespace funsheet
