@@ -358,3 +358,22 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
     fs::remove_all(out);
   }
 }
+
+// The off-centre hole (corpus/cad/off_centre_hole.geo): its axial cut crossed the triangles of
+// the hole's wall in a zigzag and two PLC points coincided ("the PLC for TetGen is invalid"),
+// whatever the classification; with the axial planes imprinted on the faces the cut runs along
+// the facets' edges, and the part gives the plate's 24 blocks, fundamental on the CAD.
+TEST(GenerateCad, OffCentreHoleIsCutAlongTheFacetsOfItsWall) {
+  const std::string step = corpus("cad/off_centre_hole.step");
+  fs::path out = scratch("cad_off_centre_hole");
+  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --refine 1 --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["blocks"], 24);
+  EXPECT_EQ(j["plc"]["intersection_points"], 0);  // the cuts end on model points only
+  r = run_funsheet("check " + (out / "blocks.vtk").string() + " --model " + step + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::parse(r.out)["fundamental"].get<bool>());
+  fs::remove_all(out);
+}

@@ -12,6 +12,7 @@
 #include "generate/plc.hpp"
 #include "model/brep.hpp"
 #include "model/cad.hpp"
+#include "model/exact_planar.hpp"
 #include "model/read_model.hpp"
 #include "ops/projection.hpp"
 #include "ops/tetgen.hpp"
@@ -108,6 +109,42 @@ TEST(ModelCad, CorpusPartsHaveTheirCadTopology) {
     EXPECT_EQ(c.vertices, 6u);
     EXPECT_EQ(c.genus, 0);
   }
+}
+
+TEST(ModelCad, AxialPlanesAreImprintedOnTheFacets) {
+  // A part with circles is meshed with its axial planes imprinted on its faces: each plane
+  // (two per axis) meets the faceted boundary along facet edges only, so no facet has corners
+  // strictly on both sides of it (exactly, on the model made exactly planar, as the cuts and
+  // the PLC compute), and the points of its lines lie on it exactly. Without the imprint the
+  // hole's wall triangles straddle it (the zigzag of docs/models.md, "CAD parts").
+  for (const char* name : {"cylinder", "plate_hole", "l_bracket", "off_centre_hole"}) {
+    SCOPED_TRACE(name);
+    BRep b = read_model(cad(std::string(name) + ".step"));
+    EXPECT_EQ(b.imprint_problem, "");
+    ASSERT_EQ(b.axial_planes.size(), 2u);  // one axis
+    const ExactPlanarModel exact = exact_planar(b);
+    using K = ExactPlanarModel::K;
+    for (const BRep::AxialPlane& a : b.axial_planes) {
+      const K::Plane_3 plane(K::Point_3(a.through[0].x, a.through[0].y, a.through[0].z),
+                             K::Point_3(a.through[1].x, a.through[1].y, a.through[1].z),
+                             K::Point_3(a.through[2].x, a.through[2].y, a.through[2].z));
+      EXPECT_GT(a.points.size(), 4u);
+      for (Index p : a.points) EXPECT_TRUE(plane.has_on(exact.points[p])) << p;
+      std::size_t straddling = 0, along = 0;
+      for (const auto& poly : b.polygons) {
+        std::set<CGAL::Oriented_side> sides;
+        for (Index v : poly) sides.insert(plane.oriented_side(exact.points[v]));
+        straddling += sides.count(CGAL::ON_POSITIVE_SIDE) && sides.count(CGAL::ON_NEGATIVE_SIDE);
+        along += std::count_if(poly.begin(), poly.end(), [&](Index v) { return plane.has_on(exact.points[v]); }) == 2;
+      }
+      EXPECT_EQ(straddling, 0u);
+      EXPECT_GT(along, 0u);
+    }
+  }
+  // No circle, no plane.
+  BRep f = read_model(cad("filleted_box.step"));
+  EXPECT_TRUE(f.axial_planes.empty());
+  EXPECT_EQ(f.imprint_problem, "");
 }
 
 TEST(ModelCad, BadCadInputIsOneLineNamingTheFile) {

@@ -151,11 +151,14 @@ P3 lift(const K::Plane_3& pl, const P2& q, int ax) {
   return {q.x(), q.y(), -(a * q.x() + b * q.y() + d) / c};
 }
 
+/// The plane through pts: through the model points they stand for (Impl::at), or, `exact`,
+/// through the points themselves.
 Sectioned section(const Solid::Impl& solid, const std::array<Vec3, 3>& pts,
-                    const std::vector<std::array<Vec3, 3>>& blockers = {}) {
+                    const std::vector<std::array<Vec3, 3>>& blockers = {}, bool exact = false) {
   const BRep& b = solid.brep;
   Sectioned s;
-  s.plane = K::Plane_3(solid.at(pts[0]), solid.at(pts[1]), solid.at(pts[2]));
+  s.plane = exact ? K::Plane_3(p3(pts[0]), p3(pts[1]), p3(pts[2]))
+                  : K::Plane_3(solid.at(pts[0]), solid.at(pts[1]), solid.at(pts[2]));
   const auto n = s.plane.orthogonal_vector();
   const double nx = std::abs(CGAL::to_double(n.x())), ny = std::abs(CGAL::to_double(n.y())),
                nz = std::abs(CGAL::to_double(n.z()));
@@ -388,9 +391,9 @@ Section section_at_segments(const Solid& context, const std::array<Vec3, 3>& pla
   return out;
 }
 
-Section section_all(const Solid& context, const std::array<Vec3, 3>& plane) {
+Section section_all(const Solid& context, const std::array<Vec3, 3>& plane, bool exact) {
   Section out;
-  Sectioned s = section(context.impl(), plane);
+  Sectioned s = section(context.impl(), plane, {}, exact);
   std::set<CDT::Face_handle> all(s.inside.begin(), s.inside.end());
   out.polygons = loops(s, all);
   if (out.polygons.empty()) out.problem = "empty section";

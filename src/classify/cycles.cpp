@@ -6,6 +6,8 @@
 #include <numeric>
 #include <set>
 
+#include "model/read_model.hpp"
+
 namespace funsheet::classify {
 namespace {
 
@@ -542,85 +544,37 @@ namespace funsheet::classify {
 
 void add_axial_cuts(const BRep& b, const detail::Solid& solid, Decomposition& d) {
   const double scale = bbox_diag(b);
-  struct Axis {
-    Vec3 centre, dir;
-    double radius = 0;
-    Vec3 first;  // a point of the first circle
-    std::vector<int> curves;
-  };
-  std::vector<Axis> axes;
-  for (std::size_t c = 0; c < b.curves.size(); ++c) {
-    const BRep::Curve& k = b.curves[c];
-    if (k.vertices[0] >= 0 || k.points.size() < 4) continue;  // circles are closed curves
-    // Centre, plane normal (Newell) and radii of the polyline: a circle when the points are
-    // on one plane and at one distance from their centre, within 1e-3 of the radius.
-    std::vector<Vec3> p;
-    for (Index i : k.points) p.push_back(b.points[i]);
-    if (norm(p.front() - p.back()) == 0) p.pop_back();
-    Vec3 centre{0, 0, 0}, n{0, 0, 0};
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      centre += p[i] / static_cast<double>(p.size());
-      n += cross(p[i], p[(i + 1) % p.size()]);
-    }
-    if (!(norm(n) > 0)) continue;
-    n = normalized(n);
-    double rmin = 1e300, rmax = 0, off = 0;
-    for (const Vec3& q : p) {
-      const double r = norm(q - centre);
-      rmin = std::min(rmin, r), rmax = std::max(rmax, r);
-      off = std::max(off, std::abs(dot(q - centre, n)));
-    }
-    if (!(rmax > 0) || rmax - rmin > 1e-3 * rmax || off > 1e-3 * rmax) continue;
-    bool joined = false;  // coaxial with an earlier circle: one axis
-    for (Axis& a : axes) {
-      const Vec3 w = centre - a.centre;
-      if (norm(cross(a.dir, n)) < 1e-6 && norm(w - a.dir * dot(w, a.dir)) < 1e-6 * scale) {
-        a.curves.push_back(static_cast<int>(c));
-        joined = true;
-        break;
-      }
-    }
-    if (!joined) axes.push_back({centre, n, rmax, p.front(), {static_cast<int>(c)}});
-  }
-  for (const Axis& a : axes) {
-    Vec3 u{0, 0, 0};
-    for (const auto& S : b.surfaces)
-      if (S.planar && std::abs(dot(S.normal, a.dir)) < 1e-6) {
-        u = normalized(S.normal - a.dir * dot(S.normal, a.dir));
-        break;
-      }
-    if (!(norm(u) > 0)) u = normalized((a.first - a.centre) - a.dir * dot(a.first - a.centre, a.dir));
-    const Vec3 v = normalized(cross(a.dir, u));
+  // A CAD part carries the planes it was meshed with (its facets have edges along their lines
+  // on the boundary, model/cad.hpp): the section is then taken of exactly that plane.
+  const bool imprinted = !b.axial_planes.empty();
+  const std::vector<BRep::AxialPlane> planes = imprinted ? b.axial_planes : find_axial_planes(b);
+  for (const BRep::AxialPlane& pl : planes) {
     std::string circles;
-    for (int c : a.curves) circles += (circles.empty() ? "" : ", ") + curve_name(b, c);
-    for (const Vec3& normal : {u, v}) {
-      const Vec3 inplane = normalized(cross(normal, a.dir));
-      Cut cut;
-      cut.kind = "axial";
-      cut.normal = normal;
-      cut.offset = dot(normal, a.centre);
-      cut.curves = a.curves;
-      cut.reason = "a plane through the axis of circle" + std::string(a.curves.size() > 1 ? "s " : " ") + circles +
-                   ": the surfaces along " + (a.curves.size() > 1 ? "them" : "it") + " have no corner";
-      detail::Section sec =
-          detail::section_all(solid, {a.centre, a.centre + a.dir * a.radius, a.centre + inplane * a.radius});
-      // Corners that rounding to doubles made one (the plane crossing a facet at its corner).
-      for (auto& q : sec.polygons) {
-        std::vector<Vec3> r;
-        for (const Vec3& x : q)
-          if (r.empty() || norm(x - r.back()) > 1e-9 * scale) r.push_back(x);
-        while (r.size() > 1 && norm(r.front() - r.back()) <= 1e-9 * scale) r.pop_back();
-        if (r.size() >= 3) cut.polygons.push_back(std::move(r));
-      }
-      cut.problem = cut.polygons.empty() && sec.problem.empty() ? "empty section" : sec.problem;
-      if (!cut.problem.empty()) {
-        d.problems.push_back("axial cut of " + circles + ": " + cut.problem);
-        d.cuts.push_back(std::move(cut));
-        continue;
-      }
-      d.fun_sheets.push_back({0, {}, {static_cast<int>(d.cuts.size())}, "+"});
-      d.cuts.push_back(std::move(cut));
+    for (int c : pl.curves) circles += (circles.empty() ? "" : ", ") + curve_name(b, c);
+    Cut cut;
+    cut.kind = "axial";
+    cut.normal = pl.normal;
+    cut.offset = dot(pl.normal, pl.through[0]);
+    cut.curves = pl.curves;
+    cut.reason = "a plane through the axis of circle" + std::string(pl.curves.size() > 1 ? "s " : " ") + circles +
+                 ": the surfaces along " + (pl.curves.size() > 1 ? "them" : "it") + " have no corner";
+    detail::Section sec = detail::section_all(solid, pl.through, imprinted);
+    // Corners that rounding to doubles made one (the plane crossing a facet at its corner).
+    for (auto& q : sec.polygons) {
+      std::vector<Vec3> r;
+      for (const Vec3& x : q)
+        if (r.empty() || norm(x - r.back()) > 1e-9 * scale) r.push_back(x);
+      while (r.size() > 1 && norm(r.front() - r.back()) <= 1e-9 * scale) r.pop_back();
+      if (r.size() >= 3) cut.polygons.push_back(std::move(r));
     }
+    cut.problem = cut.polygons.empty() && sec.problem.empty() ? "empty section" : sec.problem;
+    if (!cut.problem.empty()) {
+      d.problems.push_back("axial cut of " + circles + ": " + cut.problem);
+      d.cuts.push_back(std::move(cut));
+      continue;
+    }
+    d.fun_sheets.push_back({0, {}, {static_cast<int>(d.cuts.size())}, "+"});
+    d.cuts.push_back(std::move(cut));
   }
 }
 

@@ -115,8 +115,9 @@ Section section_inside_polygon(const Solid& solid, const std::array<Vec3, 3>& pl
 Section section_at_segments(const Solid& solid, const std::array<Vec3, 3>& plane,
                             const std::vector<std::array<Vec3, 2>>& seeds,
                             const std::vector<std::array<Vec3, 3>>& blockers = {});
-/// Plane through the three points: every part of plane ∩ interior(solid).
-Section section_all(const Solid& solid, const std::array<Vec3, 3>& plane);
+/// Plane through the three points: every part of plane ∩ interior(solid). `exact`: the
+/// plane through the points themselves, not through the model points they are near.
+Section section_all(const Solid& solid, const std::array<Vec3, 3>& plane, bool exact = false);
 /// Whether the straight segment a-b lies on surface s (inside its polygons).
 bool segment_on_surface(const BRep& brep, int s, const Vec3& a, const Vec3& b);
 }  // namespace detail
@@ -128,9 +129,11 @@ bool segment_on_surface(const BRep& brep, int s, const Vec3& a, const Vec3& b);
 /// nothing. For every axis of circles (coaxial circles share one), two perpendicular planes
 /// through it are cut through the solid (their whole section, every part), and each is pillowed
 /// from its "+" side as one planned sheet (FunSheet level 0, cut kind "axial"): the O-grid. The
-/// first plane's normal is the first planar surface normal perpendicular to the axis (a
-/// part's own directions: the plate's sides for a hole through it), else the direction from
-/// the circle's centre to its first point.
+/// planes are find_axial_planes' (model/read_model.hpp): the first one's normal is the first
+/// planar surface normal perpendicular to the axis (a part's own directions: the plate's sides
+/// for a hole through it), else the direction from the circle's centre to its first point. A
+/// CAD part brings the planes its facets were imprinted with (BRep::axial_planes), and each is
+/// cut exactly, along the facets' edges on its lines.
 void add_axial_cuts(const BRep& brep, const detail::Solid& solid, Decomposition& d);
 
 }  // namespace funsheet::classify

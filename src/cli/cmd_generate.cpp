@@ -61,6 +61,9 @@ void run(const Args& a) {
   if (!a.quiet) go.progress = [](const std::string& s) { std::cerr << "funsheet generate: " << s << "\n"; };
 
   BRep model = read_model(a.model);
+  if (!model.imprint_problem.empty())
+    std::cerr << "funsheet: warning: " << a.model << ": its axial planes could not be imprinted on its faces ("
+              << model.imprint_problem << "): the axial cuts cross its facets\n";
   generate::Plan plan;
   generate::GenerateResult r;
   std::vector<classify::ChainAttempt> attempts;

@@ -57,6 +57,13 @@ json to_json(const BRep& b) {
     if (!in_paper_table(V.valence())) outside.push_back(V.point);
   }
   j["outside_paper_table"] = outside;
+  if (b.cad) {  // a CAD part: the axial planes its faces were meshed with (docs/models.md)
+    j["axial_planes"] = json::array();
+    for (const auto& a : b.axial_planes)
+      j["axial_planes"].push_back({{"normal", vec(a.normal)}, {"through", vec(a.through[0])}, {"curves", a.curves},
+                                   {"points", a.points.size()}});
+    if (!b.imprint_problem.empty()) j["imprint_problem"] = b.imprint_problem;
+  }
   return j;
 }
 
@@ -96,6 +103,16 @@ void print_text(const BRep& b) {
     std::cout << '\n';
   }
   if (outside) std::cout << outside << " vertex(es) outside the paper's table (valence not 3 or 4)\n";
+  if (!b.axial_planes.empty()) {
+    std::cout << "axial planes imprinted on the faces (the facets have edges along their lines):\n";
+    for (const auto& a : b.axial_planes) {
+      std::cout << "  normal (" << a.normal.x << ", " << a.normal.y << ", " << a.normal.z << ") through ("
+                << a.through[0].x << ", " << a.through[0].y << ", " << a.through[0].z << "), circles";
+      for (int c : a.curves) std::cout << " C" << c;
+      std::cout << ", " << a.points.size() << " points on it\n";
+    }
+  }
+  if (!b.imprint_problem.empty()) std::cout << "axial planes not imprinted: " << b.imprint_problem << '\n';
 }
 
 /// The model's polygons as a VTK unstructured grid (cell type 7), cell data "surface".

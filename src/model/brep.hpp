@@ -56,6 +56,15 @@ struct BRep {
     std::vector<int> curves;  // incident curves, in cyclic order around the outward normal
     int valence() const { return static_cast<int>(curves.size()); }
   };
+  /// A plane through the axis of circles, along which an axial cut is planned (classify's
+  /// add_axial_cuts; find_axial_planes in read_model.hpp).
+  struct AxialPlane {
+    std::array<Vec3, 3> through;  // exactly through these: the circle's centre, a point on the
+                                  // axis, a point of the circle in the plane
+    Vec3 normal;                  // unit normal
+    std::vector<int> curves;      // the circles whose axis it holds
+    std::vector<Index> points;    // the input points on it (exact_planar puts them on it exactly)
+  };
   std::vector<Surface> surfaces;
   std::vector<Curve> curves;
   std::vector<Vertex> vertices;
@@ -64,6 +73,12 @@ struct BRep {
   std::string source;  // file it came from (for messages)
   /// Read from a CAD file (model/cad.hpp): its exact surfaces and curves; else null.
   std::shared_ptr<const CadGeometry> cad;
+  /// A CAD part meshed with its axial planes imprinted (cad.hpp): those planes, the polygons
+  /// having edges along every line where one meets the boundary. Empty otherwise.
+  std::vector<AxialPlane> axial_planes;
+  /// Why a CAD part with circles could not be meshed with its axial planes imprinted (its
+  /// facets are then Gmsh's of the faces as read); empty otherwise.
+  std::string imprint_problem;
 
   /// The vertex at input point p, or -1.
   int vertex_at(Index p) const {

@@ -368,4 +368,70 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
   return b;
 }
 
+std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
+  std::vector<BRep::AxialPlane> out;
+  if (b.points.empty()) return out;
+  Vec3 lo = b.points[0], hi = lo;
+  for (const Vec3& p : b.points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const double scale = norm(hi - lo);
+  struct Axis {
+    Vec3 centre, dir;
+    double radius = 0;
+    Vec3 first;  // a point of the first circle
+    std::vector<int> curves;
+  };
+  std::vector<Axis> axes;
+  for (std::size_t c = 0; c < b.curves.size(); ++c) {
+    const BRep::Curve& k = b.curves[c];
+    if (k.vertices[0] >= 0 || k.points.size() < 4) continue;  // circles are closed curves
+    // Centre, plane normal (Newell) and radii of the polyline: a circle when the points are
+    // on one plane and at one distance from their centre, within 1e-3 of the radius.
+    std::vector<Vec3> p;
+    for (Index i : k.points) p.push_back(b.points[i]);
+    if (norm(p.front() - p.back()) == 0) p.pop_back();
+    Vec3 centre{0, 0, 0}, n{0, 0, 0};
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      centre += p[i] / static_cast<double>(p.size());
+      n += cross(p[i], p[(i + 1) % p.size()]);
+    }
+    if (!(norm(n) > 0)) continue;
+    n = normalized(n);
+    double rmin = 1e300, rmax = 0, off = 0;
+    for (const Vec3& q : p) {
+      const double r = norm(q - centre);
+      rmin = std::min(rmin, r), rmax = std::max(rmax, r);
+      off = std::max(off, std::abs(dot(q - centre, n)));
+    }
+    if (!(rmax > 0) || rmax - rmin > 1e-3 * rmax || off > 1e-3 * rmax) continue;
+    bool joined = false;  // coaxial with an earlier circle: one axis
+    for (Axis& a : axes) {
+      const Vec3 w = centre - a.centre;
+      if (norm(cross(a.dir, n)) < 1e-6 && norm(w - a.dir * dot(w, a.dir)) < 1e-6 * scale) {
+        a.curves.push_back(static_cast<int>(c));
+        joined = true;
+        break;
+      }
+    }
+    if (!joined) axes.push_back({centre, n, rmax, p.front(), {static_cast<int>(c)}});
+  }
+  for (const Axis& a : axes) {
+    Vec3 u{0, 0, 0};
+    for (const auto& S : b.surfaces)
+      if (S.planar && std::abs(dot(S.normal, a.dir)) < 1e-6) {
+        u = normalized(S.normal - a.dir * dot(S.normal, a.dir));
+        break;
+      }
+    if (!(norm(u) > 0)) u = normalized((a.first - a.centre) - a.dir * dot(a.first - a.centre, a.dir));
+    const Vec3 v = normalized(cross(a.dir, u));
+    for (const Vec3& normal : {u, v}) {
+      const Vec3 inplane = normalized(cross(normal, a.dir));
+      out.push_back({{a.centre, a.centre + a.dir * a.radius, a.centre + inplane * a.radius}, normal, a.curves, {}});
+    }
+  }
+  return out;
+}
+
 }  // namespace funsheet

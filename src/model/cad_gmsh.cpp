@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -107,9 +108,11 @@ namespace {
 
 /// Gmsh and OpenCASCADE are not hardened against malformed files: an exception thrown in
 /// Gmsh's OpenMP meshing loop terminates the process (found by scripts/fuzz, fuzz_step). So
-/// the import and the meshing are first run in a child process; when it dies, the file is
-/// refused in one line, and only when it lives are they run here.
-std::string probe_in_child(const std::string& path, const CadOptions& opt) {
+/// the import and the meshing (and the imprint of the axial planes) are first run in a child
+/// process; when it dies, the file is refused in one line (the imprint is left out), and only
+/// when it lives are they run here. `work`'s errors are not a crash. Empty when it lived,
+/// else how it died.
+std::string survives_in_child(const std::function<void()>& work) {
   int fds[2];
   if (::pipe(fds) != 0) return "";  // no probe: go ahead
   std::fflush(stdout);
@@ -125,14 +128,7 @@ std::string probe_in_child(const std::string& path, const CadOptions& opt) {
     const int null = ::open("/dev/null", O_WRONLY);
     if (null >= 0) ::dup2(null, 1), ::dup2(null, 2);
     try {
-      gmsh_c::model_add("funsheet_probe");
-      gmsh_c::occ_import_shapes(path, false);
-      gmsh_c::occ_synchronize();
-      const std::vector<double> box = gmsh_c::get_bounding_box(-1, -1);
-      const double diag = norm(Vec3{box[3], box[4], box[5]} - Vec3{box[0], box[1], box[2]});
-      gmsh_c::set_number("Mesh.MeshSizeFromCurvature", opt.elements_per_circle);
-      gmsh_c::set_number("Mesh.MeshSizeMax", opt.max_size_fraction * (diag > 0 ? diag : 1));
-      gmsh_c::mesh_generate(2);
+      work();
     } catch (...) {
     }
     const char ok = 1;
@@ -149,9 +145,21 @@ std::string probe_in_child(const std::string& path, const CadOptions& opt) {
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   if (r == 1 && ok == 1 && WIFEXITED(status)) return "";
-  return WIFSIGNALED(status) ? "Gmsh/OpenCASCADE crashed reading or meshing it (signal " +
-                                   std::to_string(WTERMSIG(status)) + ")"
-                             : "Gmsh/OpenCASCADE crashed reading or meshing it";
+  return WIFSIGNALED(status) ? "(signal " + std::to_string(WTERMSIG(status)) + ")" : "(it stopped unfinished)";
+}
+
+std::string probe_in_child(const std::string& path, const CadOptions& opt) {
+  const std::string crash = survives_in_child([&] {
+    gmsh_c::model_add("funsheet_probe");
+    gmsh_c::occ_import_shapes(path, false);
+    gmsh_c::occ_synchronize();
+    const std::vector<double> box = gmsh_c::get_bounding_box(-1, -1);
+    const double diag = norm(Vec3{box[3], box[4], box[5]} - Vec3{box[0], box[1], box[2]});
+    gmsh_c::set_number("Mesh.MeshSizeFromCurvature", opt.elements_per_circle);
+    gmsh_c::set_number("Mesh.MeshSizeMax", opt.max_size_fraction * (diag > 0 ? diag : 1));
+    gmsh_c::mesh_generate(2);
+  });
+  return crash.empty() ? "" : "Gmsh/OpenCASCADE crashed reading or meshing it " + crash;
 }
 
 }  // namespace
@@ -169,6 +177,318 @@ bool is_cad_path(const std::string& path) {
   const std::string e = lower_extension(path);
   return e == "step" || e == "stp" || e == "iges" || e == "igs" || e == "brep";
 }
+
+namespace {
+
+/// A meshing of the part's faces: points, triangles and the part's face of each triangle.
+struct Facets {
+  std::vector<Vec3> points;
+  std::map<std::size_t, Index> index_of;  // Gmsh node tag -> point
+  std::vector<std::vector<Index>> polygons;
+  std::vector<int> polygon_face;                 // the part's face of each triangle
+  std::map<int, std::vector<Index>> face_triangles;
+};
+
+/// Gmsh's triangles of the current model, one orientation for all (across shared edges),
+/// outward (positive volume). `pieces[i]` are the current model's faces that make up the
+/// part's face `faces[i]` (itself, or its pieces after the imprint); each triangle is tagged
+/// with that face. Points are Gmsh's nodes that the triangles use: those of `leading` first,
+/// in that order, then in Gmsh's order.
+Facets facets_of(const gmsh_c::DimTags& faces, const std::vector<gmsh_c::DimTags>& pieces,
+                 const std::vector<std::size_t>& leading, const std::function<void(const std::string&)>& fail) {
+  Facets f;
+  std::vector<std::array<std::size_t, 3>> tris;
+  std::set<std::size_t> used;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const int face = faces[i].second;
+    std::size_t before = tris.size();
+    for (auto [d, piece] : pieces[i]) {
+      std::vector<std::size_t> elems, nodes;
+      gmsh_c::get_elements_by_type(2, piece, elems, nodes);
+      for (std::size_t e = 0; e < elems.size(); ++e) {
+        tris.push_back({nodes[3 * e], nodes[3 * e + 1], nodes[3 * e + 2]});
+        used.insert(nodes.begin() + 3 * e, nodes.begin() + 3 * e + 3);
+        f.face_triangles[face].push_back(static_cast<Index>(f.polygon_face.size()));
+        f.polygon_face.push_back(face);
+      }
+    }
+    if (tris.size() == before) fail("Gmsh gave face " + std::to_string(face) + " no triangle");
+  }
+  std::vector<std::size_t> node_tags;
+  std::vector<double> xyz;
+  gmsh_c::get_nodes(node_tags, xyz, -1, -1, true);
+  std::map<std::size_t, std::size_t> at;  // node tag -> position in xyz
+  for (std::size_t i = 0; i < node_tags.size(); ++i) at.emplace(node_tags[i], i);
+  auto add = [&](std::size_t tag) {
+    auto it = at.find(tag);
+    if (it == at.end() || !used.count(tag)) return;
+    if (f.index_of.emplace(tag, static_cast<Index>(f.points.size())).second)
+      f.points.push_back({xyz[3 * it->second], xyz[3 * it->second + 1], xyz[3 * it->second + 2]});
+  };
+  for (std::size_t tag : leading) add(tag);
+  for (std::size_t tag : node_tags) add(tag);
+  for (const auto& t : tris) {
+    for (std::size_t n : t)
+      if (!f.index_of.count(n)) fail("Gmsh gave a triangle a node it does not list");
+    f.polygons.push_back({f.index_of.at(t[0]), f.index_of.at(t[1]), f.index_of.at(t[2])});
+  }
+
+  std::map<std::pair<Index, Index>, std::vector<Index>> at_edge;  // undirected edge -> triangles
+  auto& polygons = f.polygons;
+  for (Index t = 0; t < static_cast<Index>(polygons.size()); ++t)
+    for (int k = 0; k < 3; ++k) {
+      Index a = polygons[t][k], b = polygons[t][(k + 1) % 3];
+      at_edge[{std::min(a, b), std::max(a, b)}].push_back(t);
+    }
+  for (auto& [e, ts] : at_edge)
+    if (ts.size() != 2)
+      fail("the faces' triangles do not close up: a mesh edge in " + std::to_string(ts.size()) +
+           " triangles (an open or non-manifold part)");
+  auto has_directed = [&](Index t, Index a, Index b) {
+    for (int k = 0; k < 3; ++k)
+      if (polygons[t][k] == a && polygons[t][(k + 1) % 3] == b) return true;
+    return false;
+  };
+  std::vector<char> seen(polygons.size(), 0);
+  for (Index s = 0; s < static_cast<Index>(polygons.size()); ++s) {
+    if (seen[s]) continue;
+    std::vector<Index> stack{s};
+    seen[s] = 1;
+    while (!stack.empty()) {
+      const Index t = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const Index a = polygons[t][k], b = polygons[t][(k + 1) % 3];
+        for (Index u : at_edge[{std::min(a, b), std::max(a, b)}]) {
+          if (u == t || seen[u]) continue;
+          if (has_directed(u, a, b)) std::swap(polygons[u][1], polygons[u][2]);  // must hold b -> a
+          seen[u] = 1;
+          stack.push_back(u);
+        }
+      }
+    }
+  }
+  double volume = 0;
+  for (const auto& t : polygons) volume += dot(f.points[t[0]], cross(f.points[t[1]], f.points[t[2]])) / 6;
+  if (volume < 0)
+    for (auto& t : polygons) std::swap(t[1], t[2]);
+  return f;
+}
+
+/// Distance from p to the polyline of curve k.
+double distance_to_curve(const BRep& b, const BRep::Curve& k, const Vec3& p) {
+  double d = 1e300;
+  for (std::size_t i = 0; i + 1 < k.points.size(); ++i) {
+    const Vec3 a = b.points[k.points[i]], e = b.points[k.points[i + 1]] - a;
+    const double l2 = dot(e, e);
+    const double t = l2 > 0 ? std::clamp(dot(p - a, e) / l2, 0.0, 1.0) : 0.0;
+    d = std::min(d, norm(a + e * t - p));
+  }
+  return d;
+}
+
+/// Gives `c` (the part meshed with its axial planes imprinted) the ids of `first` (meshed
+/// without): its surfaces are tagged with first's (`tags`) and its vertices ordered as
+/// first's already; its curves are renumbered (the curve of first between the same surfaces
+/// and vertices nearest its middle), each closed one turned and started as first's, with
+/// first's dihedral angles (from the exact normals). Throws Error when the two BReps differ
+/// in more than their facets.
+void take_ids(BRep& c, const BRep& first, const std::vector<int>& tags, double tol) {
+  auto differ = [](const std::string& what) { throw Error("the imprint changed " + what); };
+  if (c.surfaces.size() != first.surfaces.size()) differ("the number of surfaces");
+  for (std::size_t t = 0; t < tags.size(); ++t)
+    if (c.polygon_surface[t] != tags[t]) differ("the surfaces");
+  for (std::size_t s = 0; s < c.surfaces.size(); ++s)
+    if (c.surfaces[s].planar != first.surfaces[s].planar) differ("surface " + std::to_string(s));
+  if (c.vertices.size() != first.vertices.size()) differ("the number of vertices");
+  for (std::size_t v = 0; v < c.vertices.size(); ++v)
+    if (norm(c.points[c.vertices[v].point] - first.points[first.vertices[v].point]) > tol)
+      differ("vertex " + std::to_string(v));
+  if (c.curves.size() != first.curves.size() || c.genus != first.genus) differ("the curves");
+  auto sorted = [](std::array<int, 2> a) {
+    if (a[0] > a[1]) std::swap(a[0], a[1]);
+    return a;
+  };
+  std::vector<int> to(c.curves.size(), -1);
+  std::vector<char> taken(first.curves.size(), 0);
+  for (std::size_t i = 0; i < c.curves.size(); ++i) {
+    const BRep::Curve& k = c.curves[i];
+    const Vec3 mid = c.points[k.points[k.points.size() / 2]];
+    double best = 1e300;
+    for (std::size_t r = 0; r < first.curves.size(); ++r) {
+      const BRep::Curve& q = first.curves[r];
+      if (sorted(q.surfaces) != sorted(k.surfaces) || sorted(q.vertices) != sorted(k.vertices)) continue;
+      if (const double d = distance_to_curve(first, q, mid); d < best) best = d, to[i] = static_cast<int>(r);
+    }
+    if (to[i] < 0 || taken[to[i]]++) differ("the curves");
+  }
+  std::vector<BRep::Curve> curves(c.curves.size());
+  for (std::size_t i = 0; i < c.curves.size(); ++i) {
+    BRep::Curve k = std::move(c.curves[i]);
+    const BRep::Curve& q = first.curves[to[i]];
+    if (k.surfaces != q.surfaces && k.vertices[0] == k.vertices[1]) {  // closed, or a loop
+      std::reverse(k.points.begin(), k.points.end());
+      std::swap(k.surfaces[0], k.surfaces[1]);
+    }
+    if (k.surfaces != q.surfaces || k.vertices != q.vertices || k.convex != q.convex)
+      differ("curve " + std::to_string(to[i]));
+    if (k.vertices[0] < 0 && k.points.size() > 2) {  // closed: from where first's starts, if on it
+      const Vec3 start = first.points[q.points.front()];
+      k.points.pop_back();
+      for (std::size_t j = 0; j < k.points.size(); ++j)
+        if (norm(c.points[k.points[j]] - start) <= tol) {
+          std::rotate(k.points.begin(), k.points.begin() + static_cast<long>(j), k.points.end());
+          break;
+        }
+      k.points.push_back(k.points.front());
+    }
+    k.dihedral_deg = q.dihedral_deg;
+    curves[to[i]] = std::move(k);
+  }
+  c.curves = std::move(curves);
+  for (auto& S : c.surfaces) S.curves.clear();
+  for (std::size_t k = 0; k < c.curves.size(); ++k)
+    for (int s : c.curves[k].surfaces) {
+      auto& sc = c.surfaces[s].curves;
+      if (sc.empty() || sc.back() != static_cast<int>(k)) sc.push_back(static_cast<int>(k));
+    }
+  for (std::size_t s = 0; s < c.surfaces.size(); ++s)
+    if (c.surfaces[s].curves != first.surfaces[s].curves) differ("the curves of surface " + std::to_string(s));
+  for (std::size_t v = 0; v < c.vertices.size(); ++v) {
+    auto& vc = c.vertices[v].curves;
+    for (int& k : vc) k = to[k];
+    std::rotate(vc.begin(), std::min_element(vc.begin(), vc.end()), vc.end());
+    if (vc != first.vertices[v].curves) differ("the curves at vertex " + std::to_string(v));
+  }
+}
+
+/// The Gmsh model of a part meshed with its axial planes imprinted, removed on leaving.
+struct ImprintModel {
+  std::string name, back;
+  ImprintModel(std::string n, std::string b) : name(std::move(n)), back(std::move(b)) { gmsh_c::model_add(name); }
+  ~ImprintModel() {
+    try {
+      gmsh_c::model_set_current(name);
+      gmsh_c::model_remove();
+      gmsh_c::model_set_current(back);
+    } catch (...) {
+    }
+  }
+};
+
+/// The part's faces meshed again with the axial planes imprinted (see read_cad), in a Gmsh
+/// model of their own: the triangles of each face's pieces tagged with the face (`faces`:
+/// the part's faces as read, its first import's tags), the points at `cad_vertices` first,
+/// and each plane's `points`, the nodes of its lines. Throws Error when it cannot.
+Facets imprinted_facets(const std::string& path, const std::string& model, std::vector<BRep::AxialPlane>& planes,
+                        const gmsh_c::DimTags& faces, const std::vector<Vec3>& cad_vertices, const CadOptions& opt,
+                        double diag) {
+  auto fail = [](const std::string& why) { throw Error(why); };
+  ImprintModel m(model + "_imprint", model);
+  std::vector<gmsh_c::DimTags> children;
+  {
+    Quiet q;
+    gmsh_c::occ_import_shapes(path, false);
+    gmsh_c::occ_synchronize();
+    if (gmsh_c::get_entities(2) != faces) fail("its faces read differently the second time");
+    gmsh_c::occ_remove(gmsh_c::get_entities(3), false);  // the faces stay, free
+    // Each plane as a square through its axis, 4 diagonals wide: it crosses the whole part.
+    gmsh_c::DimTags tools;
+    for (const BRep::AxialPlane& pl : planes) {
+      const Vec3 c = pl.through[0], d = normalized(pl.through[1] - c), e = normalized(cross(pl.normal, d));
+      const double h = 2 * diag;
+      std::vector<std::array<double, 3>> corners;
+      for (auto [s, t] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+        const Vec3 x = c + d * (s * h) + e * (t * h);
+        corners.push_back({x.x, x.y, x.z});
+      }
+      tools.push_back({2, gmsh_c::occ_add_plane_polygon(corners)});
+    }
+    gmsh_c::occ_fragment(faces, tools, children);
+    gmsh_c::occ_synchronize();
+  }
+  if (children.size() != faces.size() + planes.size()) fail("OpenCASCADE's fragment gave no history");
+  const std::vector<gmsh_c::DimTags> pieces(children.begin(), children.begin() + static_cast<long>(faces.size()));
+  std::set<std::pair<int, int>> kept;
+  for (const auto& p : pieces) kept.insert(p.begin(), p.end());
+  // The lines of each plane on the boundary: the edges of its pieces (those off the part are
+  // removed with them below).
+  std::vector<std::set<int>> lines(planes.size());
+  gmsh_c::DimTags off;
+  for (std::size_t k = 0; k < planes.size(); ++k)
+    for (const auto& dt : children[faces.size() + k])
+      if (!kept.count(dt)) {
+        off.push_back(dt);
+        for (auto [d, t] : gmsh_c::get_boundary({dt}, false, false, false)) lines[k].insert(std::abs(t));
+      }
+  {
+    Quiet q;
+    gmsh_c::occ_remove(off, true);
+    gmsh_c::occ_synchronize();
+    gmsh_c::set_number("Mesh.MeshSizeFromCurvature", opt.elements_per_circle);
+    gmsh_c::set_number("Mesh.MeshSizeMax", opt.max_size_fraction * diag);
+    gmsh_c::set_number("Mesh.MeshSizeMin", 0);
+    gmsh_c::mesh_generate(2);
+  }
+  // The CAD vertices first, in first's order, so that the BRep's vertices come out in it.
+  const double tol = 1e-9 * diag;
+  std::vector<std::size_t> leading;
+  {
+    std::vector<std::pair<std::size_t, Vec3>> nodes;
+    for (auto [d, t] : gmsh_c::get_entities(0)) {
+      std::vector<std::size_t> tags;
+      std::vector<double> xyz;
+      gmsh_c::get_nodes(tags, xyz, 0, t, true);
+      for (std::size_t i = 0; i < tags.size(); ++i) nodes.push_back({tags[i], {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}});
+    }
+    for (const Vec3& v : cad_vertices) {
+      bool found = false;
+      for (const auto& [tag, x] : nodes)
+        if (norm(x - v) <= tol) leading.push_back(tag), found = true;
+      if (!found) fail("a CAD vertex has no node after the imprint");
+    }
+  }
+  Facets f = facets_of(faces, pieces, leading, fail);
+  // Each plane's points: the nodes of its lines, put exactly on it by exact_planar.
+  const std::set<std::pair<int, int>> curves_now = [] {
+    const gmsh_c::DimTags e = gmsh_c::get_entities(1);
+    return std::set<std::pair<int, int>>(e.begin(), e.end());
+  }();
+  for (std::size_t k = 0; k < planes.size(); ++k) {
+    std::set<Index> on;
+    for (int line : lines[k]) {
+      if (!curves_now.count({1, line})) continue;
+      std::vector<std::size_t> nt;
+      std::vector<double> xyz;
+      gmsh_c::get_nodes(nt, xyz, 1, line, true);
+      for (std::size_t n : nt)
+        if (auto it = f.index_of.find(n); it != f.index_of.end()) on.insert(it->second);
+    }
+    for (Index p : on)
+      if (std::abs(dot(f.points[p] - planes[k].through[0], planes[k].normal)) > 1e-6 * diag)
+        fail("a node of its line is off an axial plane");
+    if (on.empty()) fail("an axial plane meets no face");
+    planes[k].points.assign(on.begin(), on.end());
+  }
+  return f;
+}
+
+/// The part with its facets imprinted_facets', with the ids of `first` (the part meshed
+/// without the planes; take_ids). `surface_of_face`: the faces' surfaces in first.
+BRep imprinted(const std::string& path, const std::string& model, const BRep& first,
+               std::vector<BRep::AxialPlane> planes, const gmsh_c::DimTags& faces,
+               const std::map<int, int>& surface_of_face, const std::vector<Vec3>& cad_vertices,
+               const CadOptions& opt, const ModelOptions& model_options, double diag) {
+  Facets f = imprinted_facets(path, model, planes, faces, cad_vertices, opt, diag);
+  std::vector<int> tags(f.polygons.size());
+  for (std::size_t t = 0; t < tags.size(); ++t) tags[t] = surface_of_face.at(f.polygon_face[t]);
+  BRep c = build_brep(std::move(f.points), std::move(f.polygons), path, model_options, true, tags);
+  take_ids(c, first, tags, 1e-9 * diag);
+  c.axial_planes = std::move(planes);
+  return c;
+}
+
+}  // namespace
 
 BRep read_cad(const std::string& path, const ModelOptions& model_options, const CadOptions& opt) {
   auto fail = [&](const std::string& why) { throw Error(path + ": " + why); };
@@ -228,69 +548,14 @@ BRep read_cad(const std::string& path, const ModelOptions& model_options, const 
   } catch (const Error& e) {
     fail(std::string("Gmsh could not mesh the faces (") + e.what() + ")");
   }
-  std::vector<std::size_t> node_tags;
-  std::vector<double> xyz;
-  gmsh_c::get_nodes(node_tags, xyz, -1, -1, true);
-  std::map<std::size_t, Index> index_of;
-  std::vector<Vec3> points;
-  for (std::size_t i = 0; i < node_tags.size(); ++i)
-    if (index_of.emplace(node_tags[i], static_cast<Index>(points.size())).second)
-      points.push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
-  std::vector<std::vector<Index>> polygons;
-  std::vector<int> polygon_face;  // CAD face tag of each triangle
-  std::map<int, std::vector<Index>> face_triangles;
-  for (auto [d, face] : surfaces) {
-    std::vector<std::size_t> elems, nodes;
-    gmsh_c::get_elements_by_type(2, face, elems, nodes);
-    if (elems.empty()) fail("Gmsh gave face " + std::to_string(face) + " no triangle");
-    for (std::size_t e = 0; e < elems.size(); ++e) {
-      face_triangles[face].push_back(static_cast<Index>(polygons.size()));
-      polygons.push_back({index_of.at(nodes[3 * e]), index_of.at(nodes[3 * e + 1]), index_of.at(nodes[3 * e + 2])});
-      polygon_face.push_back(face);
-    }
-  }
-
-  // One orientation for all triangles (across shared edges), outward (positive volume).
-  {
-    std::map<std::pair<Index, Index>, std::vector<Index>> at_edge;  // undirected edge -> triangles
-    for (Index t = 0; t < static_cast<Index>(polygons.size()); ++t)
-      for (int k = 0; k < 3; ++k) {
-        Index a = polygons[t][k], b = polygons[t][(k + 1) % 3];
-        at_edge[{std::min(a, b), std::max(a, b)}].push_back(t);
-      }
-    for (auto& [e, ts] : at_edge)
-      if (ts.size() != 2)
-        fail("the faces' triangles do not close up: a mesh edge in " + std::to_string(ts.size()) +
-             " triangles (an open or non-manifold part)");
-    auto has_directed = [&](Index t, Index a, Index b) {
-      for (int k = 0; k < 3; ++k)
-        if (polygons[t][k] == a && polygons[t][(k + 1) % 3] == b) return true;
-      return false;
-    };
-    std::vector<char> seen(polygons.size(), 0);
-    for (Index s = 0; s < static_cast<Index>(polygons.size()); ++s) {
-      if (seen[s]) continue;
-      std::vector<Index> stack{s};
-      seen[s] = 1;
-      while (!stack.empty()) {
-        const Index t = stack.back();
-        stack.pop_back();
-        for (int k = 0; k < 3; ++k) {
-          const Index a = polygons[t][k], b = polygons[t][(k + 1) % 3];
-          for (Index u : at_edge[{std::min(a, b), std::max(a, b)}]) {
-            if (u == t || seen[u]) continue;
-            if (has_directed(u, a, b)) std::swap(polygons[u][1], polygons[u][2]);  // must hold b -> a
-            seen[u] = 1;
-            stack.push_back(u);
-          }
-        }
-      }
-    }
-    double volume = 0;
-    for (const auto& t : polygons) volume += dot(points[t[0]], cross(points[t[1]], points[t[2]])) / 6;
-    if (volume < 0)
-      for (auto& t : polygons) std::swap(t[1], t[2]);
-  }
+  std::vector<gmsh_c::DimTags> own;
+  for (const auto& f : surfaces) own.push_back({f});
+  Facets facets = facets_of(surfaces, own, {}, fail);
+  std::vector<Vec3>& points = facets.points;
+  const std::map<std::size_t, Index>& index_of = facets.index_of;
+  std::vector<std::vector<Index>>& polygons = facets.polygons;
+  const std::vector<int>& polygon_face = facets.polygon_face;
+  const std::map<int, std::vector<Index>>& face_triangles = facets.face_triangles;
 
   // Tangent faces are one surface: faces whose triangles meet at every mesh edge of a common
   // CAD edge within tangent_angle_deg of flat.
@@ -400,6 +665,42 @@ BRep read_cad(const std::string& path, const ModelOptions& model_options, const 
   }
   b.cad = geom;
   drop.armed = false;  // the geometry owns the model now
+
+  // The axial planes (classify's axial cuts) imprinted on the faces: the part meshed again,
+  // its faces first cut by the planes (OpenCASCADE's fragment), so that its facets have edges
+  // along every line where a plane meets the boundary and the plane's section of the faceted
+  // solid runs along them, exactly (not in a zigzag across the triangles of a curved wall).
+  // Its surfaces, curves and vertices are those found above, with the same ids.
+  if (std::vector<BRep::AxialPlane> planes = find_axial_planes(b); !planes.empty()) {
+    std::vector<std::pair<Index, Vec3>> at;  // the CAD vertices' nodes, by point
+    for (auto [d, t] : gmsh_c::get_entities(0)) {
+      std::vector<std::size_t> nt;
+      std::vector<double> xyz;
+      gmsh_c::get_nodes(nt, xyz, 0, t, true);
+      for (std::size_t n : nt)
+        if (auto it = index_of.find(n); it != index_of.end()) at.push_back({it->second, b.points[it->second]});
+    }
+    std::sort(at.begin(), at.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::vector<Vec3> cad_vertices;
+    for (const auto& [i, x] : at) cad_vertices.push_back(x);
+    const std::string crash = survives_in_child([&] {
+      std::vector<BRep::AxialPlane> p = planes;
+      imprinted_facets(path, geom->model, p, surfaces, cad_vertices, opt, diag);
+    });
+    if (!crash.empty()) {
+      b.imprint_problem = "Gmsh/OpenCASCADE crashed imprinting them " + crash;
+    } else {
+      try {
+        BRep c = imprinted(path, geom->model, b, planes, surfaces, surface_of_face, cad_vertices, opt, model_options,
+                           diag);
+        c.cad = geom;
+        b = std::move(c);
+      } catch (const Error& e) {
+        b.imprint_problem = e.what();
+      }
+    }
+    gmsh_c::model_set_current(geom->model);
+  }
   return b;
 }
 

@@ -11,7 +11,10 @@
 // written with exact coordinates; else its fitted plane, dot(normal, x) = offset) and each
 // point is moved onto the planes of the surfaces it lies on: projected onto the one plane,
 // onto the line of two, or put at the common point of three (the three most independent,
-// for a vertex of more). A model whose faces are exactly planar is unchanged.
+// for a vertex of more). The points of an imprinted axial plane (BRep::axial_planes, a CAD
+// part's) are put on it too, the plane being exact through its three points: the cut's
+// section then runs along the facets' edges there. A model whose faces are exactly planar
+// (and has no such plane) is unchanged.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/intersections.h>
 
@@ -66,7 +69,12 @@ inline ExactPlanarModel exact_planar(const BRep& b) {
       out.planes[s] = K::Plane_3(S.normal.x, S.normal.y, S.normal.z, -S.offset);
     }
   }
-  // The planar surfaces at each point.
+  // The planes at each point: its planar surfaces' (ids as surface ids), then the axial
+  // planes it is on (ids from surfaces.size()).
+  std::vector<K::Plane_3> plane(b.surfaces.size(), K::Plane_3(0, 0, 1, 0));
+  std::vector<Vec3> plane_normal(b.surfaces.size());
+  for (std::size_t s = 0; s < b.surfaces.size(); ++s)
+    if (out.planes[s]) plane[s] = *out.planes[s], plane_normal[s] = b.surfaces[s].normal;
   std::vector<std::vector<int>> at(b.points.size());
   for (std::size_t pi = 0; pi < b.polygons.size(); ++pi) {
     const int s = pi < b.polygon_surface.size() ? b.polygon_surface[pi] : -1;
@@ -76,15 +84,23 @@ inline ExactPlanarModel exact_planar(const BRep& b) {
           std::find(at[v].begin(), at[v].end(), s) == at[v].end())
         at[v].push_back(s);
   }
+  for (const BRep::AxialPlane& a : b.axial_planes) {
+    const K::Plane_3 pl(p3(a.through[0]), p3(a.through[1]), p3(a.through[2]));
+    if (pl.is_degenerate()) continue;
+    plane.push_back(pl);
+    plane_normal.push_back(a.normal);
+    for (Index v : a.points)
+      if (v >= 0 && v < static_cast<Index>(b.points.size())) at[v].push_back(static_cast<int>(plane.size()) - 1);
+  }
   out.points.reserve(b.points.size());
   for (std::size_t v = 0; v < b.points.size(); ++v) {
     const K::Point_3 p = p3(b.points[v]);
     const std::vector<int>& S = at[v];
     std::optional<K::Point_3> q;
     bool on_all = true;
-    for (int s : S) on_all = on_all && out.planes[s]->has_on(p);
+    for (int s : S) on_all = on_all && plane[s].has_on(p);
     if (on_all) q = p;
-    auto normal = [&](int s) { return b.surfaces[s].normal; };
+    auto normal = [&](int s) { return plane_normal[s]; };
     if (!q && S.size() >= 3) {
       // The three most independent planes.
       double best = 0;
@@ -96,7 +112,7 @@ inline ExactPlanarModel exact_planar(const BRep& b) {
             if (det > best) best = det, pick = {S[i], S[j], S[k]};
           }
       if (best > 1e-9)
-        if (auto r = CGAL::intersection(*out.planes[pick[0]], *out.planes[pick[1]], *out.planes[pick[2]]))
+        if (auto r = CGAL::intersection(plane[pick[0]], plane[pick[1]], plane[pick[2]]))
           if (const K::Point_3* x = boost::get<K::Point_3>(&*r)) q = *x;
     }
     if (!q && S.size() >= 2) {
@@ -109,10 +125,10 @@ inline ExactPlanarModel exact_planar(const BRep& b) {
           if (c > best) best = c, pick = {S[i], S[j]};
         }
       if (best > 1e-9)
-        if (auto r = CGAL::intersection(*out.planes[pick[0]], *out.planes[pick[1]]))
+        if (auto r = CGAL::intersection(plane[pick[0]], plane[pick[1]]))
           if (const K::Line_3* l = boost::get<K::Line_3>(&*r)) q = l->projection(p);
     }
-    if (!q && !S.empty()) q = out.planes[S.front()]->projection(p);
+    if (!q && !S.empty()) q = plane[S.front()].projection(p);
     out.points.push_back(q ? *q : p);
   }
   for (const auto& p : out.points)

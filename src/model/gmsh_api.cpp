@@ -22,6 +22,12 @@ namespace {
   X(gmshModelRemove) \
   X(gmshModelOccImportShapes) \
   X(gmshModelOccSynchronize) \
+  X(gmshModelOccRemove) \
+  X(gmshModelOccAddPoint) \
+  X(gmshModelOccAddLine) \
+  X(gmshModelOccAddCurveLoop) \
+  X(gmshModelOccAddPlaneSurface) \
+  X(gmshModelOccFragment) \
   X(gmshModelGetEntities) \
   X(gmshModelGetBoundary) \
   X(gmshModelGetBoundingBox) \
@@ -73,6 +79,12 @@ template <class T>
 std::vector<T> take(T* p, std::size_t n) {
   std::vector<T> v(p, p + n);
   if (p) api().gmshFree(p);
+  return v;
+}
+
+std::vector<int> flat(const DimTags& dim_tags) {
+  std::vector<int> v;
+  for (auto [d, t] : dim_tags) v.push_back(d), v.push_back(t);
   return v;
 }
 
@@ -158,6 +170,46 @@ void occ_synchronize() {
   check(ierr, "OpenCASCADE synchronize");
 }
 
+void occ_remove(const DimTags& dim_tags, bool recursive) {
+  std::vector<int> in = flat(dim_tags);
+  int ierr = 0;
+  api().gmshModelOccRemove(in.data(), in.size(), recursive, &ierr);
+  check(ierr, "OpenCASCADE remove");
+}
+
+int occ_add_plane_polygon(const std::vector<std::array<double, 3>>& corners) {
+  int ierr = 0;
+  std::vector<int> points, lines;
+  for (const auto& c : corners) {
+    points.push_back(api().gmshModelOccAddPoint(c[0], c[1], c[2], 0, -1, &ierr));
+    check(ierr, "OpenCASCADE point");
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    lines.push_back(api().gmshModelOccAddLine(points[i], points[(i + 1) % points.size()], -1, &ierr));
+    check(ierr, "OpenCASCADE line");
+  }
+  int loop = api().gmshModelOccAddCurveLoop(lines.data(), lines.size(), -1, &ierr);
+  check(ierr, "OpenCASCADE curve loop");
+  const int face = api().gmshModelOccAddPlaneSurface(&loop, 1, -1, &ierr);
+  check(ierr, "OpenCASCADE plane surface");
+  return face;
+}
+
+DimTags occ_fragment(const DimTags& objects, const DimTags& tools, std::vector<DimTags>& children) {
+  std::vector<int> o = flat(objects), t = flat(tools);
+  int ierr = 0, *out = nullptr, **map = nullptr;
+  std::size_t n = 0, *map_n = nullptr, map_nn = 0;
+  api().gmshModelOccFragment(o.data(), o.size(), t.data(), t.size(), &out, &n, &map, &map_n, &map_nn, -1, 1, 1,
+                             &ierr);
+  DimTags r = pairs(out, n);
+  children.clear();
+  for (std::size_t i = 0; i < map_nn; ++i) children.push_back(pairs(map[i], map_n ? map_n[i] : 0));
+  if (map) api().gmshFree(map);
+  if (map_n) api().gmshFree(map_n);
+  check(ierr, "OpenCASCADE fragment");
+  return r;
+}
+
 DimTags get_entities(int dim) {
   int ierr = 0, *out = nullptr;
   std::size_t n = 0;
@@ -168,8 +220,7 @@ DimTags get_entities(int dim) {
 }
 
 DimTags get_boundary(const DimTags& dim_tags, bool combined, bool oriented, bool recursive) {
-  std::vector<int> in;
-  for (auto [d, t] : dim_tags) in.push_back(d), in.push_back(t);
+  std::vector<int> in = flat(dim_tags);
   int ierr = 0, *out = nullptr;
   std::size_t n = 0;
   api().gmshModelGetBoundary(in.data(), in.size(), &out, &n, combined, oriented, recursive, &ierr);

@@ -10,6 +10,7 @@
 // geometry: Gmsh's TetGen is never run. RTLD_DEEPBIND would avoid that too, but then
 // OpenCASCADE writes to a std::cout that the executable's copy relocation left unconstructed,
 // and crashes at exit.)
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,12 @@ void model_set_current(const std::string& name);
 void model_remove();
 DimTags occ_import_shapes(const std::string& path, bool highest_dim_only);
 void occ_synchronize();
+void occ_remove(const DimTags& dim_tags, bool recursive);
+/// A planar face bounded by the polygon through `corners` (x, y, z); its tag.
+int occ_add_plane_polygon(const std::vector<std::array<double, 3>>& corners);
+/// Boolean fragment (objects and tools removed); `children[i]`: what the i-th object, then
+/// the i-th tool, became.
+DimTags occ_fragment(const DimTags& objects, const DimTags& tools, std::vector<DimTags>& children);
 DimTags get_entities(int dim);
 DimTags get_boundary(const DimTags& dim_tags, bool combined, bool oriented, bool recursive);
 std::vector<double> get_bounding_box(int dim, int tag);  // xmin, ymin, zmin, xmax, ymax, zmax

@@ -37,6 +37,13 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
                 const std::string& source, const ModelOptions& options = {},
                 bool triangle_mesh = false, const std::vector<int>& polygon_tags = {});
 
+/// The planes of the axial cuts (classify/cycles.hpp add_axial_cuts): for every axis of
+/// circles (closed curves whose points lie on a circle within 1e-3 of its radius; coaxial
+/// circles share one), two perpendicular planes through it. The first plane's normal is the
+/// first planar surface normal perpendicular to the axis, else the direction from the
+/// circle's centre to its first point. Their `points` are left empty.
+std::vector<BRep::AxialPlane> find_axial_planes(const BRep& brep);
+
 namespace detail {
 /// CGAL checks of a closed, manifold, consistently oriented polygon mesh (model_cgal.cpp):
 /// throws Error when it self-intersects (if asked) or a polygon cannot be triangulated;
