@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <set>
@@ -108,57 +110,82 @@ namespace {
 
 /// Gmsh and OpenCASCADE are not hardened against malformed files: an exception thrown in
 /// Gmsh's OpenMP meshing loop terminates the process (found by scripts/fuzz, fuzz_step). So
-/// the import and the meshing (and the imprint of the axial planes) are first run in a child
-/// process; when it dies, the file is refused in one line (the imprint is left out), and only
-/// when it lives are they run here. `work`'s errors are not a crash. Empty when it lived,
-/// else how it died.
-std::string survives_in_child(const std::function<void()>& work) {
+/// the import and the meshing are first run in a child process, and only when it lives are
+/// they run here; the imprint of the axial planes is run in a child only, which sends its
+/// facets back. Returns what `work` returned in the child; `crash` says how the child died
+/// (empty when it lived); an Error thrown by `work` is thrown here. Without a child (no pipe,
+/// no fork), `work` runs here.
+std::string in_child(const std::function<std::string()>& work, std::string& crash) {
+  crash.clear();
   int fds[2];
-  if (::pipe(fds) != 0) return "";  // no probe: go ahead
+  if (::pipe(fds) != 0) return work();
   std::fflush(stdout);
   std::fflush(stderr);
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
     ::close(fds[1]);
-    return "";
+    return work();
   }
   if (pid == 0) {
     ::close(fds[0]);
     const int null = ::open("/dev/null", O_WRONLY);
     if (null >= 0) ::dup2(null, 1), ::dup2(null, 2);
+    std::string out(1, 'r');  // 'r': what work returned follows; 'e': its error
     try {
-      work();
+      out += work();
+    } catch (const Error& e) {
+      out = std::string("e") + e.what();
     } catch (...) {
+      out = "eunknown error";
     }
-    const char ok = 1;
-    [[maybe_unused]] ssize_t w = ::write(fds[1], &ok, 1);
+    for (std::size_t at = 0; at < out.size();) {
+      const ssize_t w = ::write(fds[1], out.data() + at, out.size() - at);
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) break;
+      at += static_cast<std::size_t>(w);
+    }
     ::_exit(0);
   }
   ::close(fds[1]);
-  char ok = 0;
-  ssize_t r;
-  do r = ::read(fds[0], &ok, 1);
-  while (r < 0 && errno == EINTR);
+  std::string got;
+  char buf[65536];
+  for (;;) {
+    const ssize_t r = ::read(fds[0], buf, sizeof buf);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) break;
+    got.append(buf, static_cast<std::size_t>(r));
+  }
   ::close(fds[0]);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (r == 1 && ok == 1 && WIFEXITED(status)) return "";
-  return WIFSIGNALED(status) ? "(signal " + std::to_string(WTERMSIG(status)) + ")" : "(it stopped unfinished)";
+  if (got.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    crash = WIFSIGNALED(status) ? "(signal " + std::to_string(WTERMSIG(status)) + ")" : "(it stopped unfinished)";
+    return "";
+  }
+  if (got[0] == 'e') throw Error(got.substr(1));
+  return got.substr(1);
 }
 
 std::string probe_in_child(const std::string& path, const CadOptions& opt) {
-  const std::string crash = survives_in_child([&] {
-    gmsh_c::model_add("funsheet_probe");
-    gmsh_c::occ_import_shapes(path, false);
-    gmsh_c::occ_synchronize();
-    const std::vector<double> box = gmsh_c::get_bounding_box(-1, -1);
-    const double diag = norm(Vec3{box[3], box[4], box[5]} - Vec3{box[0], box[1], box[2]});
-    gmsh_c::set_number("Mesh.MeshSizeFromCurvature", opt.elements_per_circle);
-    gmsh_c::set_number("Mesh.MeshSizeMax", opt.max_size_fraction * (diag > 0 ? diag : 1));
-    gmsh_c::mesh_generate(2);
-  });
+  std::string crash;
+  in_child(
+      [&] {
+        try {  // (errors are said by the run here)
+          gmsh_c::model_add("funsheet_probe");
+          gmsh_c::occ_import_shapes(path, false);
+          gmsh_c::occ_synchronize();
+          const std::vector<double> box = gmsh_c::get_bounding_box(-1, -1);
+          const double diag = norm(Vec3{box[3], box[4], box[5]} - Vec3{box[0], box[1], box[2]});
+          gmsh_c::set_number("Mesh.MeshSizeFromCurvature", opt.elements_per_circle);
+          gmsh_c::set_number("Mesh.MeshSizeMax", opt.max_size_fraction * (diag > 0 ? diag : 1));
+          gmsh_c::mesh_generate(2);
+        } catch (...) {
+        }
+        return std::string();
+      },
+      crash);
   return crash.empty() ? "" : "Gmsh/OpenCASCADE crashed reading or meshing it " + crash;
 }
 
@@ -188,6 +215,53 @@ struct Facets {
   std::vector<int> polygon_face;                 // the part's face of each triangle
   std::map<int, std::vector<Index>> face_triangles;
 };
+
+/// Facets and the axial planes' points as bytes (from the child that imprinted them).
+template <class T>
+void put(std::string& out, const std::vector<T>& v) {
+  const std::uint64_t n = v.size();
+  out.append(reinterpret_cast<const char*>(&n), sizeof n);
+  out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+template <class T>
+std::vector<T> get(const std::string& in, std::size_t& at) {
+  std::uint64_t n = 0;
+  if (in.size() - at < sizeof n) throw Error("the imprint's child sent too little");
+  std::memcpy(&n, in.data() + at, sizeof n);
+  at += sizeof n;
+  if (n > (in.size() - at) / sizeof(T)) throw Error("the imprint's child sent too little");
+  std::vector<T> v(n);
+  std::memcpy(v.data(), in.data() + at, n * sizeof(T));
+  at += n * sizeof(T);
+  return v;
+}
+std::string pack(const Facets& f, const std::vector<BRep::AxialPlane>& planes) {
+  std::string out;
+  put(out, f.points);
+  std::vector<Index> tri;
+  for (const auto& t : f.polygons) tri.insert(tri.end(), t.begin(), t.end());
+  put(out, tri);
+  put(out, f.polygon_face);
+  for (const auto& pl : planes) put(out, pl.points);
+  return out;
+}
+Facets unpack(const std::string& in, std::vector<BRep::AxialPlane>& planes) {
+  Facets f;
+  std::size_t at = 0;
+  f.points = get<Vec3>(in, at);
+  const std::vector<Index> tri = get<Index>(in, at);
+  for (std::size_t i = 0; i + 2 < tri.size(); i += 3) f.polygons.push_back({tri[i], tri[i + 1], tri[i + 2]});
+  f.polygon_face = get<int>(in, at);
+  for (auto& pl : planes) pl.points = get<Index>(in, at);
+  if (f.polygon_face.size() != f.polygons.size() || at != in.size()) throw Error("the imprint's child sent garbage");
+  for (const auto& t : f.polygons)
+    for (Index v : t)
+      if (v < 0 || v >= static_cast<Index>(f.points.size())) throw Error("the imprint's child sent garbage");
+  for (const auto& pl : planes)
+    for (Index v : pl.points)
+      if (v < 0 || v >= static_cast<Index>(f.points.size())) throw Error("the imprint's child sent garbage");
+  return f;
+}
 
 /// Gmsh's triangles of the current model, one orientation for all (across shared edges),
 /// outward (positive volume). `pieces[i]` are the current model's faces that make up the
@@ -291,15 +365,20 @@ double distance_to_curve(const BRep& b, const BRep::Curve& k, const Vec3& p) {
 /// without): its surfaces are tagged with first's (`tags`) and its vertices ordered as
 /// first's already; its curves are renumbered (the curve of first between the same surfaces
 /// and vertices nearest its middle), each closed one turned and started as first's, with
-/// first's dihedral angles (from the exact normals). Throws Error when the two BReps differ
-/// in more than their facets.
+/// first's dihedral angles (from the exact normals) and surface planes. Throws Error when the
+/// two BReps differ in more than their facets.
 void take_ids(BRep& c, const BRep& first, const std::vector<int>& tags, double tol) {
   auto differ = [](const std::string& what) { throw Error("the imprint changed " + what); };
   if (c.surfaces.size() != first.surfaces.size()) differ("the number of surfaces");
   for (std::size_t t = 0; t < tags.size(); ++t)
     if (c.polygon_surface[t] != tags[t]) differ("the surfaces");
-  for (std::size_t s = 0; s < c.surfaces.size(); ++s)
-    if (c.surfaces[s].planar != first.surfaces[s].planar) differ("surface " + std::to_string(s));
+  // Whether a surface is planar, its plane or mean normal: first's (a face planar only within
+  // the tolerance may come out either way from two meshings).
+  for (std::size_t s = 0; s < c.surfaces.size(); ++s) {
+    c.surfaces[s].planar = first.surfaces[s].planar;
+    c.surfaces[s].normal = first.surfaces[s].normal;
+    c.surfaces[s].offset = first.surfaces[s].offset;
+  }
   if (c.vertices.size() != first.vertices.size()) differ("the number of vertices");
   for (std::size_t v = 0; v < c.vertices.size(); ++v)
     if (norm(c.points[c.vertices[v].point] - first.points[first.vertices[v].point]) > tol)
@@ -414,16 +493,16 @@ Facets imprinted_facets(const std::string& path, const std::string& model, std::
   // The lines of each plane on the boundary: the edges of its pieces (those off the part are
   // removed with them below).
   std::vector<std::set<int>> lines(planes.size());
-  gmsh_c::DimTags off;
+  std::set<std::pair<int, int>> off;  // (two planes may share pieces)
   for (std::size_t k = 0; k < planes.size(); ++k)
     for (const auto& dt : children[faces.size() + k])
       if (!kept.count(dt)) {
-        off.push_back(dt);
+        off.insert(dt);
         for (auto [d, t] : gmsh_c::get_boundary({dt}, false, false, false)) lines[k].insert(std::abs(t));
       }
   {
     Quiet q;
-    gmsh_c::occ_remove(off, true);
+    gmsh_c::occ_remove(gmsh_c::DimTags(off.begin(), off.end()), true);
     gmsh_c::occ_synchronize();
     gmsh_c::set_number("Mesh.MeshSizeFromCurvature", opt.elements_per_circle);
     gmsh_c::set_number("Mesh.MeshSizeMax", opt.max_size_fraction * diag);
@@ -473,13 +552,10 @@ Facets imprinted_facets(const std::string& path, const std::string& model, std::
   return f;
 }
 
-/// The part with its facets imprinted_facets', with the ids of `first` (the part meshed
+/// The part with the facets of the imprint, with the ids of `first` (the part meshed
 /// without the planes; take_ids). `surface_of_face`: the faces' surfaces in first.
-BRep imprinted(const std::string& path, const std::string& model, const BRep& first,
-               std::vector<BRep::AxialPlane> planes, const gmsh_c::DimTags& faces,
-               const std::map<int, int>& surface_of_face, const std::vector<Vec3>& cad_vertices,
-               const CadOptions& opt, const ModelOptions& model_options, double diag) {
-  Facets f = imprinted_facets(path, model, planes, faces, cad_vertices, opt, diag);
+BRep imprinted(const std::string& path, Facets f, std::vector<BRep::AxialPlane> planes, const BRep& first,
+               const std::map<int, int>& surface_of_face, const ModelOptions& model_options, double diag) {
   std::vector<int> tags(f.polygons.size());
   for (std::size_t t = 0; t < tags.size(); ++t) tags[t] = surface_of_face.at(f.polygon_face[t]);
   BRep c = build_brep(std::move(f.points), std::move(f.polygons), path, model_options, true, tags);
@@ -683,21 +759,21 @@ BRep read_cad(const std::string& path, const ModelOptions& model_options, const 
     std::sort(at.begin(), at.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     std::vector<Vec3> cad_vertices;
     for (const auto& [i, x] : at) cad_vertices.push_back(x);
-    const std::string crash = survives_in_child([&] {
-      std::vector<BRep::AxialPlane> p = planes;
-      imprinted_facets(path, geom->model, p, surfaces, cad_vertices, opt, diag);
-    });
-    if (!crash.empty()) {
-      b.imprint_problem = "Gmsh/OpenCASCADE crashed imprinting them " + crash;
-    } else {
-      try {
-        BRep c = imprinted(path, geom->model, b, planes, surfaces, surface_of_face, cad_vertices, opt, model_options,
-                           diag);
-        c.cad = geom;
-        b = std::move(c);
-      } catch (const Error& e) {
-        b.imprint_problem = e.what();
-      }
+    try {
+      std::string crash;
+      const std::string facets = in_child(
+          [&] {
+            std::vector<BRep::AxialPlane> p = planes;
+            return pack(imprinted_facets(path, geom->model, p, surfaces, cad_vertices, opt, diag), p);
+          },
+          crash);
+      if (!crash.empty()) throw Error("Gmsh/OpenCASCADE crashed imprinting them " + crash);
+      Facets f = unpack(facets, planes);
+      BRep c = imprinted(path, std::move(f), planes, b, surface_of_face, model_options, diag);
+      c.cad = geom;
+      b = std::move(c);
+    } catch (const Error& e) {
+      b.imprint_problem = e.what();
     }
     gmsh_c::model_set_current(geom->model);
   }
