@@ -132,11 +132,12 @@ TEST(GenerateCadFamilies, RandomBoxesWithOneCylindricalThroughHoleGiveValidFunda
         RC_ASSERT(model.genus == 1);
         RC_ASSERT(model.axial_planes.size() == 2u);
 
-        // --refine 1: the status is the blocks' own. (At --refine 2 some cases invert refined
-        // ring hexes, the trilinear split of a block spanning a quarter of the hole: the open
-        // refinement problem of docs/models.md, not the blocks'.)
+        // The blocks' own status: --refine 1 without the Hausdorff tolerance (the refined mesh is
+        // the block mesh). At the default refinement a part of this family (3.706 x 4.097 x 3.996,
+        // r 1.086 along z) takes a sheet to 64 divisions and min SJ 0.19: open, docs/models.md.
         generate::GenerateOptions go;
         go.refine = 1;
+        go.hausdorff_tolerance = 0;
         generate::ChainResult c;
         std::string error;
         try {
