@@ -51,6 +51,9 @@ struct CadOptions {
   double tangent_angle_deg = 5;     // faces meeting within this of 180° are one surface
   double elements_per_circle = 16;  // Gmsh's Mesh.MeshSizeFromCurvature
   double max_size_fraction = 0.1;   // Gmsh's Mesh.MeshSizeMax, as a fraction of the bbox diagonal
+  /// Gmsh/OpenCASCADE's import and meshing run first in a child process, stopped after this
+  /// many seconds (then the part is refused, "stopped after N s"); 0 = no limit.
+  double time_limit_s = 300;
 };
 
 /// A file's extension without the dot, in lower case ("" when it has none).

@@ -7,6 +7,7 @@
 #include <array>
 #include <cctype>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cmath>
 #include <cstdint>
@@ -180,7 +181,9 @@ namespace {
 /// facets back. Returns what `work` returned in the child; `crash` says how the child died
 /// (empty when it lived); an Error thrown by `work` is thrown here. Without a child (no pipe,
 /// no fork), `work` runs here.
-std::string in_child(const std::function<std::string()>& work, std::string& crash) {
+/// The child is stopped after opt.time_limit_s seconds (OpenCASCADE can spin or swell on a
+/// damaged file).
+std::string in_child(const std::function<std::string()>& work, std::string& crash, const CadOptions& opt) {
   crash.clear();
   int fds[2];
   if (::pipe(fds) != 0) return work();
@@ -194,6 +197,10 @@ std::string in_child(const std::function<std::string()>& work, std::string& cras
   }
   if (pid == 0) {
     ::close(fds[0]);
+    if (opt.time_limit_s > 0) {
+      std::signal(SIGALRM, SIG_DFL);  // (a host's handler, e.g. libFuzzer's, would keep it alive)
+      ::alarm(static_cast<unsigned>(std::ceil(opt.time_limit_s)));
+    }
     const int null = ::open("/dev/null", O_WRONLY);
     if (null >= 0) ::dup2(null, 1), ::dup2(null, 2);
     std::string out(1, 'r');  // 'r': what work returned follows; 'e': its error
@@ -226,7 +233,10 @@ std::string in_child(const std::function<std::string()>& work, std::string& cras
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   if (got.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    crash = WIFSIGNALED(status) ? "(signal " + std::to_string(WTERMSIG(status)) + ")" : "(it stopped unfinished)";
+    crash = WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM
+                ? "(stopped after " + std::to_string(static_cast<int>(std::ceil(opt.time_limit_s))) + " s)"
+            : WIFSIGNALED(status) ? "(signal " + std::to_string(WTERMSIG(status)) + ")"
+                                  : "(it stopped unfinished)";
     return "";
   }
   if (got[0] == 'e') throw Error(got.substr(1));
@@ -250,8 +260,11 @@ std::string probe_in_child(const std::string& path, const CadOptions& opt) {
         }
         return std::string();
       },
-      crash);
-  return crash.empty() ? "" : "Gmsh/OpenCASCADE crashed reading or meshing it " + crash;
+      crash, opt);
+  if (crash.empty()) return "";
+  return (crash.rfind("(stopped", 0) == 0 ? "Gmsh/OpenCASCADE did not finish reading or meshing it "
+                                          : "Gmsh/OpenCASCADE crashed reading or meshing it ") +
+         crash;
 }
 
 }  // namespace
@@ -831,7 +844,7 @@ BRep read_cad(const std::string& path, const ModelOptions& model_options, const 
             std::vector<BRep::AxialPlane> p = planes;
             return pack(imprinted_facets(path, geom->model, p, surfaces, cad_vertices, opt, diag), p);
           },
-          crash);
+          crash, opt);
       if (!crash.empty()) throw Error("Gmsh/OpenCASCADE crashed imprinting them " + crash);
       Facets f = unpack(facets, planes);
       BRep c = imprinted(path, std::move(f), planes, b, surface_of_face, model_options, diag);
