@@ -151,7 +151,7 @@ void refine_step(const BRep& model, const Projector& targets, const GenerateOpti
                std::to_string(R.refined_quality.min_scaled_jacobian) + ", mean " +
                std::to_string(R.refined_quality.mean_scaled_jacobian) + ", Hausdorff " + std::to_string(R.hausdorff) +
                (tolerance > 0 && R.hausdorff > tolerance
-                    ? " (above the tolerance " + std::to_string(tolerance) + ": the hex budget or 64 divisions reached)"
+                    ? " (above the tolerance " + std::to_string(tolerance) + ": after 3 rounds, at 64 divisions or at the hex budget)"
                     : ""));
   if (opt.keep_stages) R.stages.push_back(hex_stage("06_refined", R.refined, R.refined_labels));
 }

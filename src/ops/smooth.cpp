@@ -129,50 +129,12 @@ class Smoother {
   // A node already on its surface/curve up to rounding stays where it is (bit for bit):
   // re-projecting it would only add rounding noise, which can lower the minimum scaled
   // Jacobian by an ulp and break "the minimum never decreases" on valid meshes.
-  void project_boundary(bool carry_interior) {
-    std::vector<Vec3> d(m_.nodes.size(), Vec3{0, 0, 0});
-    double moved = 0;
+  void project_boundary() {
     for (Index v = 0; v < m_.num_nodes(); ++v)
       if (kind_[v] == 1 || kind_[v] == 2) {
         const Vec3 q = constrain(v, m_.nodes[v]);
-        if (norm(q - m_.nodes[v]) > 1e-13 * (1 + norm(m_.nodes[v]))) {
-          d[v] = q - m_.nodes[v];
-          moved = std::max(moved, norm(d[v]));
-          m_.nodes[v] = q;
-        }
+        if (norm(q - m_.nodes[v]) > 1e-13 * (1 + norm(m_.nodes[v]))) m_.nodes[v] = q;
       }
-    if (!carry_interior || moved == 0) return;
-    // Harmonic extension of the boundary's moves: first within each surface, from the moves
-    // of its curves' nodes (each surface node the mean of its neighbours on the surface, then
-    // back onto it: a plane beside a hole's rim follows the rim), then into the volume from
-    // every boundary node's move. Jacobi sweeps, to a change below 1e-3 of the largest move.
-    std::vector<Vec3> start(m_.nodes.size());
-    for (Index v = 0; v < m_.num_nodes(); ++v) start[v] = m_.nodes[v] - d[v];  // before projecting
-    auto harmonic = [&](int kind) {
-      for (int sweep = 0; sweep < 1000; ++sweep) {
-        double change = 0;
-        for (Index v = 0; v < m_.num_nodes(); ++v) {
-          if (kind_[v] != kind || nbrs_[v].empty()) continue;
-          Vec3 mean{0, 0, 0};
-          for (Index w : nbrs_[v]) mean += d[w];
-          mean = mean / static_cast<double>(nbrs_[v].size());
-          change = std::max(change, norm(mean - d[v]));
-          d[v] = mean;
-        }
-        if (change < 1e-3 * moved) break;
-      }
-    };
-    for (Index v = 0; v < m_.num_nodes(); ++v)
-      if (kind_[v] == 2) d[v] = Vec3{0, 0, 0};
-    harmonic(2);
-    for (Index v = 0; v < m_.num_nodes(); ++v)
-      if (kind_[v] == 2) {
-        m_.nodes[v] = constrain(v, start[v] + d[v]);
-        d[v] = m_.nodes[v] - start[v];
-      }
-    harmonic(3);
-    for (Index v = 0; v < m_.num_nodes(); ++v)
-      if (kind_[v] == 3) m_.nodes[v] = start[v] + d[v];
   }
 
   // Local quantities of node v: over its incident hexes, the minimum and the sum of their
@@ -440,7 +402,7 @@ SmoothReport smooth(HexMesh& mesh, const FaceLabels& labels, const Projector& ta
   Smoother s(mesh, labels, targets);
   rep.nodes_by_dimension = s.by_dimension();
   rep.fixed_nodes = s.fixed();
-  s.project_boundary(options.carry_interior);
+  s.project_boundary();
   QualitySummary q = summarize_quality(mesh);
   // The best valid state seen (by the mesh's minimum scaled Jacobian, as
   // summarize_quality computes it): the per-node acceptance test computes the same

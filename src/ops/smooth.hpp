@@ -33,11 +33,6 @@ struct SmoothOptions {
   SmoothMethod method = SmoothMethod::Optimize;
   int iterations = 100;     // at most this many sweeps
   double tolerance = 1e-4;  // Optimize stops when a sweep improves min and mean SJ by less
-  /// Volume nodes follow the first projection of the boundary nodes by the harmonic
-  /// extension of its displacements (Jacobi sweeps of the mean over edge neighbours), so
-  /// that a refined block's interior bends with its curved faces instead of being left on
-  /// the chords (e.g. the refined blocks of a cylinder or a hole).
-  bool carry_interior = false;
 };
 
 struct SmoothReport {
