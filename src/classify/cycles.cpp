@@ -419,9 +419,24 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     if (t[c] != 3) continue;
     for (int s : b.curves[c].surfaces) {
       const auto& S = b.surfaces[s];
-      if (!S.planar) {
-        d.problems.push_back("surface " + std::to_string(s) + " at Type 3 curve " +
-                             curve_name(b, static_cast<int>(c)) + " is not planar: no extension cut");
+      if (!S.planar) {  // continued as a ruled surface (the same cylinder where it is one)
+        detail::RuledExtension ext = detail::ruled_extension(b, s, static_cast<int>(c), tol);
+        Cut cut;
+        cut.kind = "extension";
+        cut.surface = s;
+        cut.curve = static_cast<int>(c);
+        cut.normal = ext.normals.empty() ? S.normal : ext.normals.front();
+        cut.offset = ext.polygons.empty() ? 0 : dot(cut.normal, ext.polygons.front().front());
+        cut.polygons = std::move(ext.polygons);
+        cut.polygon_normals = std::move(ext.normals);
+        cut.problem = ext.problem;
+        if (!cut.problem.empty()) {
+          d.problems.push_back("surface " + std::to_string(s) + " at Type 3 curve " +
+                               curve_name(b, static_cast<int>(c)) + " is not planar and " + cut.problem);
+          continue;
+        }
+        surface_ext[s].push_back(static_cast<int>(d.cuts.size()));
+        d.cuts.push_back(std::move(cut));
         continue;
       }
       std::vector<Vec3> pts;

@@ -41,6 +41,9 @@ struct Cut {
   Vec3 normal;        // unit normal of its plane ("+" side); extension: the surface's outward normal
   double offset = 0;  // plane: dot(normal, x) = offset
   std::vector<std::vector<Vec3>> polygons;  // outer boundaries, in the plane
+  /// A curved surface's extension (ruled: not one plane): each polygon's own "+" normal;
+  /// empty for a planar cut (all polygons in the plane of `normal`, `offset`).
+  std::vector<Vec3> polygon_normals;
   std::string problem;                      // non-empty when the cut is not usable
   std::vector<int> curves;                  // kind "axial": the circles whose axis it holds
   std::string reason;                       // kind "axial": why it is planned, one line
@@ -117,6 +120,18 @@ Section section_at_segments(const Solid& solid, const std::array<Vec3, 3>& plane
                             const std::vector<std::array<Vec3, 3>>& blockers = {});
 /// Plane through the three points: every part of plane ∩ interior(solid). `exact`: the
 /// plane through the points themselves, not through the model points they are near.
+/// The extension of curved surface s beyond the closed Type 3 curve c (ruled_extension.cpp):
+/// the surface swept from each curve point along its tangent direction normal to the curve
+/// (away from s) to where that ruling leaves the solid, given as triangles with their "+"
+/// normals (s's outward side). A problem when c has vertices or the rulings leave the solid
+/// through more than one surface or a curved one.
+struct RuledExtension {
+  std::vector<std::vector<Vec3>> polygons;
+  std::vector<Vec3> normals;
+  int surface_exit = -1;  // the surface it ends on
+  std::string problem;
+};
+RuledExtension ruled_extension(const BRep& b, int s, int c, double tol);
 Section section_all(const Solid& solid, const std::array<Vec3, 3>& plane, bool exact = false);
 /// Whether the straight segment a-b lies on surface s (inside its polygons).
 bool segment_on_surface(const BRep& brep, int s, const Vec3& a, const Vec3& b);

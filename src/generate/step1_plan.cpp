@@ -18,7 +18,9 @@ Plan plan_from_classification(const BRep& model, const classify::Classification&
   const classify::Decomposition& d = c.decomposition;
   for (size_t k = 0; k < d.cuts.size(); ++k) {
     const classify::Cut& cut = d.cuts[k];
-    for (const auto& poly : cut.polygons) plan.cuts.push_back({poly, static_cast<int>(k), cut.normal});
+    for (size_t i = 0; i < cut.polygons.size(); ++i)
+      plan.cuts.push_back({cut.polygons[i], static_cast<int>(k),
+                           cut.polygon_normals.empty() ? cut.normal : cut.polygon_normals[i]});
   }
   for (size_t i = 0; i < d.fun_sheets.size(); ++i) {
     const classify::FunSheet& f = d.fun_sheets[i];

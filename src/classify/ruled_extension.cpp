@@ -1,0 +1,177 @@
+// The extension cut of a curved surface at a closed Type 3 curve (Sect. 3.3: "the surfaces
+// adjacent to a Type 3 curve are extended into the volume"): the surface continued beyond
+// the curve, as the ruled surface swept from each point of the curve along the surface's
+// tangent direction normal to the curve. Where the surface is a cylinder (a blind hole's
+// wall at its floor) those directions are its generators, all parallel, and the sweep is
+// the cylinder itself. Each ruling runs to where it leaves the solid.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "classify/cycles.hpp"
+#include "model/brep.hpp"
+#include "model/cad.hpp"
+
+namespace funsheet::classify::detail {
+namespace {
+
+Vec3 newell(const BRep& b, const std::vector<Index>& poly) {
+  Vec3 n{0, 0, 0};
+  for (size_t k = 0; k < poly.size(); ++k) n += cross(b.points[poly[k]], b.points[poly[(k + 1) % poly.size()]]);
+  return n;
+}
+
+/// First hit of the ray o + s d (s > smin) with the model's polygons (fan-triangulated),
+/// skipping those with corner `skip`; s < 0 when none.
+double first_hit(const BRep& b, const Vec3& o, const Vec3& d, Index skip, double smin, int& surface) {
+  double best = std::numeric_limits<double>::infinity();
+  surface = -1;
+  for (size_t p = 0; p < b.polygons.size(); ++p) {
+    const auto& poly = b.polygons[p];
+    if (std::find(poly.begin(), poly.end(), skip) != poly.end()) continue;
+    for (size_t k = 1; k + 1 < poly.size(); ++k) {
+      // Moller-Trumbore
+      const Vec3 &a = b.points[poly[0]], &e1 = b.points[poly[k]] - a, &e2 = b.points[poly[k + 1]] - a;
+      const Vec3 h = cross(d, e2);
+      const double det = dot(e1, h);
+      if (std::abs(det) < 1e-300) continue;
+      const Vec3 sv = o - a;
+      const double u = dot(sv, h) / det;
+      if (u < -1e-12 || u > 1 + 1e-12) continue;
+      const Vec3 q = cross(sv, e1);
+      const double v = dot(d, q) / det;
+      if (v < -1e-12 || u + v > 1 + 1e-12) continue;
+      const double s = dot(e2, q) / det;
+      if (s > smin && s < best) best = s, surface = b.polygon_surface[p];
+    }
+  }
+  return surface < 0 ? -1 : best;
+}
+
+}  // namespace
+
+RuledExtension ruled_extension(const BRep& b, int s, int c, double tol) {
+  RuledExtension out;
+  const BRep::Curve& C = b.curves[c];
+  if (C.vertices[0] >= 0) {
+    out.problem = "its extension is built along a closed curve only (this curve has vertices)";
+    return out;
+  }
+  std::vector<Index> pts(C.points.begin(), C.points.end() - 1);  // closed: front == back
+  const size_t n = pts.size();
+  if (n < 3) {
+    out.problem = "the curve has fewer than 3 points";
+    return out;
+  }
+  // The surface's polygons at each curve point.
+  std::map<Index, std::vector<Index>> at;
+  for (Index p : b.surfaces[s].polygons)
+    for (Index q : b.polygons[p]) at[q].push_back(p);
+  double diag = 0;
+  {
+    Vec3 lo = b.points.front(), hi = lo;
+    for (const Vec3& p : b.points) {
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    diag = norm(hi - lo);
+  }
+  // Per curve point: the surface's outward normal (the CAD's where there is one, else the
+  // angle-weighted normal of its facets) and the ruling, normal to the curve in the
+  // surface's tangent plane, pointing away from the surface.
+  std::vector<Vec3> normal(n), ruling(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3& p = b.points[pts[i]];
+    Vec3 nf{0, 0, 0}, inward{0, 0, 0};
+    for (Index poly : at[pts[i]]) {
+      const auto& q = b.polygons[poly];
+      const size_t k = std::find(q.begin(), q.end(), pts[i]) - q.begin();
+      const Vec3 u = b.points[q[(k + 1) % q.size()]] - p, w = b.points[q[(k + q.size() - 1) % q.size()]] - p;
+      const double ang = std::acos(std::clamp(dot(normalized(u), normalized(w)), -1.0, 1.0));
+      nf += normalized(newell(b, q)) * ang;
+      Vec3 g{0, 0, 0};
+      for (Index v : q) g += b.points[v];
+      inward += g / static_cast<double>(q.size()) - p;
+    }
+    if (norm(nf) == 0) {
+      out.problem = "the surface has no facet at curve point " + std::to_string(pts[i]);
+      return out;
+    }
+    nf = normalized(nf);
+    if (b.cad) {  // the exact normal: the foot of a point off the surface along nf
+      const double h = 1e-3 * diag;
+      const Vec3 q = p + nf * h;
+      const Vec3 d = q - b.cad->closest_on_surface(s, q);
+      if (norm(d) > 0.5 * h && dot(d, nf) > 0) nf = normalized(d);
+    }
+    normal[i] = nf;
+    const Vec3 tau = b.points[pts[(i + 1) % n]] - b.points[pts[(i + n - 1) % n]];
+    Vec3 t = cross(nf, tau);
+    if (!(norm(t) > 0)) {
+      out.problem = "no ruling at curve point " + std::to_string(pts[i]);
+      return out;
+    }
+    t = normalized(t);
+    if (dot(t, inward) > 0) t = t * -1.0;
+    ruling[i] = t;
+  }
+  // Parallel rulings (a cylinder) are made one direction, exactly an axis where they are
+  // one to rounding, so that the strips between them are planar and meet the model's
+  // imprinted lines exactly.
+  Vec3 mean{0, 0, 0};
+  for (const Vec3& t : ruling) mean += t;
+  if (norm(mean) > 0) {
+    mean = normalized(mean);
+    bool parallel = true;
+    for (const Vec3& t : ruling) parallel = parallel && norm(t - mean) < 1e-6;
+    if (parallel) {
+      for (double* x : {&mean.x, &mean.y, &mean.z})
+        if (std::abs(*x) < 1e-9) *x = 0;
+      mean = normalized(mean);
+      for (double* x : {&mean.x, &mean.y, &mean.z})
+        if (std::abs(std::abs(*x) - 1) < 1e-12) *x = *x > 0 ? 1 : -1;
+      std::fill(ruling.begin(), ruling.end(), mean);
+    }
+  }
+  // Each ruling to where it leaves the solid.
+  std::vector<Vec3> exit(n);
+  std::vector<int> exit_surface(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3& p = b.points[pts[i]];
+    const double t = first_hit(b, p, ruling[i], pts[i], tol, exit_surface[i]);
+    if (t < 0) {
+      out.problem = "the ruling at curve point " + std::to_string(pts[i]) + " does not meet the boundary";
+      return out;
+    }
+    exit[i] = p + ruling[i] * t;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const int a = exit_surface[i], e = exit_surface[(i + 1) % n];
+    if (a != e || !b.surfaces[a].planar) {
+      out.problem = "its extension leaves the solid through " +
+                    (a != e ? "two surfaces (" + std::to_string(a) + ", " + std::to_string(e) + ")"
+                            : "the curved surface " + std::to_string(a)) +
+                    " between two rulings (only a planar exit is built)";
+      return out;
+    }
+  }
+  // The strips, as triangles facing the surface's outward normal (the cut's "+" side).
+  for (size_t i = 0; i < n; ++i) {
+    const size_t j = (i + 1) % n;
+    const Vec3 side = normal[i] + normal[j];
+    for (std::vector<Vec3> tri : {std::vector<Vec3>{b.points[pts[i]], b.points[pts[j]], exit[j]},
+                                  std::vector<Vec3>{b.points[pts[i]], exit[j], exit[i]}}) {
+      Vec3 tn = cross(tri[1] - tri[0], tri[2] - tri[0]);
+      if (!(norm(tn) > 0)) continue;
+      tn = normalized(tn);
+      if (dot(tn, side) < 0) tn = tn * -1.0;
+      out.polygons.push_back(std::move(tri));
+      out.normals.push_back(tn);
+    }
+  }
+  out.surface_exit = exit_surface.front();
+  return out;
+}
+
+}  // namespace funsheet::classify::detail
