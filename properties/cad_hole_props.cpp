@@ -1,10 +1,11 @@
-// CAD parts from Gmsh's OpenCASCADE: random boxes with one cylindrical through hole, written
+// CAD parts from Gmsh's OpenCASCADE: random boxes with one cylindrical through or blind hole, written
 // as a .geo and exported to STEP by the gmsh executable (as corpus/cad/*.step are), read back
 // (model/cad.hpp) and generated in-process with the default classification chain. Each must
 // give 24 valid blocks that are fundamental with respect to the CAD model itself (Def. 14,
 // associated with the exact surfaces and curves: what `funsheet check blocks.vtk --model
 // X.step` checks): the plate with a hole's decomposition (corpus/cad/plate_hole.geo), the
-// hole's O-grid from its two axial cuts (docs/models.md, "CAD parts").
+// hole's O-grid from its two axial cuts (docs/models.md, "CAD parts"); a blind hole gives the
+// blind hole's 58 (corpus/cad/blind_hole.geo).
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <unistd.h>
@@ -34,16 +35,18 @@ double draw(int lo_milli, int hi_milli) {
   return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(lo_milli, hi_milli)) / 1000.0;
 }
 
-/// A box [0, size] with a cylindrical hole of radius r through it along `axis` (0, 1, 2),
-/// centred at (u, v) in the two other coordinates (in axis order), as Gmsh's OpenCASCADE
-/// .geo; the cylinder sticks out 0.1 on both sides.
-std::string box_with_hole_geo(const Vec3& size, int axis, double u, double v, double r) {
+/// A box [0, size] with a cylindrical hole of radius r along `axis` (0, 1, 2), centred at
+/// (u, v) in the two other coordinates (in axis order), as Gmsh's OpenCASCADE .geo. depth <= 0:
+/// through the box (the cylinder sticks out 0.1 on both sides); else a blind hole of that
+/// depth, drilled from the box's side at 0 (`from_top` false) or at size[axis].
+std::string box_with_hole_geo(const Vec3& size, int axis, double u, double v, double r, double depth = 0,
+                              bool from_top = false) {
   std::array<double, 3> from{}, along{0, 0, 0};
   const int a = (axis + 1) % 3, b = (axis + 2) % 3;
-  from[axis] = -0.1;
+  from[axis] = depth > 0 && from_top ? size[axis] + 0.1 : -0.1;
   from[std::min(a, b)] = a < b ? u : v;
   from[std::max(a, b)] = a < b ? v : u;
-  along[axis] = size[axis] + 0.2;
+  along[axis] = depth <= 0 ? size[axis] + 0.2 : (from_top ? -1 : 1) * (depth + 0.1);
   std::ostringstream g;
   g << std::setprecision(17) << "SetFactory(\"OpenCASCADE\");\n"
     << "Box(1) = {0, 0, 0, " << size.x << ", " << size.y << ", " << size.z << "};\n"
@@ -87,9 +90,82 @@ std::string first_combinatorial_problem(const HexMesh& m) {
   return "";
 }
 
-/// The hole family's default case count (each case exports a STEP file and runs the whole
+/// The hole families' default case count (each case exports a STEP file and runs the whole
 /// pipeline, ~3-5 s); RC_PARAMS="max_success=N" raises it.
 constexpr int kHoleCases = 10;
+
+/// A random box with a hole: sides 2-5, radius 15-35 % of the smaller cross side, axis x, y or
+/// z, the hole 0.2 or more from the sides; tagged by axis, radius band and nearness to a side.
+struct Hole {
+  Vec3 size;
+  int axis = 0;
+  double r = 0, u = 0, v = 0;
+};
+Hole draw_hole() {
+  Hole h;
+  h.axis = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(0, 3));
+  h.size = {draw(2000, 5000), draw(2000, 5000), draw(2000, 5000)};
+  const int a = (h.axis + 1) % 3, b = (h.axis + 2) % 3;
+  const double cross_side = std::min(h.size[a], h.size[b]);
+  const double fraction = draw(150, 350);
+  h.r = fraction * cross_side;
+  // The hole at least 0.2 from the sides: its centre in [r + 0.2, side - r - 0.2].
+  h.u = h.r + 0.2 + draw(0, 1000) * (h.size[a] - 2 * h.r - 0.4);
+  h.v = h.r + 0.2 + draw(0, 1000) * (h.size[b] - 2 * h.r - 0.4);
+  const double gap = std::min({h.u - h.r, h.size[a] - h.u - h.r, h.v - h.r, h.size[b] - h.v - h.r});
+  RC_TAG(std::string("axis: ") + "xyz"[h.axis]);
+  const int bin = std::min(3, static_cast<int>((fraction - 0.15) / 0.05));
+  RC_TAG("radius: " + std::to_string(15 + 5 * bin) + "-" + std::to_string(20 + 5 * bin) +
+         " % of the smaller cross side");
+  RC_TAG(gap < 0.4 ? "hole: within 0.4 of a side" : "hole: 0.4 or more from the sides");
+  return h;
+}
+
+/// The part exported to STEP in a fresh directory under root, read back with its expected
+/// topology (surfaces, curves, vertices, genus) and its two imprinted axial planes.
+BRep export_and_read(const fs::path& dir, const std::string& geo, size_t surfaces, size_t curves, int genus) {
+  RC_LOG() << geo;
+  fs::create_directories(dir);
+  std::string log;
+  const std::string step = export_step(dir, geo, log);
+  if (step.empty()) RC_LOG() << "gmsh: " << log;
+  RC_ASSERT(step != "");  // (gmsh is installed by scripts/install-deps)
+  BRep model = read_model(step);
+  RC_ASSERT(model.imprint_problem == "");
+  RC_ASSERT(model.surfaces.size() == surfaces);
+  RC_ASSERT(model.curves.size() == curves);
+  RC_ASSERT(model.vertices.size() == 8u);
+  RC_ASSERT(model.genus == genus);
+  RC_ASSERT(model.axial_planes.size() == 2u);
+  return model;
+}
+
+/// Generates the part with the default classification chain and asserts its blocks: status
+/// ok, `blocks` valid blocks, none inverted, fundamental by their labels and on the CAD.
+/// The blocks' own status: --refine 1 without the Hausdorff tolerance (the refined mesh is
+/// the block mesh). At the default refinement a through hole of this family (3.706 x 4.097 x
+/// 3.996, r 1.086 along z) takes a sheet to 64 divisions and min SJ 0.19: open, docs/models.md.
+void assert_valid_fundamental_blocks(const BRep& model, Index blocks) {
+  generate::GenerateOptions go;
+  go.refine = 1;
+  go.hausdorff_tolerance = 0;
+  generate::ChainResult c;
+  std::string error;
+  try {
+    c = generate::generate_with_chain(model, go);
+  } catch (const Error& e) {
+    error = e.what();
+  }
+  RC_ASSERT(error == "");
+  const generate::GenerateResult& res = c.result;
+  RC_ASSERT(res.failure == "");
+  RC_ASSERT(generate::result_status(res) == "ok");
+  RC_ASSERT(res.blocks.num_hexes() == blocks);
+  RC_ASSERT(first_combinatorial_problem(res.blocks) == "");
+  RC_ASSERT(res.blocks_quality.inverted == 0);
+  RC_ASSERT(res.blocks_fundamental);
+  RC_ASSERT(fundamental_on_model(res.blocks, model) == "");
+}
 
 }  // namespace
 
@@ -101,59 +177,35 @@ TEST(GenerateCadFamilies, RandomBoxesWithOneCylindricalThroughHoleGiveValidFunda
   int n = 0;
   test::check_covered(
       [&] {
-        const int axis = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(0, 3));
-        const Vec3 size{draw(2000, 5000), draw(2000, 5000), draw(2000, 5000)};
-        const int a = (axis + 1) % 3, b = (axis + 2) % 3;
-        const double cross_side = std::min(size[a], size[b]);
-        const double fraction = draw(150, 350), r = fraction * cross_side;
-        // The hole at least 0.2 from the sides: its centre in [r + 0.2, side - r - 0.2].
-        const double u = r + 0.2 + draw(0, 1000) * (size[a] - 2 * r - 0.4);
-        const double v = r + 0.2 + draw(0, 1000) * (size[b] - 2 * r - 0.4);
-        const double gap = std::min({u - r, size[a] - u - r, v - r, size[b] - v - r});
-        RC_TAG(std::string("axis: ") + "xyz"[axis]);
-        const int bin = std::min(3, static_cast<int>((fraction - 0.15) / 0.05));
-        RC_TAG("radius: " + std::to_string(15 + 5 * bin) + "-" + std::to_string(20 + 5 * bin) +
-               " % of the smaller cross side");
-        RC_TAG(gap < 0.4 ? "hole: within 0.4 of a side" : "hole: 0.4 or more from the sides");
-        const std::string geo = box_with_hole_geo(size, axis, u, v, r);
-        RC_LOG() << geo;
-
+        const Hole h = draw_hole();
         const fs::path dir = root / std::to_string(n++);
-        fs::create_directories(dir);
-        std::string log;
-        const std::string step = export_step(dir, geo, log);
-        if (step.empty()) RC_LOG() << "gmsh: " << log;
-        RC_ASSERT(step != "");  // (gmsh is installed by scripts/install-deps)
-        BRep model = read_model(step);
-        RC_ASSERT(model.imprint_problem == "");
-        RC_ASSERT(model.surfaces.size() == 7u);
-        RC_ASSERT(model.curves.size() == 14u);
-        RC_ASSERT(model.vertices.size() == 8u);
-        RC_ASSERT(model.genus == 1);
-        RC_ASSERT(model.axial_planes.size() == 2u);
+        const BRep model = export_and_read(dir, box_with_hole_geo(h.size, h.axis, h.u, h.v, h.r), 7, 14, 1);
+        assert_valid_fundamental_blocks(model, 24);
+        fs::remove_all(dir);
+      },
+      {.default_cases = kHoleCases});
+  fs::remove_all(root);
+}
 
-        // The blocks' own status: --refine 1 without the Hausdorff tolerance (the refined mesh is
-        // the block mesh). At the default refinement a part of this family (3.706 x 4.097 x 3.996,
-        // r 1.086 along z) takes a sheet to 64 divisions and min SJ 0.19: open, docs/models.md.
-        generate::GenerateOptions go;
-        go.refine = 1;
-        go.hausdorff_tolerance = 0;
-        generate::ChainResult c;
-        std::string error;
-        try {
-          c = generate::generate_with_chain(model, go);
-        } catch (const Error& e) {
-          error = e.what();
-        }
-        RC_ASSERT(error == "");
-        const generate::GenerateResult& res = c.result;
-        RC_ASSERT(res.failure == "");
-        RC_ASSERT(generate::result_status(res) == "ok");
-        RC_ASSERT(res.blocks.num_hexes() == 24);
-        RC_ASSERT(first_combinatorial_problem(res.blocks) == "");
-        RC_ASSERT(res.blocks_quality.inverted == 0);
-        RC_ASSERT(res.blocks_fundamental);
-        RC_ASSERT(fundamental_on_model(res.blocks, model) == "");
+TEST(GenerateCadFamilies, RandomBoxesWithOneCylindricalBlindHoleGiveValidFundamentalBlocks) {
+  // 6 box sides, the hole's wall and floor (8 surfaces), 12 box edges and 2 circles (14
+  // curves), 8 corners, genus 0. The floor circle is concave: Type 3, the floor's plane and the
+  // wall's cylinder continued to the opposite side (a tube, classify/ruled_extension.cpp).
+  // As for corpus/cad/blind_hole.geo: around the hole and around the tube the plate's 24
+  // blocks each, inside the tube the cylinder's 10-block O-grid: 58 blocks.
+  const fs::path root = fs::temp_directory_path() / ("funsheet_blind_" + std::to_string(::getpid()));
+  int n = 0;
+  test::check_covered(
+      [&] {
+        const Hole h = draw_hole();
+        // Depth 25-75 % of the side along the axis, from either side.
+        const double depth = draw(250, 750) * h.size[h.axis];
+        const bool from_top = *rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<bool>());
+        RC_TAG(from_top ? "drilled from the far side" : "drilled from the near side");
+        const fs::path dir = root / std::to_string(n++);
+        const BRep model =
+            export_and_read(dir, box_with_hole_geo(h.size, h.axis, h.u, h.v, h.r, depth, from_top), 8, 14, 0);
+        assert_valid_fundamental_blocks(model, 58);
         fs::remove_all(dir);
       },
       {.default_cases = kHoleCases});
