@@ -338,10 +338,9 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
   struct Part {
     const char* name;
     int blocks;
-    bool fundamental_on_cad;  // filleted_box: a block face spans the whole fillet (docs/models.md)
   };
-  for (const Part& p : {Part{"cylinder", 10, true}, Part{"plate_hole", 24, true}, Part{"l_bracket", 39, true},
-                        Part{"filleted_box", 6, false}}) {
+  for (const Part& p : {Part{"cylinder", 10}, Part{"plate_hole", 24}, Part{"l_bracket", 39}, Part{"filleted_box", 6},
+                        Part{"blind_hole", 58}}) {
     SCOPED_TRACE(p.name);
     const std::string step = corpus(std::string("cad/") + p.name + ".step");
     fs::path out = scratch(std::string("cad_") + p.name);
@@ -359,14 +358,13 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
       hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
     }
     EXPECT_LT(j["refined"]["hausdorff"].get<double>(), 1e-3 * funsheet::norm(hi - lo));
-    if (p.fundamental_on_cad)
-      for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) {
-        SCOPED_TRACE(mesh);
-        r = run_funsheet("check " + (out / mesh).string() + " --model " + step + " --json");
-        ASSERT_EQ(r.code, 0) << r.err;
-        nlohmann::json c = nlohmann::json::parse(r.out);
-        EXPECT_TRUE(c["fundamental"].get<bool>()) << c["violations"].dump();
-      }
+    for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) {
+      SCOPED_TRACE(mesh);
+      r = run_funsheet("check " + (out / mesh).string() + " --model " + step + " --json");
+      ASSERT_EQ(r.code, 0) << r.err;
+      nlohmann::json c = nlohmann::json::parse(r.out);
+      EXPECT_TRUE(c["fundamental"].get<bool>()) << c["violations"].dump();
+    }
     fs::remove_all(out);
   }
 }
