@@ -387,3 +387,22 @@ TEST(GenerateCad, OffCentreHoleIsCutAlongTheFacetsOfItsWall) {
   EXPECT_TRUE(nlohmann::json::parse(r.out)["fundamental"].get<bool>());
   fs::remove_all(out);
 }
+
+// A blind hole whose floor plane passes within rounding of facet corners of the box's sides
+// (corpus/cad/blind_hole_shallow.geo, found by the blind-hole property): the floor's
+// extension had triangles with two corners 1e-15 apart ("cut 1: fewer than 3 distinct
+// corners") whatever the classification; with those corners made one it gives the blind
+// hole's 58 blocks, fundamental on the CAD.
+TEST(GenerateCad, BlindHoleFloorWithinRoundingOfFacetCornersGivesItsBlocks) {
+  const std::string step = corpus("cad/blind_hole_shallow.step");
+  fs::path out = scratch("cad_blind_hole_shallow");
+  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --refine 1 --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["blocks"], 58);
+  r = run_funsheet("check " + (out / "blocks.vtk").string() + " --model " + step + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::parse(r.out)["fundamental"].get<bool>());
+  fs::remove_all(out);
+}

@@ -63,6 +63,22 @@ bool fit_plane(const std::vector<Vec3>& pts, double tol, std::array<Vec3, 3>& pl
   return true;
 }
 
+/// The polygons without the corners that rounding to doubles made one with the previous
+/// (the plane crossing a facet at, or within rounding of, its corner: a model vertex within
+/// rounding of the plane gives exact section points 1e-16 apart), and without the polygons
+/// left with fewer than 3 corners.
+std::vector<std::vector<Vec3>> without_rounded_corners(std::vector<std::vector<Vec3>> polygons, double eps) {
+  std::vector<std::vector<Vec3>> out;
+  for (auto& q : polygons) {
+    std::vector<Vec3> r;
+    for (const Vec3& x : q)
+      if (r.empty() || norm(x - r.back()) > eps) r.push_back(x);
+    while (r.size() > 1 && norm(r.front() - r.back()) <= eps) r.pop_back();
+    if (r.size() >= 3) out.push_back(std::move(r));
+  }
+  return out;
+}
+
 std::string vname(const BRep& b, int v) { return std::to_string(b.vertices[v].point); }
 
 // The curves with a segment running along the segment a-c (collinear, sharing a stretch).
@@ -449,6 +465,7 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       const auto& cp = b.curves[c].points;
       for (std::size_t j = 0; j + 1 < cp.size(); ++j) segs.push_back({b.points[cp[j]], b.points[cp[j + 1]]});
       detail::Section sec = detail::section_at_segments(solid(), plane, segs, blockers_of(s));
+      sec.polygons = without_rounded_corners(std::move(sec.polygons), 1e-9 * bbox_diag(b));
       if (sec.polygons.empty() && b.curves[c].convex)
         sec.problem = "Type 3 on a convex curve: the surface's plane does not enter the solid";
       Cut cut;
@@ -574,14 +591,7 @@ void add_axial_cuts(const BRep& b, const detail::Solid& solid, Decomposition& d)
     cut.reason = "a plane through the axis of circle" + std::string(pl.curves.size() > 1 ? "s " : " ") + circles +
                  ": the surfaces along " + (pl.curves.size() > 1 ? "them" : "it") + " have no corner";
     detail::Section sec = detail::section_all(solid, pl.through, imprinted);
-    // Corners that rounding to doubles made one (the plane crossing a facet at its corner).
-    for (auto& q : sec.polygons) {
-      std::vector<Vec3> r;
-      for (const Vec3& x : q)
-        if (r.empty() || norm(x - r.back()) > 1e-9 * scale) r.push_back(x);
-      while (r.size() > 1 && norm(r.front() - r.back()) <= 1e-9 * scale) r.pop_back();
-      if (r.size() >= 3) cut.polygons.push_back(std::move(r));
-    }
+    cut.polygons = without_rounded_corners(std::move(sec.polygons), 1e-9 * scale);
     cut.problem = cut.polygons.empty() && sec.problem.empty() ? "empty section" : sec.problem;
     if (!cut.problem.empty()) {
       d.problems.push_back("axial cut of " + circles + ": " + cut.problem);
