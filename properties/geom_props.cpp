@@ -117,7 +117,9 @@ FUNSHEET_PROP(GeomProps, SmoothingKeepsValidGridsValidAndOnTheirSurfaces,
   const HexMesh start = m;
   const Topology t = build_topology(start);
   Projector p = Projector::from_mesh(start, t, l);
-  SmoothReport r = smooth(m, l, p, {SmoothMethod::Optimize, 30, 1e-4});
+  SmoothOptions o;
+  o.iterations = 30;
+  SmoothReport r = smooth(m, l, p, o);
   RC_ASSERT(r.after.min_scaled_jacobian >= r.before.min_scaled_jacobian);
   RC_ASSERT(r.after.inverted == 0);
   auto ent = node_surface_labels(start, t, l);

@@ -200,6 +200,29 @@ TEST(ModelCad, ProjectionIsOntoTheExactSurfacesAndCurves) {
   }
 }
 
+TEST(ModelCad, ProjectionOntoAFaceStaysOutOfItsHole) {
+  // The plate's top z = 1 has a hole of radius 0.7 about (2, 1.5): the plane's closest point to
+  // a point above the hole is inside the hole, not on the face. The face's closest point is
+  // then on the hole's rim (the facets' chords of the circle, within their sagitta), never
+  // nearer the axis; a point above the face itself projects straight down.
+  BRep b = read_model(cad("plate_hole.step"));
+  Projector p = Projector::from_brep(b);
+  int top = -1;
+  for (size_t s = 0; s < b.surfaces.size(); ++s)
+    if (b.surfaces[s].planar && b.surfaces[s].normal.z > 0.5) top = static_cast<int>(s);
+  ASSERT_GE(top, 0);
+  for (double a : {0.2, 1.3, 2.8, 4.0, 5.5})
+    for (double rho : {0.0, 0.3, 0.6}) {
+      const Vec3 q = p.project_to_surface(top, {2 + rho * std::cos(a), 1.5 + rho * std::sin(a), 1.2});
+      EXPECT_NEAR(q.z, 1, 1e-9);
+      const double d = std::hypot(q.x - 2, q.y - 1.5);
+      EXPECT_GE(d, 0.7 * std::cos(M_PI / 16) - 1e-9) << "a " << a << " rho " << rho;
+      EXPECT_LE(d, 0.7 + 1e-9);
+    }
+  const Vec3 q = p.project_to_surface(top, {0.5, 0.5, 1.2});
+  EXPECT_NEAR(norm(q - Vec3{0.5, 0.5, 1}), 0, 1e-9);
+}
+
 TEST(ModelCad, TetgenRunsAfterACadPartWasRead) {
   // Gmsh carries its own TetGen; loaded beside Debian's libtet it must not take TetGen's
   // place (model/gmsh_api.hpp). A CAD part is read, then TetGen meshes its PLC.

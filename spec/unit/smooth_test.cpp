@@ -37,7 +37,9 @@ void expect_on_entities(const HexMesh& before, const HexMesh& after, const FaceL
   auto ent = node_surface_labels(before, t, labels);
   for (Index v = 0; v < after.num_nodes(); ++v) {
     for (int s : ent[v]) EXPECT_LT(side_distance(after.nodes[v], s, size), 1e-9) << "node " << v;
-    if (ent[v].size() >= 3) EXPECT_EQ(after.nodes[v], before.nodes[v]) << "vertex " << v;
+    if (ent[v].size() >= 3) {
+      EXPECT_EQ(after.nodes[v], before.nodes[v]) << "vertex " << v;
+    }
   }
 }
 
@@ -172,7 +174,11 @@ TEST(Smooth, LaplacianRestoresAUniformGrid) {
   FaceLabels l = box_side_labels(m);
   Projector p = Projector::from_mesh(m, build_topology(m), l);
   HexMesh start = m;
-  SmoothReport r = smooth(m, l, p, {SmoothMethod::Laplacian, 400, 0});
+  SmoothOptions o;
+  o.method = SmoothMethod::Laplacian;
+  o.iterations = 400;
+  o.tolerance = 0;
+  SmoothReport r = smooth(m, l, p, o);
   EXPECT_EQ(r.sweeps, 400);
   double err = 0;
   for (Index v = 0; v < m.num_nodes(); ++v) err = std::max(err, norm(m.nodes[v] - ref.nodes[v]));
@@ -199,6 +205,39 @@ TEST(Smooth, JitteredGridStaysValidAndItsMinimumDoesNotDecrease) {
                 r.before.min_scaled_jacobian, r.after.min_scaled_jacobian,
                 r.before.mean_scaled_jacobian, r.after.mean_scaled_jacobian, r.sweeps);
   }
+}
+
+TEST(Smooth, KeptEntitiesStayAndTheRestSmooths) {
+  // The jittered grid of the test above, with the nodes of side x = 0 (label 0) and of the
+  // edge between sides y = 0 and z = 0 (labels 2, 4) kept: those nodes stay exactly where
+  // they are, the other boundary nodes still move within their sides, and the minimum does
+  // not decrease.
+  std::mt19937 rng(11);
+  Vec3 size{1.5, 1, 2};
+  HexMesh m = jittered_grid(4, 4, 5, size, 0.25, rng);
+  FaceLabels l = box_side_labels(m);
+  HexMesh start = m;
+  const Topology t = build_topology(m);
+  const auto ent = node_surface_labels(m, t, l);
+  Projector p = Projector::from_mesh(m, t, l);
+  SmoothOptions o;
+  auto kept = [](const std::vector<int>& e) { return e == std::vector<int>{0} || e == std::vector<int>{2, 4}; };
+  o.keep = kept;
+  SmoothReport r = smooth(m, l, p, o);
+  EXPECT_GE(r.after.min_scaled_jacobian, r.before.min_scaled_jacobian);
+  EXPECT_EQ(r.after.inverted, 0);
+  expect_on_entities(start, m, l, size);
+  int stayed = 0, moved = 0;
+  for (Index v = 0; v < m.num_nodes(); ++v) {
+    if (kept(ent[v])) {
+      EXPECT_EQ(m.nodes[v], start.nodes[v]) << "kept node " << v;
+      ++stayed;
+    } else if (ent[v].size() == 1 && !(m.nodes[v] == start.nodes[v])) {
+      ++moved;
+    }
+  }
+  EXPECT_EQ(stayed, 3 * 4 + 3);  // side x = 0: 3 x 4 inner nodes; the edge: 3 inner nodes
+  EXPECT_GT(moved, 0);
 }
 
 TEST(Smooth, UntanglesAGridWithInteriorNodesMovedFar) {

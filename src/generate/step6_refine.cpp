@@ -71,6 +71,22 @@ double bbox_diagonal(const BRep& model) {
   return model.points.empty() ? 0 : norm(hi - lo);
 }
 
+/// Whether a node's entity (one surface, or the curve between two) is curved: a non-planar
+/// surface, or a curve whose points are not on one line.
+bool curved_entity(const BRep& model, const std::vector<int>& e) {
+  if (e.size() == 1) return e[0] >= 0 && e[0] < static_cast<int>(model.surfaces.size()) && !model.surfaces[e[0]].planar;
+  if (e.size() != 2) return false;
+  for (const BRep::Curve& c : model.curves) {
+    if (!((c.surfaces[0] == e[0] && c.surfaces[1] == e[1]) || (c.surfaces[0] == e[1] && c.surfaces[1] == e[0]))) continue;
+    const Vec3 a = model.points[c.points.front()], b = model.points[c.points.back()];
+    const double L = norm(b - a);
+    if (!(L > 0)) return true;  // closed
+    for (Index p : c.points)
+      if (norm(cross(b - a, model.points[p] - a)) / L > 1e-9 * L) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void refine_step(const BRep& model, const Projector& targets, const GenerateOptions& opt, GenerateResult& R) {
@@ -126,6 +142,10 @@ void refine_step(const BRep& model, const Projector& targets, const GenerateOpti
     // The nodes are on the model already (place_on_model): a few sweeps even them out.
     SmoothOptions so2 = so;
     so2.iterations = std::min(so.iterations, opt.smooth_iterations_refined);
+    // Nodes on curved surfaces and curves stay where place_on_model put them: sliding there
+    // trades the model's shape for quality (a hole's wall left with 100-degree chords); the
+    // nodes on planes and straight curves, and inside, untangle and smooth.
+    so2.keep = [&](const std::vector<int>& e) { return curved_entity(model, e); };
     SmoothReport sr2 = smooth(R.refined, R.refined_labels, targets, so2);
     R.smooth_sweeps_refined = sr2.sweeps;
     R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);

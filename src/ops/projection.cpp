@@ -51,6 +51,24 @@ struct Projector::Impl {
   /// A CAD part's exact surfaces and curves: the closest points are theirs (the facets still
   /// give the normal and tangent there, and say which labels exist).
   std::shared_ptr<const CadGeometry> cad;
+  /// Per surface of a CAD part: how far a point of its faces may lie from its facets (their
+  /// chord error, from facet centroids, with a margin); computed on first use.
+  mutable std::map<int, double> trim_slack;
+
+  double slack_of(int label) const {
+    auto [it, fresh] = trim_slack.try_emplace(label, 0.0);
+    if (!fresh) return it->second;
+    const auto& tris = surfaces.at(label).triangles;
+    double worst = 0, size = 0;
+    const size_t stride = std::max<size_t>(1, tris.size() / 200);
+    for (size_t i = 0; i < tris.size(); i += stride) {
+      const Vec3 c = V(CGAL::centroid(tris[i]));
+      worst = std::max(worst, norm(cad->closest_on_surface(label, c) - c));
+      size = std::max(size, std::sqrt(CGAL::to_double(tris[i].squared_area())));
+    }
+    it->second = 3 * worst + 1e-6 * size;
+    return it->second;
+  }
 
   void build() {
     for (auto& [id, s] : surfaces) {
@@ -136,7 +154,12 @@ Vec3 Projector::project_to_surface(int label, const Vec3& p, Vec3* normal) const
   if (it == impl_->surfaces.end() || it->second.triangles.empty())
     throw Error("projection: no surface with label " + std::to_string(label));
   if (impl_->cad) {
-    const Vec3 q = impl_->cad->closest_on_surface(label, p);
+    Vec3 q = impl_->cad->closest_on_surface(label, p);
+    // The point of the untrimmed surface may lie outside the surface's faces (a planar face's
+    // plane inside its hole): it is then farther from the surface's facets than their chord
+    // error, and the facets' closest point, projected, is the faces' point instead.
+    const Point f = it->second.tree->closest_point(P(q));
+    if (norm(V(f) - q) > impl_->slack_of(label)) q = impl_->cad->closest_on_surface(label, V(f));
     if (normal) {
       auto [f, tri] = it->second.tree->closest_point_and_primitive(P(q));
       *normal = normalized(V(tri->supporting_plane().orthogonal_vector()));

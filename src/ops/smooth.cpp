@@ -80,7 +80,8 @@ struct Incidence {
 
 class Smoother {
  public:
-  Smoother(HexMesh& m, const FaceLabels& labels, const Projector& proj)
+  Smoother(HexMesh& m, const FaceLabels& labels, const Projector& proj,
+           const std::function<bool(const std::vector<int>&)>& keep)
       : m_(m), proj_(proj) {
     Topology topo = build_topology(m);
     surfaces_ = node_surface_labels(m, topo, labels);
@@ -96,7 +97,7 @@ class Smoother {
         throw Error("smooth: surface " + std::to_string(s[0]) +
                     " has no projection target (is the model the mesh's model?)");
       if (dim == 1 && !proj.has_curve(s[0], s[1])) dim = 0;  // no such curve: keep it
-      if (inc_[v].empty()) dim = 0;
+      if (inc_[v].empty() || (keep && (dim == 1 || dim == 2) && keep(s))) dim = 0;
       kind_[v] = dim;
     }
     // Edge neighbours within the entity, for the Laplacian.
@@ -399,7 +400,7 @@ SmoothReport smooth(HexMesh& mesh, const FaceLabels& labels, const Projector& ta
                 ")");
   SmoothReport rep;
   rep.before = summarize_quality(mesh);
-  Smoother s(mesh, labels, targets);
+  Smoother s(mesh, labels, targets, options.keep);
   rep.nodes_by_dimension = s.by_dimension();
   rep.fixed_nodes = s.fixed();
   s.project_boundary();

@@ -20,6 +20,9 @@
 //    minimum never decreases, and the mean only decreases to raise a minimum.
 // Method Laplacian: each free node moves to the mean of its edge neighbours in its entity
 // (then projected), all nodes at once; no quality guarantee (the paper's smoother).
+#include <functional>
+#include <vector>
+
 #include "mesh/hex_mesh.hpp"
 #include "mesh/labels.hpp"
 #include "ops/projection.hpp"
@@ -33,6 +36,10 @@ struct SmoothOptions {
   SmoothMethod method = SmoothMethod::Optimize;
   int iterations = 100;     // at most this many sweeps
   double tolerance = 1e-4;  // Optimize stops when a sweep improves min and mean SJ by less
+  /// Boundary nodes whose entity (its sorted surface labels, ops/node_entities.hpp) this
+  /// says yes to stay where they are, as the vertices do (e.g. the nodes on curved surfaces
+  /// and curves of a refined mesh, already placed on them). Empty: none.
+  std::function<bool(const std::vector<int>& entity)> keep;
 };
 
 struct SmoothReport {
