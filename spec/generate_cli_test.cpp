@@ -388,21 +388,25 @@ TEST(GenerateCad, OffCentreHoleIsCutAlongTheFacetsOfItsWall) {
   fs::remove_all(out);
 }
 
-// A blind hole whose floor plane passes within rounding of facet corners of the box's sides
-// (corpus/cad/blind_hole_shallow.geo, found by the blind-hole property): the floor's
-// extension had triangles with two corners 1e-15 apart ("cut 1: fewer than 3 distinct
-// corners") whatever the classification; with those corners made one it gives the blind
-// hole's 58 blocks, fundamental on the CAD.
-TEST(GenerateCad, BlindHoleFloorWithinRoundingOfFacetCornersGivesItsBlocks) {
-  const std::string step = corpus("cad/blind_hole_shallow.step");
-  fs::path out = scratch("cad_blind_hole_shallow");
-  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --refine 1 --quiet");
-  ASSERT_EQ(r.code, 0) << r.err;
-  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
-  EXPECT_EQ(j["status"], "ok");
-  EXPECT_EQ(j["blocks"], 58);
-  r = run_funsheet("check " + (out / "blocks.vtk").string() + " --model " + step + " --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_TRUE(nlohmann::json::parse(r.out)["fundamental"].get<bool>());
-  fs::remove_all(out);
+// Blind holes the blind-hole property found refused, whatever the classification (kept in
+// corpus/cad with their stories): blind_hole_shallow, whose floor plane passes within rounding
+// of facet corners of the box's sides (its extension had triangles with two corners 1e-15
+// apart: "cut 1: fewer than 3 distinct corners"), and blind_hole_off_grid, whose axial planes
+// are not at doubles (the wall's extension crossed an axial cut in a sliver: "cut triangle ...
+// lies outside the model"). Each gives the blind hole's 58 blocks, fundamental on its CAD.
+TEST(GenerateCad, BlindHolesThePropertyFoundGiveTheirBlocks) {
+  for (const char* name : {"blind_hole_shallow", "blind_hole_off_grid"}) {
+    SCOPED_TRACE(name);
+    const std::string step = corpus(std::string("cad/") + name + ".step");
+    fs::path out = scratch(std::string("cad_") + name);
+    CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --refine 1 --quiet");
+    ASSERT_EQ(r.code, 0) << r.err;
+    nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+    EXPECT_EQ(j["status"], "ok");
+    EXPECT_EQ(j["blocks"], 58);
+    r = run_funsheet("check " + (out / "blocks.vtk").string() + " --model " + step + " --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(nlohmann::json::parse(r.out)["fundamental"].get<bool>());
+    fs::remove_all(out);
+  }
 }

@@ -123,6 +123,8 @@ Solid::Solid(const BRep& b) : impl_(std::make_unique<Impl>(b)) {
 
 Solid::~Solid() = default;
 
+const std::vector<Vec3>& Solid::planar_points() const { return impl_->model.approx; }
+
 namespace {
 
 /// The height of triangle (a, b, c) over its longest edge (its width, for a sliver).

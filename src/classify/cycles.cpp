@@ -436,7 +436,7 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
     for (int s : b.curves[c].surfaces) {
       const auto& S = b.surfaces[s];
       if (!S.planar) {  // continued as a ruled surface (the same cylinder where it is one)
-        detail::RuledExtension ext = detail::ruled_extension(b, s, static_cast<int>(c), tol);
+        detail::RuledExtension ext = detail::ruled_extension(b, solid(), s, static_cast<int>(c), tol);
         Cut cut;
         cut.kind = "extension";
         cut.surface = s;

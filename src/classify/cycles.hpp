@@ -103,6 +103,9 @@ class Solid {
   Solid& operator=(const Solid&) = delete;
   struct Impl;
   const Impl& impl() const { return *impl_; }
+  /// The model's points on their planes (exact_planar's, rounded to doubles): a point on an
+  /// axial plane has there the coordinates of the plane's other points.
+  const std::vector<Vec3>& planar_points() const;
 
  private:
   std::unique_ptr<Impl> impl_;
@@ -131,7 +134,7 @@ struct RuledExtension {
   int surface_exit = -1;  // the surface it ends on
   std::string problem;
 };
-RuledExtension ruled_extension(const BRep& b, int s, int c, double tol);
+RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, double tol);
 Section section_all(const Solid& solid, const std::array<Vec3, 3>& plane, bool exact = false);
 /// Whether the straight segment a-b lies on surface s (inside its polygons).
 bool segment_on_surface(const BRep& brep, int s, const Vec3& a, const Vec3& b);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <tuple>
 
 #include "classify/cycles.hpp"
 #include "model/brep.hpp"
@@ -24,7 +25,7 @@ Vec3 newell(const BRep& b, const std::vector<Index>& poly) {
 
 /// First hit of the ray o + s d (s > smin) with the model's polygons (fan-triangulated),
 /// skipping those with corner `skip`; s < 0 when none.
-double first_hit(const BRep& b, const Vec3& o, const Vec3& d, Index skip, double smin, int& surface) {
+double first_hit(const BRep& b, const Vec3& o, const Vec3& d, Index skip, double smin, int& surface, size_t& polygon) {
   double best = std::numeric_limits<double>::infinity();
   surface = -1;
   for (size_t p = 0; p < b.polygons.size(); ++p) {
@@ -43,7 +44,7 @@ double first_hit(const BRep& b, const Vec3& o, const Vec3& d, Index skip, double
       const double v = dot(d, q) / det;
       if (v < -1e-12 || u + v > 1 + 1e-12) continue;
       const double s = dot(e2, q) / det;
-      if (s > smin && s < best) best = s, surface = b.polygon_surface[p];
+      if (s > smin && s < best) best = s, surface = b.polygon_surface[p], polygon = p;
     }
   }
   return surface < 0 ? -1 : best;
@@ -51,8 +52,12 @@ double first_hit(const BRep& b, const Vec3& o, const Vec3& d, Index skip, double
 
 }  // namespace
 
-RuledExtension ruled_extension(const BRep& b, int s, int c, double tol) {
+RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, double tol) {
   RuledExtension out;
+  // The curve's points where the PLC will have them (on their planes: the same coordinates as
+  // the other points of an axial plane they are on), so that a ruling along an axis stays
+  // in the planes its point is on.
+  const std::vector<Vec3>& at_plane = solid.planar_points();
   const BRep::Curve& C = b.curves[c];
   if (C.vertices[0] >= 0) {
     out.problem = "its extension is built along a closed curve only (this curve has vertices)";
@@ -138,13 +143,24 @@ RuledExtension ruled_extension(const BRep& b, int s, int c, double tol) {
   std::vector<Vec3> exit(n);
   std::vector<int> exit_surface(n);
   for (size_t i = 0; i < n; ++i) {
-    const Vec3& p = b.points[pts[i]];
-    const double t = first_hit(b, p, ruling[i], pts[i], tol, exit_surface[i]);
+    const Vec3& p = at_plane[pts[i]];
+    size_t hit = 0;
+    const double t = first_hit(b, p, ruling[i], pts[i], tol, exit_surface[i], hit);
     if (t < 0) {
       out.problem = "the ruling at curve point " + std::to_string(pts[i]) + " does not meet the boundary";
       return out;
     }
     exit[i] = p + ruling[i] * t;
+    // A ruling along an axis that ends on a polygon perpendicular to it (all its corners with
+    // one coordinate there): the exit takes that coordinate exactly, so that it lies on the
+    // model's face, not an ulp off (the PLC would have a sliver there).
+    const auto& q = b.polygons[hit];
+    for (auto [r, e, k] : {std::tuple{ruling[i].x, &exit[i].x, 0}, std::tuple{ruling[i].y, &exit[i].y, 1},
+                           std::tuple{ruling[i].z, &exit[i].z, 2}}) {
+      if (std::abs(r) != 1) continue;
+      const double c = at_plane[q[0]][k];
+      if (std::all_of(q.begin(), q.end(), [&](Index v) { return at_plane[v][k] == c; })) *e = c;
+    }
   }
   for (size_t i = 0; i < n; ++i) {
     const int a = exit_surface[i], e = exit_surface[(i + 1) % n];
@@ -160,8 +176,8 @@ RuledExtension ruled_extension(const BRep& b, int s, int c, double tol) {
   for (size_t i = 0; i < n; ++i) {
     const size_t j = (i + 1) % n;
     const Vec3 side = normal[i] + normal[j];
-    for (std::vector<Vec3> tri : {std::vector<Vec3>{b.points[pts[i]], b.points[pts[j]], exit[j]},
-                                  std::vector<Vec3>{b.points[pts[i]], exit[j], exit[i]}}) {
+    for (std::vector<Vec3> tri : {std::vector<Vec3>{at_plane[pts[i]], at_plane[pts[j]], exit[j]},
+                                  std::vector<Vec3>{at_plane[pts[i]], exit[j], exit[i]}}) {
       Vec3 tn = cross(tri[1] - tri[0], tri[2] - tri[0]);
       if (!(norm(tn) > 0)) continue;
       tn = normalized(tn);

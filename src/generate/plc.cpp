@@ -797,8 +797,10 @@ std::vector<std::string> validate_plc(const Plc& plc, size_t max_problems) {
                                 la * lb * ld + dot(a, b) * ld + dot(a, d) * lb + dot(b, d) * la);
       }
       if (std::abs(omega) < 2 * M_PI) {
-        report("cut triangle " + std::to_string(t) + " (marker " + std::to_string(plc.markers[t]) +
-               ") lies outside the model");
+        std::ostringstream s;
+        s << "cut triangle " << t << " (marker " << plc.markers[t] << ") lies outside the model (its centroid ("
+          << c.x << ", " << c.y << ", " << c.z << "), winding number " << omega / (4 * M_PI) << ")";
+        report(s.str());
         break;
       }
     }
