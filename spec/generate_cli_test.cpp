@@ -393,9 +393,11 @@ TEST(GenerateCad, OffCentreHoleIsCutAlongTheFacetsOfItsWall) {
 // of facet corners of the box's sides (its extension had triangles with two corners 1e-15
 // apart: "cut 1: fewer than 3 distinct corners"), and blind_hole_off_grid, whose axial planes
 // are not at doubles (the wall's extension crossed an axial cut in a sliver: "cut triangle ...
-// lies outside the model"). Each gives the blind hole's 58 blocks, fundamental on its CAD.
+// lies outside the model"), and blind_hole_flat_tets, where TetGen without a quality bound
+// returned a flat tet ("both hexes at a quad of cut 2 lie on one side of it"; step 2 now runs
+// it again with -q2). Each gives the blind hole's 58 blocks, fundamental on its CAD.
 TEST(GenerateCad, BlindHolesThePropertyFoundGiveTheirBlocks) {
-  for (const char* name : {"blind_hole_shallow", "blind_hole_off_grid"}) {
+  for (const char* name : {"blind_hole_shallow", "blind_hole_off_grid", "blind_hole_flat_tets"}) {
     SCOPED_TRACE(name);
     const std::string step = corpus(std::string("cad/") + name + ".step");
     fs::path out = scratch(std::string("cad_") + name);

@@ -1,5 +1,7 @@
 // Step 2 (paper Sect. 3, item 1: "an initial tetrahedral mesh of G"): TetGen on the PLC of
 // the model and its cuts (plc.hpp), in a child process (ops/tetgen.hpp).
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "generate/steps.hpp"
@@ -18,9 +20,45 @@ std::string tetgen_switches(const GenerateOptions& opt) {
 }
 
 namespace detail {
+namespace {
+
+/// Tets whose volume is zero to rounding (below 1e-12 of their longest edge cubed): flat
+/// tets, whose THex hexes are flat too and lie on both sides of nothing.
+size_t flat_tets(const TetMesh& tm) {
+  size_t n = 0;
+  for (const auto& t : tm.tets) {
+    const Vec3 &a = tm.nodes[t[0]], &b = tm.nodes[t[1]], &c = tm.nodes[t[2]], &d = tm.nodes[t[3]];
+    double L = 0;
+    for (const Vec3& e : {b - a, c - a, d - a, c - b, d - b, d - c}) L = std::max(L, norm(e));
+    n += std::abs(dot(b - a, cross(c - a, d - a))) <= 1e-12 * L * L * L;
+  }
+  return n;
+}
+
+TetMesh run_tetgen(const Plc& plc, const std::string& switches, const std::string& src, std::string* used,
+                   double time_limit_s);
+
+}  // namespace
 
 TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::string& src, std::string* used,
                        double time_limit_s) {
+  TetMesh tm = run_tetgen(plc, switches, src, used, time_limit_s);
+  // Without a quality bound (Y) TetGen 1.5 can return tets flat to rounding where many PLC
+  // points lie on one plane (an axial cut through a blind hole's floor ring and tube); a
+  // radius-edge bound splits them (their circumradius is unbounded).
+  if (const size_t flat = flat_tets(tm); flat > 0 && switches == "Y") {
+    tm = run_tetgen(plc, "q2", src, used, time_limit_s);
+    if (const size_t again = flat_tets(tm); again > 0)
+      throw Error(src + ": TetGen returned " + std::to_string(again) + " flat tets (zero volume), with switches pQY (" +
+                  std::to_string(flat) + ") and pQq2");
+  }
+  return tm;
+}
+
+namespace {
+
+TetMesh run_tetgen(const Plc& plc, const std::string& switches, const std::string& src, std::string* used,
+                   double time_limit_s) {
   funsheet::Plc in;
   in.points = plc.points;
   for (size_t t = 0; t < plc.triangles.size(); ++t) {
@@ -43,5 +81,6 @@ TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::s
   return tm;
 }
 
+}  // namespace
 }  // namespace detail
 }  // namespace funsheet::generate
