@@ -395,9 +395,12 @@ TEST(GenerateCad, OffCentreHoleIsCutAlongTheFacetsOfItsWall) {
 // are not at doubles (the wall's extension crossed an axial cut in a sliver: "cut triangle ...
 // lies outside the model"), and blind_hole_flat_tets, where TetGen without a quality bound
 // returned a flat tet ("both hexes at a quad of cut 2 lie on one side of it"; step 2 now runs
-// it again with -q2). Each gives the blind hole's 58 blocks, fundamental on its CAD.
+// it again with -q2); and blind_hole_exit_on_axial_plane (scripts/measure-holes), whose
+// extension ended an ulp off an axial plane through points that are not doubles. Each gives
+// the blind hole's 58 blocks, fundamental on its CAD.
 TEST(GenerateCad, BlindHolesThePropertyFoundGiveTheirBlocks) {
-  for (const char* name : {"blind_hole_shallow", "blind_hole_off_grid", "blind_hole_flat_tets"}) {
+  for (const char* name :
+       {"blind_hole_shallow", "blind_hole_off_grid", "blind_hole_flat_tets", "blind_hole_exit_on_axial_plane"}) {
     SCOPED_TRACE(name);
     const std::string step = corpus(std::string("cad/") + name + ".step");
     fs::path out = scratch(std::string("cad_") + name);

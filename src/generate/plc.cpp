@@ -640,6 +640,15 @@ Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double sna
   std::set<Index> input_points;
   for (Index v : model_ids)
     if (v != kNone) input_points.insert(v);
+  // The imprinted axial planes (a CAD part's, BRep::axial_planes), exactly, as exact_planar
+  // has the model's points on them: a cut corner within tol of one is put on it too (a ruled
+  // extension's end on a face, whose ruling runs in the plane: off it by an ulp, it would
+  // cross the plane's cut in a sliver).
+  std::vector<std::pair<K::Plane_3, std::array<double, 4>>> axial;
+  for (const BRep::AxialPlane& a : model.axial_planes) {
+    const K::Plane_3 pl(exact(a.through[0]), exact(a.through[1]), exact(a.through[2]));
+    if (!pl.is_degenerate()) axial.push_back({pl, {a.normal.x, a.normal.y, a.normal.z, dot(a.normal, a.through[0])}});
+  }
   std::vector<CutLoop> cut_loops;
   for (const CutPolygon& c : cuts) {
     if (c.id < 0) throw Error(src + ": cut with negative id " + std::to_string(c.id));
@@ -647,7 +656,10 @@ Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double sna
     for (const Vec3& p : c.points) {
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
         throw Error(src + ": cut " + std::to_string(c.id) + " has a non-finite corner");
-      Index id = pts.add(snap(p, pts, model_facets, tol));
+      std::vector<K::Plane_3> on;
+      for (const auto& [pl, n] : axial)
+        if (std::abs(n[0] * p.x + n[1] * p.y + n[2] * p.z - n[3]) <= tol) on.push_back(pl);
+      Index id = pts.add(snap(p, pts, model_facets, tol, on));
       cl.loop.push_back(id);
       input_points.insert(id);
     }
