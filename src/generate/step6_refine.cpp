@@ -142,10 +142,12 @@ void refine_step(const BRep& model, const Projector& targets, const GenerateOpti
     // The nodes are on the model already (place_on_model): a few sweeps even them out.
     SmoothOptions so2 = so;
     so2.iterations = std::min(so.iterations, opt.smooth_iterations_refined);
-    // Nodes on curved surfaces and curves stay where place_on_model put them: sliding there
-    // trades the model's shape for quality (a hole's wall left with 100-degree chords); the
-    // nodes on planes and straight curves, and inside, untangle and smooth.
-    so2.keep = [&](const std::vector<int>& e) { return curved_entity(model, e); };
+    // On a CAD part, nodes on curved surfaces and curves stay where place_on_model put them
+    // on the exact geometry: sliding there trades the model's shape for quality (a hole's wall
+    // left with 100-degree chords); the nodes on planes and straight curves, and inside,
+    // untangle and smooth. On a faceted model they were placed on the facets, and smoothing
+    // them along the facets is what evens them out (gmds' quarter crown: min SJ 0.04 kept).
+    if (model.cad) so2.keep = [&](const std::vector<int>& e) { return curved_entity(model, e); };
     SmoothReport sr2 = smooth(R.refined, R.refined_labels, targets, so2);
     R.smooth_sweeps_refined = sr2.sweeps;
     R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);
