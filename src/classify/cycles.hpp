@@ -131,7 +131,6 @@ Section section_at_segments(const Solid& solid, const std::array<Vec3, 3>& plane
 struct RuledExtension {
   std::vector<std::vector<Vec3>> polygons;
   std::vector<Vec3> normals;
-  int surface_exit = -1;  // the surface it ends on
   std::string problem;
 };
 RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, double tol);

@@ -186,7 +186,6 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
       out.normals.push_back(tn);
     }
   }
-  out.surface_exit = exit_surface.front();
   return out;
 }
 
