@@ -14,17 +14,14 @@
 #include "classify/classify.hpp"
 #include "classify/cycles.hpp"
 #include "generate/plc.hpp"
+#include "cuts_test_util.hpp"
 #include "model/read_model.hpp"
 
 using namespace funsheet;
 
 namespace {
 
-double area(const std::vector<Vec3>& p) {
-  Vec3 s{0, 0, 0};
-  for (size_t i = 0; i < p.size(); ++i) s += cross(p[i], p[(i + 1) % p.size()]);
-  return 0.5 * norm(s);
-}
+using test::polygon_area;
 
 /// Sum of the corners of a cut's polygons (with the area: a fingerprint of its region).
 Vec3 corner_sum(const classify::Cut& c) {
@@ -43,8 +40,8 @@ void expect_no_coinciding_cuts(const classify::Decomposition& d) {
       bool same_plane = std::abs(std::abs(dot(d.cuts[i].normal, d.cuts[j].normal)) - 1) < 1e-9 &&
                         std::abs(std::abs(d.cuts[i].offset) - std::abs(d.cuts[j].offset)) < 1e-9;
       double ai = 0, aj = 0;
-      for (auto& p : d.cuts[i].polygons) ai += area(p);
-      for (auto& p : d.cuts[j].polygons) aj += area(p);
+      for (auto& p : d.cuts[i].polygons) ai += polygon_area(p);
+      for (auto& p : d.cuts[j].polygons) aj += polygon_area(p);
       EXPECT_FALSE(same_plane && std::abs(ai - aj) < 1e-9 && norm(corner_sum(d.cuts[i]) - corner_sum(d.cuts[j])) < 1e-9)
           << "cuts " << i << " and " << j << " coincide";
     }
@@ -95,7 +92,7 @@ TEST(CutsPocket, SharedCyclePlaneAndFloorRing) {
     found = true;
     double a = 0;
     for (const auto& p : c.polygons) {
-      a += area(p);
+      a += polygon_area(p);
       Vec3 m{0, 0, 0};
       for (const Vec3& q : p) m += q / static_cast<double>(p.size());
       EXPECT_FALSE(m.x > -0.375 && m.x < -0.125 && m.y > 0.125 && m.y < 0.375) << "a cut polygon on the pocket floor";

@@ -15,19 +15,11 @@
 #include "classify/classify.hpp"
 #include "classify/cycles.hpp"
 #include "classify/report.hpp"
+#include "cuts_test_util.hpp"
 #include "model/read_model.hpp"
 
 using namespace funsheet;
-
-namespace {
-
-double area(const std::vector<Vec3>& p) {
-  Vec3 s{0, 0, 0};
-  for (size_t i = 0; i < p.size(); ++i) s += cross(p[i], p[(i + 1) % p.size()]);
-  return 0.5 * norm(s);
-}
-
-}  // namespace
+using test::polygon_area;
 
 TEST(CutsRuled, BlindHoleWallContinuesAsATubeToTheBottom) {
   const BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/cad/blind_hole.step");
@@ -50,7 +42,7 @@ TEST(CutsRuled, BlindHoleWallContinuesAsATubeToTheBottom) {
   // The ring: z = 1, the square minus the disc (the facets' polygon inscribed in the circle).
   double ring_area = 0;
   for (const auto& p : ring->polygons) {
-    ring_area += area(p);
+    ring_area += polygon_area(p);
     for (const Vec3& q : p) EXPECT_NEAR(q.z, 1, 1e-12);
   }
   EXPECT_NEAR(ring_area, 9 - M_PI * 0.36, 0.05);
@@ -64,7 +56,7 @@ TEST(CutsRuled, BlindHoleWallContinuesAsATubeToTheBottom) {
   for (size_t i = 0; i < tube->polygons.size(); ++i) {
     const auto& p = tube->polygons[i];
     ASSERT_EQ(p.size(), 3u);
-    tube_area += area(p);
+    tube_area += polygon_area(p);
     Vec3 centre{0, 0, 0};
     for (const Vec3& q : p) {
       EXPECT_NEAR(std::hypot(q.x - 1.5, q.y - 1.5), 0.6, 1e-6);
