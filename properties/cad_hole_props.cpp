@@ -167,24 +167,33 @@ void assert_valid_fundamental_blocks(const BRep& model, Index blocks) {
   RC_ASSERT(fundamental_on_model(res.blocks, model) == "");
 }
 
+/// A folder per case under one temporary root, removed with the root at the end (a failing
+/// case's folder stays until then, for its part.geo and part.step).
+struct CaseFolders {
+  fs::path root;
+  int n = 0;
+  explicit CaseFolders(const std::string& name)
+      : root(fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()))) {}
+  ~CaseFolders() { fs::remove_all(root); }
+  fs::path next() { return root / std::to_string(n++); }
+};
+
 }  // namespace
 
 TEST(GenerateCadFamilies, RandomBoxesWithOneCylindricalThroughHoleGiveValidFundamentalBlocks) {
   // 6 box sides and the hole's wall (7 surfaces), 12 box edges and the 2 circles (14 curves),
   // the 8 corners, genus 1. As for the plate with a hole (docs/models.md): 7 level 1 sheets
   // and 2 axial cuts, each cut in two by the hole: 24 blocks.
-  const fs::path root = fs::temp_directory_path() / ("funsheet_holes_" + std::to_string(::getpid()));
-  int n = 0;
+  CaseFolders folders("funsheet_holes");
   test::check_covered(
       [&] {
         const Hole h = draw_hole();
-        const fs::path dir = root / std::to_string(n++);
+        const fs::path dir = folders.next();
         const BRep model = export_and_read(dir, box_with_hole_geo(h.size, h.axis, h.u, h.v, h.r), 7, 14, 1);
         assert_valid_fundamental_blocks(model, 24);
         fs::remove_all(dir);
       },
       {.default_cases = kHoleCases});
-  fs::remove_all(root);
 }
 
 TEST(GenerateCadFamilies, RandomBoxesWithOneCylindricalBlindHoleGiveValidFundamentalBlocks) {
@@ -193,8 +202,7 @@ TEST(GenerateCadFamilies, RandomBoxesWithOneCylindricalBlindHoleGiveValidFundame
   // wall's cylinder continued to the opposite side (a tube, classify/ruled_extension.cpp).
   // As for corpus/cad/blind_hole.geo: around the hole and around the tube the plate's 24
   // blocks each, inside the tube the cylinder's 10-block O-grid: 58 blocks.
-  const fs::path root = fs::temp_directory_path() / ("funsheet_blind_" + std::to_string(::getpid()));
-  int n = 0;
+  CaseFolders folders("funsheet_blind");
   test::check_covered(
       [&] {
         const Hole h = draw_hole();
@@ -202,12 +210,11 @@ TEST(GenerateCadFamilies, RandomBoxesWithOneCylindricalBlindHoleGiveValidFundame
         const double depth = draw(250, 750) * h.size[h.axis];
         const bool from_top = *rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<bool>());
         RC_TAG(from_top ? "drilled from the far side" : "drilled from the near side");
-        const fs::path dir = root / std::to_string(n++);
+        const fs::path dir = folders.next();
         const BRep model =
             export_and_read(dir, box_with_hole_geo(h.size, h.axis, h.u, h.v, h.r, depth, from_top), 8, 14, 0);
         assert_valid_fundamental_blocks(model, 58);
         fs::remove_all(dir);
       },
       {.default_cases = kHoleCases});
-  fs::remove_all(root);
 }

@@ -253,7 +253,8 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
   };
   Decomposition d;
   d.cycles = type2_cycles(b, t);
-  const double tol = 1e-7 * bbox_diag(b);
+  const double scale = bbox_diag(b);
+  const double tol = 1e-7 * scale;
   auto vsurfaces = [&](int v) {
     std::set<int> s;
     for (int c : b.vertices[v].curves)
@@ -465,7 +466,7 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
       const auto& cp = b.curves[c].points;
       for (std::size_t j = 0; j + 1 < cp.size(); ++j) segs.push_back({b.points[cp[j]], b.points[cp[j + 1]]});
       detail::Section sec = detail::section_at_segments(solid(), plane, segs, blockers_of(s));
-      sec.polygons = without_rounded_corners(std::move(sec.polygons), 1e-9 * bbox_diag(b));
+      sec.polygons = without_rounded_corners(std::move(sec.polygons), 1e-9 * scale);
       if (sec.polygons.empty() && b.curves[c].convex)
         sec.problem = "Type 3 on a convex curve: the surface's plane does not enter the solid";
       Cut cut;
