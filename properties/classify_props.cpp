@@ -208,9 +208,17 @@ FUNSHEET_PROP(ClassifyProps, CyclesCoverEveryType2CurveOnceAndCutsLieOnTheirPlan
     for (int c : cy.curves) ++seen[c];
   for (std::size_t c = 0; c < b.curves.size(); ++c) RC_ASSERT(seen[c] == (ex.types[c] == 2 ? 1 : 0));
   RC_TAG(d.cuts.empty() ? "no cuts" : "with cuts");
-  for (const auto& cut : d.cuts)
-    for (const auto& poly : cut.polygons)
-      for (const Vec3& p : poly) RC_ASSERT(std::abs(dot(cut.normal, p) - cut.offset) < 1e-6);
+  // A planar cut lies on its plane; a cut made of triangles with their own normals (a
+  // non-planar cycle's spanning surface) has each triangle on its own plane.
+  for (const auto& cut : d.cuts) {
+    if (!cut.polygon_normals.empty()) RC_TAG("spanning or ruled cut");
+    for (size_t i = 0; i < cut.polygons.size(); ++i) {
+      const auto& poly = cut.polygons[i];
+      const Vec3 n = cut.polygon_normals.empty() ? cut.normal : cut.polygon_normals[i];
+      const double offset = cut.polygon_normals.empty() ? cut.offset : dot(n, poly.front());
+      for (const Vec3& p : poly) RC_ASSERT(std::abs(dot(n, p) - offset) < 1e-6);
+    }
+  }
   // Every level 3 sheet refers to usable cuts: one cycle cut, or extension cuts (several
   // when extensions of one glued set meet, as around a pocket); each extension cut is in
   // exactly one level 3 sheet.

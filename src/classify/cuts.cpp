@@ -16,6 +16,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -348,7 +349,7 @@ Section section_inside_polygon(const Solid& context, const std::array<Vec3, 3>& 
 
 Section section_at_segments(const Solid& context, const std::array<Vec3, 3>& plane,
                             const std::vector<std::array<Vec3, 2>>& seeds,
-                            const std::vector<std::array<Vec3, 3>>& blockers) {
+                            const std::vector<std::array<Vec3, 3>>& blockers, const std::array<Vec3, 2>* side) {
   Section out;
   const Solid::Impl& solid = context.impl();
   Sectioned s = section(solid, plane, blockers);
@@ -387,11 +388,18 @@ Section section_at_segments(const Solid& context, const std::array<Vec3, 3>& pla
         stack.push_back(g);
       }
     }
+    if (side) {  // the region on the side's half-plane only (it is on one side of each blocker)
+      const auto& f = region.front();
+      const Vec3 c = vec(lift(s.plane, CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()), s.axis));
+      if (dot(c - (*side)[0], (*side)[1]) <= 0) touches = false;
+    }
     if (touches) chosen.insert(region.begin(), region.end());
   }
   out.polygons = loops(s, chosen);
   return out;
 }
+
+bool inside(const Solid& solid, const Vec3& p) { return (*solid.impl().side)(p3(p)) == CGAL::ON_BOUNDED_SIDE; }
 
 Section section_all(const Solid& context, const std::array<Vec3, 3>& plane, bool exact) {
   Section out;
@@ -437,6 +445,139 @@ bool segment_on_surface(const BRep& b, int s, const Vec3& a, const Vec3& c) {
     if (pg.is_simple() && pg.bounded_side(m) != CGAL::ON_UNBOUNDED_SIDE) return true;
   }
   return false;
+}
+
+namespace {
+
+/// A basis of the plane normal to n (e1 x e2 = n, n unit).
+std::array<Vec3, 2> plane_basis(const Vec3& n) {
+  const Vec3 a = std::abs(n.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 e1 = normalized(cross(a, n));
+  return {e1, cross(n, e1)};
+}
+
+double distance_to_segment_2d(double px, double py, double ax, double ay, double bx, double by) {
+  const double dx = bx - ax, dy = by - ay, L2 = dx * dx + dy * dy;
+  const double t = L2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / L2, 0.0, 1.0) : 0;
+  return std::hypot(px - ax - t * dx, py - ay - t * dy);
+}
+
+/// Where a triangle inside the solid, shrunk by a millionth towards its centroid (its edges on
+/// the cycle then touch nothing), meets the boundary: the first boundary triangle it crosses.
+bool meets_boundary(const Solid::Impl& s, const std::vector<CGAL::Bbox_3>& boxes, const std::array<Vec3, 3>& t) {
+  const Vec3 c = (t[0] + t[1] + t[2]) * (1.0 / 3);
+  std::array<P3, 3> q;
+  for (int i = 0; i < 3; ++i) q[i] = p3(t[i] + (c - t[i]) * 1e-6);
+  const K::Triangle_3 tri(q[0], q[1], q[2]);
+  const CGAL::Bbox_3 bb = tri.bbox();
+  for (std::size_t k = 0; k < s.triangles.size(); ++k)
+    if (CGAL::do_overlap(bb, boxes[k]) &&
+        CGAL::do_intersect(tri, K::Triangle_3(s.triangles[k][0], s.triangles[k][1], s.triangles[k][2])))
+      return true;
+  return false;
+}
+
+}  // namespace
+
+SpanningSurface spanning_surface(const Solid& context, const std::vector<Vec3>& boundary) {
+  const Solid::Impl& solid = context.impl();
+  SpanningSurface out;
+  const std::size_t n = boundary.size();
+  Vec3 newell, centre;
+  for (std::size_t k = 0; k < n; ++k) {
+    newell += cross(boundary[k], boundary[(k + 1) % n]);
+    centre += boundary[k];
+  }
+  centre = centre * (1.0 / static_cast<double>(n));
+  if (n < 3 || !(norm(newell) > 0)) {
+    out.problem = "it encloses no area";
+    return out;
+  }
+  out.normal = normalized(newell);
+  const auto [e1, e2] = plane_basis(out.normal);
+  // The cycle projected onto its mean plane (Newell's normal): a simple polygon, else no cut.
+  std::vector<P2> q;
+  for (const Vec3& p : boundary) q.push_back(P2(dot(p - centre, e1), dot(p - centre, e2)));
+  const CGAL::Polygon_2<K> pg(q.begin(), q.end());
+  if (!pg.is_simple()) {
+    out.problem = "its projection onto its mean plane crosses itself";
+    return out;
+  }
+  // A constrained Delaunay triangulation of it with a grid of interior points about 30 to the
+  // area, away from the border by half a step.
+  CDT cdt;
+  std::map<P2, int> corner;
+  for (std::size_t k = 0; k < n; ++k) corner.emplace(q[k], static_cast<int>(k));
+  for (std::size_t k = 0; k < n; ++k) cdt.insert_constraint(q[k], q[(k + 1) % n]);
+  const double h = std::sqrt(std::abs(CGAL::to_double(pg.area())) / 30);
+  std::vector<std::array<double, 2>> qd;
+  for (const P2& x : q) qd.push_back({CGAL::to_double(x.x()), CGAL::to_double(x.y())});
+  const CGAL::Bbox_2 box = pg.bbox();
+  for (double u = box.xmin() + h / 2; u < box.xmax(); u += h)
+    for (double v = box.ymin() + h / 2; v < box.ymax(); v += h) {
+      const P2 g(u, v);
+      if (pg.bounded_side(g) != CGAL::ON_BOUNDED_SIDE) continue;
+      double dmin = HUGE_VAL;
+      for (std::size_t k = 0; k < n; ++k)
+        dmin = std::min(dmin, distance_to_segment_2d(u, v, qd[k][0], qd[k][1], qd[(k + 1) % n][0], qd[(k + 1) % n][1]));
+      if (dmin > h / 2) cdt.insert(g);
+    }
+  // Lifted: the corners where the cycle has them, the grid points by a discrete harmonic
+  // extension of them (uniform weights, Gauss-Seidel), so the surface is about minimal.
+  std::map<CDT::Vertex_handle, int> id;
+  std::vector<Vec3> pos;
+  std::vector<char> fixed;
+  std::vector<std::array<int, 3>> tris;
+  for (auto f : cdt.finite_face_handles()) {
+    const P2 c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    if (pg.bounded_side(c) != CGAL::ON_BOUNDED_SIDE) continue;
+    std::array<int, 3> t;
+    for (int i = 0; i < 3; ++i) {
+      auto v = f->vertex(i);
+      auto [it, fresh] = id.emplace(v, static_cast<int>(pos.size()));
+      if (fresh) {
+        auto cn = corner.find(v->point());
+        const bool on_cycle = cn != corner.end();
+        const double u = CGAL::to_double(v->point().x()), w = CGAL::to_double(v->point().y());
+        pos.push_back(on_cycle ? boundary[cn->second] : centre + e1 * u + e2 * w);
+        fixed.push_back(on_cycle);
+      }
+      t[i] = it->second;
+    }
+    tris.push_back(t);
+  }
+  std::vector<std::vector<int>> nb(pos.size());
+  for (const auto& t : tris)
+    for (int i = 0; i < 3; ++i) nb[t[i]].push_back(t[(i + 1) % 3]), nb[t[(i + 1) % 3]].push_back(t[i]);
+  for (int it = 0; it < 200; ++it)
+    for (std::size_t v = 0; v < pos.size(); ++v) {
+      if (fixed[v] || nb[v].empty()) continue;
+      Vec3 m;
+      for (int w : nb[v]) m += pos[w];
+      pos[v] = m * (1.0 / static_cast<double>(nb[v].size()));
+    }
+  // Inside the solid, meeting its boundary only along the cycle.
+  std::vector<CGAL::Bbox_3> boxes;
+  for (const auto& t : solid.triangles) boxes.push_back(t[0].bbox() + t[1].bbox() + t[2].bbox());
+  for (const auto& t : tris) {
+    const std::array<Vec3, 3> x{pos[t[0]], pos[t[1]], pos[t[2]]};
+    const Vec3 c = (x[0] + x[1] + x[2]) * (1.0 / 3);
+    const std::string at = " near (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
+    if ((*solid.side)(p3(c)) != CGAL::ON_BOUNDED_SIDE) {
+      out = {};
+      out.problem = "the surface spanning it leaves the solid" + at;
+      return out;
+    }
+    if (meets_boundary(solid, boxes, x)) {
+      out = {};
+      out.problem = "the surface spanning it meets the boundary away from the cycle" + at;
+      return out;
+    }
+    out.triangles.push_back({x[0], x[1], x[2]});
+    out.normals.push_back(normalized(cross(x[1] - x[0], x[2] - x[0])));
+  }
+  if (out.triangles.empty()) out.problem = "empty triangulation";
+  return out;
 }
 
 }  // namespace funsheet::classify::detail

@@ -118,9 +118,14 @@ Section section_inside_polygon(const Solid& solid, const std::array<Vec3, 3>& pl
 /// Plane through the three points. Selects the connected parts of plane ∩ interior(solid)
 /// adjacent to one of the seed segments; the lines where the `blockers` planes cross the
 /// plane bound those parts too.
+/// With `side` (a point and a direction in the plane), only the parts on its side: a blocker
+/// through the point must then separate the sides.
 Section section_at_segments(const Solid& solid, const std::array<Vec3, 3>& plane,
                             const std::vector<std::array<Vec3, 2>>& seeds,
-                            const std::vector<std::array<Vec3, 3>>& blockers = {});
+                            const std::vector<std::array<Vec3, 3>>& blockers = {},
+                            const std::array<Vec3, 2>* side = nullptr);
+/// Whether p lies strictly inside the solid.
+bool inside(const Solid& solid, const Vec3& p);
 /// Plane through the three points: every part of plane ∩ interior(solid). `exact`: the
 /// plane through the points themselves, not through the model points they are near.
 /// The extension of curved surface s beyond the closed Type 3 curve c (ruled_extension.cpp):
@@ -134,7 +139,30 @@ struct RuledExtension {
   std::string problem;
 };
 RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, double tol);
+/// The plane tangent to curved surface s all along the straight curve c, where it is one
+/// plane (a cylinder's or a cone's generator; an extruded profile's curved wall at a straight
+/// edge): the surface's extension beyond c is then planar, taken as the plane's section like
+/// a planar surface's. `normal` is s's outward normal there, `ruling` the direction in the
+/// plane normal to c, away from s. False when c is not straight or the tangent plane turns.
+struct TangentPlane {
+  std::array<Vec3, 3> plane;
+  Vec3 normal, ruling;
+};
+bool tangent_plane_along(const BRep& b, int s, int c, double tol, TangentPlane& out);
 Section section_all(const Solid& solid, const std::array<Vec3, 3>& plane, bool exact = false);
+/// The cut of a cycle that is not planar (Sect. 3.3 step 4; the paper's sheets are discrete
+/// in the THex mesh, only their topology counts after step 5): a triangulated surface
+/// spanning the closed polygon `boundary`, made of the constrained Delaunay triangulation of
+/// its projection onto its mean plane (Newell's normal), with interior points lifted by a
+/// discrete harmonic extension of the polygon (about minimal). A problem when the projection
+/// is not simple, or the surface leaves the solid or meets its boundary away from the polygon.
+struct SpanningSurface {
+  std::vector<std::vector<Vec3>> triangles;
+  std::vector<Vec3> normals;  // each triangle's "+" normal, all on the side of `normal`
+  Vec3 normal;                // the mean plane's normal
+  std::string problem;
+};
+SpanningSurface spanning_surface(const Solid& solid, const std::vector<Vec3>& boundary);
 /// Whether the straight segment a-b lies on surface s (inside its polygons).
 bool segment_on_surface(const BRep& brep, int s, const Vec3& a, const Vec3& b);
 }  // namespace detail

@@ -201,10 +201,10 @@ nlohmann::json report_json(const BRep& b, const Classification& c, bool trace) {
     if (k.kind == "cycle") o["cycle"] = k.cycle;
     else if (k.kind == "axial") o["curves"] = k.curves, o["reason"] = k.reason;
     else o["surface"] = k.surface, o["curve"] = k.curve;
-    if (!k.polygon_normals.empty()) {  // a curved surface's ruled extension
+    if (!k.polygon_normals.empty()) {  // a curved surface's ruled extension, a non-planar cycle's spanning surface
       json ns = json::array();
       for (const Vec3& x : k.polygon_normals) ns.push_back(pt(x));
-      o["ruled"] = true;
+      o[k.kind == "cycle" ? "spanning" : "ruled"] = true;
       o["polygon_normals"] = ns;
     }
     if (!k.problem.empty()) o["problem"] = k.problem;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <string>
 #include <tuple>
 
 #include "classify/cycles.hpp"
@@ -50,6 +51,67 @@ double first_hit(const BRep& b, const Vec3& o, const Vec3& d, Index skip, double
   return surface < 0 ? -1 : best;
 }
 
+
+/// The surface's polygons at each of its points.
+std::map<Index, std::vector<Index>> polygons_at_points(const BRep& b, int s) {
+  std::map<Index, std::vector<Index>> at;
+  for (Index p : b.surfaces[s].polygons)
+    for (Index q : b.polygons[p]) at[q].push_back(p);
+  return at;
+}
+
+double bbox_diagonal(const BRep& b) {
+  Vec3 lo = b.points.front(), hi = lo;
+  for (const Vec3& p : b.points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  return norm(hi - lo);
+}
+
+/// At surface s's point pt, where the curve runs along tau: the surface's outward normal (the
+/// CAD's where there is one, found by projecting a point just off the surface; else the
+/// angle-weighted normal of its facets) and the ruling, normal to the curve in the surface's
+/// tangent plane, pointing away from the surface. False, with the problem, when there is none.
+bool normal_and_ruling(const BRep& b, int s, const std::map<Index, std::vector<Index>>& at, Index pt,
+                       const Vec3& tau, double diag, Vec3& normal, Vec3& ruling, std::string& problem) {
+  const Vec3& p = b.points[pt];
+  Vec3 nf{0, 0, 0}, inward{0, 0, 0};
+  const auto it = at.find(pt);
+  if (it != at.end())
+    for (Index poly : it->second) {
+      const auto& q = b.polygons[poly];
+      const size_t k = std::find(q.begin(), q.end(), pt) - q.begin();
+      const Vec3 u = b.points[q[(k + 1) % q.size()]] - p, w = b.points[q[(k + q.size() - 1) % q.size()]] - p;
+      const double ang = std::acos(std::clamp(dot(normalized(u), normalized(w)), -1.0, 1.0));
+      nf += normalized(newell(b, q)) * ang;
+      Vec3 g{0, 0, 0};
+      for (Index v : q) g += b.points[v];
+      inward += g / static_cast<double>(q.size()) - p;
+    }
+  if (norm(nf) == 0) {
+    problem = "the surface has no facet at curve point " + std::to_string(pt);
+    return false;
+  }
+  nf = normalized(nf);
+  if (b.cad) {
+    const double h = 1e-3 * diag;
+    const Vec3 q = p + nf * h;
+    const Vec3 d = q - b.cad->closest_on_surface(s, q);
+    if (norm(d) > 0.5 * h && dot(d, nf) > 0) nf = normalized(d);
+  }
+  normal = nf;
+  Vec3 t = cross(nf, tau);
+  if (!(norm(t) > 0)) {
+    problem = "no ruling at curve point " + std::to_string(pt);
+    return false;
+  }
+  t = normalized(t);
+  if (dot(t, inward) > 0) t = t * -1.0;
+  ruling = t;
+  return true;
+}
+
 }  // namespace
 
 RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, double tol) {
@@ -69,57 +131,14 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
     out.problem = "the curve has fewer than 3 points";
     return out;
   }
-  // The surface's polygons at each curve point.
-  std::map<Index, std::vector<Index>> at;
-  for (Index p : b.surfaces[s].polygons)
-    for (Index q : b.polygons[p]) at[q].push_back(p);
-  double diag = 0;
-  {
-    Vec3 lo = b.points.front(), hi = lo;
-    for (const Vec3& p : b.points) {
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-    diag = norm(hi - lo);
-  }
-  // Per curve point: the surface's outward normal (the CAD's where there is one, else the
-  // angle-weighted normal of its facets) and the ruling, normal to the curve in the
+  const auto at = polygons_at_points(b, s);
+  const double diag = bbox_diagonal(b);
+  // Per curve point: the surface's outward normal and the ruling, normal to the curve in the
   // surface's tangent plane, pointing away from the surface.
   std::vector<Vec3> normal(n), ruling(n);
   for (size_t i = 0; i < n; ++i) {
-    const Vec3& p = b.points[pts[i]];
-    Vec3 nf{0, 0, 0}, inward{0, 0, 0};
-    for (Index poly : at[pts[i]]) {
-      const auto& q = b.polygons[poly];
-      const size_t k = std::find(q.begin(), q.end(), pts[i]) - q.begin();
-      const Vec3 u = b.points[q[(k + 1) % q.size()]] - p, w = b.points[q[(k + q.size() - 1) % q.size()]] - p;
-      const double ang = std::acos(std::clamp(dot(normalized(u), normalized(w)), -1.0, 1.0));
-      nf += normalized(newell(b, q)) * ang;
-      Vec3 g{0, 0, 0};
-      for (Index v : q) g += b.points[v];
-      inward += g / static_cast<double>(q.size()) - p;
-    }
-    if (norm(nf) == 0) {
-      out.problem = "the surface has no facet at curve point " + std::to_string(pts[i]);
-      return out;
-    }
-    nf = normalized(nf);
-    if (b.cad) {  // the exact normal: the foot of a point off the surface along nf
-      const double h = 1e-3 * diag;
-      const Vec3 q = p + nf * h;
-      const Vec3 d = q - b.cad->closest_on_surface(s, q);
-      if (norm(d) > 0.5 * h && dot(d, nf) > 0) nf = normalized(d);
-    }
-    normal[i] = nf;
     const Vec3 tau = b.points[pts[(i + 1) % n]] - b.points[pts[(i + n - 1) % n]];
-    Vec3 t = cross(nf, tau);
-    if (!(norm(t) > 0)) {
-      out.problem = "no ruling at curve point " + std::to_string(pts[i]);
-      return out;
-    }
-    t = normalized(t);
-    if (dot(t, inward) > 0) t = t * -1.0;
-    ruling[i] = t;
+    if (!normal_and_ruling(b, s, at, pts[i], tau, diag, normal[i], ruling[i], out.problem)) return out;
   }
   // Parallel rulings (a cylinder) are made one direction, exactly an axis where they are
   // one to rounding, so that the strips between them are planar and meet the model's
@@ -187,6 +206,31 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
     }
   }
   return out;
+}
+
+bool tangent_plane_along(const BRep& b, int s, int c, double tol, TangentPlane& out) {
+  const BRep::Curve& C = b.curves[c];
+  if (C.vertices[0] < 0 || C.points.size() < 2) return false;
+  const Vec3 a = b.points[C.points.front()], e = b.points[C.points.back()];
+  const Vec3 tau = e - a;
+  if (!(norm(tau) > tol)) return false;
+  for (Index q : C.points)
+    if (norm(cross(normalized(tau), b.points[q] - a)) > tol) return false;  // not straight
+  const auto at = polygons_at_points(b, s);
+  const double diag = bbox_diagonal(b);
+  std::string problem;
+  Vec3 n0, r0;
+  for (size_t i = 0; i < C.points.size(); ++i) {
+    Vec3 n, r;
+    if (!normal_and_ruling(b, s, at, C.points[i], tau, diag, n, r, problem)) return false;
+    if (i == 0) n0 = n, r0 = r;
+    else if (norm(n - n0) > 1e-5 || norm(r - r0) > 1e-5) return false;  // the tangent plane turns
+  }
+  out.normal = normalized(cross(tau, r0));
+  if (dot(out.normal, n0) < 0) out.normal = out.normal * -1.0;
+  out.ruling = r0;
+  out.plane = {a, e, a + r0 * norm(tau)};
+  return true;
 }
 
 }  // namespace funsheet::classify::detail

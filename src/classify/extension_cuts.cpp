@@ -1,0 +1,171 @@
+// Sect. 3.2: the surfaces at Type 3 curves continued into the volume (extension cuts),
+// which carry the level 2 fun sheets past the curve and one level 3 sheet each.
+#include <cmath>
+
+#include "classify/decompose.hpp"
+
+namespace funsheet::classify::parts {
+namespace {
+
+std::vector<Vec3> surface_points(const BRep& b, int s) {
+  std::vector<Vec3> pts;
+  for (Index p : b.surfaces[s].polygons)
+    for (Index q : b.polygons[p]) pts.push_back(b.points[q]);
+  return pts;
+}
+
+/// The planes of the other surfaces of s's glued set that continue into the volume (at a
+/// Type 3 curve), not parallel to s: one fun sheet runs along all of them, so each extension
+/// stops where another of its set's extensions crosses it (a pocket's walls continue as a
+/// tube under the pocket, not as four crossing planes, which would not make a 2-manifold
+/// sheet).
+std::vector<std::array<Vec3, 3>> blockers_of(const Context& x, UnionFind& glued, const std::vector<char>& extended,
+                                             int s) {
+  const BRep& b = x.b;
+  std::vector<std::array<Vec3, 3>> out;
+  for (std::size_t s2 = 0; s2 < b.surfaces.size(); ++s2) {
+    if (static_cast<int>(s2) == s || !extended[s2] || !b.surfaces[s2].planar || glued.find(s2) != glued.find(s)) continue;
+    if (std::abs(std::abs(dot(b.surfaces[s2].normal, b.surfaces[s].normal)) - 1) < 1e-9) continue;  // parallel
+    std::array<Vec3, 3> plane;
+    Vec3 n;
+    if (fit_plane(surface_points(b, static_cast<int>(s2)), x.tol, plane, n)) out.push_back(plane);
+  }
+  return out;
+}
+
+/// A curved surface at a Type 3 curve, continued as a ruled surface (ruled_extension.cpp:
+/// the same cylinder where it is one).
+void add_ruled_extension(const Context& x, int s, int c, std::vector<std::vector<int>>& ext, Decomposition& d) {
+  detail::RuledExtension re = detail::ruled_extension(x.b, x.solid(), s, c, x.tol);
+  Cut cut;
+  cut.kind = "extension";
+  cut.surface = s;
+  cut.curve = c;
+  cut.normal = re.normals.empty() ? x.b.surfaces[s].normal : re.normals.front();
+  cut.offset = re.polygons.empty() ? 0 : dot(cut.normal, re.polygons.front().front());
+  cut.polygons = std::move(re.polygons);
+  cut.polygon_normals = std::move(re.normals);
+  cut.problem = re.problem;
+  if (!cut.problem.empty()) {
+    d.problems.push_back("surface " + std::to_string(s) + " at Type 3 curve " + curve_name(x.b, c) +
+                         " is not planar and " + cut.problem);
+    return;
+  }
+  ext[s].push_back(static_cast<int>(d.cuts.size()));
+  d.cuts.push_back(std::move(cut));
+}
+
+/// A tangent plane's section cut along the line of straight curve c: where that line runs on
+/// past c's ends, the section's border there must be on the boundary (the solid behind it
+/// empty), else the extension would end inside the solid. The problem, or "".
+std::string border_inside(const Context& x, int c, const std::vector<std::vector<Vec3>>& polygons, const Vec3& ruling) {
+  const BRep& b = x.b;
+  const Vec3 a = b.points[b.curves[c].points.front()], e = b.points[b.curves[c].points.back()];
+  const Vec3 t = normalized(e - a);
+  const double len = norm(e - a);
+  for (const auto& q : polygons)
+    for (size_t k = 0; k < q.size(); ++k) {
+      const Vec3 &p = q[k], &r = q[(k + 1) % q.size()];
+      if (norm(cross(t, p - a)) > x.tol || norm(cross(t, r - a)) > x.tol) continue;  // not on the line
+      const Vec3 m = (p + r) * 0.5;
+      const double u = dot(m - a, t);
+      if (u > x.tol && u < len - x.tol) continue;  // along c
+      if (detail::inside(x.solid(), m - ruling * (1e-6 * x.scale)))
+        return "its tangent plane continues past the curve's end inside the solid, near (" + std::to_string(m.x) + ", " +
+               std::to_string(m.y) + ", " + std::to_string(m.z) + ")";
+    }
+  return "";
+}
+
+/// Surface s at Type 3 curve c, continued along `plane` (its own, or its tangent plane along
+/// c), whose "+" normal is s's outward one: the parts of the plane's section adjacent to c,
+/// bounded by the blockers' lines; with a ruling direction, only the parts on its side of c.
+void add_planar_extension(const Context& x, UnionFind& glued, const std::vector<char>& extended, int s, int c,
+                          const std::array<Vec3, 3>& plane, const Vec3& normal, const Vec3* ruling,
+                          std::vector<std::vector<int>>& ext, Decomposition& d) {
+  const BRep& b = x.b;
+  std::vector<std::array<Vec3, 2>> segs;
+  const auto& cp = b.curves[c].points;
+  for (std::size_t j = 0; j + 1 < cp.size(); ++j) segs.push_back({b.points[cp[j]], b.points[cp[j + 1]]});
+  std::vector<std::array<Vec3, 3>> blockers = blockers_of(x, glued, extended, s);
+  std::array<Vec3, 2> side;
+  if (ruling) {
+    // A tangent plane may enter the solid on the surface's side of c too (the surface bending
+    // away from it): the line of c, as a blocker, splits the section, and only the ruling's
+    // side is kept.
+    const Vec3 a = b.points[cp.front()], e = b.points[cp.back()];
+    blockers.push_back({a, e, a + normal * norm(e - a)});
+    side = {a, *ruling};
+  }
+  detail::Section sec = detail::section_at_segments(x.solid(), plane, segs, blockers, ruling ? &side : nullptr);
+  sec.polygons = without_rounded_corners(std::move(sec.polygons), 1e-9 * x.scale);
+  if (ruling && sec.problem.empty())
+    if (std::string why = border_inside(x, c, sec.polygons, *ruling); !why.empty()) sec.problem = why;
+  if (sec.polygons.empty() && b.curves[c].convex)
+    sec.problem = "Type 3 on a convex curve: the surface's plane does not enter the solid";
+  Cut cut;
+  cut.kind = "extension";
+  cut.surface = s;
+  cut.curve = c;
+  cut.normal = normal;
+  cut.offset = dot(normal, plane[0]);
+  cut.polygons = std::move(sec.polygons);
+  cut.problem = sec.problem;
+  if (cut.polygons.empty() && cut.problem.empty()) cut.problem = "empty section";
+  for (int e : ext[s])
+    if (d.cuts[e].polygons == cut.polygons) return;  // the same extension from another curve of s
+  // The same region as another surface's extension, facing the same way (two coplanar
+  // surfaces joined through the volume, e.g. an outer wall and a hole's wall): one sheet
+  // captures both (a level 2 sheet of two surfaces, Fig. 7b), along one cut.
+  if (cut.problem.empty())
+    for (std::size_t e = 0; e < d.cuts.size(); ++e) {
+      const Cut& o = d.cuts[e];
+      if (o.kind == "extension" && o.problem.empty() && o.surface != s && dot(o.normal, cut.normal) > 1 - 1e-9 &&
+          std::abs(o.offset - cut.offset) <= x.tol && same_polygons(o.polygons, cut.polygons, x.tol)) {
+        glued.join(s, o.surface);
+        ext[s].push_back(static_cast<int>(e));
+        return;
+      }
+    }
+  if (!cut.problem.empty())
+    d.problems.push_back("extension of surface " + std::to_string(s) + " at " + curve_name(b, c) + ": " + cut.problem);
+  ext[s].push_back(static_cast<int>(d.cuts.size()));
+  d.cuts.push_back(std::move(cut));
+}
+
+}  // namespace
+
+UnionFind glued_surfaces(const Context& x) {
+  UnionFind glued(x.b.surfaces.size());
+  for (std::size_t c = 0; c < x.b.curves.size(); ++c)
+    if (x.t[c] == 2) glued.join(x.b.curves[c].surfaces[0], x.b.curves[c].surfaces[1]);
+  return glued;
+}
+
+std::vector<std::vector<int>> extension_cuts(const Context& x, UnionFind& glued, Decomposition& d) {
+  const BRep& b = x.b;
+  std::vector<char> extended(b.surfaces.size(), 0);
+  for (std::size_t c = 0; c < b.curves.size(); ++c)
+    if (x.t[c] == 3)
+      for (int s : b.curves[c].surfaces) extended[s] = 1;
+  std::vector<std::vector<int>> ext(b.surfaces.size());
+  for (std::size_t c = 0; c < b.curves.size(); ++c) {
+    if (x.t[c] != 3) continue;
+    for (int s : b.curves[c].surfaces) {
+      const int ci = static_cast<int>(c);
+      if (b.surfaces[s].planar) {
+        std::array<Vec3, 3> plane;
+        Vec3 n;
+        if (fit_plane(surface_points(b, s), x.tol, plane, n))
+          add_planar_extension(x, glued, extended, s, ci, plane, b.surfaces[s].normal, nullptr, ext, d);
+      } else if (detail::TangentPlane tp; detail::tangent_plane_along(b, s, ci, x.tol, tp)) {
+        add_planar_extension(x, glued, extended, s, ci, tp.plane, tp.normal, &tp.ruling, ext, d);
+      } else {
+        add_ruled_extension(x, s, ci, ext, d);
+      }
+    }
+  }
+  return ext;
+}
+
+}  // namespace funsheet::classify::parts
