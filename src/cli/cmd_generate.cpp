@@ -8,6 +8,7 @@
 
 #include "classify/report.hpp"
 #include "cli/command.hpp"
+#include "cli/model_options.hpp"
 #include "generate/generate.hpp"
 #include "io/mesh_io.hpp"
 #include "model/read_model.hpp"
@@ -18,6 +19,7 @@ namespace fs = std::filesystem;
 
 struct Args {
   std::string model, outdir, solver, rules, format = "vtk";  // solver, rules: "" = default chain
+  ModelOptions model_options;
   int refine = 4;
   bool steps = false, quiet = false;
   double tet_quality = 0, max_volume = 0, tetgen_time_limit = 30, hausdorff_tolerance = 1e-3, max_refined_hexes = 100000;
@@ -52,6 +54,7 @@ void run(const Args& a) {
     throw Error(a.outdir + ": exists and is not a directory");
 
   generate::GenerateOptions go;
+  go.model = a.model_options;
   go.refine = a.refine;
   if (!(a.hausdorff_tolerance >= 0))
     throw Error("--hausdorff-tolerance must be 0 (off) or a positive fraction of the bounding-box diagonal");
@@ -65,7 +68,7 @@ void run(const Args& a) {
   go.keep_stages = a.steps;
   if (!a.quiet) go.progress = [](const std::string& s) { std::cerr << "funsheet generate: " << s << "\n"; };
 
-  BRep model = read_model(a.model);
+  BRep model = read_model(a.model, go.model);
   if (!model.imprint_problem.empty())
     std::cerr << "funsheet: warning: " << a.model << ": its axial planes could not be imprinted on its faces ("
               << model.imprint_problem << "): the axial cuts cross its facets\n";
@@ -150,6 +153,7 @@ cli::Command reg{"generate", "Generate a block-structured hex mesh (paper Sect. 
                    app.add_flag("--quiet", a->quiet, "no progress lines on stderr");
                    app.add_option("--tet-quality", a->tet_quality, "TetGen radius-edge bound (-q), e.g. 2");
                    app.add_option("--max-volume", a->max_volume, "TetGen volume bound (-a)");
+                   cli::add_model_options(app, a->model_options);
                    app.add_option("--tetgen-time-limit", a->tetgen_time_limit, "seconds TetGen may run before it is stopped and retried on the PLC turned by a rigid rotation (TetGen 1.5.0 can loop on nearly degenerate input); 0: no limit; default 30");
                    app.callback([a] { run(*a); });
                  }};

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/command.hpp"
+#include "cli/model_options.hpp"
 #include "io/mesh_io.hpp"
 #include "model/read_model.hpp"
 
@@ -142,25 +143,17 @@ funsheet::cli::Command reg{
     [](CLI::App& app) {
       auto path = std::make_shared<std::string>();
       auto as_json = std::make_shared<bool>(false);
-      auto feature = std::make_shared<double>(funsheet::ModelOptions{}.feature_angle_deg);
-      auto seg = std::make_shared<std::string>("auto");
+      auto options = std::make_shared<funsheet::ModelOptions>();
       auto vtk = std::make_shared<std::string>();
       app.add_option("MODEL", *path, "model file (.off .obj .stl .ply, a CAD part .step .stp .iges .igs .brep, or .vtk tet mesh)")
           ->required();
       app.add_flag("--json", *as_json, "print one JSON object");
       app.add_option("--vtk", *vtk, "also write its polygons (a CAD part's faces as meshed) with their surface id, as VTK");
-      app.add_option("--feature-angle", *feature, "degrees; triangle meshes: facets whose normals differ more are on different surfaces")
-          ->check(CLI::Range(0.0, 180.0));
-      app.add_option("--segment", *seg, "auto | polygons | feature-angle")
-          ->check(CLI::IsMember({"auto", "polygons", "feature-angle"}));
+      funsheet::cli::add_model_options(app, *options);
       app.callback([=] {
-        funsheet::ModelOptions o;
-        o.feature_angle_deg = *feature;
-        using S = funsheet::ModelOptions::Segmentation;
-        o.segmentation = *seg == "polygons" ? S::polygons : *seg == "feature-angle" ? S::feature_angle : S::automatic;
         if (!vtk->empty() && !vtk->ends_with(".vtk"))
           throw funsheet::Error(*vtk + ": --vtk writes a .vtk file (legacy VTK)");
-        BRep b = funsheet::read_model(*path, o);
+        BRep b = funsheet::read_model(*path, *options);
         if (!vtk->empty()) write_polygons(*vtk, b);
         if (*as_json) std::cout << to_json(b).dump(2) << '\n';
         else print_text(b);

@@ -24,6 +24,7 @@
 #include "io/tags.hpp"
 #include "mesh/hex_mesh.hpp"
 #include "mesh/labels.hpp"
+#include "model/read_model.hpp"
 #include "ops/quality.hpp"
 
 namespace funsheet {
@@ -56,6 +57,7 @@ struct Plan {
 };
 
 struct GenerateOptions {
+  ModelOptions model;       // how the model file is read (--segment, --feature-angle)
   int refine = 4;           // step 6: each sheet of the block mesh divided at least this often
   /// Step 6: the curved sheets are divided further until the refined mesh is within this
   /// fraction of the model's bounding-box diagonal (Hausdorff); 0 = refine^3 per block.

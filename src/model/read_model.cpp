@@ -199,6 +199,15 @@ void read_openmesh(const std::string& path, std::vector<Vec3>& pts, std::vector<
   }
 }
 
+/// Whether --segment auto groups the facets by the feature angle (docs/models.md,
+/// "Surfaces"): STL, OBJ, PLY and tet mesh boundaries made of triangles only. A file with one
+/// polygon of more than three vertices (a quad, an n-gon) is a polygon model, its faces the
+/// author's, and so is OFF, funsheet's own format whose faces keep their indices.
+bool is_triangle_mesh(const std::string& ext, const std::vector<std::vector<Index>>& polys) {
+  if (ext == "off") return false;
+  return std::all_of(polys.begin(), polys.end(), [](const auto& p) { return p.size() == 3; });
+}
+
 }  // namespace
 
 BRep read_model(const std::string& path, const ModelOptions& options) {
@@ -218,9 +227,8 @@ BRep read_model(const std::string& path, const ModelOptions& options) {
   } else {
     throw Error(path + ": unknown model format '." + ext + "' (expected .off, .obj, .stl, .ply, a CAD part .step/.stp/.iges/.igs/.brep, or a tetrahedral .vtk / .mesh)");
   }
-  bool triangles = std::all_of(polys.begin(), polys.end(), [](auto& p) { return p.size() == 3; });
-  bool tri_mesh = triangles && (ext == "stl" || ext == "vtk" || ext == "mesh");
   bool has_tags = !tags.empty() && std::any_of(tags.begin(), tags.end(), [&](int t) { return t != tags[0]; });
+  const bool tri_mesh = is_triangle_mesh(ext, polys);
   return build_brep(std::move(pts), std::move(polys), path, options, tri_mesh && !has_tags,
                     has_tags ? tags : std::vector<int>{});
 }

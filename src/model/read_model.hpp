@@ -9,13 +9,14 @@ namespace funsheet {
 
 struct ModelOptions {
   /// How polygons are grouped into surfaces.
-  ///  automatic: triangle-only STL files by feature angle, everything else by coplanarity.
+  ///  automatic: triangle-only STL, OBJ, PLY and tet mesh boundaries by feature angle; OFF
+  ///             and files with a polygon of more than three vertices by coplanarity.
   ///  polygons:  one surface per maximal set of edge-adjacent coplanar polygons.
   ///  feature_angle: adjacent facets whose normals differ by less than feature_angle_deg
   ///                 are on one surface (region growing; surfaces may be curved).
   enum class Segmentation { automatic, polygons, feature_angle };
   Segmentation segmentation = Segmentation::automatic;
-  double feature_angle_deg = 30;     // triangle meshes (STL, tet mesh boundaries)
+  double feature_angle_deg = 30;     // triangle meshes (STL, OBJ, PLY, tet mesh boundaries)
   double coplanar_angle_deg = 0.01;  // normals closer than this: coplanar neighbours, merged
   double planarity_tol = 1e-6;       // a polygon's vertices within this * bbox diagonal of its plane
   double weld_tol = 1e-9;            // points closer than this * bbox diagonal are one point

@@ -1,0 +1,91 @@
+// funsheet generate reads its model as `funsheet model` does (--segment, --feature-angle;
+// docs/commands.md). The model: the unit cube as a triangle OBJ (12 triangles).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct CliRun {
+  int code;
+  std::string err;
+};
+
+fs::path scratch() {
+  fs::path d = fs::temp_directory_path() / ("funsheet_generate_options_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+CliRun run(const std::string& args) {
+  const fs::path err = scratch() / "err.txt";
+  const std::string cmd = std::string(FUNSHEET_BIN) + " " + args + " >/dev/null 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(err);
+  std::stringstream s;
+  s << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
+}
+
+json report(const fs::path& out) {
+  std::ifstream in(out / "report.json");
+  return json::parse(in);
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+const std::string& cube_obj() {
+  static const std::string path = [] {
+    const fs::path p = scratch() / "cube_tri.obj";
+    std::ofstream(p) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                        "f 1 4 3\nf 1 3 2\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+                        "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+    return p.string();
+  }();
+  return path;
+}
+
+}  // namespace
+
+// Under auto (the feature angle) and polygons alike the cube is 6 surfaces and 12 curves: 8
+// blocks. With --feature-angle 100 the 90-degree edges are no curves: one surface, whose
+// fun sheet gives no block (kept_sheets).
+TEST(GenerateOptionsCli, SegmentAndFeatureAngleReachTheModelReading) {
+  for (const std::string seg : {"", " --segment polygons", " --segment auto --feature-angle 20"}) {
+    const fs::path out = scratch() / "cube";
+    fs::remove_all(out);
+    CliRun r = run("generate " + cube_obj() + " -o " + out.string() + " --refine 1" + seg);
+    ASSERT_EQ(r.code, 0) << seg << "\n" << r.err;
+    const json j = report(out);
+    EXPECT_EQ(j["classification"]["curves"].size(), 12u) << seg;
+    EXPECT_EQ(j["blocks"], 8) << seg;
+  }
+  const fs::path out = scratch() / "one_surface";
+  fs::remove_all(out);
+  CliRun r = run("generate " + cube_obj() + " -o " + out.string() + " --segment feature-angle --feature-angle 100");
+  EXPECT_EQ(r.code, 3) << r.err;
+  const json j = report(out);
+  EXPECT_TRUE(j["classification"]["curves"].empty());
+  EXPECT_EQ(j["status"], "kept_sheets");
+}
+
+TEST(GenerateOptionsCli, BadSegmentOrFeatureAngleExitsTwoWithOneLine) {
+  const fs::path out = scratch() / "bad";
+  for (const std::string bad : {"--segment sideways", "--feature-angle 200", "--feature-angle abc"}) {
+    fs::remove_all(out);
+    CliRun r = run("generate " + cube_obj() + " -o " + out.string() + " " + bad);
+    EXPECT_EQ(r.code, 2) << bad;
+    EXPECT_EQ(lines(r.err), 1) << bad << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("funsheet: error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(bad.substr(0, bad.find(' '))), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+  }
+}

@@ -1,0 +1,31 @@
+// --segment and --feature-angle, shared by `model` and `generate` (cli/model_options.hpp).
+#include "cli/model_options.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace funsheet::cli {
+
+void add_model_options(CLI::App& app, ModelOptions& o) {
+  using S = ModelOptions::Segmentation;
+  const std::map<std::string, S> names{{"auto", S::automatic}, {"polygons", S::polygons}, {"feature-angle", S::feature_angle}};
+  std::string current;  // the name of o's segmentation, shown as the default
+  std::vector<std::string> keys;
+  for (const auto& [name, s] : names) {
+    keys.push_back(name);
+    if (s == o.segmentation) current = name;
+  }
+  app.add_option_function<std::string>(
+         "--segment", [&o, names](const std::string& name) { o.segmentation = names.at(name); },
+         "how facets are grouped into surfaces: auto (triangle-only STL/OBJ/PLY and tet meshes by the feature angle, "
+         "other models by coplanarity), polygons (coplanar neighbours), feature-angle")
+      ->check(CLI::IsMember(keys))
+      ->default_str(current);
+  app.add_option("--feature-angle", o.feature_angle_deg,
+                 "degrees; facets whose normals differ more are on different surfaces (triangle meshes)")
+      ->check(CLI::Range(0.0, 180.0))
+      ->capture_default_str();
+}
+
+}  // namespace funsheet::cli
