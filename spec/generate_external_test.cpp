@@ -129,6 +129,9 @@ TEST(GenerateStatus, OkOnlyWithoutKeptSheetsAndInvertedHexes) {
   r.refined_quality.min_scaled_jacobian = -0.1;
   r.refined_quality.inverted = 3;
   EXPECT_EQ(result_status(r), "inverted");  // inverted hexes matter more than kept sheets
+  r.blocks_smoothing_skipped = true;         // unless step 6 did not smooth the blocks
+  EXPECT_EQ(result_status(r), "kept_sheets");
+  r.blocks_smoothing_skipped = false;
   r.blocks_fundamental = false;
   EXPECT_EQ(result_status(r), "not_fundamental");
   r.failure = "step 4 stopped: a pillow was refused";

@@ -1,5 +1,6 @@
 // funsheet generate reads its model as `funsheet model` does (--segment, --feature-angle;
-// docs/commands.md). The model: the unit cube as a triangle OBJ (12 triangles).
+// docs/commands.md), prints step 6's rounds, and refines a kept_sheets result at k = 1 only
+// (docs/generator.md, "Step 6"). The model: the unit cube as a triangle OBJ (12 triangles).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -56,8 +57,8 @@ const std::string& cube_obj() {
 }  // namespace
 
 // Under auto (the feature angle) and polygons alike the cube is 6 surfaces and 12 curves: 8
-// blocks. With --feature-angle 100 the 90-degree edges are no curves: one surface, whose
-// fun sheet gives no block (kept_sheets).
+// blocks, and step 6 prints its round. With --feature-angle 100 the 90-degree edges are no
+// curves: one surface, whose fun sheet gives no block (kept_sheets).
 TEST(GenerateOptionsCli, SegmentAndFeatureAngleReachTheModelReading) {
   for (const std::string seg : {"", " --segment polygons", " --segment auto --feature-angle 20"}) {
     const fs::path out = scratch() / "cube";
@@ -67,6 +68,9 @@ TEST(GenerateOptionsCli, SegmentAndFeatureAngleReachTheModelReading) {
     const json j = report(out);
     EXPECT_EQ(j["classification"]["curves"].size(), 12u) << seg;
     EXPECT_EQ(j["blocks"], 8) << seg;
+    EXPECT_NE(r.err.find("step 6: round 1: 1..1 divisions per block sheet, 8 hexes, Hausdorff"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(j["refined"].contains("skipped_reason"));
   }
   const fs::path out = scratch() / "one_surface";
   fs::remove_all(out);
@@ -75,6 +79,48 @@ TEST(GenerateOptionsCli, SegmentAndFeatureAngleReachTheModelReading) {
   const json j = report(out);
   EXPECT_TRUE(j["classification"]["curves"].empty());
   EXPECT_EQ(j["status"], "kept_sheets");
+}
+
+// A kept_sheets result goes through no Hausdorff round: k = 1, the refined mesh is the block
+// mesh, report.json says why, and so does stderr (the warning line even with --quiet).
+TEST(GenerateOptionsCli, KeptSheetsAreRefinedAtOneDivisionOnly) {
+  const fs::path out = scratch() / "kept";
+  fs::remove_all(out);
+  const std::string args = "generate " + cube_obj() + " -o " + out.string() + " --segment feature-angle --feature-angle 100";
+  CliRun r = run(args);
+  ASSERT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("step 6: 9 secondary sheets kept (status kept_sheets): refined at k = 1 only (84 hexes), no "
+                       "Hausdorff rounds\n"),
+            std::string::npos)
+      << r.err;
+  const json j = report(out);
+  ASSERT_EQ(j["status"], "kept_sheets");
+  const json& f = j["refined"];
+  EXPECT_EQ(f["k"], 1);
+  EXPECT_EQ(f["rounds"], 0);
+  EXPECT_EQ(f["hexes"], j["blocks"]);
+  EXPECT_TRUE(f["hausdorff"].is_null());
+  EXPECT_NE(f["skipped_reason"].get<std::string>().find("secondary sheets kept"), std::string::npos);
+  EXPECT_TRUE(j["block_mesh"]["smoothed"].get<bool>());  // 84 blocks: small enough to smooth
+  CliRun quiet = run(args + " --quiet");
+  EXPECT_EQ(quiet.code, 3);
+  EXPECT_EQ(lines(quiet.err), 1) << quiet.err;
+  EXPECT_NE(quiet.err.find("mesh.vtk is the block mesh, refined at k = 1 only"), std::string::npos) << quiet.err;
+}
+
+// Over 500 kept "blocks" (a finer tet mesh: 1,008), the block mesh is not smoothed either.
+TEST(GenerateOptionsCli, ManyKeptBlocksAreNotSmoothed) {
+  const fs::path out = scratch() / "kept_many";
+  fs::remove_all(out);
+  CliRun r = run("generate " + cube_obj() + " -o " + out.string() +
+                 " --segment feature-angle --feature-angle 100 --max-volume 0.02 --quiet");
+  ASSERT_EQ(r.code, 3) << r.err;
+  const json j = report(out);
+  EXPECT_EQ(j["status"], "kept_sheets");
+  EXPECT_GT(j["blocks"].get<int>(), 500);
+  EXPECT_FALSE(j["block_mesh"]["smoothed"].get<bool>());
+  EXPECT_EQ(j["block_mesh"]["min_scaled_jacobian"], j["block_mesh"]["before_smoothing"]["min_scaled_jacobian"]);
+  EXPECT_NE(j["refined"]["skipped_reason"].get<std::string>().find("not smoothed"), std::string::npos);
 }
 
 TEST(GenerateOptionsCli, BadSegmentOrFeatureAngleExitsTwoWithOneLine) {

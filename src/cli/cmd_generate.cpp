@@ -37,6 +37,18 @@ void write_json(const std::string& path, const nlohmann::json& j) {
   io::atomic_write(path, [&](std::ostream& o) { o << j.dump(2) << "\n"; });
 }
 
+/// Why a written result is not ok, for the warning line: inverted hexes, blocks that are not
+/// fundamental, kept sheets (then mesh.* is the block mesh: step 6 refines it at k = 1 only).
+std::string status_detail(const generate::GenerateResult& r, const std::string& status, const std::string& ext) {
+  std::string d = status == "inverted" ? "a hex has scaled Jacobian <= 0"
+                  : status == "not_fundamental" ? "the block mesh is not fundamental"
+                                                : "";
+  auto add = [&d](const std::string& s) { d += (d.empty() ? "" : "; ") + s; };
+  if (!r.kept.empty()) add(std::to_string(r.kept.size()) + " secondary sheets stay");
+  if (!r.refine_skipped.empty()) add("mesh" + ext + " is the block mesh, refined at k = 1 only");
+  return d;
+}
+
 void run(const Args& a) {
   // Options first: an impossible option fails before any work.
   const std::string ext = extension(a.format);
@@ -130,10 +142,8 @@ void run(const Args& a) {
   // Written but not acceptable: said on one line (even with --quiet), exit 3.
   const std::string status = generate::result_status(r);
   if (status != "ok") {
-    std::cerr << "funsheet: warning: " << a.model << ": the block mesh is written but its status is " << status
-              << (status == "kept_sheets" ? " (" + std::to_string(r.kept.size()) + " secondary sheets stay)" : "")
-              << (status == "inverted" ? " (a hex has scaled Jacobian <= 0)" : "") << " (report: "
-              << (out / "report.json").string() << ")\n";
+    std::cerr << "funsheet: warning: " << a.model << ": the block mesh is written but its status is " << status << " ("
+              << status_detail(r, status, ext) << ") (report: " << (out / "report.json").string() << ")\n";
     throw cli::Exit{3};
   }
 }

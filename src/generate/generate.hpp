@@ -10,7 +10,7 @@
 //     as one contraction (ops/extract_sheets.hpp); where the quotient has defects, keep the
 //     secondary sheets at them (step5_extract.cpp) and report each with its defect
 //   6 smooth (untangle) the block mesh with projection onto the model; refine each block;
-//     smooth again.
+//     smooth again (a result with kept sheets: refined at k = 1 only).
 #include <array>
 #include <functional>
 #include <string>
@@ -130,14 +130,17 @@ struct GenerateResult {
   bool blocks_fundamental = false;
   std::vector<std::string> block_violations;
   QualitySummary blocks_quality_before_smoothing, blocks_quality;
+  bool blocks_smoothing_skipped = false;  // step 6: kept sheets and too many blocks to smooth
   // Step 6.
   HexMesh refined;
   FaceLabels refined_labels;
   std::vector<Index> refined_block;  // per refined hex: the block (hex of `blocks`) it came from
   QualitySummary refined_quality;
-  double hausdorff = 0;  // two-sided, sampled: refined boundary vs the model's surfaces
+  double hausdorff = 0;  // two-sided, sampled: refined boundary vs the model's surfaces (NaN: not measured)
   std::vector<int> sheet_divisions;  // per primal sheet of `blocks`: its divisions in `refined`
   int refine_rounds = 0;             // refinements made to meet the Hausdorff tolerance
+  int refine_k = 0;                  // the least divisions per sheet (opt.refine; 1 when skipped)
+  std::string refine_skipped;        // non-empty: why step 6 refined at k = 1 only (kept sheets)
   double hausdorff_bound = 0;        // the tolerance in model units (0: none)
   int smooth_sweeps_blocks = 0, smooth_sweeps_refined = 0;
   std::vector<std::pair<std::string, double>> timings_s;      // wall clock, per stage
@@ -148,8 +151,9 @@ struct GenerateResult {
 /// The outcome in one word (report.json "status"): "ok" (blocks written, no secondary
 /// sheet kept, the block mesh fundamental, every block and refined hex with positive
 /// scaled Jacobian), "kept_sheets" or "inverted" (blocks written, but secondary sheets
-/// stay / some hex has scaled Jacobian <= 0), "not_fundamental" (the blocks or the mesh
-/// after step 4 fail Def. 14), "pillow_refused" (step 4 stopped).
+/// stay / some hex has scaled Jacobian <= 0; kept sheets whose block mesh step 6 did not
+/// smooth are "kept_sheets" whatever its quality), "not_fundamental" (the blocks or the
+/// mesh after step 4 fail Def. 14), "pillow_refused" (step 4 stopped).
 std::string result_status(const GenerateResult& r);
 
 /// Step 1 (classify helper's decomposition) as a plan: its cuts (every polygon of a cut

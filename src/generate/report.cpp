@@ -41,11 +41,31 @@ nlohmann::json quality_json(const QualitySummary& q) {
           {"max_scaled_jacobian", q.max_scaled_jacobian},
           {"inverted", q.inverted}};
 }
+/// report.json's "refined"; when step 6 was skipped (kept sheets), its reason and no
+/// Hausdorff distance (null).
+nlohmann::json refined_json(const GenerateResult& r, const GenerateOptions& opt) {
+  const bool measured = r.refine_skipped.empty();
+  nlohmann::json j = {{"k", r.refine_k},
+                      {"hexes", r.refined.num_hexes()},
+                      {"min_scaled_jacobian", r.refined_quality.min_scaled_jacobian},
+                      {"mean_scaled_jacobian", r.refined_quality.mean_scaled_jacobian},
+                      {"inverted", r.refined_quality.inverted},
+                      {"hausdorff", measured ? nlohmann::json(r.hausdorff) : nlohmann::json()},
+                      {"hausdorff_tolerance", opt.hausdorff_tolerance},
+                      {"hausdorff_within_tolerance",
+                       measured ? nlohmann::json(r.hausdorff_bound <= 0 || r.hausdorff <= r.hausdorff_bound)
+                                : nlohmann::json()},
+                      {"rounds", r.refine_rounds},
+                      {"sheet_divisions", r.sheet_divisions}};
+  if (!measured) j["skipped_reason"] = r.refine_skipped;
+  return j;
+}
 }  // namespace
 
 std::string result_status(const GenerateResult& r) {
   if (!r.failure.empty()) return r.failure.rfind("step 4 stopped", 0) == 0 ? "pillow_refused" : "not_fundamental";
   if (!r.blocks_fundamental) return "not_fundamental";
+  if (!r.kept.empty() && r.blocks_smoothing_skipped) return "kept_sheets";  // its quality is the raw quotient's
   if (r.blocks_quality.inverted > 0 || r.blocks_quality.min_scaled_jacobian <= 0 || r.refined_quality.inverted > 0 ||
       r.refined_quality.min_scaled_jacobian <= 0)
     return "inverted";
@@ -107,17 +127,9 @@ nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const Gene
                        {"min_scaled_jacobian", r.blocks_quality.min_scaled_jacobian},
                        {"mean_scaled_jacobian", r.blocks_quality.mean_scaled_jacobian},
                        {"inverted", r.blocks_quality.inverted},
+                       {"smoothed", !r.blocks_smoothing_skipped},
                        {"before_smoothing", quality_json(r.blocks_quality_before_smoothing)}};
-    j["refined"] = {{"k", opt.refine},
-                    {"hexes", r.refined.num_hexes()},
-                    {"min_scaled_jacobian", r.refined_quality.min_scaled_jacobian},
-                    {"mean_scaled_jacobian", r.refined_quality.mean_scaled_jacobian},
-                    {"inverted", r.refined_quality.inverted},
-                    {"hausdorff", r.hausdorff},
-                    {"hausdorff_tolerance", opt.hausdorff_tolerance},
-                    {"hausdorff_within_tolerance", r.hausdorff_bound <= 0 || r.hausdorff <= r.hausdorff_bound},
-                    {"rounds", r.refine_rounds},
-                    {"sheet_divisions", r.sheet_divisions}};
+    j["refined"] = refined_json(r, opt);
   }
   for (const auto* times : {&r.timings_s, &r.timings_cpu_s}) {
     json t = json::object();

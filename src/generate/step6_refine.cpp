@@ -1,7 +1,9 @@
 // Step 6 (paper Sect. 3, item 6: "refine each block to the desired density"): the block
 // mesh is untangled and smoothed with its nodes kept on their vertex, curve or surface of
 // the model (ops/smooth.hpp), each block is split into k^3 hexes, and the refined mesh is
-// smoothed again and measured (quality; Hausdorff distance to the model).
+// smoothed again and measured (quality; Hausdorff distance to the model), in up to 3 rounds,
+// one progress line each. A result with kept secondary sheets is refined at k = 1 only
+// (docs/generator.md, "Step 6").
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -87,14 +89,42 @@ bool curved_entity(const BRep& model, const std::vector<int>& e) {
   return false;
 }
 
-}  // namespace
+/// The hexes a refinement with `count` divisions per sheet makes.
+double hexes_of(const Sheets& sheets, const std::vector<int>& count) {
+  double n = 0;
+  for (const auto& h : sheets.hex_sheet) n += double(count[h[0]]) * count[h[1]] * count[h[2]];
+  return n;
+}
 
-void refine_step(const BRep& model, const Projector& targets, const GenerateOptions& opt, GenerateResult& R) {
+/// `wanted` when within `max_hexes`, else the extra divisions over `base` scaled down alike
+/// (bisection on the scale) until it fits.
+std::vector<int> within_budget(const Sheets& sheets, const std::vector<int>& wanted, const std::vector<int>& base,
+                               double max_hexes) {
+  if (hexes_of(sheets, wanted) <= max_hexes) return wanted;
+  double lo = 0, hi = 1;
+  std::vector<int> c = base;
+  for (int it = 0; it < 20; ++it) {
+    const double a = (lo + hi) / 2;
+    std::vector<int> t = base;
+    for (size_t s = 0; s < t.size(); ++s) t[s] = base[s] + static_cast<int>(std::floor((wanted[s] - base[s]) * a));
+    if (hexes_of(sheets, t) <= max_hexes) lo = a, c = t;
+    else hi = a;
+  }
+  return c;
+}
+
+std::string divisions_range(const std::vector<int>& count) {
+  if (count.empty()) return "0";
+  const auto [lo, hi] = std::minmax_element(count.begin(), count.end());
+  return std::to_string(*lo) + ".." + std::to_string(*hi);
+}
+
+/// The block mesh untangled and smoothed with its nodes on the model.
+void smooth_blocks(const Projector& targets, const GenerateOptions& opt, GenerateResult& R) {
   Stopwatch t0;
   SmoothOptions so;
   so.iterations = opt.smooth_iterations;
-  SmoothReport sr = smooth(R.blocks, R.block_labels, targets, so);
-  R.smooth_sweeps_blocks = sr.sweeps;
+  R.smooth_sweeps_blocks = smooth(R.blocks, R.block_labels, targets, so).sweeps;
   R.blocks_quality = summarize_quality(R.blocks);
   lap(R, "smooth_blocks", t0);
   say(opt, "step 6: block mesh smoothed on the model: min scaled Jacobian " +
@@ -102,79 +132,123 @@ void refine_step(const BRep& model, const Projector& targets, const GenerateOpti
                std::to_string(R.blocks_quality.min_scaled_jacobian) + ", " + std::to_string(R.blocks_quality.inverted) +
                " inverted");
   if (opt.keep_stages) R.stages.push_back(hex_stage("05_blocks", R.blocks, R.block_labels));
-  t0 = Stopwatch{};
-  // Each sheet of the block mesh divided alike (so the refinement conforms), as many times
-  // as the Hausdorff tolerance asks where the blocks' edges follow curved curves or surfaces.
+}
+
+/// A block mesh with kept secondary sheets is smoothed only up to this many hexes: smoothing
+/// costs about 3 ms per hex on a CAD part (a Gmsh sphere's 2,672: 7.4 s, a torus's 24,090:
+/// 63 s, each link of the default chain), so 500 hexes stay within about 1.5 s.
+constexpr Index kKeptSmoothMaxHexes = 500;
+
+/// A kept_sheets result: its "blocks" include the kept THex sheets, so it is refined at k = 1
+/// (the refined mesh is the block mesh, smoothed when small) and the Hausdorff rounds are
+/// skipped.
+void refine_kept_sheets(GenerateResult& R) {
+  R.refine_k = 1;
+  R.refine_skipped = std::to_string(R.kept.size()) + " secondary sheets kept (status kept_sheets): refined at k = 1 only (" +
+                     std::to_string(R.blocks.num_hexes()) + " hexes), no Hausdorff rounds";
+  if (R.blocks_smoothing_skipped)
+    R.refine_skipped += "; the block mesh is not smoothed (over " + std::to_string(kKeptSmoothMaxHexes) + " hexes)";
+  R.refined = R.blocks;
+  R.refined_labels = R.block_labels;
+  R.refined_block.resize(R.blocks.hexes.size());
+  for (size_t h = 0; h < R.refined_block.size(); ++h) R.refined_block[h] = static_cast<Index>(h);
+  R.sheet_divisions.clear();
+  R.refine_rounds = 0;
+  R.hausdorff = std::numeric_limits<double>::quiet_NaN();  // not measured
+  R.refined_quality = R.blocks_quality;
+}
+
+/// One refinement of the blocks with `count` divisions per sheet: nodes placed on the model,
+/// smoothed (on a CAD part the nodes on curved entities kept where placed), Hausdorff measured.
+void refine_once(const BRep& model, const Projector& targets, const GenerateOptions& opt, const Sheets& sheets,
+                 const std::vector<int>& count, GenerateResult& R) {
+  const Divisions d = divisions_from_sheets(sheets, count);
+  Refined rf = refine(R.blocks, R.block_labels, d);
+  place_on_model(rf, R.blocks, d, targets);
+  R.refined = std::move(rf.mesh);
+  R.refined_labels = std::move(rf.labels);
+  R.refined_block = std::move(rf.parent);  // a refined hex's block is the block it splits
+  // The nodes are on the model already (place_on_model): a few sweeps even them out.
+  SmoothOptions so;
+  so.iterations = std::min(opt.smooth_iterations, opt.smooth_iterations_refined);
+  // On a CAD part, nodes on curved surfaces and curves stay where place_on_model put them
+  // on the exact geometry: sliding there trades the model's shape for quality (a hole's wall
+  // left with 100-degree chords); the nodes on planes and straight curves, and inside,
+  // untangle and smooth. On a faceted model they were placed on the facets, and smoothing
+  // them along the facets is what evens them out (gmds' quarter crown: min SJ 0.04 kept).
+  if (model.cad) so.keep = [&](const std::vector<int>& e) { return curved_entity(model, e); };
+  R.smooth_sweeps_refined = smooth(R.refined, R.refined_labels, targets, so).sweeps;
+  R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);
+}
+
+/// The progress line of one refinement round: divisions, hexes, Hausdorff vs tolerance.
+std::string round_line(int round, const std::vector<int>& count, const GenerateResult& R, double tolerance) {
+  const std::string vs = tolerance <= 0           ? " (no tolerance)"
+                         : R.hausdorff <= tolerance ? " <= tolerance " + std::to_string(tolerance)
+                                                    : " > tolerance " + std::to_string(tolerance);
+  return "step 6: round " + std::to_string(round) + ": " + divisions_range(count) + " divisions per block sheet, " +
+         std::to_string(R.refined.num_hexes()) + " hexes, Hausdorff " + std::to_string(R.hausdorff) + vs;
+}
+
+/// Each sheet of the block mesh divided alike (so the refinement conforms), as many times as
+/// the Hausdorff tolerance asks where the blocks' edges follow curved curves or surfaces;
+/// up to 3 rounds, each printed (docs/generator.md, "Step 6").
+void refine_to_tolerance(const BRep& model, const Projector& targets, const GenerateOptions& opt,
+                         GenerateResult& R) {
+  R.refine_k = opt.refine;
   const Topology bt = build_topology(R.blocks);
   const Sheets sheets = primal_sheets(R.blocks, bt);
   const double tolerance = opt.hausdorff_tolerance * bbox_diagonal(model);
+  R.hausdorff_bound = tolerance;
   std::vector<double> sagitta;
   std::vector<int> count =
       sheet_divisions(R.blocks, bt, sheets, R.block_labels, targets, opt.refine, tolerance, sagitta);
-  // Within the budget of hexes: the extra divisions scaled down alike where they would exceed it.
-  auto hexes_of = [&](const std::vector<int>& c) {
-    double n = 0;
-    for (const auto& h : sheets.hex_sheet) n += double(c[h[0]]) * c[h[1]] * c[h[2]];
-    return n;
-  };
-  auto within_budget = [&](const std::vector<int>& wanted, const std::vector<int>& base) {
-    if (hexes_of(wanted) <= opt.max_refined_hexes) return wanted;
-    double lo = 0, hi = 1;
-    std::vector<int> c = base;
-    for (int it = 0; it < 20; ++it) {
-      const double a = (lo + hi) / 2;
-      std::vector<int> t = base;
-      for (size_t s = 0; s < t.size(); ++s) t[s] = base[s] + static_cast<int>(std::floor((wanted[s] - base[s]) * a));
-      if (hexes_of(t) <= opt.max_refined_hexes) lo = a, c = t;
-      else hi = a;
-    }
-    return c;
-  };
-  const std::vector<int> base(count.size(), opt.refine);
-  count = within_budget(count, base);
-  for (int round = 0;; ++round) {
-    const Divisions d = divisions_from_sheets(sheets, count);
-    Refined rf = refine(R.blocks, R.block_labels, d);
-    place_on_model(rf, R.blocks, d, targets);
-    R.refined = std::move(rf.mesh);
-    R.refined_labels = std::move(rf.labels);
-    R.refined_block = std::move(rf.parent);  // a refined hex's block is the block it splits
-    // The nodes are on the model already (place_on_model): a few sweeps even them out.
-    SmoothOptions so2 = so;
-    so2.iterations = std::min(so.iterations, opt.smooth_iterations_refined);
-    // On a CAD part, nodes on curved surfaces and curves stay where place_on_model put them
-    // on the exact geometry: sliding there trades the model's shape for quality (a hole's wall
-    // left with 100-degree chords); the nodes on planes and straight curves, and inside,
-    // untangle and smooth. On a faceted model they were placed on the facets, and smoothing
-    // them along the facets is what evens them out (gmds' quarter crown: min SJ 0.04 kept).
-    if (model.cad) so2.keep = [&](const std::vector<int>& e) { return curved_entity(model, e); };
-    SmoothReport sr2 = smooth(R.refined, R.refined_labels, targets, so2);
-    R.smooth_sweeps_refined = sr2.sweeps;
-    R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);
-    R.refine_rounds = round + 1;
-    if (tolerance <= 0 || R.hausdorff <= tolerance || round == 2) break;
+  count = within_budget(sheets, count, std::vector<int>(count.size(), opt.refine), opt.max_refined_hexes);
+  for (int round = 1;; ++round) {
+    refine_once(model, targets, opt, sheets, count, R);
+    R.refine_rounds = round;
+    say(opt, round_line(round, count, R, tolerance));
+    if (tolerance <= 0 || R.hausdorff <= tolerance || round == 3) break;
     // The estimate fell short: divide the curved sheets further, by the measured ratio.
     const double f = std::sqrt(R.hausdorff / tolerance) * 1.1;
     std::vector<int> wanted = count;
     for (Index s = 0; s < sheets.count(); ++s)
       if (sagitta[s] > 0) wanted[s] = std::min(64, static_cast<int>(std::ceil(count[s] * f)));
-    wanted = within_budget(wanted, count);
+    wanted = within_budget(sheets, wanted, count, opt.max_refined_hexes);
     if (wanted == count) break;  // at 64 divisions or at the budget
     count = wanted;
   }
   R.sheet_divisions = count;
-  R.hausdorff_bound = tolerance;
   R.refined_quality = summarize_quality(R.refined);
+}
+
+/// The last progress line of a refinement to the tolerance.
+std::string refined_summary(const GenerateResult& R) {
+  const bool above = R.hausdorff_bound > 0 && R.hausdorff > R.hausdorff_bound;
+  return "refined (" + divisions_range(R.sheet_divisions) + " divisions per block sheet): " +
+         std::to_string(R.refined.num_hexes()) + " hexes, min scaled Jacobian " +
+         std::to_string(R.refined_quality.min_scaled_jacobian) + ", mean " +
+         std::to_string(R.refined_quality.mean_scaled_jacobian) + ", Hausdorff " + std::to_string(R.hausdorff) +
+         (above ? " (above the tolerance " + std::to_string(R.hausdorff_bound) +
+                      ": after 3 rounds, at 64 divisions or at the hex budget)"
+                : "");
+}
+
+}  // namespace
+
+void refine_step(const BRep& model, const Projector& targets, const GenerateOptions& opt, GenerateResult& R) {
+  if (R.kept.empty() || R.blocks.num_hexes() <= kKeptSmoothMaxHexes) {
+    smooth_blocks(targets, opt, R);
+  } else {
+    R.blocks_smoothing_skipped = true;  // refine_kept_sheets says so
+    R.blocks_quality = R.blocks_quality_before_smoothing;
+    if (opt.keep_stages) R.stages.push_back(hex_stage("05_blocks", R.blocks, R.block_labels));
+  }
+  Stopwatch t0;
+  if (!R.kept.empty()) refine_kept_sheets(R);
+  else refine_to_tolerance(model, targets, opt, R);
   lap(R, "refine_smooth", t0);
-  const auto [lo, hi] = std::minmax_element(count.begin(), count.end());
-  say(opt, "step 6: refined (" + std::to_string(count.empty() ? 0 : *lo) + ".." +
-               std::to_string(count.empty() ? 0 : *hi) + " divisions per block sheet): " +
-               std::to_string(R.refined.num_hexes()) + " hexes, min scaled Jacobian " +
-               std::to_string(R.refined_quality.min_scaled_jacobian) + ", mean " +
-               std::to_string(R.refined_quality.mean_scaled_jacobian) + ", Hausdorff " + std::to_string(R.hausdorff) +
-               (tolerance > 0 && R.hausdorff > tolerance
-                    ? " (above the tolerance " + std::to_string(tolerance) + ": after 3 rounds, at 64 divisions or at the hex budget)"
-                    : ""));
+  say(opt, "step 6: " + (R.refine_skipped.empty() ? refined_summary(R) : R.refine_skipped));
   if (opt.keep_stages) R.stages.push_back(hex_stage("06_refined", R.refined, R.refined_labels));
 }
 
