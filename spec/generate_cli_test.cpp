@@ -369,6 +369,35 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
   }
 }
 
+// The boss on a half cylinder (corpus/cad/boss_on_half_cylinder.geo, its fun sheets derived
+// there by hand: 4 / 2 / 2 and 2 planned). It was refused at classification, every link alike
+// ("extension leaves the solid through the curved surface"): the curved top's rulings under the
+// boss crossed. Its top is now continued as the disc on its own cylinder; the blocks (38, as
+// measured) and the refined mesh must be valid and fundamental on the STEP file.
+TEST(GenerateCad, BossOnAHalfCylinderGivesFundamentalBlocks) {
+  const std::string step = corpus("cad/boss_on_half_cylinder.step");
+  fs::path out = scratch("cad_boss");
+  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --quiet --refine 2 --hausdorff-tolerance 0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["fun_sheets"]["level1"], 4);
+  EXPECT_EQ(j["fun_sheets"]["level2"], 2);
+  EXPECT_EQ(j["fun_sheets"]["level3"], 2);
+  EXPECT_EQ(j["fun_sheets"]["planned"], 2);
+  EXPECT_EQ(j["blocks"], 38);
+  EXPECT_EQ(j["block_mesh"]["inverted"], 0);
+  EXPECT_EQ(j["refined"]["inverted"], 0);
+  for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) {
+    SCOPED_TRACE(mesh);
+    r = run_funsheet("check " + (out / mesh).string() + " --model " + step + " --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    nlohmann::json c = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(c["fundamental"].get<bool>()) << c["violations"].dump();
+  }
+  fs::remove_all(out);
+}
+
 // The off-centre hole (corpus/cad/off_centre_hole.geo): its axial cut crossed the triangles of
 // the hole's wall in a zigzag and two PLC points coincided ("the PLC for TetGen is invalid"),
 // whatever the classification; with the axial planes imprinted on the faces the cut runs along

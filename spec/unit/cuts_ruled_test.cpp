@@ -83,3 +83,51 @@ TEST(CutsRuled, BlindHoleWallContinuesAsATubeToTheBottom) {
   EXPECT_EQ(wall_l2, 1);
   EXPECT_EQ(tube_l3, 1);
 }
+
+// The boss on a half cylinder (corpus/cad/boss_on_half_cylinder.geo: the half z >= 0 of the
+// cylinder y^2 + z^2 = 4 along x in [0, 6], a boss of radius 0.8 about x = 3, y = 0 on its top).
+// Derived by hand: the rulings of the curved top at the boss's base circle all run under the
+// boss, towards the circle's middle, where they would cross; the top's extension is instead
+// the disc the circle bounds on the top's own cylinder (its untrimmed CAD surface): every
+// corner on y^2 + z^2 = 4, within the boss's radius of its axis, each triangle facing the
+// top's outward side (radially out), area about that of the disc, pi 0.8^2 (a little more: it
+// is curved). The boss's wall continues down as a tube to the bottom z = 0.
+TEST(CutsRuled, BossBaseOnACurvedTopContinuesAsTheDiscOnTheTopsCylinder) {
+  const BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/cad/boss_on_half_cylinder.step");
+  const classify::Classification c = classify::classify(b, {});
+  const classify::Decomposition& d = c.decomposition;
+  EXPECT_TRUE(d.problems.empty()) << d.problems.front();
+  const classify::Cut* disc = nullptr;
+  const classify::Cut* tube = nullptr;
+  for (const classify::Cut& k : d.cuts) {
+    if (k.kind != "extension") continue;
+    ASSERT_FALSE(k.polygon_normals.empty());
+    bool on_top = true;
+    for (const auto& p : k.polygons)
+      for (const Vec3& q : p) on_top = on_top && std::abs(std::hypot(q.y, q.z) - 2) < 1e-3;
+    (on_top ? disc : tube) = &k;
+  }
+  ASSERT_NE(disc, nullptr);
+  ASSERT_NE(tube, nullptr);
+  EXPECT_EQ(disc->curve, tube->curve);
+  EXPECT_EQ(c.types[disc->curve], 3);
+  double area = 0;
+  for (size_t i = 0; i < disc->polygons.size(); ++i) {
+    const auto& p = disc->polygons[i];
+    area += polygon_area(p);
+    Vec3 centre{0, 0, 0};
+    for (const Vec3& q : p) {
+      EXPECT_NEAR(std::hypot(q.y, q.z), 2, 1e-6);                  // on the top's cylinder
+      EXPECT_LE(std::hypot(q.x - 3, q.y), 0.8 + 1e-6);             // under the boss
+      centre += q / 3.0;
+    }
+    EXPECT_GT(dot(disc->polygon_normals[i], Vec3{0, centre.y, centre.z}), 0);  // radially out
+  }
+  EXPECT_GT(area, M_PI * 0.64 * 0.95);
+  EXPECT_LT(area, M_PI * 0.64 * 1.1);
+  for (const auto& p : tube->polygons)
+    for (const Vec3& q : p) {
+      EXPECT_NEAR(std::hypot(q.x - 3, q.y), 0.8, 1e-6);
+      EXPECT_GE(q.z, -1e-9);
+    }
+}

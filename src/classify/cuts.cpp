@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -479,7 +480,8 @@ bool meets_boundary(const Solid::Impl& s, const std::vector<CGAL::Bbox_3>& boxes
 
 }  // namespace
 
-SpanningSurface spanning_surface(const Solid& context, const std::vector<Vec3>& boundary) {
+SpanningSurface spanning_surface(const Solid& context, const std::vector<Vec3>& boundary,
+                                 const std::function<Vec3(const Vec3&)>& place) {
   const Solid::Impl& solid = context.impl();
   SpanningSurface out;
   const std::size_t n = boundary.size();
@@ -556,6 +558,9 @@ SpanningSurface spanning_surface(const Solid& context, const std::vector<Vec3>& 
       for (int w : nb[v]) m += pos[w];
       pos[v] = m * (1.0 / static_cast<double>(nb[v].size()));
     }
+  if (place)
+    for (std::size_t v = 0; v < pos.size(); ++v)
+      if (!fixed[v]) pos[v] = place(pos[v]);
   // Inside the solid, meeting its boundary only along the cycle.
   std::vector<CGAL::Bbox_3> boxes;
   for (const auto& t : solid.triangles) boxes.push_back(t[0].bbox() + t[1].bbox() + t[2].bbox());

@@ -2,6 +2,7 @@
 // Cycles of Type 2 curves, their closing virtual curves, cut surfaces and the list of fun
 // sheets to insert (paper Sect. 3.2 and Sect. 3.3 step 4).
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -162,7 +163,10 @@ struct SpanningSurface {
   Vec3 normal;                // the mean plane's normal
   std::string problem;
 };
-SpanningSurface spanning_surface(const Solid& solid, const std::vector<Vec3>& boundary);
+/// `place`, when given, moves the interior points after the harmonic extension (onto the
+/// continuation of a curved surface: a boss's base).
+SpanningSurface spanning_surface(const Solid& solid, const std::vector<Vec3>& boundary,
+                                 const std::function<Vec3(const Vec3&)>& place = {});
 /// Whether the straight segment a-b lies on surface s (inside its polygons).
 bool segment_on_surface(const BRep& brep, int s, const Vec3& a, const Vec3& b);
 }  // namespace detail

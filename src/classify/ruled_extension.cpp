@@ -6,6 +6,7 @@
 // the cylinder itself. Each ruling runs to where it leaves the solid.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <string>
@@ -95,8 +96,10 @@ bool normal_and_ruling(const BRep& b, int s, const std::map<Index, std::vector<I
   }
   nf = normalized(nf);
   if (b.cad) {
+    // The exact normal: the foot of a point off the surface, above a point a little inside
+    // the face (at the curve itself the foot may be clamped to the face's border).
     const double h = 1e-3 * diag;
-    const Vec3 q = p + nf * h;
+    const Vec3 q = p + (norm(inward) > 0 ? normalized(inward) * h : Vec3{0, 0, 0}) + nf * h;
     const Vec3 d = q - b.cad->closest_on_surface(s, q);
     if (norm(d) > 0.5 * h && dot(d, nf) > 0) nf = normalized(d);
   }
@@ -110,6 +113,58 @@ bool normal_and_ruling(const BRep& b, int s, const std::map<Index, std::vector<I
   if (dot(t, inward) > 0) t = t * -1.0;
   ruling = t;
   return true;
+}
+
+/// Whether every ruling points into the region the closed curve bounds (towards its
+/// centroid, in the plane normal to the curve's mean normal).
+bool converging(const BRep& b, const std::vector<Index>& pts, const std::vector<Vec3>& ruling) {
+  Vec3 g{0, 0, 0};
+  for (Index p : pts) g += b.points[p];
+  g = g / static_cast<double>(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (dot(ruling[i], g - b.points[pts[i]]) <= 0) return false;
+  return true;
+}
+
+/// The disc the closed curve bounds, spanning it (detail::spanning_surface) with its interior
+/// points on surface s's continuation, each triangle's "+" normal on s's outward side.
+RuledExtension surface_disc(const BRep& b, const Solid& solid, int s, const std::vector<Index>& pts,
+                            const std::vector<Vec3>& normal) {
+  RuledExtension out;
+  std::vector<Vec3> ring;
+  for (Index p : pts) ring.push_back(solid.planar_points()[p]);
+  std::function<Vec3(const Vec3&)> place;
+  if (b.cad) place = [&](const Vec3& q) { return b.cad->closest_on_surface(s, q); };
+  SpanningSurface disc = spanning_surface(solid, ring, place);
+  if (!disc.problem.empty()) {
+    out.problem = "its extension, the disc the curve bounds on the surface's continuation, is refused: " + disc.problem;
+    return out;
+  }
+  Vec3 side{0, 0, 0};
+  for (const Vec3& n : normal) side += n;
+  const double sign = dot(side, disc.normal) >= 0 ? 1 : -1;
+  out.polygons = std::move(disc.triangles);
+  for (const Vec3& n : disc.normals) out.normals.push_back(n * sign);
+  return out;
+}
+
+/// A cylinder (every normal at the curve perpendicular to one direction, its axis) is
+/// continued along its generators: where the curve is not normal to them (a boss's base on a
+/// curved face), the direction normal to the curve in the tangent plane would twist the tube.
+/// The rulings become the axis, oriented as they were, when they all agree on its side.
+void along_generators(const std::vector<Vec3>& normal, std::vector<Vec3>& ruling) {
+  Vec3 axis{0, 0, 0};
+  for (size_t i = 0; i < normal.size(); ++i)
+    for (size_t j = i + 1; j < normal.size(); ++j)
+      if (const Vec3 c = cross(normal[i], normal[j]); norm(c) > norm(axis)) axis = c;
+  if (!(norm(axis) > 1e-6)) return;  // all normals alike: a plane's
+  axis = normalized(axis);
+  for (const Vec3& n : normal)
+    if (std::abs(dot(n, axis)) > 1e-4) return;  // not a cylinder (the CAD normals to about 1e-5)
+  const double side = dot(axis, ruling.front()) > 0 ? 1 : -1;
+  for (const Vec3& r : ruling)
+    if (dot(axis, r) * side < 1e-3) return;  // the rulings do not agree on the axis' side
+  for (Vec3& r : ruling) r = axis * side;
 }
 
 }  // namespace
@@ -140,6 +195,12 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
     const Vec3 tau = b.points[pts[(i + 1) % n]] - b.points[pts[(i + n - 1) % n]];
     if (!normal_and_ruling(b, s, at, pts[i], tau, diag, normal[i], ruling[i], out.problem)) return out;
   }
+  // Rulings that all run into the region the curve bounds (a boss standing on a curved face:
+  // the face continued under it) would cross each other: the extension is then the disc the
+  // curve bounds, on the surface's continuation (its untrimmed CAD surface; on facets, the
+  // harmonic disc).
+  if (converging(b, pts, ruling)) return surface_disc(b, solid, s, pts, normal);
+  along_generators(normal, ruling);
   // Parallel rulings (a cylinder) are made one direction, exactly an axis where they are
   // one to rounding, so that the strips between them are planar and meet the model's
   // imprinted lines exactly.
