@@ -398,6 +398,28 @@ TEST(GenerateCad, BossOnAHalfCylinderGivesFundamentalBlocks) {
   fs::remove_all(out);
 }
 
+// The slot (corpus/cad/slot.geo, its 58 blocks derived there by hand: the blind hole's, its
+// rims not circles). Its rims had no axial planes, and step 5 kept 349 secondary sheets. With
+// the two planes through the axis of its rims: ok, 58 blocks, the refined mesh fundamental on
+// the STEP file. (blocks.vtk itself is not: a block face across a round end is too far from the
+// wall for the association, Def. 8; the refined mesh, placed on the CAD, is.)
+TEST(GenerateCad, SlotWithRoundEndsGivesTheBlindHolesBlocks) {
+  const std::string step = corpus("cad/slot.step");
+  fs::path out = scratch("cad_slot");
+  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --quiet --refine 2 --hausdorff-tolerance 0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["fun_sheets"]["planned"], 2);
+  EXPECT_EQ(j["blocks"], 58);
+  EXPECT_EQ(j["refined"]["inverted"], 0);
+  r = run_funsheet("check " + (out / "mesh.vtk").string() + " --model " + step + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json c = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(c["fundamental"].get<bool>()) << c["violations"].dump();
+  fs::remove_all(out);
+}
+
 // The off-centre hole (corpus/cad/off_centre_hole.geo): its axial cut crossed the triangles of
 // the hole's wall in a zigzag and two PLC points coincided ("the PLC for TetGen is invalid"),
 // whatever the classification; with the axial planes imprinted on the faces the cut runs along

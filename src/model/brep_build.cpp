@@ -368,6 +368,19 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
   return b;
 }
 
+/// The centroid of the region a closed planar polygon bounds (normal n), by a fan from c0.
+static Vec3 area_centroid(const std::vector<Vec3>& p, const Vec3& n, const Vec3& c0) {
+  Vec3 sum{0, 0, 0};
+  double area = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 &a = p[i], &c = p[(i + 1) % p.size()];
+    const double w = 0.5 * dot(cross(a - c0, c - c0), n);
+    sum += (a + c + c0) * (w / 3);
+    area += w;
+  }
+  return std::abs(area) > 0 ? sum / area : c0;
+}
+
 std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
   std::vector<BRep::AxialPlane> out;
   if (b.points.empty()) return out;
@@ -405,7 +418,10 @@ std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
       rmin = std::min(rmin, r), rmax = std::max(rmax, r);
       off = std::max(off, std::abs(dot(q - centre, n)));
     }
-    if (!(rmax > 0) || rmax - rmin > 1e-3 * rmax || off > 1e-3 * rmax) continue;
+    if (!(rmax > 0) || off > 1e-3 * rmax) continue;
+    // Not a circle but planar (a slot's stadium, an ellipse): its axis runs through the
+    // centroid of the region it bounds (the points' mean leans towards where they are dense).
+    if (rmax - rmin > 1e-3 * rmax) centre = area_centroid(p, n, centre);
     bool joined = false;  // coaxial with an earlier circle: one axis
     for (Axis& a : axes) {
       const Vec3 w = centre - a.centre;
