@@ -115,14 +115,17 @@ bool normal_and_ruling(const BRep& b, int s, const std::map<Index, std::vector<I
   return true;
 }
 
-/// Whether every ruling points into the region the closed curve bounds (towards its
-/// centroid, in the plane normal to the curve's mean normal).
+/// Whether every ruling points well into the region the closed curve bounds: towards its
+/// centroid, at more than 0.2 of the way (a cylinder's generators run across that direction,
+/// up to the facets' tilt).
 bool converging(const BRep& b, const std::vector<Index>& pts, const std::vector<Vec3>& ruling) {
   Vec3 g{0, 0, 0};
   for (Index p : pts) g += b.points[p];
   g = g / static_cast<double>(pts.size());
-  for (size_t i = 0; i < pts.size(); ++i)
-    if (dot(ruling[i], g - b.points[pts[i]]) <= 0) return false;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const Vec3 in = g - b.points[pts[i]];
+    if (!(norm(in) > 0) || dot(ruling[i], normalized(in)) <= 0.2) return false;
+  }
   return true;
 }
 

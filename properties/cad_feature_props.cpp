@@ -1,0 +1,111 @@
+// CAD parts with the features of the sheets of any shape (docs/classification.md): random
+// boxes with a milled slot with round ends, and random half cylinders with a boss on their
+// curved top, exported to STEP by gmsh and generated with the default classification chain
+// (cad_parts.hpp). Each must give its corpus twin's valid blocks (corpus/cad/slot.geo: 58,
+// corpus/cad/boss_on_half_cylinder.geo: 38, their fun sheets derived there by hand), none
+// inverted, fundamental by their labels and (the bosses) with respect to the STEP file. A
+// slot's blocks are not associated with its wall everywhere: see
+// assert_valid_fundamental_blocks.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+
+#include <iomanip>
+#include <sstream>
+
+#include "cad_parts.hpp"
+#include "coverage.hpp"
+
+using namespace funsheet;
+using namespace funsheet::test;
+
+namespace {
+
+/// The feature families' default case count (each case exports a STEP file and runs the whole
+/// pipeline at --refine 1, about 2 s); RC_PARAMS="max_success=N" raises it.
+constexpr int kFeatureCases = 30;
+
+/// A box with a slot from its top: sides x 4-7, y 2.5-4, z 1.5-3; the slot along x or y, its
+/// width (twice its ends' radius) 20-40 % of the cross side, its length (ends included) 30-60 %
+/// of the side along it, its depth 25-75 % of the height, 0.3 or more from the sides.
+std::string slot_geo() {
+  const Vec3 size{draw(4000, 7000), draw(2500, 4000), draw(1500, 3000)};
+  const int along = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(0, 2));
+  const int across = 1 - along;
+  const double width = draw(200, 400) * size[across], length = std::max(draw(300, 600) * size[along], width + 0.2);
+  const double depth = draw(250, 750) * size.z, r = width / 2;
+  const double c_along = 0.3 + length / 2 + draw(0, 1000) * (size[along] - length - 0.6);
+  const double c_across = 0.3 + r + draw(0, 1000) * (size[across] - width - 0.6);
+  RC_TAG(std::string("slot along ") + "xy"[along]);
+  RC_TAG(depth < 0.5 * size.z ? "depth: under half the height" : "depth: half the height or more");
+  RC_TAG(length - width < 0.5 ? "straight part: under 0.5" : "straight part: 0.5 or more");
+  // The straight part as a box, the ends as cylinders, fused, taken from the block.
+  std::array<double, 3> lo{}, ext{}, e1{}, e2{};
+  lo[along] = c_along - (length / 2 - r), lo[across] = c_across - r, lo[2] = size.z - depth;
+  ext[along] = length - width, ext[across] = width, ext[2] = depth + 0.5;
+  e1 = lo, e2 = lo;
+  e1[across] = e2[across] = c_across;
+  e2[along] = lo[along] + (length - width);
+  std::ostringstream g;
+  g << std::setprecision(17) << "SetFactory(\"OpenCASCADE\");\n"
+    << "Box(1) = {0, 0, 0, " << size.x << ", " << size.y << ", " << size.z << "};\n"
+    << "Box(2) = {" << lo[0] << ", " << lo[1] << ", " << lo[2] << ", " << ext[0] << ", " << ext[1] << ", " << ext[2]
+    << "};\n"
+    << "Cylinder(3) = {" << e1[0] << ", " << e1[1] << ", " << e1[2] << ", 0, 0, " << depth + 0.5 << ", " << r << "};\n"
+    << "Cylinder(4) = {" << e2[0] << ", " << e2[1] << ", " << e2[2] << ", 0, 0, " << depth + 0.5 << ", " << r << "};\n"
+    << "BooleanUnion(5) = {Volume{2}; Delete;}{Volume{3, 4}; Delete;};\n"
+    << "BooleanDifference(6) = {Volume{1}; Delete;}{Volume{5}; Delete;};\n";
+  return g.str();
+}
+
+/// The half z >= 0 of a cylinder along x (radius 1.5-3, length 4-8) with a boss on its curved
+/// top: radius 15-40 % of the cylinder's, its axis vertical, off the top's crest by up to 30 %
+/// of the radius, 0.5 or more from the ends, standing 0.5-1.5 above the crest.
+std::string boss_geo() {
+  const double R = draw(1500, 3000), L = draw(4000, 8000);
+  const double rb = draw(150, 400) * R;
+  const double off = draw(-300, 300) * R;
+  const double x = 0.5 + rb + draw(0, 1000) * (L - 1 - 2 * rb);
+  const double top = R + draw(500, 1500);
+  RC_TAG(std::abs(off) < 0.1 * R ? "boss: on the crest" : "boss: off the crest");
+  RC_TAG(rb < 0.25 * R ? "boss radius: under 25 %" : "boss radius: 25 % or more");
+  std::ostringstream g;
+  g << std::setprecision(17) << "SetFactory(\"OpenCASCADE\");\n"
+    << "Cylinder(1) = {0, 0, 0, " << L << ", 0, 0, " << R << "};\n"
+    << "Box(2) = {-1, " << -R - 1 << ", " << -R - 1 << ", " << L + 2 << ", " << 2 * R + 2 << ", " << R + 1 << "};\n"
+    << "BooleanDifference(3) = {Volume{1}; Delete;}{Volume{2}; Delete;};\n"
+    << "Cylinder(4) = {" << x << ", " << off << ", " << 0.5 * R << ", 0, 0, " << top - 0.5 * R << ", " << rb << "};\n"
+    << "BooleanUnion(5) = {Volume{3}; Delete;}{Volume{4}; Delete;};\n";
+  return g.str();
+}
+
+}  // namespace
+
+TEST(GenerateCadFamilies, RandomBoxesWithASlotWithRoundEndsGiveValidFundamentalBlocks) {
+  // 6 box sides, the slot's wall (one face: flat sides and round ends, tangent) and floor
+  // (8 surfaces), 12 box edges and the 2 rims (14 curves), 8 corners, genus 0: the blind hole's
+  // 58 blocks, with the planes through the axis of the rims.
+  CaseFolders folders("funsheet_slots");
+  test::check_covered(
+      [&] {
+        const fs::path dir = folders.next();
+        const BRep model = export_and_read(dir, slot_geo(), 8, 14, 0);
+        assert_valid_fundamental_blocks(model, 58, false);
+        fs::remove_all(dir);
+      },
+      {.default_cases = kFeatureCases});
+}
+
+TEST(GenerateCadFamilies, RandomHalfCylindersWithABossGiveValidFundamentalBlocks) {
+  // The curved top, the bottom, the two ends, the boss's wall and top (6 surfaces), the 4
+  // straight and 2 half-circle edges of the half cylinder, the boss's base and top rims (8
+  // curves), 4 corners, genus 0: the corpus boss's 38 blocks.
+  CaseFolders folders("funsheet_bosses");
+  test::check_covered(
+      [&] {
+        const fs::path dir = folders.next();
+        const BRep model = export_and_read(dir, boss_geo(), 6, 8, 0, 4);
+        assert_valid_fundamental_blocks(model, 38);
+        fs::remove_all(dir);
+      },
+      {.default_cases = kFeatureCases});
+}
