@@ -327,6 +327,15 @@ TEST(GenerateTags, EveryFormatCarriesTheBoundaryQuadsAndBlocks) {
   }
 }
 
+// `funsheet check MESH --model STEP` finds the mesh fundamental on the CAD.
+static void expect_fundamental_on(const fs::path& mesh, const std::string& step) {
+  SCOPED_TRACE(mesh.filename().string());
+  const CmdResult r = run_funsheet("check " + mesh.string() + " --model " + step + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json c = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(c["fundamental"].get<bool>()) << c["violations"].dump();
+}
+
 // The corpus' CAD parts (corpus/cad, docs/models.md "CAD parts"): generate from STEP gives the
 // planned block counts with status ok, and `funsheet check` finds the blocks and the refined
 // mesh fundamental with respect to the CAD itself (Def. 8 on the exact surfaces: block faces
@@ -358,13 +367,7 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
       hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
     }
     EXPECT_LT(j["refined"]["hausdorff"].get<double>(), 1e-3 * funsheet::norm(hi - lo));
-    for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) {
-      SCOPED_TRACE(mesh);
-      r = run_funsheet("check " + (out / mesh).string() + " --model " + step + " --json");
-      ASSERT_EQ(r.code, 0) << r.err;
-      nlohmann::json c = nlohmann::json::parse(r.out);
-      EXPECT_TRUE(c["fundamental"].get<bool>()) << c["violations"].dump();
-    }
+    for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
     fs::remove_all(out);
   }
 }
@@ -388,13 +391,7 @@ TEST(GenerateCad, BossOnAHalfCylinderGivesFundamentalBlocks) {
   EXPECT_EQ(j["blocks"], 38);
   EXPECT_EQ(j["block_mesh"]["inverted"], 0);
   EXPECT_EQ(j["refined"]["inverted"], 0);
-  for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) {
-    SCOPED_TRACE(mesh);
-    r = run_funsheet("check " + (out / mesh).string() + " --model " + step + " --json");
-    ASSERT_EQ(r.code, 0) << r.err;
-    nlohmann::json c = nlohmann::json::parse(r.out);
-    EXPECT_TRUE(c["fundamental"].get<bool>()) << c["violations"].dump();
-  }
+  for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
   fs::remove_all(out);
 }
 
@@ -413,10 +410,7 @@ TEST(GenerateCad, SlotWithRoundEndsGivesTheBlindHolesBlocks) {
   EXPECT_EQ(j["fun_sheets"]["planned"], 2);
   EXPECT_EQ(j["blocks"], 58);
   EXPECT_EQ(j["refined"]["inverted"], 0);
-  r = run_funsheet("check " + (out / "mesh.vtk").string() + " --model " + step + " --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  nlohmann::json c = nlohmann::json::parse(r.out);
-  EXPECT_TRUE(c["fundamental"].get<bool>()) << c["violations"].dump();
+  expect_fundamental_on(out / "mesh.vtk", step);
   fs::remove_all(out);
 }
 
