@@ -1,6 +1,8 @@
 // Sect. 3.2: the surfaces at Type 3 curves continued into the volume (extension cuts),
 // which carry the level 2 fun sheets past the curve and one level 3 sheet each.
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "classify/decompose.hpp"
 
@@ -77,6 +79,20 @@ std::string border_inside(const Context& x, int c, const std::vector<std::vector
   return "";
 }
 
+/// Why the section of an extension at a concave curve is empty: the other extensions of its
+/// glued set close it off at the curve, or no part of the solid beside the curve is on its plane
+/// (with the curve's dihedral angle: one barely over 180 degrees, a faceted curved face's).
+std::string why_empty(const Context& x, int c, const std::array<Vec3, 3>& plane, const std::vector<std::array<Vec3, 2>>& segs,
+                      bool set_blocks, const std::vector<std::array<Vec3, 3>>& own,
+                      const std::array<Vec3, 2>* side) {
+  if (set_blocks && !detail::section_at_segments(x.solid(), plane, segs, own, side).polygons.empty())
+    return "empty section: the planes of the other extended surfaces of its glued set close it off at the curve";
+  std::ostringstream why;
+  why << "empty section: no part of the solid beside the curve lies on the surface's plane continued past it (dihedral "
+      << std::setprecision(4) << x.b.curves[c].dihedral_deg << " deg)";
+  return why.str();
+}
+
 /// Surface s at Type 3 curve c, continued along `plane` (its own, or its tangent plane along
 /// c), whose "+" normal is s's outward one: the parts of the plane's section adjacent to c,
 /// bounded by the blockers' lines; with a ruling direction, only the parts on its side of c.
@@ -87,14 +103,16 @@ void add_planar_extension(const Context& x, UnionFind& glued, const std::vector<
   std::vector<std::array<Vec3, 2>> segs;
   const auto& cp = b.curves[c].points;
   for (std::size_t j = 0; j + 1 < cp.size(); ++j) segs.push_back({b.points[cp[j]], b.points[cp[j + 1]]});
-  std::vector<std::array<Vec3, 3>> blockers = blockers_of(x, glued, extended, s);
+  const std::vector<std::array<Vec3, 3>> of_set = blockers_of(x, glued, extended, s);
+  std::vector<std::array<Vec3, 3>> blockers = of_set, own;
   std::array<Vec3, 2> side;
   if (ruling) {
     // A tangent plane may enter the solid on the surface's side of c too (the surface bending
     // away from it): the line of c, as a blocker, splits the section, and only the ruling's
     // side is kept.
     const Vec3 a = b.points[cp.front()], e = b.points[cp.back()];
-    blockers.push_back({a, e, a + normal * norm(e - a)});
+    own.push_back({a, e, a + normal * norm(e - a)});
+    blockers.push_back(own.back());
     side = {a, *ruling};
   }
   detail::Section sec = detail::section_at_segments(x.solid(), plane, segs, blockers, ruling ? &side : nullptr);
@@ -103,6 +121,8 @@ void add_planar_extension(const Context& x, UnionFind& glued, const std::vector<
     if (std::string why = border_inside(x, c, sec.polygons, *ruling); !why.empty()) sec.problem = why;
   if (sec.polygons.empty() && b.curves[c].convex)
     sec.problem = "Type 3 on a convex curve: the surface's plane does not enter the solid";
+  else if (sec.polygons.empty() && sec.problem.empty())
+    sec.problem = why_empty(x, c, plane, segs, !of_set.empty(), own, ruling ? &side : nullptr);
   Cut cut;
   cut.kind = "extension";
   cut.surface = s;

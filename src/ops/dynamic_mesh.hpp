@@ -9,7 +9,7 @@
 //    as primal_sheets numbered the mesh it was built from. An extraction never merges or
 //    splits sheets (it is refused as MergesSheets), so every other sheet keeps its id and
 //    its hexes minus the removed ones;
-//  - FaceLabels (the association, Def. 8, DESIGN §6) and the number of boundary faces of
+//  - FaceLabels (the association, Def. 8, docs/operations.md) and the number of boundary faces of
 //    each surface label (for SurfaceLost).
 // Built once in O(mesh) from a HexMesh; compact() turns it back into one, O(mesh) once.
 // extract_sheet(DynamicHexMesh&, ...) (ops/extract.hpp) is the operation on it.

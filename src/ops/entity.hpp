@@ -1,5 +1,5 @@
 #pragma once
-// The geometric entity of a node as DESIGN §6 represents it, from FaceLabels alone: the set
+// The geometric entity of a node as docs/operations.md describes it, from FaceLabels alone: the set
 // of surface labels (0 <= label < kCutLabelBase) of its boundary faces. None = volume, one =
 // surface, two = curve, three or more = vertex; entity a lies in the closure of b iff
 // b's set is a subset of a's set.

@@ -4,7 +4,7 @@
 // hexes disappear and the two faces of each (opposite across the collapsed direction) are
 // glued into one.
 //
-// Geometric association is read from FaceLabels only (DESIGN §6): a node's entity is the set
+// Geometric association is read from FaceLabels only (docs/operations.md): a node's entity is the set
 // of surface labels (0 <= label < kCutLabelBase) of its boundary faces: none = volume,
 // one = surface, two = curve, three or more = vertex. Two ends may merge iff one set
 // contains the other, and not two nodes on model vertices (both sets of size >= 3). The merged

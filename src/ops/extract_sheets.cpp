@@ -69,7 +69,7 @@ Quotient contract_sheets(const HexMesh& mesh, const FaceLabels& labels, const To
   for (Index n = 0; n < nn; ++n)
     if (class_size[q.class_of[n]] > 1) members[q.class_of[n]].push_back(n);
 
-  // Each class's entity and position (DESIGN §6: the lowest-dimensional entity wins).
+  // Each class's entity and position (docs/operations.md: the lowest-dimensional entity wins).
   std::vector<Vec3> pos(q.classes);
   for (Index n = 0; n < nn; ++n)
     if (class_size[q.class_of[n]] == 1) pos[q.class_of[n]] = mesh.nodes[n];

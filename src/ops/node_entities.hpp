@@ -1,5 +1,5 @@
 #pragma once
-// The geometric entity of each node, derived topologically from the face labels (DESIGN §6:
+// The geometric entity of each node, derived topologically from the face labels (docs/operations.md:
 // "a node's entity is the set of model surfaces of its boundary faces"): no surface = the
 // volume, one = that surface, two = the curve where they meet, three or more = a vertex.
 // Smoothing moves nodes within their entity (vertices fixed, curve nodes along the curve,

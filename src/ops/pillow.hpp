@@ -8,7 +8,7 @@
 // quad f. Everything is decided by topology, never by geometry: zero-thickness layers do
 // not break it.
 //
-// Labels (DESIGN §4): the new hex at f takes f's old label on its outer face (f), none on
+// Labels (docs/operations.md, pillow): the new hex at f takes f's old label on its outer face (f), none on
 // its inner face (f') and the side hex loses its label there; a new side face (a,b,b',a')
 // takes the label of the surface whose faces met edge (a,b) inside H_in: the boundary
 // surface when that face is on the boundary, else the cut label found there. So boundary

@@ -1,5 +1,5 @@
 #pragma once
-// Smoothing and untangling (paper step 6, DESIGN §6: positions after pillowing and extraction
+// Smoothing and untangling (paper step 6, docs/operations.md: positions after pillowing and extraction
 // are poor, so untangling is part of the pipeline). Nodes move within their geometric entity
 // (ops/node_entities.hpp): vertices fixed, curve nodes along their curve, surface nodes on
 // their surface, projected onto the targets of a Projector.
