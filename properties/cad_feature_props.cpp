@@ -25,13 +25,16 @@ namespace {
 constexpr int kFeatureCases = 30;
 
 /// A box with a slot from its top: sides x 4-7, y 2.5-4, z 1.5-3; the slot along x or y, its
-/// width (twice its ends' radius) 20-40 % of the cross side, its length (ends included) 30-60 %
-/// of the side along it, its depth 25-75 % of the height, 0.3 or more from the sides.
+/// width (twice its ends' radius) 20-40 % of the cross side (less where the side along it is
+/// short), its length (ends included) 30-60 % of the side along it, its depth 25-75 % of the
+/// height, 0.3 or more from the sides.
 std::string slot_geo() {
   const Vec3 size{draw(4000, 7000), draw(2500, 4000), draw(1500, 3000)};
   const int along = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(0, 2));
   const int across = 1 - along;
-  const double width = draw(200, 400) * size[across], length = std::max(draw(300, 600) * size[along], width + 0.2);
+  // The width at most what leaves the straight part 0.2 within 60 % of the side along it.
+  const double width = std::min(draw(200, 400) * size[across], 0.6 * size[along] - 0.2);
+  const double length = std::max(draw(300, 600) * size[along], width + 0.2);
   const double depth = draw(250, 750) * size.z, r = width / 2;
   const double c_along = 0.3 + length / 2 + draw(0, 1000) * (size[along] - length - 0.6);
   const double c_across = 0.3 + r + draw(0, 1000) * (size[across] - width - 0.6);

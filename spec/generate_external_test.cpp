@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -163,4 +165,26 @@ TEST(GenerateExternalMatch, SevenEighthsCubeIsTheCorpusNotch) {
   for (const char* l : {"level1", "level2", "level3"}) EXPECT_EQ(a["fun_sheets"][l], b["fun_sheets"][l]) << l;
   EXPECT_EQ(a["blocks"], b["blocks"]);
   EXPECT_EQ(a["status"], "ok");
+}
+
+// gmds' B36 under the derived table: pairs of surfaces whose extensions lie on one plane,
+// facing the same way, over part of one region (e.g. z = -1: surfaces 7 and 16, whose
+// sections differ only by a notch one of them is blocked at). Two level 2 sheets along one
+// another cannot be built; it was refused in the PLC ("triangles 3348 and 7071 are the same"),
+// it is now refused at classification (a plan that cannot be built: exit 2), naming the surfaces.
+TEST(GenerateExternalRefusal, OverlappingCoplanarExtensionsAreRefusedAtClassification) {
+  fs::path model = fs::path(FUNSHEET_SHARED_DIR) / "external/models/gmds_mambo_tets/B36.vtk";
+  if (!fs::exists(model)) GTEST_SKIP() << model << " absent";
+  const fs::path out = fs::temp_directory_path() / ("funsheet_b36_" + std::to_string(::getpid()));
+  const fs::path err = out.string() + ".err";
+  const std::string cmd = std::string(FUNSHEET_BIN) + " generate " + model.string() + " -o " + out.string() +
+                          " --rules derived --solver exact --quiet 2> " + err.string();
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+  EXPECT_FALSE(fs::exists(out / "blocks.vtk"));
+  const std::string text = slurp(err);
+  EXPECT_NE(text.find("classification failed: extension of surface "), std::string::npos) << text;
+  EXPECT_NE(text.find("'s extension, facing the same way, over part of its region"), std::string::npos) << text;
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;  // one line
+  fs::remove_all(out);
+  fs::remove(err);
 }

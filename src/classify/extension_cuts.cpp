@@ -1,5 +1,6 @@
 // Sect. 3.2: the surfaces at Type 3 curves continued into the volume (extension cuts),
 // which carry the level 2 fun sheets past the curve and one level 3 sheet each.
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -93,6 +94,37 @@ std::string why_empty(const Context& x, int c, const std::array<Vec3, 3>& plane,
   return why.str();
 }
 
+/// Whether two sets of polygons on one plane (normal n) share an area: a grid of points strictly
+/// inside one (20 per side of its box, farther than tol from its border) has one strictly inside
+/// the other.
+bool overlap(const std::vector<std::vector<Vec3>>& a, const std::vector<std::vector<Vec3>>& c, const Vec3& n,
+             double tol) {
+  const int ax = std::abs(n.x) > std::abs(n.y) ? (std::abs(n.x) > std::abs(n.z) ? 0 : 2) : (std::abs(n.y) > std::abs(n.z) ? 1 : 2);
+  const int u = (ax + 1) % 3, v = (ax + 2) % 3;
+  auto strictly_inside = [&](const std::vector<std::vector<Vec3>>& polys, double x, double y) {
+    bool in = false;
+    for (const auto& q : polys)
+      for (size_t k = 0; k < q.size(); ++k) {
+        const Vec3 &p0 = q[k], &p1 = q[(k + 1) % q.size()];
+        const double x0 = p0[u], y0 = p0[v], x1 = p1[u], y1 = p1[v];
+        const double dx = x1 - x0, dy = y1 - y0, L2 = dx * dx + dy * dy;
+        const double t = L2 > 0 ? std::clamp(((x - x0) * dx + (y - y0) * dy) / L2, 0.0, 1.0) : 0;
+        if (std::hypot(x - x0 - t * dx, y - y0 - t * dy) <= tol) return false;  // on a border
+        if ((y0 > y) != (y1 > y) && x < x0 + (y - y0) * dx / dy) in = !in;
+      }
+    return in;
+  };
+  double lo_u = HUGE_VAL, hi_u = -HUGE_VAL, lo_v = HUGE_VAL, hi_v = -HUGE_VAL;
+  for (const auto& q : a)
+    for (const Vec3& p : q) lo_u = std::min(lo_u, p[u]), hi_u = std::max(hi_u, p[u]), lo_v = std::min(lo_v, p[v]), hi_v = std::max(hi_v, p[v]);
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      const double x = lo_u + (hi_u - lo_u) * (i + 0.5) / 20, y = lo_v + (hi_v - lo_v) * (j + 0.5) / 20;
+      if (strictly_inside(a, x, y) && strictly_inside(c, x, y)) return true;
+    }
+  return false;
+}
+
 /// Surface s at Type 3 curve c, continued along `plane` (its own, or its tangent plane along
 /// c), whose "+" normal is s's outward one: the parts of the plane's section adjacent to c,
 /// bounded by the blockers' lines; with a ruling direction, only the parts on its side of c.
@@ -147,6 +179,18 @@ void add_planar_extension(const Context& x, UnionFind& glued, const std::vector<
         return;
       }
     }
+  // Another surface's extension on the same plane, facing the same way, over part of the same
+  // region: the two level 2 sheets would run along one another (the PLC's facets would be the
+  // same triangles); one sheet capturing both is not built.
+  if (cut.problem.empty())
+    for (const Cut& o : d.cuts)
+      if (o.kind == "extension" && o.problem.empty() && o.surface != s && o.polygon_normals.empty() &&
+          dot(o.normal, cut.normal) > 1 - 1e-9 && std::abs(o.offset - cut.offset) <= x.tol &&
+          overlap(cut.polygons, o.polygons, cut.normal, x.tol)) {
+        cut.problem = "it lies on the plane of surface " + std::to_string(o.surface) +
+                      "'s extension, facing the same way, over part of its region (one sheet for both is not built)";
+        break;
+      }
   if (!cut.problem.empty())
     d.problems.push_back("extension of surface " + std::to_string(s) + " at " + curve_name(b, c) + ": " + cut.problem);
   ext[s].push_back(static_cast<int>(d.cuts.size()));
