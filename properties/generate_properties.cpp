@@ -338,7 +338,7 @@ TEST(GenerateFamilies, RandomConvexPrismsGiveOneBlockPerVertex) {
 }
 
 TEST(GenerateFamilies, RandomExtrudedLGivesTwentyFourBlocks) {
-  // The extruded L (DESIGN §5-6) with random arm sizes: under the derived table its initial
+  // The extruded L (corpus/README.md) with random arm sizes: under the derived table its initial
   // types are valid (concave curve Type 3, its ends (3,1,1)): 6 level 1 sheets (the
   // surfaces away from the concave curve), 2 level 2 (the two surfaces at it, continued
   // into the volume) and 2 level 3 (the other sides of the two extension cuts); each of

@@ -217,7 +217,7 @@ FUNSHEET_PROP(GeomProps, PillowThenSmoothKeepsEveryHexPositiveOnGrids,
 FUNSHEET_PROP(GeomProps, RefineKeepsFundamentality,
               {.min_shares = {{{"pillowed"}, 0.25}, {{"grid"}, 0.25}, {{"k = 2", "k = 3"}, 0.40}}}) {
   // A box grid is fundamental (6 level 1 sheets), and so is the grid with its whole
-  // boundary pillowed (DESIGN §3); refining either by k keeps it fundamental.
+  // boundary pillowed (spec/DEFINITIONS.md); refining either by k keeps it fundamental.
   gen::LabelledMesh M = *gen::box_grid();
   const bool pillowed = gen::coin();
   const int k = gen::uniform(1, 4);

@@ -469,7 +469,7 @@ TEST(Rules, ExtrudedLDerivedKeepsType3AndExtendsBothWalls) {
     EXPECT_EQ(cut.polygons[0].size(), 4u);
     EXPECT_NEAR(area(cut.polygons[0]), 1.0, 1e-9);
   }
-  // 6 level 1 + 2 level 2 + 2 level 3 (DESIGN.md section 6).
+  // 6 level 1 + 2 level 2 + 2 level 3 (corpus/README.md).
   int l[4] = {0, 0, 0, 0};
   for (const auto& s : dec.fun_sheets) ++l[s.level];
   EXPECT_EQ(l[1], 6);

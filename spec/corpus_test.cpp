@@ -1,7 +1,7 @@
 // The corpus (corpus/*.off) classified (paper Sect. 3.1, 3.3) against the outcomes derived
 // by hand in corpus/README.md and recorded in corpus/*.expect.json: initially invalid
 // vertices, whether a valid assignment exists, the fewest changes and the number of optimal
-// assignments (exact solver), and where the paper or DESIGN state them, the greedy's order,
+// assignments (exact solver), and where the paper or corpus/README.md state them, the greedy's order,
 // final types, cycles, cuts and fun sheets per level.
 #include <gtest/gtest.h>
 

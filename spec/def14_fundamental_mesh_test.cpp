@@ -23,7 +23,7 @@ int curves_at(const Checked& c, Index node) {
 }
 }  // namespace
 
-// Box grids (DESIGN facts): nx+ny+nz sheets, nx ny + ny nz + nz nx chords; fundamental with
+// Box grids (spec/DEFINITIONS.md): nx+ny+nz sheets, nx ny + ny nz + nz nx chords; fundamental with
 // 6 level 1 sheets (the 6 boundary layers, distinct when every n >= 2); 1x1x1: 3 sheets,
 // each level 1 for two opposite faces.
 TEST(Def14_FundamentalMesh, BoxGridsAreFundamental) {
@@ -82,7 +82,7 @@ TEST(Def14_FundamentalMesh, LGridIsFundamental) {
   EXPECT_TRUE(r->report.fundamental);
 }
 
-// THex (DESIGN 3): a boundary hex of THex lies in the sheet of the tet vertex opposite its
+// THex (docs/operations.md): a boundary hex of THex lies in the sheet of the tet vertex opposite its
 // boundary triangle, so a surface is captured only when all its triangles' tets share that
 // opposite vertex. One Kuhn cube: x = 0's two triangles both belong to tets whose fourth
 // vertex is (1,1,1) (x is the last axis of their paths), and likewise for y = 0, z = 0;

@@ -77,7 +77,7 @@ TEST(Refine, CountsOnAnLShapeFollowTheEntityCounts) {
 }
 
 TEST(Refine, GridSheetsTimesKChordsTimesKSquared) {
-  // An nx x ny x nz grid has nx+ny+nz sheets and nx ny + ny nz + nz nx chords (DESIGN §3).
+  // An nx x ny x nz grid has nx+ny+nz sheets and nx ny + ny nz + nz nx chords (spec/DEFINITIONS.md, Defs. 3-4).
   HexMesh m = box_grid(3, 2, 4);
   for (int k : {2, 3}) {
     Refined r = refine(m, {}, k);

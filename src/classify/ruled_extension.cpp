@@ -202,6 +202,10 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
   // the face continued under it) would cross each other: the extension is then the disc the
   // curve bounds, on the surface's continuation (its untrimmed CAD surface; on facets, the
   // harmonic disc).
+  // A ruling turned against both its neighbours' was oriented from a misleading facet: along
+  // the curve the rulings turn smoothly.
+  for (size_t i = 0; i < n; ++i)
+    if (dot(ruling[i], ruling[(i + n - 1) % n]) < 0 && dot(ruling[i], ruling[(i + 1) % n]) < 0) ruling[i] = ruling[i] * -1.0;
   if (converging(b, pts, ruling)) return surface_disc(b, solid, s, pts, normal);
   along_generators(normal, ruling);
   // Parallel rulings (a cylinder) are made one direction, exactly an axis where they are
