@@ -377,22 +377,26 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
 // ("extension leaves the solid through the curved surface"): the curved top's rulings under the
 // boss crossed. Its top is now continued as the disc on its own cylinder; the blocks (38, as
 // measured) and the refined mesh must be valid and fundamental on the STEP file.
+// corpus/cad/boss_off_crest.geo, found by the boss property, is the same part off the crest.
 TEST(GenerateCad, BossOnAHalfCylinderGivesFundamentalBlocks) {
-  const std::string step = corpus("cad/boss_on_half_cylinder.step");
-  fs::path out = scratch("cad_boss");
-  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --quiet --refine 2 --hausdorff-tolerance 0");
-  ASSERT_EQ(r.code, 0) << r.err;
-  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
-  EXPECT_EQ(j["status"], "ok");
-  EXPECT_EQ(j["fun_sheets"]["level1"], 4);
-  EXPECT_EQ(j["fun_sheets"]["level2"], 2);
-  EXPECT_EQ(j["fun_sheets"]["level3"], 2);
-  EXPECT_EQ(j["fun_sheets"]["planned"], 2);
-  EXPECT_EQ(j["blocks"], 38);
-  EXPECT_EQ(j["block_mesh"]["inverted"], 0);
-  EXPECT_EQ(j["refined"]["inverted"], 0);
-  for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
-  fs::remove_all(out);
+  for (const char* part : {"boss_on_half_cylinder", "boss_off_crest"}) {
+    SCOPED_TRACE(part);
+    const std::string step = corpus(std::string("cad/") + part + ".step");
+    fs::path out = scratch(std::string("cad_") + part);
+    CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --quiet --refine 2 --hausdorff-tolerance 0");
+    ASSERT_EQ(r.code, 0) << r.err;
+    nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+    EXPECT_EQ(j["status"], "ok");
+    EXPECT_EQ(j["fun_sheets"]["level1"], 4);
+    EXPECT_EQ(j["fun_sheets"]["level2"], 2);
+    EXPECT_EQ(j["fun_sheets"]["level3"], 2);
+    EXPECT_EQ(j["fun_sheets"]["planned"], 2);
+    EXPECT_EQ(j["blocks"], 38);
+    EXPECT_EQ(j["block_mesh"]["inverted"], 0);
+    EXPECT_EQ(j["refined"]["inverted"], 0);
+    for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
+    fs::remove_all(out);
+  }
 }
 
 // The slot (corpus/cad/slot.geo, its 58 blocks derived there by hand: the blind hole's, its
