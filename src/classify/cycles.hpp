@@ -127,8 +127,6 @@ Section section_at_segments(const Solid& solid, const std::array<Vec3, 3>& plane
                             const std::array<Vec3, 2>* side = nullptr);
 /// Whether p lies strictly inside the solid.
 bool inside(const Solid& solid, const Vec3& p);
-/// Plane through the three points: every part of plane ∩ interior(solid). `exact`: the
-/// plane through the points themselves, not through the model points they are near.
 /// The extension of curved surface s beyond the closed Type 3 curve c (ruled_extension.cpp):
 /// the surface swept from each curve point along its tangent direction normal to the curve
 /// (away from s) to where that ruling leaves the solid, given as triangles with their "+"
@@ -150,6 +148,8 @@ struct TangentPlane {
   Vec3 normal, ruling;
 };
 bool tangent_plane_along(const BRep& b, int s, int c, double tol, TangentPlane& out);
+/// Plane through the three points: every part of plane ∩ interior(solid). `exact`: the
+/// plane through the points themselves, not through the model points they are near.
 Section section_all(const Solid& solid, const std::array<Vec3, 3>& plane, bool exact = false);
 /// The cut of a cycle that is not planar (Sect. 3.3 step 4; the paper's sheets are discrete
 /// in the THex mesh, only their topology counts after step 5): a triangulated surface
