@@ -64,29 +64,29 @@ std::string obj(const Soup& s) {
   return o.str();
 }
 
-std::string ply(const Soup& s) {
-  std::ostringstream o;
-  o << std::setprecision(17) << "ply\nformat ascii 1.0\nelement vertex " << s.points.size()
-    << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << s.faces.size()
-    << "\nproperty list uchar int vertex_indices\nend_header\n";
+/// The points, one a line, then the faces as "n v0 v1 ...", as PLY and OFF write them.
+void points_and_faces(std::ostringstream& o, const Soup& s) {
   for (const auto& p : s.points) o << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
   for (const auto& f : s.faces) {
     o << f.size();
     for (int v : f) o << ' ' << v;
     o << '\n';
   }
+}
+
+std::string ply(const Soup& s) {
+  std::ostringstream o;
+  o << std::setprecision(17) << "ply\nformat ascii 1.0\nelement vertex " << s.points.size()
+    << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << s.faces.size()
+    << "\nproperty list uchar int vertex_indices\nend_header\n";
+  points_and_faces(o, s);
   return o.str();
 }
 
 std::string off(const Soup& s) {
   std::ostringstream o;
   o << std::setprecision(17) << "OFF\n" << s.points.size() << ' ' << s.faces.size() << " 0\n";
-  for (const auto& p : s.points) o << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-  for (const auto& f : s.faces) {
-    o << f.size();
-    for (int v : f) o << ' ' << v;
-    o << '\n';
-  }
+  points_and_faces(o, s);
   return o.str();
 }
 

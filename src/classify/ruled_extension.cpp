@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "classify/cycles.hpp"
+#include "classify/decompose.hpp"
 #include "model/brep.hpp"
 #include "model/cad.hpp"
 
@@ -59,15 +60,6 @@ std::map<Index, std::vector<Index>> polygons_at_points(const BRep& b, int s) {
   for (Index p : b.surfaces[s].polygons)
     for (Index q : b.polygons[p]) at[q].push_back(p);
   return at;
-}
-
-double bbox_diagonal(const BRep& b) {
-  Vec3 lo = b.points.front(), hi = lo;
-  for (const Vec3& p : b.points) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  return norm(hi - lo);
 }
 
 /// At surface s's point pt, where the curve runs along tau: the surface's outward normal (the
@@ -190,7 +182,7 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
     return out;
   }
   const auto at = polygons_at_points(b, s);
-  const double diag = bbox_diagonal(b);
+  const double diag = parts::bbox_diag(b);
   // Per curve point: the surface's outward normal and the ruling, normal to the curve in the
   // surface's tangent plane, pointing away from the surface.
   std::vector<Vec3> normal(n), ruling(n);
@@ -285,7 +277,7 @@ bool tangent_plane_along(const BRep& b, int s, int c, double tol, TangentPlane& 
   for (Index q : C.points)
     if (norm(cross(normalized(tau), b.points[q] - a)) > tol) return false;  // not straight
   const auto at = polygons_at_points(b, s);
-  const double diag = bbox_diagonal(b);
+  const double diag = parts::bbox_diag(b);
   std::string problem;
   Vec3 n0, r0;
   for (size_t i = 0; i < C.points.size(); ++i) {
