@@ -116,29 +116,40 @@ INSTANTIATE_TEST_SUITE_P(Models, GenerateExternal, ::testing::ValuesIn(kModels),
 
 // The status word and exit code of a written result (docs/generator.md): a result is
 // "ok" only when nothing stays and nothing is inverted. Built by hand: the fields the
-// status reads.
+// status reads (the stop is an enum: no decision reads a message's text).
 #include "generate/generate.hpp"
 
 TEST(GenerateStatus, OkOnlyWithoutKeptSheetsAndInvertedHexes) {
   using funsheet::generate::GenerateResult;
   using funsheet::generate::result_status;
+  using funsheet::generate::Stop;
   GenerateResult r;
   r.blocks_fundamental = true;
   r.blocks_quality.min_scaled_jacobian = r.refined_quality.min_scaled_jacobian = 0.5;
+  r.refined_run = true;
   EXPECT_EQ(result_status(r), "ok");
+  r.refined_quality.min_scaled_jacobian = -0.1;  // the blocks are valid, the refined mesh is not
+  r.refined_quality.inverted = 3;
+  EXPECT_EQ(result_status(r), "inverted");
+  EXPECT_EQ(block_status(r), funsheet::generate::Status::ok);  // what the default chain judges
+  EXPECT_NE(status_reason(r).find("step 6"), std::string::npos);
+  r.refined_quality.min_scaled_jacobian = 0.5;
+  r.refined_quality.inverted = 0;
   r.kept.push_back({});
   EXPECT_EQ(result_status(r), "kept_sheets");
-  r.refined_quality.min_scaled_jacobian = -0.1;
-  r.refined_quality.inverted = 3;
+  r.blocks_quality.min_scaled_jacobian = -0.1;  // kept sheets: the refined mesh is the block mesh
+  r.blocks_quality.inverted = 3;
   EXPECT_EQ(result_status(r), "inverted");  // inverted hexes matter more than kept sheets
   r.blocks_smoothing_skipped = true;         // unless step 6 did not smooth the blocks
   EXPECT_EQ(result_status(r), "kept_sheets");
   r.blocks_smoothing_skipped = false;
   r.blocks_fundamental = false;
   EXPECT_EQ(result_status(r), "not_fundamental");
-  r.failure = "step 4 stopped: a pillow was refused";
+  r.stop = Stop::pillow_refused;
+  r.failure = "the mesh after step 4 is not fundamental";  // the text decides nothing
   EXPECT_EQ(result_status(r), "pillow_refused");
-  r.failure = "the mesh after step 4 is not fundamental: ...";
+  r.stop = Stop::not_fundamental;
+  r.failure = "step 4 stopped: a pillow was refused";
   EXPECT_EQ(result_status(r), "not_fundamental");
 }
 

@@ -17,12 +17,12 @@ namespace {
 using namespace funsheet;
 namespace fs = std::filesystem;
 
+/// The command's arguments; the generator's options (and their defaults) are
+/// GenerateOptions' own, parsed into it directly.
 struct Args {
   std::string model, outdir, solver, rules, format = "vtk";  // solver, rules: "" = default chain
-  ModelOptions model_options;
-  int refine = 4;
-  bool steps = false, quiet = false;
-  double tet_quality = 0, max_volume = 0, tetgen_time_limit = 30, hausdorff_tolerance = 1e-3, max_refined_hexes = 100000;
+  generate::GenerateOptions go;
+  bool quiet = false;
 };
 
 std::string extension(const std::string& format) {
@@ -37,15 +37,11 @@ void write_json(const std::string& path, const nlohmann::json& j) {
   io::atomic_write(path, [&](std::ostream& o) { o << j.dump(2) << "\n"; });
 }
 
-/// Why a written result is not ok, for the warning line: inverted hexes, blocks that are not
-/// fundamental, kept sheets (then mesh.* is the block mesh: step 6 refines it at k = 1 only).
-std::string status_detail(const generate::GenerateResult& r, const std::string& status, const std::string& ext) {
-  std::string d = status == "inverted" ? "a hex has scaled Jacobian <= 0"
-                  : status == "not_fundamental" ? "the block mesh is not fundamental"
-                                                : "";
-  auto add = [&d](const std::string& s) { d += (d.empty() ? "" : "; ") + s; };
-  if (!r.kept.empty()) add(std::to_string(r.kept.size()) + " secondary sheets stay");
-  if (!r.refine_skipped.empty()) add("mesh" + ext + " is the block mesh, refined at k = 1 only");
+/// Why a written result is not ok, for the warning line: the status's reason (the step that
+/// made it so), and when secondary sheets stay, that mesh.* is the block mesh.
+std::string status_detail(const generate::GenerateResult& r, const std::string& ext) {
+  std::string d = generate::status_reason(r);
+  if (!r.refine_skipped.empty()) d += (d.empty() ? "" : "; ") + std::string("mesh") + ext + " is the block mesh, refined at k = 1 only";
   return d;
 }
 
@@ -53,31 +49,24 @@ void run(const Args& a) {
   // Options first: an impossible option fails before any work.
   const std::string ext = extension(a.format);
   // Neither --solver nor --rules: the default chain. Either one: it, with the other at its
-  // own default (greedy, paper), exactly as before the chain existed.
+  // own default (greedy, paper).
   const bool chain = a.solver.empty() && a.rules.empty();
   classify::ClassifyOptions co;
   co.solver = classify::parse_solver(a.solver.empty() ? "greedy" : a.solver);
   co.rules = classify::parse_rules(a.rules.empty() ? "paper" : a.rules);
-  if (a.refine < 1 || a.refine > 64) throw Error("--refine must be between 1 and 64 (got " + std::to_string(a.refine) + ")");
-  if (a.tet_quality < 0 || (a.tet_quality > 0 && a.tet_quality < 1.0))
-    throw Error("--tet-quality must be a radius-edge bound >= 1 (TetGen -q), got " + std::to_string(a.tet_quality));
-  if (a.max_volume < 0) throw Error("--max-volume must be positive");
+  generate::GenerateOptions go = a.go;
+  if (go.refine < 1 || go.refine > generate::kMaxDivisions)
+    throw Error("--refine must be between 1 and " + std::to_string(generate::kMaxDivisions) + " (got " +
+                std::to_string(go.refine) + ")");
+  if (go.tet_quality < 0 || (go.tet_quality > 0 && go.tet_quality < 1.0))
+    throw Error("--tet-quality must be a radius-edge bound >= 1 (TetGen -q), got " + std::to_string(go.tet_quality));
+  if (go.max_volume < 0) throw Error("--max-volume must be positive");
   if (fs::exists(a.outdir) && !fs::is_directory(a.outdir))
     throw Error(a.outdir + ": exists and is not a directory");
-
-  generate::GenerateOptions go;
-  go.model = a.model_options;
-  go.refine = a.refine;
-  if (!(a.hausdorff_tolerance >= 0))
+  if (!(go.hausdorff_tolerance >= 0))
     throw Error("--hausdorff-tolerance must be 0 (off) or a positive fraction of the bounding-box diagonal");
-  go.hausdorff_tolerance = a.hausdorff_tolerance;
-  if (!(a.max_refined_hexes >= 1)) throw Error("--max-refined-hexes must be at least 1");
-  go.max_refined_hexes = a.max_refined_hexes;
-  go.tet_quality = a.tet_quality;
-  go.max_volume = a.max_volume;
-  if (a.tetgen_time_limit < 0) throw Error("--tetgen-time-limit must be 0 (none) or positive seconds");
-  go.tetgen_time_limit_s = a.tetgen_time_limit;
-  go.keep_stages = a.steps;
+  if (!(go.max_refined_hexes >= 1)) throw Error("--max-refined-hexes must be at least 1");
+  if (go.tetgen_time_limit_s < 0) throw Error("--tetgen-time-limit must be 0 (none) or positive seconds");
   if (!a.quiet) go.progress = [](const std::string& s) { std::cerr << "funsheet generate: " << s << "\n"; };
 
   BRep model = read_model(a.model, go.model);
@@ -109,7 +98,7 @@ void run(const Args& a) {
   fs::create_directories(a.outdir, ec);
   if (ec) throw Error(a.outdir + ": cannot create the output folder: " + ec.message());
   const fs::path out(a.outdir);
-  if (a.steps) {
+  if (go.keep_stages) {
     fs::create_directories(out / "steps", ec);
     if (ec) throw Error((out / "steps").string() + ": cannot create: " + ec.message());
     for (const generate::StageMesh& s : r.stages) {
@@ -118,7 +107,7 @@ void run(const Args& a) {
       else io::write_hex_mesh(p, s.hexes, s.fields);
     }
   }
-  if (r.failure.empty()) {
+  if (r.stop == generate::Stop::none) {
     // Both carry their boundary quads by model surface, each hex's block and (Exodus) the
     // node sets of the model's curves and vertices (docs/formats.md).
     std::vector<int> own(r.blocks.hexes.size());
@@ -130,7 +119,7 @@ void run(const Args& a) {
                        generate::output_tags(model, r.refined, r.refined_labels, std::move(parent)));
   }
   write_json((out / "report.json").string(), report);
-  if (!r.failure.empty()) {
+  if (r.stop != generate::Stop::none) {
     std::cerr << "funsheet: error: " << r.failure << " (report: "
               << (out / "report.json").string() << ")\n";
     throw cli::Exit{1};
@@ -140,10 +129,11 @@ void run(const Args& a) {
               << " blocks), " << (out / ("mesh" + ext)).string() << " (" << r.refined.num_hexes()
               << " hexes), report.json\n";
   // Written but not acceptable: said on one line (even with --quiet), exit 3.
-  const std::string status = generate::result_status(r);
-  if (status != "ok") {
-    std::cerr << "funsheet: warning: " << a.model << ": the block mesh is written but its status is " << status << " ("
-              << status_detail(r, status, ext) << ") (report: " << (out / "report.json").string() << ")\n";
+  const generate::Status status = generate::status(r);
+  if (status != generate::Status::ok) {
+    std::cerr << "funsheet: warning: " << a.model << ": the block mesh is written but its status is "
+              << generate::to_string(status) << " (" << status_detail(r, ext) << ") (report: "
+              << (out / "report.json").string() << ")\n";
     throw cli::Exit{3};
   }
 }
@@ -153,18 +143,19 @@ cli::Command reg{"generate", "Generate a block-structured hex mesh (paper Sect. 
                    auto a = std::make_shared<Args>();
                    app.add_option("model", a->model, "model file (OFF/OBJ/STL/PLY, tet VTK/Medit, STEP/IGES/BREP)")->required();
                    app.add_option("-o,--output", a->outdir, "output folder")->required();
-                   app.add_option("--refine", a->refine, "divide every sheet of the block mesh at least K times: each block into at least K^3 hexes (default 4)");
-                   app.add_option("--hausdorff-tolerance", a->hausdorff_tolerance, "divide the sheets along curved curves and surfaces further, until the refined mesh is within this fraction of the bounding-box diagonal of the model (default 1e-3; 0: K^3 per block)");
-                   app.add_option("--max-refined-hexes", a->max_refined_hexes, "the further divisions for --hausdorff-tolerance stop at this many refined hexes (default 100000)");
+                   generate::GenerateOptions& go = a->go;
+                   app.add_option("--refine", go.refine, "divide every sheet of the block mesh at least K times: each block into at least K^3 hexes")->capture_default_str();
+                   app.add_option("--hausdorff-tolerance", go.hausdorff_tolerance, "divide the sheets along curved curves and surfaces further, until the refined mesh is within this fraction of the bounding-box diagonal of the model (0: K^3 per block)")->capture_default_str();
+                   app.add_option("--max-refined-hexes", go.max_refined_hexes, "the further divisions for --hausdorff-tolerance stop at this many refined hexes")->capture_default_str();
                    app.add_option("--solver", a->solver, "classification: greedy (the paper's) or exact (Z3); with neither --solver nor --rules: the default chain greedy/paper, exact/paper, exact/derived, greedy/derived (docs/classification-default.md)");
                    app.add_option("--rules", a->rules, "vertex table: paper or derived (alone: with --solver greedy)");
-                   app.add_flag("--steps", a->steps, "write one VTK per stage into OUTDIR/steps");
-                   app.add_option("--format", a->format, "blocks/mesh format: vtk, msh, mesh or exo (Exodus II); docs/formats.md");
+                   app.add_flag("--steps", go.keep_stages, "write one VTK per stage into OUTDIR/steps");
+                   app.add_option("--format", a->format, "blocks/mesh format: vtk, msh, mesh or exo (Exodus II); docs/formats.md")->capture_default_str();
                    app.add_flag("--quiet", a->quiet, "no progress lines on stderr");
-                   app.add_option("--tet-quality", a->tet_quality, "TetGen radius-edge bound (-q), e.g. 2");
-                   app.add_option("--max-volume", a->max_volume, "TetGen volume bound (-a)");
-                   cli::add_model_options(app, a->model_options);
-                   app.add_option("--tetgen-time-limit", a->tetgen_time_limit, "seconds TetGen may run before it is stopped and retried on the PLC turned by a rigid rotation (TetGen 1.5.0 can loop on nearly degenerate input); 0: no limit; default 30");
+                   app.add_option("--tet-quality", go.tet_quality, "TetGen radius-edge bound (-q), e.g. 2; 0: none")->capture_default_str();
+                   app.add_option("--max-volume", go.max_volume, "TetGen volume bound (-a); 0: none")->capture_default_str();
+                   cli::add_model_options(app, go.model);
+                   app.add_option("--tetgen-time-limit", go.tetgen_time_limit_s, "seconds TetGen may run before it is stopped and retried on the PLC turned by a rigid rotation (TetGen 1.5.0 can loop on nearly degenerate input); 0: no limit")->capture_default_str();
                    app.callback([a] { run(*a); });
                  }};
 }  // namespace

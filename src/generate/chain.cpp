@@ -1,8 +1,8 @@
 // The default classification chain of `generate` (generate.hpp, docs/classification-default.md):
 // the paper's greedy with the paper's table (Sect. 3.3), then the exact solver with the
 // paper's table, then the exact solver with the derived table, then the greedy with the
-// derived table (classify::default_chain); each link runs steps 1-6 and the first whose
-// blocks come out with status "ok" is used.
+// derived table (classify::default_chain); each link runs steps 1-5 and the block smoothing,
+// the first whose blocks are ok (block_status) is used, and step 6 refines its blocks once.
 #include "classify/report.hpp"
 #include "generate/generate.hpp"
 #include "generate/steps.hpp"
@@ -37,33 +37,35 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
                          " cut polygons, " + std::to_string(plan.sheets.size()) + " fun sheets to insert");
     GenerateResult r;
     try {
-      r = generate_from_plan(model, plan, opt);
+      r = generate_blocks(model, plan, opt);
     } catch (const Error& e) {
-      // Steps 2-6 refused this link's plan (e.g. its cuts make an invalid PLC): the next.
+      // Steps 2-5 refused this link's plan (e.g. its cuts make an invalid PLC): the next.
       attempt.outcome = "error";
       attempt.reason = e.what();
       out.attempts.push_back(attempt);
       no_plan += (no_plan.empty() ? "" : "; ") + name + ": " + e.what();
-      detail::say(opt, "steps 2-6: " + name + " fails (" + std::string(e.what()) + "); next in the chain");
+      detail::say(opt, "steps 2-5: " + name + " fails (" + std::string(e.what()) + "); next in the chain");
       continue;
     }
     r.timings_s.insert(r.timings_s.begin(), {"classify", tc});
     r.timings_cpu_s.insert(r.timings_cpu_s.begin(), {"classify", cc});
-    const std::string status = result_status(r);
-    if (status == "ok") {
+    const Status blocks = block_status(r);
+    if (blocks == Status::ok) {
       attempt.outcome = "used";
       out.attempts.push_back(attempt);
       out.used = o;
       out.plan = std::move(plan);
       out.result = std::move(r);
+      refine_blocks(model, opt, out.result);
       return out;
     }
+    const std::string status = to_string(blocks);
     attempt.outcome = status;
     attempt.reason = !r.failure.empty() ? r.failure : "status " + status;
     out.attempts.push_back(attempt);
-    detail::say(opt, "step 1: " + name + " gives status " + status + "; next in the chain");
+    detail::say(opt, "step 1: " + name + "'s blocks have status " + status + "; next in the chain");
     // Among links that are not ok, one that wrote blocks beats one whose pipeline stopped.
-    if (!fallback || (!fallback->result.failure.empty() && r.failure.empty())) {
+    if (!fallback || (fallback->result.stop != Stop::none && r.stop == Stop::none)) {
       fallback = ChainResult{};
       fallback->used = o;
       fallback->plan = std::move(plan);
@@ -73,7 +75,8 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
   if (!fallback)
     throw Error(src + ": no link of the default classification chain gives blocks (" + no_plan +
                 "); see docs/classification-default.md");
-  // None is ok: the fallback is used, and every attempt is listed as it went.
+  // None is ok: the fallback is used (and refined once), and every attempt is listed as it went.
+  refine_blocks(model, opt, fallback->result);
   fallback->attempts = std::move(out.attempts);
   for (classify::ChainAttempt& a : fallback->attempts)
     if (a.options.solver == fallback->used.solver && a.options.rules == fallback->used.rules) {

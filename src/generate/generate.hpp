@@ -19,6 +19,8 @@
 #include <nlohmann/json.hpp>
 
 #include "classify/report.hpp"
+#include "dual/sheets.hpp"
+#include "fundamental/fundamental.hpp"
 #include "generate/plc.hpp"
 #include "io/mesh_io.hpp"
 #include "io/tags.hpp"
@@ -55,6 +57,9 @@ struct Plan {
   std::vector<FunSheetSpec> sheets;
   nlohmann::json classification;  // the classification report (classify --json's object)
 };
+
+/// The most divisions step 6 gives a block sheet (--refine and the Hausdorff rounds).
+constexpr int kMaxDivisions = 64;
 
 struct GenerateOptions {
   ModelOptions model;       // how the model file is read (--segment, --feature-angle)
@@ -105,33 +110,59 @@ struct StageMesh {
   io::Fields fields;
 };
 
-struct GenerateResult {
+// The typed result of each step (paper Sect. 3). The steps return them (steps.hpp) and do
+// not write to each other's; GenerateResult, report.json's source, is all of them.
+
+/// Step 2: the PLC (model and cuts) and TetGen's mesh of it.
+struct TetStage {
   Plc plc;
-  std::string tetgen_switches;
+  std::string tetgen_switches;  // the ones used (a retry's when TetGen was retried)
   Index tets = 0;
-  Index thex_hexes = 0;
+};
+
+/// Why the pipeline stopped before step 5 (none: it went on).
+enum class Stop {
+  none,
+  pillow_refused,   // step 4: a fun sheet's pillow was refused (ops/pillow.hpp's refusal)
+  not_fundamental,  // step 4: the mesh after it fails Def. 14 or an inserted sheet's level
+};
+
+/// Step 4: the fundamental mesh (every fun sheet pillowed) and Def. 14 on it.
+struct FundamentalStage {
   std::array<int, 3> inserted{0, 0, 0};   // fun sheets inserted per level
   int planned = 0;                        // planned sheets without a level (axial cuts)
   std::array<int, 3> fun_levels{0, 0, 0}; // sheets of each level in the fundamental mesh
-  // Step 4.
-  HexMesh fundamental;
+  HexMesh fundamental;                    // on a stop: the mesh so far
   FaceLabels fundamental_labels;
   bool is_fundamental = false;
   std::vector<std::string> violations;  // Def. 14, one line each
-  std::string failure;                  // non-empty: the pipeline stopped (and why)
-  // Step 5.
+  Stop stop = Stop::none;
+  std::string failure;                  // the stop, in one line (empty when none)
+};
+
+/// Step 5: the extraction of the secondary set (the block mesh itself is BlockStage's).
+struct ExtractStage {
   int secondary = 0;                     // secondary sheets of the fundamental mesh
   int extracted = 0;                     // of them, contracted into the block mesh
   std::vector<ExtractionRound> rounds;   // one per contraction (one when nothing is kept)
   std::vector<SubsetStage> subset_stages;
   std::vector<KeptSheet> kept;
+  bool blocks_fundamental = false;       // Def. 14 on the quotient (labels: smoothing keeps them)
+  std::vector<std::string> block_violations;
+  QualitySummary blocks_quality_before_smoothing;  // the quotient's
+};
+
+/// Step 6, first part: the block mesh (step 5's quotient) smoothed on the model.
+struct BlockStage {
   HexMesh blocks;
   FaceLabels block_labels;
-  bool blocks_fundamental = false;
-  std::vector<std::string> block_violations;
-  QualitySummary blocks_quality_before_smoothing, blocks_quality;
-  bool blocks_smoothing_skipped = false;  // step 6: kept sheets and too many blocks to smooth
-  // Step 6.
+  QualitySummary blocks_quality;
+  bool blocks_smoothing_skipped = false;  // kept sheets and too many blocks to smooth
+  int smooth_sweeps_blocks = 0;
+};
+
+/// Step 6, second part: each block refined, smoothed, measured.
+struct RefinedStage {
   HexMesh refined;
   FaceLabels refined_labels;
   std::vector<Index> refined_block;  // per refined hex: the block (hex of `blocks`) it came from
@@ -142,18 +173,39 @@ struct GenerateResult {
   int refine_k = 0;                  // the least divisions per sheet (opt.refine; 1 when skipped)
   std::string refine_skipped;        // non-empty: why step 6 refined at k = 1 only (kept sheets)
   double hausdorff_bound = 0;        // the tolerance in model units (0: none)
-  int smooth_sweeps_blocks = 0, smooth_sweeps_refined = 0;
-  std::vector<std::pair<std::string, double>> timings_s;      // wall clock, per stage
-  std::vector<std::pair<std::string, double>> timings_cpu_s;  // CPU (this process), per stage
-  std::vector<StageMesh> stages;
+  int smooth_sweeps_refined = 0;
+  bool refined_run = false;          // step 6's refinement ran (generate_blocks alone: false)
 };
 
-/// The outcome in one word (report.json "status"): "ok" (blocks written, no secondary
-/// sheet kept, the block mesh fundamental, every block and refined hex with positive
-/// scaled Jacobian), "kept_sheets" or "inverted" (blocks written, but secondary sheets
-/// stay / some hex has scaled Jacobian <= 0; kept sheets whose block mesh step 6 did not
-/// smooth are "kept_sheets" whatever its quality), "not_fundamental" (the blocks or the
-/// mesh after step 4 fail Def. 14), "pillow_refused" (step 4 stopped).
+struct GenerateResult : TetStage, FundamentalStage, ExtractStage, BlockStage, RefinedStage {
+  Index thex_hexes = 0;  // step 3
+  std::vector<std::pair<std::string, double>> timings_s;      // wall clock, per stage
+  std::vector<std::pair<std::string, double>> timings_cpu_s;  // CPU (this process), per stage
+  std::vector<StageMesh> stages;                              // --steps
+};
+
+/// The outcome in one word (report.json "status").
+enum class Status {
+  ok,               // blocks written, no secondary sheet kept, the block mesh fundamental,
+                    // every block and refined hex with positive scaled Jacobian
+  kept_sheets,      // blocks written, secondary sheets stay (whatever the quality when
+                    // step 6 did not smooth the block mesh)
+  inverted,         // blocks written, some block or refined hex has scaled Jacobian <= 0
+  not_fundamental,  // the blocks, or the mesh after step 4, fail Def. 14
+  pillow_refused,   // step 4 stopped
+};
+std::string to_string(Status s);
+Status status(const GenerateResult& r);
+
+/// The status of the blocks alone (steps 1-5 and the block smoothing): what the default
+/// chain judges a link by. The refined mesh does not count.
+Status block_status(const GenerateResult& r);
+
+/// Why a result that is not ok is so, in one line naming the step (report.json
+/// "status_reason"); empty when ok.
+std::string status_reason(const GenerateResult& r);
+
+/// to_string(status(r)).
 std::string result_status(const GenerateResult& r);
 
 /// Step 1 (classify helper's decomposition) as a plan: its cuts (every polygon of a cut
@@ -176,11 +228,12 @@ struct ChainResult {
   std::vector<classify::ChainAttempt> attempts;  // in chain order, up to the one used
 };
 
-/// Steps 1-6 with each link of classify::default_chain() in turn: a link whose
-/// classification gives no plan (classify::plan_problem), whose pipeline stops (step 4), or
-/// whose result's status is not "ok" is passed over, and the first with status "ok" is used.
-/// When none is ok, the first that wrote blocks is used (else the first that stopped), so
-/// the caller reports it as usual. Throws Error when no link gives a plan.
+/// Steps 1-5 and the block smoothing with each link of classify::default_chain() in turn: a
+/// link whose classification gives no plan (classify::plan_problem), whose steps 2-5 fail
+/// or stop, or whose blocks' block_status is not ok is passed over; the first whose blocks
+/// are ok is used. When none is, the first that wrote blocks is used (else the first that
+/// stopped), so the caller reports it as usual. Step 6's refinement then runs once, on the
+/// link used. Throws Error when no link gives a plan.
 ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt);
 
 /// report.json's fields on the classification used: "classification_choice" ("default
@@ -189,9 +242,18 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt);
 nlohmann::json chain_report(const std::vector<classify::ChainAttempt>& attempts,
                             const classify::ClassifyOptions& used, bool default_chain);
 
-/// Steps 2-6 for a given plan. Throws Error for bad input (invalid PLC, TetGen failure);
-/// a refused pillow or a mesh that is not fundamental after step 4 is not an exception:
-/// the result says so in `failure` (and `violations`), and steps 5-6 are not run.
+/// Steps 2-5 and the block smoothing for a given plan: the result has its blocks and no
+/// refined mesh (refined_run false). Throws Error for bad input (invalid PLC, TetGen failure,
+/// a plan whose sheets have no quads in the mesh); a refused pillow or a mesh that is not
+/// fundamental after step 4 is not an exception: the result says so in `stop` and `failure`
+/// (and `violations`), and steps 5-6 are not run.
+GenerateResult generate_blocks(const BRep& model, const Plan& plan, const GenerateOptions& opt);
+
+/// Step 6's refinement of a result of generate_blocks (nothing when it stopped): each block
+/// refined, smoothed, measured.
+void refine_blocks(const BRep& model, const GenerateOptions& opt, GenerateResult& r);
+
+/// Steps 2-6 for a given plan: generate_blocks, then refine_blocks.
 GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const GenerateOptions& opt);
 
 /// The TetGen switches used (besides the wrapper's mandatory "pQ").
@@ -209,7 +271,8 @@ nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const Gene
 io::MeshTags output_tags(const BRep& model, const HexMesh& mesh, const FaceLabels& labels, std::vector<int> block);
 
 /// Counts of sheets per level (a sheet with several levels counts in each), and whether
-/// the mesh is fundamental, with Def. 14's violations: the checks of steps 4 and 5.
+/// the mesh is fundamental, with Def. 14's violations: the checks of steps 4 and 5. The
+/// mesh's primal sheets and their levels are kept for the callers' further checks.
 struct FundamentalSummary {
   bool fundamental = false;
   std::array<int, 3> levels{0, 0, 0};
@@ -218,6 +281,8 @@ struct FundamentalSummary {
   std::vector<int> level_mask;       // per sheet: bit l-1 set when it is a level l fun sheet
   int dead_secondary = 0;            // secondary sheets that self-intersect or self-touch
   std::vector<std::string> violations;
+  Sheets sheets;                     // the mesh's primal sheets (Def. 3)
+  FunSheetLevels sheet_levels;       // every level of each (Defs. 11-13)
 };
 FundamentalSummary summarize_fundamental(const HexMesh& mesh, const FaceLabels& labels);
 

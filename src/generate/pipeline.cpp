@@ -9,7 +9,6 @@
 #include "model/brep.hpp"
 #include "ops/projection.hpp"
 
-#include <set>
 
 namespace funsheet::generate {
 namespace detail {
@@ -25,7 +24,10 @@ io::Field int_field(std::string name, std::vector<double> v) {
 
 }  // namespace
 
-/// cut 0" (Fig. 16b) by what the generator inserted rather than by geometry.
+/// A stage mesh with its association (face labels, as `extract` and `pillow` read them),
+/// and per edge group its sheet ids, level masks and (with `fun`) inserted fun sheet index:
+/// so a stage shows "the sheet pillowed along cut 0" (Fig. 16b) by what the generator
+/// inserted rather than by geometry.
 StageMesh hex_stage(std::string name, const HexMesh& m, const FaceLabels& labels,
                     const std::vector<std::array<Index, 3>>* fun) {
   StageMesh s;
@@ -60,58 +62,46 @@ StageMesh hex_stage(std::string name, const HexMesh& m, const FaceLabels& labels
 
 }  // namespace detail
 
-GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const GenerateOptions& opt) {
+GenerateResult generate_blocks(const BRep& model, const Plan& plan, const GenerateOptions& opt) {
   using namespace detail;
   const std::string src = model.source.empty() ? std::string("model") : model.source;
   if (opt.refine < 1) throw Error(src + ": --refine must be at least 1");
   GenerateResult R;
+  const Stages stages = opt.keep_stages ? &R.stages : nullptr;
 
-  // Step 2: PLC and TetGen.
-  Stopwatch t0;
-  R.plc = build_plc(model, plan.cuts);
-  R.tetgen_switches = tetgen_switches(opt);
-  std::string used_switches;  // the requested ones, or those of TetGen's retry (ops/tetgen.hpp)
-  TetMesh tm = tetrahedralize(R.plc, R.tetgen_switches, src, &used_switches, opt.tetgen_time_limit_s);
-  R.tetgen_switches = used_switches;
-  R.tets = static_cast<Index>(tm.tets.size());
-  {
-    std::set<int> seen(tm.triangle_tags.begin(), tm.triangle_tags.end());
-    for (const CutPolygon& c : plan.cuts)
-      if (!seen.count(cut_label(c.id)))
-        throw Error(src + ": cut " + std::to_string(c.id) + " has no triangle in TetGen's mesh");
-  }
-  lap(R, "tetrahedralize", t0);
-  say(opt, "step 2: PLC of " + std::to_string(R.plc.triangles.size()) + " triangles (" +
-               std::to_string(plan.cuts.size()) + " cuts, " + std::to_string(R.plc.intersection_points) +
-               " intersection points); TetGen -pQ" + R.tetgen_switches + ": " + std::to_string(R.tets) + " tets");
-  if (opt.keep_stages) {
-    StageMesh s;
-    s.name = "01_tets";
-    s.is_tet = true;
-    s.tets = tm;
-    R.stages.push_back(std::move(s));
-  }
+  Tetrahedralized tets = timed(R, "tetrahedralize", [&] { return tetrahedralize_step(model, plan, opt, src, stages); });
+  static_cast<TetStage&>(R) = std::move(tets.stage);
 
-  // Step 3: THex with labels.
-  t0 = Stopwatch{};
-  Working w = thex_step(tm, plan, src);
-  R.thex_hexes = w.mesh.num_hexes();
-  lap(R, "thex", t0);
-  say(opt, "step 3: THex: " + std::to_string(w.mesh.num_hexes()) + " hexes");
-  if (opt.keep_stages) R.stages.push_back(hex_stage("02_thex", w.mesh, w.labels));
+  Working thex = timed(R, "thex", [&] { return thex_step(tets.mesh, plan, src); });
+  tets.mesh = {};
+  R.thex_hexes = thex.mesh.num_hexes();
+  say(opt, "step 3: THex: " + std::to_string(R.thex_hexes) + " hexes");
+  if (stages) stages->push_back(hex_stage("02_thex", thex.mesh, thex.labels));
 
-  // Step 4: pillow every fun sheet, level 1, then 2, then 3; then Def. 14.
-  t0 = Stopwatch{};
-  std::vector<Inserted> inserted = pillow_step(w, plan, opt, src, R);
-  lap(R, "pillow", t0);
-  if (!R.failure.empty()) return R;
+  Pillowed fun = timed(R, "pillow", [&] { return pillow_step(std::move(thex), plan, opt, src, stages); });
+  static_cast<FundamentalStage&>(R) = std::move(fun.stage);
+  if (R.stop != Stop::none) return R;
 
-  // Step 5: the secondary set extracted at once; step 6: smoothing and refinement.
-  t0 = Stopwatch{};
-  Projector targets = Projector::from_brep(model);
-  lap(R, "targets", t0);
-  extract_step(inserted, targets, opt, R);
-  refine_step(model, targets, opt, R);
+  const Projector targets = timed(R, "targets", [&] { return Projector::from_brep(model); });
+  Extracted blocks = timed(R, "extract", [&] { return extract_step(R, fun.inserted, targets, opt, stages); });
+  static_cast<ExtractStage&>(R) = blocks.stage;
+  static_cast<BlockStage&>(R) =
+      timed(R, "smooth_blocks", [&] { return smooth_blocks_step(std::move(blocks), targets, opt, stages); });
+  return R;
+}
+
+void refine_blocks(const BRep& model, const GenerateOptions& opt, GenerateResult& R) {
+  using namespace detail;
+  if (R.stop != Stop::none) return;
+  const Projector targets = Projector::from_brep(model);
+  static_cast<RefinedStage&>(R) = timed(R, "refine_smooth", [&] {
+    return refine_step(model, R, R, targets, opt, opt.keep_stages ? &R.stages : nullptr);
+  });
+}
+
+GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const GenerateOptions& opt) {
+  GenerateResult R = generate_blocks(model, plan, opt);
+  refine_blocks(model, opt, R);
   return R;
 }
 

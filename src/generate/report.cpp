@@ -30,6 +30,8 @@ FundamentalSummary summarize_fundamental(const HexMesh& mesh, const FaceLabels& 
     if (!out.fun[s] && (sh.self_intersecting[s] || sh.self_touching[s])) ++out.dead_secondary;
   }
   for (const Violation& v : rep.violations) out.violations.push_back(v.definition + ", " + v.entity + ": " + v.reason);
+  out.sheets = std::move(sh);
+  out.sheet_levels = std::move(rep.levels);
   return out;
 }
 
@@ -62,15 +64,64 @@ nlohmann::json refined_json(const GenerateResult& r, const GenerateOptions& opt)
 }
 }  // namespace
 
-std::string result_status(const GenerateResult& r) {
-  if (!r.failure.empty()) return r.failure.rfind("step 4 stopped", 0) == 0 ? "pillow_refused" : "not_fundamental";
-  if (!r.blocks_fundamental) return "not_fundamental";
-  if (!r.kept.empty() && r.blocks_smoothing_skipped) return "kept_sheets";  // its quality is the raw quotient's
-  if (r.blocks_quality.inverted > 0 || r.blocks_quality.min_scaled_jacobian <= 0 || r.refined_quality.inverted > 0 ||
-      r.refined_quality.min_scaled_jacobian <= 0)
-    return "inverted";
-  if (!r.kept.empty()) return "kept_sheets";
-  return "ok";
+std::string to_string(Status s) {
+  switch (s) {
+    case Status::ok: return "ok";
+    case Status::kept_sheets: return "kept_sheets";
+    case Status::inverted: return "inverted";
+    case Status::not_fundamental: return "not_fundamental";
+    case Status::pillow_refused: return "pillow_refused";
+  }
+  return "?";
+}
+
+namespace {
+bool positive(const QualitySummary& q) { return q.inverted == 0 && q.min_scaled_jacobian > 0; }
+}  // namespace
+
+Status block_status(const GenerateResult& r) {
+  switch (r.stop) {
+    case Stop::pillow_refused: return Status::pillow_refused;
+    case Stop::not_fundamental: return Status::not_fundamental;
+    case Stop::none: break;
+  }
+  if (!r.blocks_fundamental) return Status::not_fundamental;
+  if (!r.kept.empty() && r.blocks_smoothing_skipped) return Status::kept_sheets;  // its quality is the raw quotient's
+  if (!positive(r.blocks_quality)) return Status::inverted;
+  if (!r.kept.empty()) return Status::kept_sheets;
+  return Status::ok;
+}
+
+Status status(const GenerateResult& r) {
+  const Status b = block_status(r);
+  if (b == Status::ok && r.refined_run && !positive(r.refined_quality)) return Status::inverted;
+  return b;
+}
+
+std::string result_status(const GenerateResult& r) { return to_string(status(r)); }
+
+std::string status_reason(const GenerateResult& r) {
+  const Status s = status(r);
+  switch (s) {
+    case Status::ok: return "";
+    case Status::pillow_refused:
+    case Status::not_fundamental:
+      if (r.stop != Stop::none) return r.failure;
+      return "step 5: the block mesh is not fundamental: " +
+             (r.block_violations.empty() ? std::string("?") : r.block_violations.front());
+    case Status::kept_sheets:
+      return "step 5: " + std::to_string(r.kept.size()) + " secondary sheets kept (first: " + r.kept.front().reason + ")";
+    case Status::inverted:
+      if (!positive(r.blocks_quality))
+        return "step 6: " + std::to_string(r.blocks_quality.inverted) + " of " + std::to_string(r.blocks_quality.hexes) +
+               " blocks inverted after smoothing (min scaled Jacobian " +
+               std::to_string(r.blocks_quality.min_scaled_jacobian) + ")";
+      return "step 6: the blocks are valid (min scaled Jacobian " + std::to_string(r.blocks_quality.min_scaled_jacobian) +
+             "), but " + std::to_string(r.refined_quality.inverted) + " of " + std::to_string(r.refined_quality.hexes) +
+             " refined hexes are inverted (min scaled Jacobian " + std::to_string(r.refined_quality.min_scaled_jacobian) +
+             ")";
+  }
+  return "";
 }
 
 nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const GenerateOptions& opt) {
@@ -78,6 +129,7 @@ nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const Gene
   json j;
   j["classification"] = plan.classification;
   j["status"] = result_status(r);
+  j["status_reason"] = status_reason(r);
   if (!r.failure.empty()) j["failure"] = r.failure;
   json cuts = json::array();
   for (const CutPolygon& c : plan.cuts) {
@@ -104,7 +156,7 @@ nlohmann::json make_report(const Plan& plan, const GenerateResult& r, const Gene
                            {"fundamental", r.is_fundamental},
                            {"sheets_per_level", {{"level1", r.fun_levels[0]}, {"level2", r.fun_levels[1]}, {"level3", r.fun_levels[2]}}},
                            {"violations", r.violations}};
-  if (r.failure.empty()) {
+  if (r.stop == Stop::none) {
     json kept = json::array();
     for (const KeptSheet& k : r.kept) kept.push_back({{"sheet", k.sheet}, {"hexes", k.hexes}, {"reason", k.reason}});
     json rounds = json::array();

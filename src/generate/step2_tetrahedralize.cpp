@@ -2,6 +2,7 @@
 // the model and its cuts (plc.hpp), in a child process (ops/tetgen.hpp).
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "generate/steps.hpp"
@@ -82,5 +83,32 @@ TetMesh run_tetgen(const Plc& plc, const std::string& switches, const std::strin
 }
 
 }  // namespace
+
+Tetrahedralized tetrahedralize_step(const BRep& model, const Plan& plan, const GenerateOptions& opt,
+                                    const std::string& src, Stages stages) {
+  Tetrahedralized out;
+  TetStage& t = out.stage;
+  t.plc = build_plc(model, plan.cuts);
+  std::string used;  // the requested switches, or those of TetGen's retry (ops/tetgen.hpp)
+  out.mesh = tetrahedralize(t.plc, tetgen_switches(opt), src, &used, opt.tetgen_time_limit_s);
+  t.tetgen_switches = used;
+  t.tets = static_cast<Index>(out.mesh.tets.size());
+  const std::set<int> seen(out.mesh.triangle_tags.begin(), out.mesh.triangle_tags.end());
+  for (const CutPolygon& c : plan.cuts)
+    if (!seen.count(cut_label(c.id)))
+      throw Error(src + ": cut " + std::to_string(c.id) + " has no triangle in TetGen's mesh");
+  say(opt, "step 2: PLC of " + std::to_string(t.plc.triangles.size()) + " triangles (" +
+               std::to_string(plan.cuts.size()) + " cuts, " + std::to_string(t.plc.intersection_points) +
+               " intersection points); TetGen -pQ" + t.tetgen_switches + ": " + std::to_string(t.tets) + " tets");
+  if (stages) {
+    StageMesh s;
+    s.name = "01_tets";
+    s.is_tet = true;
+    s.tets = out.mesh;
+    stages->push_back(std::move(s));
+  }
+  return out;
+}
+
 }  // namespace detail
 }  // namespace funsheet::generate

@@ -14,6 +14,7 @@
 #include "generate/steps.hpp"
 #include "mesh/reference_hex.hpp"
 #include "mesh/topology.hpp"
+#include "mesh/union_find.hpp"
 #include "ops/pillow.hpp"
 
 namespace funsheet::generate::detail {
@@ -65,10 +66,17 @@ void update_cut_faces(CutFaces& cf, const HexMesh& m, std::span<const HexFace> F
 
 
 
+/// What pillowing one fun sheet gave: per edge-connected component of its quads (a new sheet
+/// each), a hex of it and its edge group there; or the pillow's refusal, in one line.
+struct SheetPillowed {
+  std::vector<Inserted> inserted;
+  std::string refused;
+};
+
 /// Pillows one fun sheet along its surfaces' boundary quads and its cuts' quads (from the
-/// spec's side of each cut); returns, per edge-connected component of those quads (a new
-/// sheet each), a hex of it and its edge group there.
-std::vector<Inserted> pillow_fun_sheet(Working& w, const FunSheetSpec& spec, int index, const std::string& src) {
+/// spec's side of each cut). A spec that names no quad of the mesh is an Error (the plan is
+/// wrong, not the pillow).
+SheetPillowed pillow_fun_sheet(Working& w, const FunSheetSpec& spec, int index, const std::string& src) {
   HexMesh& m = w.mesh;
   FaceLabels& labels = w.labels;
   Topology t = build_topology(m);
@@ -99,16 +107,11 @@ std::vector<Inserted> pillow_fun_sheet(Working& w, const FunSheetSpec& spec, int
   if (F.empty()) throw Error(src + ": fun sheet " + spec.name + " has no quad to pillow along");
   PillowResult r = pillow(m, labels, F);
   if (!r.ok())
-    throw Error(src + ": pillowing fun sheet " + spec.name + " was refused (" + to_string(r.refusal) + "): " + r.message);
+    return {{}, src + ": pillowing fun sheet " + spec.name + " was refused (" + to_string(r.refusal) + "): " + r.message};
   for (size_t k = 0; k < F.size(); ++k) w.side.push_back(w.side[F[k].hex]);
   update_cut_faces(w.cut_faces, m, F, r);
   // The components of F (quads joined by an edge), in the order of their first quad.
-  std::vector<Index> root(F.size());
-  std::iota(root.begin(), root.end(), 0);
-  auto find = [&](Index x) {
-    while (root[x] != x) x = root[x] = root[root[x]];
-    return x;
-  };
+  UnionFind components(F.size());
   std::map<std::array<Index, 2>, Index> edge_quad;
   for (size_t k = 0; k < F.size(); ++k) {
     const auto& fc = ref::kFaces[F[k].local];
@@ -117,32 +120,23 @@ std::vector<Inserted> pillow_fun_sheet(Working& w, const FunSheetSpec& spec, int
       std::array<Index, 2> e{x[fc[i]], x[fc[(i + 1) % 4]]};
       if (e[0] > e[1]) std::swap(e[0], e[1]);
       auto [it, fresh] = edge_quad.try_emplace(e, static_cast<Index>(k));
-      if (!fresh) {
-        const Index a = find(it->second), b = find(static_cast<Index>(k));
-        if (a != b) root[std::max(a, b)] = std::min(a, b);
-      }
+      if (!fresh) components.join(it->second, static_cast<Index>(k));
     }
   }
-  std::vector<Inserted> out;
+  SheetPillowed out;
   for (size_t k = 0; k < F.size(); ++k)
-    if (find(static_cast<Index>(k)) == static_cast<Index>(k))
-      out.push_back({r.first_new_hex + static_cast<Index>(k), ref::face_axis(F[k].local), spec.level,
-                     spec.name + (out.empty() ? "" : " part " + std::to_string(out.size() + 1)), index});
+    if (components.find(static_cast<Index>(k)) == static_cast<Index>(k))
+      out.inserted.push_back({r.first_new_hex + static_cast<Index>(k), ref::face_axis(F[k].local), spec.level,
+                              spec.name + (out.inserted.empty() ? "" : " part " + std::to_string(out.inserted.size() + 1)),
+                              index});
   return out;
 }
 
 }  // namespace
 
-std::vector<std::string> inserted_level_violations(const HexMesh& m, const FaceLabels& labels,
-                                                   const std::vector<Inserted>& inserted,
+std::vector<std::string> inserted_level_violations(const FundamentalSummary& fs, const std::vector<Inserted>& inserted,
                                                    const std::vector<Index>& sheet_of_inserted) {
-  // summarize_fundamental's lowest level is not enough for a sheet with several levels
-  Topology t = build_topology(m);
-  Sheets sh = primal_sheets(m, t);
-  Chords ch = primal_chords(m, t, sh);
-  Association a = association_from_labels(m, t, labels);
-  MeshOnModel g(m, t, sh, ch, a);
-  FunSheetLevels levels = fun_sheet_levels(g);
+  const FunSheetLevels& levels = fs.sheet_levels;  // every level: a sheet may have several
   std::vector<std::string> out;
   for (size_t k = 0; k < inserted.size(); ++k) {
     const Index s = sheet_of_inserted[k];
@@ -164,64 +158,62 @@ std::vector<std::string> inserted_level_violations(const HexMesh& m, const FaceL
   return out;
 }
 
-std::vector<Inserted> pillow_step(Working& w, const Plan& plan, const GenerateOptions& opt, const std::string& src,
-                                  GenerateResult& R) {
+Pillowed pillow_step(Working w, const Plan& plan, const GenerateOptions& opt, const std::string& src, Stages stages) {
   std::vector<size_t> order(plan.sheets.size());
   std::iota(order.begin(), order.end(), 0);
   // Level 1, then 2, then 3, then the planned sheets without a level (level 0: axial cuts).
   auto rank = [&](size_t i) { return plan.sheets[i].level == 0 ? 4 : plan.sheets[i].level; };
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return rank(a) < rank(b); });
-  std::vector<Inserted> inserted;
+  Pillowed out;
+  FundamentalStage& F = out.stage;
   int step = 0;
   for (size_t i : order) {
     const FunSheetSpec& spec = plan.sheets[i];
     if (spec.level < 0 || spec.level > 3)
       throw Error(src + ": fun sheet " + spec.name + " has level " + std::to_string(spec.level));
-    try {
-      for (Inserted& x : pillow_fun_sheet(w, spec, static_cast<int>(i), src)) inserted.push_back(std::move(x));
-    } catch (const Error& e) {  // step 4 stops: reported with the mesh so far
-      R.fundamental = w.mesh;
-      R.fundamental_labels = w.labels;
-      R.failure = std::string("step 4 stopped: ") + e.what();
-      say(opt, R.failure);
-      return inserted;
+    SheetPillowed p = pillow_fun_sheet(w, spec, static_cast<int>(i), src);
+    if (!p.refused.empty()) {  // step 4 stops: reported with the mesh so far
+      F.fundamental = std::move(w.mesh);
+      F.fundamental_labels = std::move(w.labels);
+      F.stop = Stop::pillow_refused;
+      F.failure = "step 4 stopped: " + p.refused;
+      say(opt, F.failure);
+      return out;
     }
-    if (spec.level == 0) ++R.planned;
-    else ++R.inserted[spec.level - 1];
+    for (Inserted& x : p.inserted) out.inserted.push_back(std::move(x));
+    if (spec.level == 0) ++F.planned;
+    else ++F.inserted[spec.level - 1];
     ++step;
     say(opt, "step 4: pillowed " + (spec.level == 0 ? std::string("planned") : "level " + std::to_string(spec.level) + " fun") +
-                 " sheet " + spec.name + " (" +
-                 std::to_string(w.mesh.num_hexes()) + " hexes)");
-    if (opt.keep_stages) {
+                 " sheet " + spec.name + " (" + std::to_string(w.mesh.num_hexes()) + " hexes)");
+    if (stages) {
       char nm[32];
       std::snprintf(nm, sizeof nm, "03_pillow_%02d", step);
       std::vector<std::array<Index, 3>> fun;
-      for (const Inserted& p : inserted) fun.push_back({p.hex, p.group, p.spec});
-      R.stages.push_back(hex_stage(nm, w.mesh, w.labels, &fun));
+      for (const Inserted& x : out.inserted) fun.push_back({x.hex, x.group, x.spec});
+      stages->push_back(hex_stage(nm, w.mesh, w.labels, &fun));
     }
   }
   FundamentalSummary fs = summarize_fundamental(w.mesh, w.labels);
-  R.fundamental = w.mesh;
-  R.fundamental_labels = w.labels;
-  R.is_fundamental = fs.fundamental;
-  R.violations = fs.violations;
-  R.fun_levels = fs.levels;
-  {
-    Topology t = build_topology(w.mesh);
-    Sheets sh = primal_sheets(w.mesh, t);
-    std::vector<Index> ids;
-    for (const Inserted& p : inserted) ids.push_back(sh.hex_sheet[p.hex][p.group]);
-    for (std::string& v : inserted_level_violations(w.mesh, w.labels, inserted, ids)) {
-      R.violations.push_back(std::move(v));
-      R.is_fundamental = false;
-    }
+  F.is_fundamental = fs.fundamental;
+  F.violations = fs.violations;
+  F.fun_levels = fs.levels;
+  std::vector<Index> ids;
+  for (const Inserted& x : out.inserted) ids.push_back(fs.sheets.hex_sheet[x.hex][x.group]);
+  for (std::string& v : inserted_level_violations(fs, out.inserted, ids)) {
+    F.violations.push_back(std::move(v));
+    F.is_fundamental = false;
   }
   say(opt, std::string("step 4: fundamental mesh of ") + std::to_string(w.mesh.num_hexes()) + " hexes: " +
-               (R.is_fundamental ? "Def. 14 holds" : "NOT fundamental (" + std::to_string(R.violations.size()) + " violations)"));
-  if (!R.is_fundamental)
-    R.failure = "the mesh after step 4 is not fundamental: " +
-                (R.violations.empty() ? std::string("?") : R.violations.front());
-  return inserted;
+               (F.is_fundamental ? "Def. 14 holds" : "NOT fundamental (" + std::to_string(F.violations.size()) + " violations)"));
+  if (!F.is_fundamental) {
+    F.stop = Stop::not_fundamental;
+    F.failure = "the mesh after step 4 is not fundamental: " +
+                (F.violations.empty() ? std::string("?") : F.violations.front());
+  }
+  F.fundamental = std::move(w.mesh);
+  F.fundamental_labels = std::move(w.labels);
+  return out;
 }
 
 }  // namespace funsheet::generate::detail

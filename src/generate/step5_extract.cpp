@@ -80,11 +80,12 @@ std::string defect_line(const QuotientDefect& d) { return std::string(to_string(
 
 }  // namespace
 
-void extract_step(const std::vector<Inserted>& inserted, const Projector& targets, const GenerateOptions& opt,
-                  GenerateResult& R) {
-  Stopwatch t0;
-  const HexMesh& m = R.fundamental;
-  const FaceLabels& L = R.fundamental_labels;
+Extracted extract_step(const FundamentalStage& f, const std::vector<Inserted>& inserted, const Projector& targets,
+                       const GenerateOptions& opt, Stages stages) {
+  Extracted out;
+  ExtractStage& R = out.stage;
+  const HexMesh& m = f.fundamental;
+  const FaceLabels& L = f.fundamental_labels;
   const Topology t = build_topology(m);
   const Sheets S = primal_sheets(m, t);
   std::vector<char> in_set(S.count(), 1);
@@ -149,33 +150,28 @@ void extract_step(const std::vector<Inserted>& inserted, const Projector& target
     R.rounds.push_back(std::move(rd));
   }
   R.extracted = R.rounds.back().contracted;
-  R.blocks = std::move(q.mesh);
-  R.block_labels = std::move(q.labels);
+  out.quotient = std::move(q.mesh);
+  out.labels = std::move(q.labels);
 
   // The kept sheets and the fun sheets as sheets of the block mesh; Def. 14 on it.
-  {
-    const Topology t2 = build_topology(R.blocks);
-    const Sheets S2 = primal_sheets(R.blocks, t2);
-    for (Index s = 0; s < S.count(); ++s)
-      if (!kept_reason[s].empty())
-        R.kept.push_back({image_of(s, S, q, S2), static_cast<Index>(S.sheet_hexes[s].size()), kept_reason[s]});
-    std::vector<Index> fun_after;
-    for (Index s : fun_ids) fun_after.push_back(image_of(s, S, q, S2));
-    FundamentalSummary bs = summarize_fundamental(R.blocks, R.block_labels);
-    R.blocks_fundamental = bs.fundamental;
-    R.block_violations = bs.violations;
-    for (std::string& v : inserted_level_violations(R.blocks, R.block_labels, inserted, fun_after)) {
-      R.block_violations.push_back(std::move(v));
-      R.blocks_fundamental = false;
-    }
+  FundamentalSummary bs = summarize_fundamental(out.quotient, out.labels);
+  for (Index s = 0; s < S.count(); ++s)
+    if (!kept_reason[s].empty())
+      R.kept.push_back({image_of(s, S, q, bs.sheets), static_cast<Index>(S.sheet_hexes[s].size()), kept_reason[s]});
+  std::vector<Index> fun_after;
+  for (Index s : fun_ids) fun_after.push_back(image_of(s, S, q, bs.sheets));
+  R.blocks_fundamental = bs.fundamental;
+  R.block_violations = bs.violations;
+  for (std::string& v : inserted_level_violations(bs, inserted, fun_after)) {
+    R.block_violations.push_back(std::move(v));
+    R.blocks_fundamental = false;
   }
-  lap(R, "extract", t0);
   say(opt, "step 5: " + std::to_string(R.extracted) + " sheets extracted, " + std::to_string(R.kept.size()) +
-               " secondary sheets kept; block mesh of " + std::to_string(R.blocks.num_hexes()) + " hexes" +
+               " secondary sheets kept; block mesh of " + std::to_string(out.quotient.num_hexes()) + " hexes" +
                (R.blocks_fundamental ? ", fundamental" : ", NOT fundamental"));
-  R.blocks_quality_before_smoothing = summarize_quality(R.blocks);
+  R.blocks_quality_before_smoothing = summarize_quality(out.quotient);
 
-  if (opt.keep_stages) {
+  if (stages) {
     // Fig. 9e-i: the quotients of growing subsets of the extracted set (sheet id order); any
     // subset's quotient is defined, valid or not, and the report says which are valid.
     std::vector<Index> set;
@@ -189,10 +185,11 @@ void extract_step(const std::vector<Inserted>& inserted, const Projector& target
       const std::string name = "04_extract_" + std::to_string(k) + "_of_" + std::to_string(parts);
       R.subset_stages.push_back({name, static_cast<int>(sub.size()), ds.empty(),
                                  ds.empty() ? std::string() : defect_line(ds.front())});
-      R.stages.push_back(hex_stage(name, qs.mesh, qs.labels));
+      stages->push_back(hex_stage(name, qs.mesh, qs.labels));
     }
-    R.stages.push_back(hex_stage("04_extracted", R.blocks, R.block_labels));
+    stages->push_back(hex_stage("04_extracted", out.quotient, out.labels));
   }
+  return out;
 }
 
 }  // namespace funsheet::generate::detail

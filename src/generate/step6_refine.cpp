@@ -58,7 +58,7 @@ std::vector<int> sheet_divisions(const HexMesh& blocks, const Topology& t, const
     sagitta[sh] = std::max(sagitta[sh], sag);
     if (tolerance > 0 && sag > 0) {
       const double need = std::ceil(std::sqrt(1.2 * sag / tolerance));
-      count[sh] = std::max(count[sh], static_cast<int>(std::min(need, 64.0)));
+      count[sh] = std::max(count[sh], static_cast<int>(std::min(need, double(kMaxDivisions))));
     }
   }
   return count;
@@ -119,21 +119,6 @@ std::string divisions_range(const std::vector<int>& count) {
   return std::to_string(*lo) + ".." + std::to_string(*hi);
 }
 
-/// The block mesh untangled and smoothed with its nodes on the model.
-void smooth_blocks(const Projector& targets, const GenerateOptions& opt, GenerateResult& R) {
-  Stopwatch t0;
-  SmoothOptions so;
-  so.iterations = opt.smooth_iterations;
-  R.smooth_sweeps_blocks = smooth(R.blocks, R.block_labels, targets, so).sweeps;
-  R.blocks_quality = summarize_quality(R.blocks);
-  lap(R, "smooth_blocks", t0);
-  say(opt, "step 6: block mesh smoothed on the model: min scaled Jacobian " +
-               std::to_string(R.blocks_quality_before_smoothing.min_scaled_jacobian) + " -> " +
-               std::to_string(R.blocks_quality.min_scaled_jacobian) + ", " + std::to_string(R.blocks_quality.inverted) +
-               " inverted");
-  if (opt.keep_stages) R.stages.push_back(hex_stage("05_blocks", R.blocks, R.block_labels));
-}
-
 /// A block mesh with kept secondary sheets is smoothed only up to this many hexes: smoothing
 /// costs about 3 ms per hex on a CAD part (a Gmsh sphere's 2,672: 7.4 s, a torus's 24,090:
 /// 63 s, each link of the default chain), so 500 hexes stay within about 1.5 s.
@@ -142,29 +127,29 @@ constexpr Index kKeptSmoothMaxHexes = 500;
 /// A kept_sheets result: its "blocks" include the kept THex sheets, so it is refined at k = 1
 /// (the refined mesh is the block mesh, smoothed when small) and the Hausdorff rounds are
 /// skipped.
-void refine_kept_sheets(GenerateResult& R) {
+RefinedStage refine_kept_sheets(const BlockStage& b, const ExtractStage& e) {
+  RefinedStage R;
   R.refine_k = 1;
-  R.refine_skipped = std::to_string(R.kept.size()) + " secondary sheets kept (status kept_sheets): refined at k = 1 only (" +
-                     std::to_string(R.blocks.num_hexes()) + " hexes), no Hausdorff rounds";
-  if (R.blocks_smoothing_skipped)
+  R.refine_skipped = std::to_string(e.kept.size()) + " secondary sheets kept (status kept_sheets): refined at k = 1 only (" +
+                     std::to_string(b.blocks.num_hexes()) + " hexes), no Hausdorff rounds";
+  if (b.blocks_smoothing_skipped)
     R.refine_skipped += "; the block mesh is not smoothed (over " + std::to_string(kKeptSmoothMaxHexes) + " hexes)";
-  R.refined = R.blocks;
-  R.refined_labels = R.block_labels;
-  R.refined_block.resize(R.blocks.hexes.size());
+  R.refined = b.blocks;
+  R.refined_labels = b.block_labels;
+  R.refined_block.resize(b.blocks.hexes.size());
   for (size_t h = 0; h < R.refined_block.size(); ++h) R.refined_block[h] = static_cast<Index>(h);
-  R.sheet_divisions.clear();
-  R.refine_rounds = 0;
   R.hausdorff = std::numeric_limits<double>::quiet_NaN();  // not measured
-  R.refined_quality = R.blocks_quality;
+  R.refined_quality = b.blocks_quality;
+  return R;
 }
 
 /// One refinement of the blocks with `count` divisions per sheet: nodes placed on the model,
 /// smoothed (on a CAD part the nodes on curved entities kept where placed), Hausdorff measured.
-void refine_once(const BRep& model, const Projector& targets, const GenerateOptions& opt, const Sheets& sheets,
-                 const std::vector<int>& count, GenerateResult& R) {
+void refine_once(const BRep& model, const Projector& targets, const GenerateOptions& opt, const BlockStage& b,
+                 const Sheets& sheets, const std::vector<int>& count, RefinedStage& R) {
   const Divisions d = divisions_from_sheets(sheets, count);
-  Refined rf = refine(R.blocks, R.block_labels, d);
-  place_on_model(rf, R.blocks, d, targets);
+  Refined rf = refine(b.blocks, b.block_labels, d);
+  place_on_model(rf, b.blocks, d, targets);
   R.refined = std::move(rf.mesh);
   R.refined_labels = std::move(rf.labels);
   R.refined_block = std::move(rf.parent);  // a refined hex's block is the block it splits
@@ -182,7 +167,7 @@ void refine_once(const BRep& model, const Projector& targets, const GenerateOpti
 }
 
 /// The progress line of one refinement round: divisions, hexes, Hausdorff vs tolerance.
-std::string round_line(int round, const std::vector<int>& count, const GenerateResult& R, double tolerance) {
+std::string round_line(int round, const std::vector<int>& count, const RefinedStage& R, double tolerance) {
   const std::string vs = tolerance <= 0           ? " (no tolerance)"
                          : R.hausdorff <= tolerance ? " <= tolerance " + std::to_string(tolerance)
                                                     : " > tolerance " + std::to_string(tolerance);
@@ -193,19 +178,20 @@ std::string round_line(int round, const std::vector<int>& count, const GenerateR
 /// Each sheet of the block mesh divided alike (so the refinement conforms), as many times as
 /// the Hausdorff tolerance asks where the blocks' edges follow curved curves or surfaces;
 /// up to 3 rounds, each printed (docs/generator.md, "Step 6").
-void refine_to_tolerance(const BRep& model, const Projector& targets, const GenerateOptions& opt,
-                         GenerateResult& R) {
+RefinedStage refine_to_tolerance(const BRep& model, const Projector& targets, const GenerateOptions& opt,
+                                 const BlockStage& b) {
+  RefinedStage R;
   R.refine_k = opt.refine;
-  const Topology bt = build_topology(R.blocks);
-  const Sheets sheets = primal_sheets(R.blocks, bt);
+  const Topology bt = build_topology(b.blocks);
+  const Sheets sheets = primal_sheets(b.blocks, bt);
   const double tolerance = opt.hausdorff_tolerance * bbox_diagonal(model);
   R.hausdorff_bound = tolerance;
   std::vector<double> sagitta;
   std::vector<int> count =
-      sheet_divisions(R.blocks, bt, sheets, R.block_labels, targets, opt.refine, tolerance, sagitta);
+      sheet_divisions(b.blocks, bt, sheets, b.block_labels, targets, opt.refine, tolerance, sagitta);
   count = within_budget(sheets, count, std::vector<int>(count.size(), opt.refine), opt.max_refined_hexes);
   for (int round = 1;; ++round) {
-    refine_once(model, targets, opt, sheets, count, R);
+    refine_once(model, targets, opt, b, sheets, count, R);
     R.refine_rounds = round;
     say(opt, round_line(round, count, R, tolerance));
     if (tolerance <= 0 || R.hausdorff <= tolerance || round == 3) break;
@@ -213,43 +199,58 @@ void refine_to_tolerance(const BRep& model, const Projector& targets, const Gene
     const double f = std::sqrt(R.hausdorff / tolerance) * 1.1;
     std::vector<int> wanted = count;
     for (Index s = 0; s < sheets.count(); ++s)
-      if (sagitta[s] > 0) wanted[s] = std::min(64, static_cast<int>(std::ceil(count[s] * f)));
+      if (sagitta[s] > 0) wanted[s] = std::min(kMaxDivisions, static_cast<int>(std::ceil(count[s] * f)));
     wanted = within_budget(sheets, wanted, count, opt.max_refined_hexes);
-    if (wanted == count) break;  // at 64 divisions or at the budget
+    if (wanted == count) break;  // at kMaxDivisions or at the budget
     count = wanted;
   }
   R.sheet_divisions = count;
   R.refined_quality = summarize_quality(R.refined);
+  return R;
 }
 
 /// The last progress line of a refinement to the tolerance.
-std::string refined_summary(const GenerateResult& R) {
+std::string refined_summary(const RefinedStage& R) {
   const bool above = R.hausdorff_bound > 0 && R.hausdorff > R.hausdorff_bound;
   return "refined (" + divisions_range(R.sheet_divisions) + " divisions per block sheet): " +
          std::to_string(R.refined.num_hexes()) + " hexes, min scaled Jacobian " +
          std::to_string(R.refined_quality.min_scaled_jacobian) + ", mean " +
          std::to_string(R.refined_quality.mean_scaled_jacobian) + ", Hausdorff " + std::to_string(R.hausdorff) +
          (above ? " (above the tolerance " + std::to_string(R.hausdorff_bound) +
-                      ": after 3 rounds, at 64 divisions or at the hex budget)"
+                      ": after 3 rounds, at " + std::to_string(kMaxDivisions) + " divisions or at the hex budget)"
                 : "");
 }
 
 }  // namespace
 
-void refine_step(const BRep& model, const Projector& targets, const GenerateOptions& opt, GenerateResult& R) {
-  if (R.kept.empty() || R.blocks.num_hexes() <= kKeptSmoothMaxHexes) {
-    smooth_blocks(targets, opt, R);
+BlockStage smooth_blocks_step(Extracted x, const Projector& targets, const GenerateOptions& opt, Stages stages) {
+  BlockStage b;
+  b.blocks = std::move(x.quotient);
+  b.block_labels = std::move(x.labels);
+  if (x.stage.kept.empty() || b.blocks.num_hexes() <= kKeptSmoothMaxHexes) {
+    SmoothOptions so;
+    so.iterations = opt.smooth_iterations;
+    b.smooth_sweeps_blocks = smooth(b.blocks, b.block_labels, targets, so).sweeps;
+    b.blocks_quality = summarize_quality(b.blocks);
+    say(opt, "step 6: block mesh smoothed on the model: min scaled Jacobian " +
+                 std::to_string(x.stage.blocks_quality_before_smoothing.min_scaled_jacobian) + " -> " +
+                 std::to_string(b.blocks_quality.min_scaled_jacobian) + ", " + std::to_string(b.blocks_quality.inverted) +
+                 " inverted");
   } else {
-    R.blocks_smoothing_skipped = true;  // refine_kept_sheets says so
-    R.blocks_quality = R.blocks_quality_before_smoothing;
-    if (opt.keep_stages) R.stages.push_back(hex_stage("05_blocks", R.blocks, R.block_labels));
+    b.blocks_smoothing_skipped = true;  // refine_kept_sheets says so
+    b.blocks_quality = x.stage.blocks_quality_before_smoothing;
   }
-  Stopwatch t0;
-  if (!R.kept.empty()) refine_kept_sheets(R);
-  else refine_to_tolerance(model, targets, opt, R);
-  lap(R, "refine_smooth", t0);
+  if (stages) stages->push_back(hex_stage("05_blocks", b.blocks, b.block_labels));
+  return b;
+}
+
+RefinedStage refine_step(const BRep& model, const BlockStage& b, const ExtractStage& e, const Projector& targets,
+                         const GenerateOptions& opt, Stages stages) {
+  RefinedStage R = e.kept.empty() ? refine_to_tolerance(model, targets, opt, b) : refine_kept_sheets(b, e);
+  R.refined_run = true;
   say(opt, "step 6: " + (R.refine_skipped.empty() ? refined_summary(R) : R.refine_skipped));
-  if (opt.keep_stages) R.stages.push_back(hex_stage("06_refined", R.refined, R.refined_labels));
+  if (stages) stages->push_back(hex_stage("06_refined", R.refined, R.refined_labels));
+  return R;
 }
 
 /// Two-sided Hausdorff distance between the mesh's boundary and the model's surfaces,

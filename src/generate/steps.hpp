@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <ctime>
 #include <map>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,21 @@ inline void lap(GenerateResult& R, const char* stage, const Stopwatch& w) {
   R.timings_s.push_back({stage, seconds_since(w.wall0)});
   R.timings_cpu_s.push_back({stage, cpu_seconds() - w.cpu0});
 }
+/// Runs f() as the stage `name`: its wall and CPU time are recorded in R.
+template <class F>
+auto timed(GenerateResult& R, const char* name, F&& f) {
+  Stopwatch w;
+  if constexpr (std::is_void_v<decltype(f())>) {
+    f();
+    lap(R, name, w);
+  } else {
+    auto out = f();
+    lap(R, name, w);
+    return out;
+  }
+}
+/// Where the steps put their --steps meshes: nullptr when not kept.
+using Stages = std::vector<StageMesh>*;
 inline void say(const GenerateOptions& o, const std::string& s) {
   if (o.progress) o.progress(s);
 }
@@ -60,6 +76,16 @@ StageMesh hex_stage(std::string name, const HexMesh& m, const FaceLabels& labels
 /// returned (ops/tetgen.hpp: "M" + switches after a retry).
 TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::string& src, std::string* used = nullptr,
                        double time_limit_s = 30);
+
+/// Step 2's result and the tets themselves (for step 3).
+struct Tetrahedralized {
+  TetStage stage;
+  TetMesh mesh;
+};
+/// Step 2: the PLC of the model and the plan's cuts, and TetGen on it; every cut must have
+/// a triangle in the tets.
+Tetrahedralized tetrahedralize_step(const BRep& model, const Plan& plan, const GenerateOptions& opt,
+                                    const std::string& src, Stages stages);
 
 // ---- step 3 ----
 /// A cut's plane (its first polygon's), for the side of a hex.
@@ -102,27 +128,44 @@ struct Inserted {
   int spec = 0;  // index in Plan::sheets
 };
 
-/// Pillows every fun sheet of the plan, level 1, then 2, then 3 (stage meshes as it goes).
-/// On a refused pillow, R.failure says so and the mesh so far is R.fundamental.
-std::vector<Inserted> pillow_step(Working& w, const Plan& plan, const GenerateOptions& opt,
-                                  const std::string& src, GenerateResult& R);
+/// Step 4's result and the inserted sheets (for step 5).
+struct Pillowed {
+  FundamentalStage stage;
+  std::vector<Inserted> inserted;
+};
+/// Step 4: pillows every fun sheet of the plan into the THex mesh, level 1, then 2, then 3,
+/// then the planned sheets; checks Def. 14 and each inserted sheet's level. A refused pillow
+/// stops it (stage.stop, with the mesh so far); a plan whose sheets have no quads in the
+/// mesh is an Error.
+Pillowed pillow_step(Working w, const Plan& plan, const GenerateOptions& opt, const std::string& src, Stages stages);
 
 /// One line per inserted fun sheet that does not have the level it was inserted for, given
-/// the sheet each one is in `mesh` (kNone: it no longer exists).
-std::vector<std::string> inserted_level_violations(const HexMesh& mesh, const FaceLabels& labels,
-                                                   const std::vector<Inserted>& inserted,
+/// the sheet each one is in the summarized mesh (kNone: it no longer exists).
+std::vector<std::string> inserted_level_violations(const FundamentalSummary& fs, const std::vector<Inserted>& inserted,
                                                    const std::vector<Index>& sheet_of_inserted);
 
 // ---- step 5 ----
-/// Extracts every sheet of R.fundamental that is not an inserted fun sheet, at once; where
-/// the quotient has defects, keeps the secondary sheets at them (the rule is in
-/// step5_extract.cpp) and contracts the rest. Fills R's step 5 fields and R.blocks.
-void extract_step(const std::vector<Inserted>& inserted, const Projector& targets, const GenerateOptions& opt,
-                  GenerateResult& R);
+/// Step 5's result and the quotient (the block mesh before smoothing).
+struct Extracted {
+  ExtractStage stage;
+  HexMesh quotient;
+  FaceLabels labels;
+};
+/// Extracts every sheet of the fundamental mesh that is not an inserted fun sheet, at once;
+/// where the quotient has defects, keeps the secondary sheets at them (the rule is in
+/// step5_extract.cpp) and contracts the rest.
+Extracted extract_step(const FundamentalStage& f, const std::vector<Inserted>& inserted, const Projector& targets,
+                       const GenerateOptions& opt, Stages stages);
 
 // ---- step 6 ----
-/// Smooths the blocks on the model, refines each block, smooths again, measures.
-void refine_step(const BRep& model, const Projector& targets, const GenerateOptions& opt, GenerateResult& R);
+/// Step 6, first part: the quotient smoothed with its nodes on the model (not when secondary
+/// sheets stay and it has too many hexes to smooth quickly).
+BlockStage smooth_blocks_step(Extracted x, const Projector& targets, const GenerateOptions& opt, Stages stages);
+
+/// Step 6, second part: each block refined (at k = 1 only when secondary sheets stay),
+/// smoothed again, measured.
+RefinedStage refine_step(const BRep& model, const BlockStage& b, const ExtractStage& e, const Projector& targets,
+                         const GenerateOptions& opt, Stages stages);
 
 /// Two-sided Hausdorff distance between the mesh's boundary and the model's surfaces,
 /// sampled (boundary nodes and quad centres; samples of every model polygon).
