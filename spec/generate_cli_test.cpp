@@ -399,6 +399,39 @@ TEST(GenerateCad, BossOnAHalfCylinderGivesFundamentalBlocks) {
   }
 }
 
+// The default chain judges a link by its blocks (docs/classification-default.md): the arch's
+// first link (greedy/paper) gives 12 valid, fundamental blocks, so it is used, and step 6
+// refines once. Its refined mesh at the default divisions has inverted hexes (a block face
+// spans over 90 degrees of the tunnel), so the status is inverted, and report.json's
+// status_reason names step 6. (Before, a refined mesh that was not ok sent the chain on to
+// the next link, each refining the same blocks again: 4 refinements.)
+TEST(GenerateChain, Step6RefinesOnceTheLinkWhoseBlocksAreOk) {
+  const std::string step = corpus("cad/arch.step");
+  fs::path out = scratch("cad_arch");
+  CmdResult r = run_funsheet("generate " + step + " -o " + out.string());
+  ASSERT_TRUE(r.code == 0 || r.code == 3) << r.err;
+  auto count = [&](const std::string& what) {
+    int n = 0;
+    for (size_t at = r.err.find(what); at != std::string::npos; at = r.err.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("step 6: round 1:"), 1) << r.err;
+  EXPECT_EQ(count("step 6: refined"), 1) << r.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["classification_chain"].size(), 1u);
+  EXPECT_EQ(j["classification_chain"][0]["outcome"], "used");
+  EXPECT_EQ(j["blocks"], 12);
+  EXPECT_EQ(j["block_mesh"]["inverted"], 0);
+  if (j["status"] != "ok") {  // the status says which step made it so
+    EXPECT_EQ(j["status"], "inverted");
+    EXPECT_EQ(j["status_reason"].get<std::string>().rfind("step 6: ", 0), 0u) << j["status_reason"];
+    EXPECT_NE(r.err.find("step 6: the blocks are valid"), std::string::npos) << r.err;
+  } else {
+    EXPECT_EQ(j["status_reason"], "");
+  }
+  fs::remove_all(out);
+}
+
 // The slot (corpus/cad/slot.geo, its 58 blocks derived there by hand: the blind hole's, its
 // rims not circles). Its rims had no axial planes, and step 5 kept 349 secondary sheets. With
 // the two planes through the axis of its rims: ok, 58 blocks, the refined mesh fundamental on
