@@ -27,3 +27,10 @@ add_test(NAME clients.meshio_gmsh
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/clients/meshio_gmsh_test.py
           $<TARGET_FILE:funsheet> ${PROJECT_SOURCE_DIR})
 set_tests_properties(clients.meshio_gmsh PROPERTIES LABELS clients SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# The refined meshes of curved parts against their models, measured by scripts/distance
+# (numpy, scipy, Gmsh's OCC: independent of the projection that placed the nodes).
+add_test(NAME clients.distance
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/clients/distance_test.py
+          $<TARGET_FILE:funsheet> ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared)
+set_tests_properties(clients.distance PROPERTIES LABELS clients SKIP_RETURN_CODE 77 TIMEOUT 900)
