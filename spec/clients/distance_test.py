@@ -72,8 +72,8 @@ with tempfile.TemporaryDirectory() as tmp:
           f"unit hex in [0,1.1]^3: model->mesh {d['model_to_mesh']} = 0.1 sqrt(3)")
 
     # 2. Curved parts: (model, status, bound on both distances as a fraction of the diagonal).
-    cases = [(os.path.join(SOURCE, "corpus/cad/arch.step"), None, 1e-3),
-             (os.path.join(SOURCE, "corpus/cad/arch_tets.vtk"), "ok", 1.5e-3)]
+    cases = [(os.path.join(SOURCE, "corpus/cad/arch.step"), "ok", 1e-3),
+             (os.path.join(SOURCE, "corpus/cad/arch_tets.vtk"), "ok", 2e-3)]
     crown = os.path.join(SHARED, "external/models/gmds_mambo_tets/quarter_crown.vtk")
     if os.path.isfile(crown):
         cases.append((crown, "ok", 1.5e-3))

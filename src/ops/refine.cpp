@@ -150,6 +150,45 @@ Divisions divisions_from_sheets(const Sheets& sheets, const std::vector<int>& sh
   return d;
 }
 
+namespace {
+
+/// An interior block edge a-b that runs along a model surface at a small offset (a layer of
+/// blocks against a curved wall, a ring around a hole) follows it: its point at t is the
+/// surface's point nearest the chord's, moved by the offsets of a and b blended linearly. On a
+/// plane this is the chord itself; across the layer (a on the surface, b off it along the
+/// normal) it is the chord too; along a curved wall it is the parallel curve, so the layer's
+/// far side bends with the wall instead of being cut by its bulge. The surface: the one that
+/// both ends are nearest to (the larger of their two distances), when that is at most half
+/// the edge's length and the wall bulges toward the chord by over a quarter of that distance
+/// (a chord far from the wall's bulge stays straight: it cannot be cut by it).
+struct AlongSurface {
+  int surface = -1;
+  Vec3 offset_a, offset_b;
+};
+
+AlongSurface surface_along(const Vec3& a, const Vec3& b, const std::vector<int>& surfaces, const Projector& targets) {
+  AlongSurface best;
+  double best_d = 0.5 * norm(b - a);
+  for (int s : surfaces) {
+    const Vec3 oa = a - targets.project_to_surface(s, a), ob = b - targets.project_to_surface(s, b);
+    const double d = std::max(norm(oa), norm(ob));
+    if (d < best_d) best_d = d, best = {s, oa, ob};
+  }
+  if (best.surface >= 0) {
+    const Vec3 m = (a + b) * 0.5;
+    const double bulge = norm(targets.project_to_surface(best.surface, m) + (best.offset_a + best.offset_b) * 0.5 - m);
+    if (bulge <= 0.25 * best_d) best.surface = -1;
+  }
+  return best;
+}
+
+Vec3 along(const AlongSurface& w, const Vec3& a, const Vec3& b, double t, const Projector& targets) {
+  const Vec3 p = a + (b - a) * t;
+  return targets.project_to_surface(w.surface, p) + w.offset_a * (1 - t) + w.offset_b * t;
+}
+
+}  // namespace
+
 void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const Projector& targets) {
   if (r.labels.empty()) return;  // no surfaces: the trilinear placement stands
   HexMesh& m = r.mesh;
@@ -165,6 +204,13 @@ void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const
   };
   std::vector<char> placed(m.nodes.size(), 0);
   for (Index v = 0; v < blocks.num_nodes(); ++v) placed[v] = 1;  // block corners stay
+
+  std::vector<int> surfaces;  // the model surfaces on the boundary (the targets have no cut)
+  for (const auto& hl : r.labels)
+    for (int l : hl)
+      if (l >= 0 && targets.has_surface(l)) surfaces.push_back(l);
+  std::sort(surfaces.begin(), surfaces.end());
+  surfaces.erase(std::unique(surfaces.begin(), surfaces.end()), surfaces.end());
 
   std::vector<Lattice> lat(blocks.hexes.size());
   for (Index h = 0, first = 0; h < blocks.num_hexes(); ++h) {
@@ -188,13 +234,27 @@ void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const
       if (placed[node(1)]) continue;  // shared with a block done before
       const Index mid = node(n / 2);
       const Vec3 a = m.nodes[node(0)], b = m.nodes[node(n)];
-      if (ent[mid].empty()) {
-        for (int t = 1; t < n; ++t) placed[node(t)] = 1;
+      if (ent[mid].empty()) {  // in the volume: straight, or along the surface it runs beside
+        const AlongSurface w = surface_along(a, b, surfaces, targets);
+        for (int t = 1; t < n; ++t) {
+          if (w.surface >= 0) m.nodes[node(t)] = along(w, a, b, double(t) / n, targets);
+          placed[node(t)] = 1;
+        }
         continue;
       }
       const int M = 16 * n;
       std::vector<Vec3> s(M + 1);
-      for (int k = 0; k <= M; ++k) s[k] = k == 0 ? a : k == M ? b : project(mid, a + (b - a) * (double(k) / M));
+      // An edge across one surface (not on a curve) beside another surface follows that one too,
+      // then its own: a layer's far edge on a flat end face bends with the curved wall it lines.
+      AlongSurface w;
+      if (ent[mid].size() == 1) {
+        std::vector<int> others;
+        for (int l : surfaces)
+          if (l != ent[mid][0]) others.push_back(l);
+        w = surface_along(a, b, others, targets);
+      }
+      auto chord = [&](double t) { return w.surface >= 0 ? along(w, a, b, t, targets) : a + (b - a) * t; };
+      for (int k = 0; k <= M; ++k) s[k] = k == 0 ? a : k == M ? b : project(mid, chord(double(k) / M));
       // The measure spread evenly: arc length, plus as much again for turning where the
       // projection bends (a fillet between flats gets its share of the nodes).
       std::vector<double> seg(M + 1, 0), turn(M + 1, 0);

@@ -50,7 +50,9 @@ Divisions divisions_from_sheets(const Sheets& sheets, const std::vector<int>& sh
 /// labels) or across a surface (one) are spread at equal arc length along its projection; the
 /// nodes on a block face by transfinite (Coons) interpolation of its four edges, then
 /// projected onto its surface; the nodes inside a block by transfinite interpolation of its
-/// six faces. Nodes in the volume keep straight block edges. Block corners do not move. A
+/// six faces. A block edge that runs beside a surface (a layer's far side along a curved wall)
+/// follows it at the blended offsets of its ends (and, on a surface of its own, is then
+/// projected onto that); other edges in the volume stay straight. Block corners do not move. A
 /// node's entity is that of its boundary faces' surface labels (node_entities.hpp); entities
 /// the targets do not have are left as interpolated.
 void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const Projector& targets);
