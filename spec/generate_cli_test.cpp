@@ -399,6 +399,25 @@ TEST(GenerateCad, BossOnAHalfCylinderGivesFundamentalBlocks) {
   }
 }
 
+// A sphere (corpus/cad/sphere.geo): no curve, one surface of genus 0. The three planes planned
+// through its centre give the cube-sphere (7 blocks, derived in the .geo), valid and
+// fundamental on the STEP file, within seconds.
+TEST(GenerateCad, SphereGivesTheCubeSpheresSevenBlocks) {
+  const std::string step = corpus("cad/sphere.step");
+  fs::path out = scratch("cad_sphere");
+  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --quiet --refine 2 --hausdorff-tolerance 0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["fun_sheets"]["level1"], 1);
+  EXPECT_EQ(j["fun_sheets"]["planned"], 3);
+  EXPECT_EQ(j["blocks"], 7);
+  EXPECT_EQ(j["block_mesh"]["inverted"], 0);
+  EXPECT_EQ(j["refined"]["inverted"], 0);
+  for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
+  fs::remove_all(out);
+}
+
 // The default chain judges a link by its blocks (docs/classification-default.md): the arch's
 // first link (greedy/paper) gives 12 valid, fundamental blocks, so it is used, and step 6
 // refines once. Its refined mesh at the default divisions has inverted hexes (a block face

@@ -54,11 +54,30 @@ const std::string& cube_obj() {
   return path;
 }
 
+/// A square torus, triangles: [0,3]^2 x [0,1] minus the hole [1,2]^2 x [0,1]. Under
+/// --feature-angle 100 it is one surface of genus 1 and no curve: its fun sheet gives no hex,
+/// and no plane is planned for it (a sphere's three would not cut the hole's ring), so step 5
+/// keeps secondary sheets.
+const std::string& square_torus_obj() {
+  static const std::string path = [] {
+    const fs::path p = scratch() / "square_torus.obj";
+    std::ofstream(p) << "v 0 0 0\nv 3 0 0\nv 3 3 0\nv 0 3 0\nv 0 0 1\nv 3 0 1\nv 3 3 1\nv 0 3 1\n"
+                        "v 1 1 0\nv 2 1 0\nv 2 2 0\nv 1 2 0\nv 1 1 1\nv 2 1 1\nv 2 2 1\nv 1 2 1\n"
+                        "f 1 2 6\nf 1 6 5\nf 10 9 13\nf 10 13 14\nf 5 6 14\nf 5 14 13\nf 2 1 9\nf 2 9 10\n"
+                        "f 2 3 7\nf 2 7 6\nf 11 10 14\nf 11 14 15\nf 6 7 15\nf 6 15 14\nf 3 2 10\nf 3 10 11\n"
+                        "f 3 4 8\nf 3 8 7\nf 12 11 15\nf 12 15 16\nf 7 8 16\nf 7 16 15\nf 4 3 11\nf 4 11 12\n"
+                        "f 4 1 5\nf 4 5 8\nf 9 12 16\nf 9 16 13\nf 8 5 13\nf 8 13 16\nf 1 4 12\nf 1 12 9\n";
+    return p.string();
+  }();
+  return path;
+}
+
 }  // namespace
 
 // Under auto (the feature angle) and polygons alike the cube is 6 surfaces and 12 curves: 8
 // blocks, and step 6 prints its round. With --feature-angle 100 the 90-degree edges are no
-// curves: one surface, whose fun sheet gives no block (kept_sheets).
+// curves: one surface of genus 0, whose fun sheet alone gives no block; the three planes
+// planned through its centre give the cube-sphere's 7 (classify/cycles.hpp, add_axial_cuts).
 TEST(GenerateOptionsCli, SegmentAndFeatureAngleReachTheModelReading) {
   for (const std::string seg : {"", " --segment polygons", " --segment auto --feature-angle 20"}) {
     const fs::path out = scratch() / "cube";
@@ -74,11 +93,15 @@ TEST(GenerateOptionsCli, SegmentAndFeatureAngleReachTheModelReading) {
   }
   const fs::path out = scratch() / "one_surface";
   fs::remove_all(out);
-  CliRun r = run("generate " + cube_obj() + " -o " + out.string() + " --segment feature-angle --feature-angle 100");
-  EXPECT_EQ(r.code, 3) << r.err;
+  CliRun r = run("generate " + cube_obj() + " -o " + out.string() +
+                 " --segment feature-angle --feature-angle 100 --refine 1 --hausdorff-tolerance 0");
+  EXPECT_EQ(r.code, 0) << r.err;
   const json j = report(out);
   EXPECT_TRUE(j["classification"]["curves"].empty());
-  EXPECT_EQ(j["status"], "kept_sheets");
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["fun_sheets"]["level1"], 1);
+  EXPECT_EQ(j["fun_sheets"]["planned"], 3);
+  EXPECT_EQ(j["blocks"], 7);
 }
 
 // A kept_sheets result goes through no Hausdorff round: k = 1, the refined mesh is the block
@@ -86,10 +109,11 @@ TEST(GenerateOptionsCli, SegmentAndFeatureAngleReachTheModelReading) {
 TEST(GenerateOptionsCli, KeptSheetsAreRefinedAtOneDivisionOnly) {
   const fs::path out = scratch() / "kept";
   fs::remove_all(out);
-  const std::string args = "generate " + cube_obj() + " -o " + out.string() + " --segment feature-angle --feature-angle 100";
+  const std::string args =
+      "generate " + square_torus_obj() + " -o " + out.string() + " --segment feature-angle --feature-angle 100";
   CliRun r = run(args);
   ASSERT_EQ(r.code, 3) << r.err;
-  EXPECT_NE(r.err.find("step 6: 9 secondary sheets kept (status kept_sheets): refined at k = 1 only (84 hexes), no "
+  EXPECT_NE(r.err.find("step 6: 20 secondary sheets kept (status kept_sheets): refined at k = 1 only (288 hexes), no "
                        "Hausdorff rounds\n"),
             std::string::npos)
       << r.err;
@@ -101,18 +125,18 @@ TEST(GenerateOptionsCli, KeptSheetsAreRefinedAtOneDivisionOnly) {
   EXPECT_EQ(f["hexes"], j["blocks"]);
   EXPECT_TRUE(f["hausdorff"].is_null());
   EXPECT_NE(f["skipped_reason"].get<std::string>().find("secondary sheets kept"), std::string::npos);
-  EXPECT_TRUE(j["block_mesh"]["smoothed"].get<bool>());  // 84 blocks: small enough to smooth
+  EXPECT_TRUE(j["block_mesh"]["smoothed"].get<bool>());  // 288 blocks: small enough to smooth
   CliRun quiet = run(args + " --quiet");
   EXPECT_EQ(quiet.code, 3);
   EXPECT_EQ(lines(quiet.err), 1) << quiet.err;
   EXPECT_NE(quiet.err.find("mesh.vtk is the block mesh, refined at k = 1 only"), std::string::npos) << quiet.err;
 }
 
-// Over 500 kept "blocks" (a finer tet mesh: 1,008), the block mesh is not smoothed either.
+// Over 500 kept "blocks" (a finer tet mesh: 6,912), the block mesh is not smoothed either.
 TEST(GenerateOptionsCli, ManyKeptBlocksAreNotSmoothed) {
   const fs::path out = scratch() / "kept_many";
   fs::remove_all(out);
-  CliRun r = run("generate " + cube_obj() + " -o " + out.string() +
+  CliRun r = run("generate " + square_torus_obj() + " -o " + out.string() +
                  " --segment feature-angle --feature-angle 100 --max-volume 0.02 --quiet");
   ASSERT_EQ(r.code, 3) << r.err;
   const json j = report(out);

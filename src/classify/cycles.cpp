@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <set>
 
 #include "classify/decompose.hpp"
 #include "model/read_model.hpp"
@@ -106,12 +107,53 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
   return d;
 }
 
+namespace {
+
+/// V - E + F of the model's polygons: 2 for a surface of genus 0 (a sphere), 0 for a torus.
+long euler_characteristic(const BRep& b) {
+  std::set<std::pair<Index, Index>> edges;
+  for (const auto& poly : b.polygons)
+    for (size_t i = 0; i < poly.size(); ++i)
+      edges.insert(std::minmax(poly[i], poly[(i + 1) % poly.size()]));
+  std::set<Index> used;
+  for (const auto& poly : b.polygons) used.insert(poly.begin(), poly.end());
+  return static_cast<long>(used.size()) - static_cast<long>(edges.size()) + static_cast<long>(b.polygons.size());
+}
+
+/// A solid bounded by one smooth surface of genus 0 and no curve (a sphere): its fun sheet alone gives no
+/// hex (paper Sect. 3, item 5: "if you remove all the sheets but the one fundamental sheet, you
+/// do not keep any hexahedron"). Three planes through its centre, along the axes, give the
+/// cube-sphere's sheets: pillowed with the boundary's, their triple points are the core block
+/// and the six around it (7 blocks).
+std::vector<BRep::AxialPlane> centre_planes(const BRep& b) {
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const Vec3& p : b.points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const Vec3 c = (lo + hi) * 0.5;
+  const Vec3 e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  std::vector<BRep::AxialPlane> out;
+  for (int k = 0; k < 3; ++k) {
+    BRep::AxialPlane pl;
+    const Vec3 u = e[(k + 1) % 3], v = e[(k + 2) % 3];
+    pl.through = {c, c + u, c + v};
+    pl.normal = e[k];
+    out.push_back(pl);
+  }
+  return out;
+}
+
+}  // namespace
+
 void add_axial_cuts(const BRep& b, const detail::Solid& solid, Decomposition& d) {
   const double scale = parts::bbox_diag(b);
   // A CAD part carries the planes it was meshed with (its facets have edges along their lines
   // on the boundary, model/cad.hpp): the section is then taken of exactly that plane.
   const bool imprinted = !b.axial_planes.empty();
-  const std::vector<BRep::AxialPlane> planes = imprinted ? b.axial_planes : find_axial_planes(b);
+  std::vector<BRep::AxialPlane> planes = imprinted ? b.axial_planes : find_axial_planes(b);
+  if (b.curves.empty() && b.surfaces.size() == 1 && planes.empty() && euler_characteristic(b) == 2)
+    planes = centre_planes(b);
   for (const BRep::AxialPlane& pl : planes) {
     std::string circles;
     for (int c : pl.curves) circles += (circles.empty() ? "" : ", ") + curve_name(b, c);
