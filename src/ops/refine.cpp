@@ -187,6 +187,40 @@ Vec3 along(const AlongSurface& w, const Vec3& a, const Vec3& b, double t, const 
   return targets.project_to_surface(w.surface, p) + w.offset_a * (1 - t) + w.offset_b * t;
 }
 
+/// The n - 1 points that divide the polyline s into n parts of equal measure: arc length,
+/// plus as much again for turning where it bends (a fillet between flats gets its share of
+/// the nodes). Empty when s has no length.
+std::vector<Vec3> equal_measure_points(const std::vector<Vec3>& s, int n) {
+  const int M = static_cast<int>(s.size()) - 1;
+  std::vector<double> seg(M + 1, 0), turn(M + 1, 0);
+  double total_len = 0, total_turn = 0;
+  for (int k = 1; k <= M; ++k) {
+    seg[k] = norm(s[k] - s[k - 1]);
+    total_len += seg[k];
+    if (k < M) {
+      const Vec3 u = s[k] - s[k - 1], w = s[k + 1] - s[k];
+      const double nu = norm(u), nw = norm(w);
+      if (nu > 0 && nw > 0) turn[k] = std::acos(std::clamp(dot(u, w) / (nu * nw), -1.0, 1.0));
+      total_turn += turn[k];
+    }
+  }
+  if (!(total_len > 0)) return {};
+  std::vector<double> len(M + 1, 0);
+  const bool bends = total_turn > 1e-3;
+  for (int k = 1; k <= M; ++k)
+    len[k] = len[k - 1] + seg[k] / total_len + (bends ? 0.5 * (turn[k - 1] + (k < M ? turn[k] : 0)) / total_turn : 0);
+  std::vector<Vec3> out;
+  for (int t = 1; t < n; ++t) {
+    const double target = len[M] * t / n;
+    int k = static_cast<int>(std::upper_bound(len.begin(), len.end(), target) - len.begin());
+    k = std::clamp(k, 1, M);
+    const double span = len[k] - len[k - 1];
+    const double f = span > 0 ? (target - len[k - 1]) / span : 0;
+    out.push_back(s[k - 1] + (s[k] - s[k - 1]) * f);
+  }
+  return out;
+}
+
 }  // namespace
 
 void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const Projector& targets) {
@@ -255,34 +289,11 @@ void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const
       }
       auto chord = [&](double t) { return w.surface >= 0 ? along(w, a, b, t, targets) : a + (b - a) * t; };
       for (int k = 0; k <= M; ++k) s[k] = k == 0 ? a : k == M ? b : project(mid, chord(double(k) / M));
-      // The measure spread evenly: arc length, plus as much again for turning where the
-      // projection bends (a fillet between flats gets its share of the nodes).
-      std::vector<double> seg(M + 1, 0), turn(M + 1, 0);
-      double total_len = 0, total_turn = 0;
-      for (int k = 1; k <= M; ++k) {
-        seg[k] = norm(s[k] - s[k - 1]);
-        total_len += seg[k];
-        if (k < M) {
-          const Vec3 u = s[k] - s[k - 1], w = s[k + 1] - s[k];
-          const double nu = norm(u), nw = norm(w);
-          if (nu > 0 && nw > 0) turn[k] = std::acos(std::clamp(dot(u, w) / (nu * nw), -1.0, 1.0));
-          total_turn += turn[k];
-        }
-      }
-      if (!(total_len > 0)) continue;  // a degenerate block edge: left as it is
-      std::vector<double> len(M + 1, 0);
-      const bool bends = total_turn > 1e-3 && total_len > 0;
-      for (int k = 1; k <= M; ++k)
-        len[k] = len[k - 1] + seg[k] / total_len +
-                 (bends ? 0.5 * (turn[k - 1] + (k < M ? turn[k] : 0)) / total_turn : 0);
+      const std::vector<Vec3> inner = equal_measure_points(s, n);
+      if (inner.empty()) continue;  // a degenerate block edge: left as it is
       for (int t = 1; t < n; ++t) {
-        const double target = len[M] * t / n;
-        int k = static_cast<int>(std::upper_bound(len.begin(), len.end(), target) - len.begin());
-        k = std::clamp(k, 1, M);
-        const double span = len[k] - len[k - 1];
-        const double f = span > 0 ? (target - len[k - 1]) / span : 0;
         const Index v = node(t);
-        m.nodes[v] = project(v, s[k - 1] + (s[k] - s[k - 1]) * f);
+        m.nodes[v] = project(v, inner[t - 1]);
         placed[v] = 1;
       }
     }
