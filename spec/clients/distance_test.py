@@ -73,7 +73,7 @@ with tempfile.TemporaryDirectory() as tmp:
 
     # 2. Curved parts: (model, status, bound on both distances as a fraction of the diagonal).
     cases = [(os.path.join(SOURCE, "corpus/cad/arch.step"), "ok", 1e-3),
-             (os.path.join(SOURCE, "corpus/cad/arch_tets.vtk"), "ok", 2e-3)]
+             (os.path.join(SOURCE, "corpus/cad/arch_tets.vtk"), "ok", 1.5e-3)]
     crown = os.path.join(SHARED, "external/models/gmds_mambo_tets/quarter_crown.vtk")
     if os.path.isfile(crown):
         cases.append((crown, "ok", 1.5e-3))

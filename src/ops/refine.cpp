@@ -159,14 +159,16 @@ namespace {
 /// normal) it is the chord too; along a curved wall it is the parallel curve, so the layer's
 /// far side bends with the wall instead of being cut by its bulge. The surface: the one that
 /// both ends are nearest to (the larger of their two distances), when that is at most half
-/// the edge's length and the wall bulges toward the chord by over a quarter of that distance
-/// (a chord far from the wall's bulge stays straight: it cannot be cut by it).
+/// the edge's length and the chord's middle lies less than `pinch` times the ends' nearer
+/// distance from the wall, on their side, or beyond the wall: where the layer would be pinched
+/// or cut.
 struct AlongSurface {
   int surface = -1;
   Vec3 offset_a, offset_b;
 };
 
-AlongSurface surface_along(const Vec3& a, const Vec3& b, const std::vector<int>& surfaces, const Projector& targets) {
+AlongSurface surface_along(const Vec3& a, const Vec3& b, const std::vector<int>& surfaces, const Projector& targets,
+                           double pinch = 0.5) {
   AlongSurface best;
   double best_d = 0.5 * norm(b - a);
   for (int s : surfaces) {
@@ -174,10 +176,11 @@ AlongSurface surface_along(const Vec3& a, const Vec3& b, const std::vector<int>&
     const double d = std::max(norm(oa), norm(ob));
     if (d < best_d) best_d = d, best = {s, oa, ob};
   }
-  if (best.surface >= 0) {
+  if (best.surface >= 0) {  // bent only where the chord would come too close to the wall
     const Vec3 m = (a + b) * 0.5;
-    const double bulge = norm(targets.project_to_surface(best.surface, m) + (best.offset_a + best.offset_b) * 0.5 - m);
-    if (bulge <= 0.25 * best_d) best.surface = -1;
+    const Vec3 om = m - targets.project_to_surface(best.surface, m);
+    const double side = dot(om, best.offset_a + best.offset_b) >= 0 ? 1.0 : -1.0;
+    if (side * norm(om) >= pinch * std::min(norm(best.offset_a), norm(best.offset_b))) best.surface = -1;
   }
   return best;
 }
@@ -279,13 +282,16 @@ void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const
       const int M = 16 * n;
       std::vector<Vec3> s(M + 1);
       // An edge across one surface (not on a curve) beside another surface follows that one too,
-      // then its own: a layer's far edge on a flat end face bends with the curved wall it lines.
+      // then its own, where its chord would pass beyond that wall: a layer's far edge on a flat
+      // end face bends with the curved wall it lines. (Where the chord only comes close, the
+      // smoothing of the nodes on a plane does better: a hole 0.47 from a side, min SJ 0.84
+      // against 0.21 when bent from a quarter of the offset.)
       AlongSurface w;
       if (ent[mid].size() == 1) {
         std::vector<int> others;
         for (int l : surfaces)
           if (l != ent[mid][0]) others.push_back(l);
-        w = surface_along(a, b, others, targets);
+        w = surface_along(a, b, others, targets, 0.0);
       }
       auto chord = [&](double t) { return w.surface >= 0 ? along(w, a, b, t, targets) : a + (b - a) * t; };
       for (int k = 0; k <= M; ++k) s[k] = k == 0 ? a : k == M ? b : project(mid, chord(double(k) / M));
