@@ -24,6 +24,7 @@
 #include <set>
 
 #include "classify/cycles.hpp"
+#include "mesh/bbox.hpp"
 #include "model/exact_planar.hpp"
 
 namespace funsheet::classify::detail {
@@ -115,12 +116,7 @@ Solid::Solid(const BRep& b) : impl_(std::make_unique<Impl>(b)) {
       s.mesh.add_face(vi[t[0]], vi[t[1]], vi[t[2]]);
     }
   s.side = std::make_unique<CGAL::Side_of_triangle_mesh<Mesh, K>>(s.mesh);
-  Vec3 lo = b.points.front(), hi = lo;
-  for (const Vec3& p : b.points) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  s.eps = 1e-9 * norm(hi - lo);
+  s.eps = 1e-9 * bbox_diagonal(b.points);
 }
 
 Solid::~Solid() = default;

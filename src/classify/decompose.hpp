@@ -27,6 +27,7 @@ struct Context {
 };
 
 // --- decompose_util.cpp: geometry shared by the parts ---
+/// The model's scale: its bounding-box diagonal (mesh/bbox.hpp), 1 for a model without points.
 double bbox_diag(const BRep& b);
 /// Three well-spread points of a point set and whether all lie on their plane (within tol).
 bool fit_plane(const std::vector<Vec3>& pts, double tol, std::array<Vec3, 3>& plane, Vec3& normal);

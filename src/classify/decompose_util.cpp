@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "classify/decompose.hpp"
+#include "mesh/bbox.hpp"
 
 namespace funsheet::classify::parts {
 
@@ -39,15 +40,7 @@ std::vector<Vec3> without_flat_corners(std::vector<Vec3> p, double tol) {
 
 }  // namespace
 
-double bbox_diag(const BRep& b) {
-  if (b.points.empty()) return 1;
-  Vec3 lo = b.points[0], hi = lo;
-  for (const Vec3& p : b.points) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  return norm(hi - lo);
-}
+double bbox_diag(const BRep& b) { return b.points.empty() ? 1 : bbox_diagonal(b.points); }
 
 // Three well-spread points of a point set and whether all lie on their plane (within tol).
 bool fit_plane(const std::vector<Vec3>& pts, double tol, std::array<Vec3, 3>& plane, Vec3& normal) {

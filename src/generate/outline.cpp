@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <map>
 
+#include "mesh/bbox.hpp"
 #include "model/brep.hpp"
 
 namespace funsheet::generate {
@@ -49,14 +50,7 @@ double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
 }  // namespace
 
 std::vector<SurfaceFacet> surface_facets(const BRep& m, double tolerance) {
-  if (tolerance <= 0) {
-    Vec3 lo = m.points.empty() ? Vec3{0, 0, 0} : m.points[0], hi = lo;
-    for (const Vec3& p : m.points) {
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-    tolerance = 1e-9 * norm(hi - lo);
-  }
+  if (tolerance <= 0) tolerance = 1e-9 * bbox_diagonal(m.points);
   const size_t S = m.surfaces.size();
   std::vector<std::vector<Index>> outline(S);
   std::vector<char> merge(S, 0);

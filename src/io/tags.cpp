@@ -10,9 +10,7 @@
 namespace funsheet::io {
 
 MeshTags boundary_tags(const HexMesh& mesh, const FaceLabels& labels, std::vector<int> block) {
-  if (!labels.empty() && labels.size() != mesh.hexes.size())
-    throw Error("boundary tags: " + std::to_string(labels.size()) + " face labels for " +
-                std::to_string(mesh.hexes.size()) + " hexes");
+  if (!labels.empty()) require_labels_match(mesh, labels, "boundary tags");
   if (!block.empty() && block.size() != mesh.hexes.size())
     throw Error("boundary tags: " + std::to_string(block.size()) + " block ids for " +
                 std::to_string(mesh.hexes.size()) + " hexes");

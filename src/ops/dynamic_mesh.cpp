@@ -78,9 +78,7 @@ DynamicHexMesh make_dynamic(const HexMesh& m, const FaceLabels& labels) {
 
 DynamicHexMesh make_dynamic(const HexMesh& m, const FaceLabels& labels, const Topology& t,
                             const Sheets& S) {
-  if (labels.size() != m.hexes.size())
-    throw Error("extract: the labels do not match the mesh (" + std::to_string(labels.size()) +
-                " label rows for " + std::to_string(m.hexes.size()) + " hexes)");
+  require_labels_match(m, labels, "extract");
   DynamicHexMesh d;
   const Index nn = m.num_nodes(), nh = m.num_hexes();
   d.nodes = m.nodes;

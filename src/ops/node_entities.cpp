@@ -11,9 +11,7 @@ namespace funsheet {
 
 std::vector<std::vector<int>> node_surface_labels(const HexMesh& mesh, const Topology& topo,
                                                   const FaceLabels& labels) {
-  if (labels.size() != mesh.hexes.size())
-    throw Error("face labels: " + std::to_string(labels.size()) + " entries for " +
-                std::to_string(mesh.hexes.size()) + " hexes");
+  require_labels_match(mesh, labels, "face labels");
   std::vector<std::vector<int>> out(mesh.nodes.size());
   for (Index f : topo.boundary_faces) {
     auto [h, lf] = topo.face_hexes[f][0];

@@ -61,9 +61,7 @@ Refined refine(const HexMesh& mesh, const FaceLabels& labels, const Divisions& d
   if (d.size() != mesh.hexes.size())
     throw Error("refine: " + std::to_string(d.size()) + " division counts for " +
                 std::to_string(mesh.hexes.size()) + " hexes");
-  if (!labels.empty() && labels.size() != mesh.hexes.size())
-    throw Error("refine: " + std::to_string(labels.size()) + " face labels for " +
-                std::to_string(mesh.hexes.size()) + " hexes");
+  if (!labels.empty()) require_labels_match(mesh, labels, "refine");
   size_t total = 0;
   for (const auto& n : d) {
     for (int a = 0; a < 3; ++a) check_count(n[a]);
