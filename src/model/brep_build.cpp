@@ -11,6 +11,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "mesh/bbox.hpp"
+#include "mesh/union_find.hpp"
 #include "model/read_model.hpp"
 
 namespace funsheet {
@@ -19,19 +21,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 std::string str(Index i) { return std::to_string(i); }
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void join(int a, int b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);  // root = smallest element
-  }
-};
 
 std::uint64_t key(Index a, Index b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
@@ -55,18 +44,14 @@ double angle_deg(const Vec3& a, const Vec3& b) {
   return std::atan2(norm(cross(a, b)), dot(a, b)) * 180 / kPi;
 }
 
-}  // namespace
+/// Throws Error "source: what".
+struct Fail {
+  const std::string& source;
+  [[noreturn]] void operator()(const std::string& what) const { throw Error(source + ": " + what); }
+};
 
-BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygons,
-                const std::string& source, const ModelOptions& opt, bool triangle_mesh,
-                const std::vector<int>& polygon_tags) {
-  auto fail = [&](const std::string& what) { throw Error(source + ": " + what); };
-  if (polygons.empty()) fail("empty model (no faces)");
-  const Index np = static_cast<Index>(points.size());
-  const Index nf = static_cast<Index>(polygons.size());
-
-  // ---- Weld coincident points (within weld_tol * bbox diagonal) onto the smallest index:
-  // keeps file indices of distinct points, repairs STL soups and OpenMesh's duplicates.
+/// Every polygon has 3 vertices or more, all of them points of the soup.
+void check_polygon_indices(const std::vector<std::vector<Index>>& polygons, Index np, const Fail& fail) {
   for (std::size_t f = 0; f < polygons.size(); ++f) {
     if (polygons[f].size() < 3)
       fail("degenerate face " + str(static_cast<Index>(f)) + " (" + str(static_cast<Index>(polygons[f].size())) +
@@ -74,37 +59,47 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
     for (Index v : polygons[f])
       if (v < 0 || v >= np) fail("face refers to vertex " + str(v) + " (only " + str(np) + " vertices)");
   }
-  {
-    Vec3 blo = np ? points[0] : Vec3{}, bhi = blo;
-    for (const Vec3& p : points) {
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) fail("a vertex is not finite");
-      blo = {std::min(blo.x, p.x), std::min(blo.y, p.y), std::min(blo.z, p.z)};
-      bhi = {std::max(bhi.x, p.x), std::max(bhi.y, p.y), std::max(bhi.z, p.z)};
-    }
-    const double eps = opt.weld_tol * norm(bhi - blo);
-    std::vector<Index> order(np);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](Index a, Index c) { return points[a].x < points[c].x; });
-    UnionFind weld(np);
-    for (Index i = 0; i < np; ++i)
-      for (Index j = i + 1; j < np && points[order[j]].x - points[order[i]].x <= eps; ++j)
-        if (norm(points[order[j]] - points[order[i]]) <= eps) weld.join(order[i], order[j]);
-    for (auto& poly : polygons)
-      for (Index& v : poly) v = weld.find(v);
-  }
+}
 
-  // ---- Per polygon: size, repeated vertices, area, planarity.
-  Vec3 lo = points.empty() ? Vec3{} : points[polygons[0][0]], hi = lo;
+/// Welds coincident points (within weld_tol * bbox diagonal) onto the smallest index: keeps
+/// file indices of distinct points, repairs STL soups and OpenMesh's duplicates.
+void weld_points(const std::vector<Vec3>& points, std::vector<std::vector<Index>>& polygons, const ModelOptions& opt,
+                 const Fail& fail) {
+  const Index np = static_cast<Index>(points.size());
+  for (const Vec3& p : points)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) fail("a vertex is not finite");
+  const double eps = opt.weld_tol * bbox_diagonal(points);
+  std::vector<Index> order(np);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](Index a, Index c) { return points[a].x < points[c].x; });
+  UnionFind weld(np);
+  for (Index i = 0; i < np; ++i)
+    for (Index j = i + 1; j < np && points[order[j]].x - points[order[i]].x <= eps; ++j)
+      if (norm(points[order[j]] - points[order[i]]) <= eps) weld.join(order[i], order[j]);
+  for (auto& poly : polygons)
+    for (Index& v : poly) v = weld.find(v);
+}
+
+/// Per polygon: unit normal and area; the bbox diagonal of the polygons' vertices.
+struct PolygonGeometry {
+  std::vector<Vec3> normal;
+  std::vector<double> area;
+  double diag = 0;
+};
+
+/// Per polygon: size, repeated vertices, area, planarity.
+PolygonGeometry polygon_geometry(const std::vector<Vec3>& points, const std::vector<std::vector<Index>>& polygons,
+                                 const ModelOptions& opt, const Fail& fail) {
+  const Index nf = static_cast<Index>(polygons.size());
+  PolygonGeometry G;
+  BBox box;
   for (const auto& poly : polygons)
-    for (Index v : poly) {
-      const Vec3& p = points[v];
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-  const double diag = norm(hi - lo);
+    for (Index v : poly) box.add(points[v]);
+  G.diag = box.diagonal();
+  const double diag = G.diag;
   if (!(diag > 0)) fail("degenerate model (all vertices coincide)");
-  std::vector<Vec3> normal(nf);
-  std::vector<double> area(nf);
+  G.normal.resize(nf);
+  G.area.resize(nf);
   for (Index f = 0; f < nf; ++f) {
     const auto& poly = polygons[f];
     if (poly.size() < 3) fail("degenerate face " + str(f) + " (" + str(static_cast<Index>(poly.size())) + " vertices)");
@@ -113,111 +108,118 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
       fail("degenerate face " + str(f) + " (a vertex repeated)");
     Vec3 n = newell(points, poly);
-    area[f] = norm(n) / 2;
-    if (!(area[f] > 1e-12 * diag * diag)) fail("degenerate face " + str(f) + " (zero area)");
-    normal[f] = n / (2 * area[f]);
+    G.area[f] = norm(n) / 2;
+    if (!(G.area[f] > 1e-12 * diag * diag)) fail("degenerate face " + str(f) + " (zero area)");
+    G.normal[f] = n / (2 * G.area[f]);
     if (poly.size() > 3) {
       Vec3 c;
       for (Index v : poly) c += points[v];
       c = c / static_cast<double>(poly.size());
       for (Index v : poly)
-        if (std::abs(dot(points[v] - c, normal[f])) > opt.planarity_tol * diag)
+        if (std::abs(dot(points[v] - c, G.normal[f])) > opt.planarity_tol * diag)
           fail("face " + str(f) + " is not planar (vertex " + str(v) + " is off its plane)");
     }
   }
+  return G;
+}
 
-  // ---- Half-edges: each undirected edge in exactly two polygons, once in each direction.
+/// The polygons' half-edges: each undirected edge in exactly two polygons, once in each
+/// direction; the polygons one connected component.
+struct HalfEdges {
+  const std::vector<std::vector<Index>>& polygons;
   std::unordered_map<std::uint64_t, Index> half;  // directed edge (a,b) -> polygon
   std::map<std::pair<Index, Index>, int> uses;    // undirected edge -> number of polygons
-  for (Index f = 0; f < nf; ++f) {
-    const auto& poly = polygons[f];
-    for (std::size_t k = 0; k < poly.size(); ++k) {
-      Index a = poly[k], b = poly[(k + 1) % poly.size()];
-      ++uses[{std::min(a, b), std::max(a, b)}];
-    }
-  }
-  for (const auto& [e, n] : uses)
-    if (n > 2)
-      fail("non-manifold edge (" + str(e.first) + ", " + str(e.second) + ") shared by " +
-           std::to_string(n) + " faces");
-  {
-    int open = 0;
-    std::pair<Index, Index> first{};
-    for (const auto& [e, n] : uses)
-      if (n == 1 && open++ == 0) first = e;
-    if (open)
-      fail("not closed: " + std::to_string(open) + " boundary edge(s), e.g. (" + str(first.first) +
-           ", " + str(first.second) + ")");
-  }
-  // ---- One connected component (polygons connected through shared vertices: solids
-  // touching at a vertex are one component with a non-manifold vertex, reported below).
-  {
-    UnionFind comp(np);
-    std::vector<bool> used(np, false);
-    for (const auto& poly : polygons)
-      for (std::size_t k = 0; k < poly.size(); ++k) used[poly[k]] = true, comp.join(poly[k], poly[(k + 1) % poly.size()]);
-    int n = 0;
-    for (Index v = 0; v < np; ++v) n += used[v] && comp.find(v) == v;
-    if (n > 1) fail(std::to_string(n) + " separate components (one connected solid is required)");
-  }
-  for (Index f = 0; f < nf; ++f) {
-    const auto& poly = polygons[f];
-    for (std::size_t k = 0; k < poly.size(); ++k) {
-      Index a = poly[k], b = poly[(k + 1) % poly.size()];
-      auto [it, fresh] = half.emplace(key(a, b), f);
-      if (!fresh)
-        fail("inconsistently oriented faces " + str(it->second) + " and " + str(f) +
-             " (both use edge " + str(a) + " -> " + str(b) + ")");
-    }
-  }
-  auto poly_of = [&](Index a, Index b) { return half.at(key(a, b)); };
-  auto prev_in = [&](Index f, Index v) {  // the vertex before v in polygon f
+
+  Index poly_of(Index a, Index b) const { return half.at(key(a, b)); }
+  Index prev_in(Index f, Index v) const {  // the vertex before v in polygon f
     const auto& poly = polygons[f];
     auto it = std::find(poly.begin(), poly.end(), v);
     return it == poly.begin() ? poly.back() : *(it - 1);
-  };
-  auto next_in = [&](Index f, Index v) {
+  }
+  Index next_in(Index f, Index v) const {
     const auto& poly = polygons[f];
     auto it = std::find(poly.begin(), poly.end(), v);
     return it + 1 == poly.end() ? poly.front() : *(it + 1);
-  };
+  }
+};
 
-  // ---- Vertex umbrellas: the polygons around each point form one cycle.
-  std::vector<std::vector<Index>> incident(np);
-  for (Index f = 0; f < nf; ++f)
-    for (Index v : polygons[f]) incident[v].push_back(f);
-  // umbrella[v]: polygons counter-clockwise around the outward normal at v.
+HalfEdges closed_manifold(const std::vector<std::vector<Index>>& polygons, Index np, const Fail& fail) {
+  HalfEdges H{polygons, {}, {}};
+  const Index nf = static_cast<Index>(polygons.size());
+  for (const auto& poly : polygons)
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      Index a = poly[k], b = poly[(k + 1) % poly.size()];
+      ++H.uses[{std::min(a, b), std::max(a, b)}];
+    }
+  for (const auto& [e, n] : H.uses)
+    if (n > 2)
+      fail("non-manifold edge (" + str(e.first) + ", " + str(e.second) + ") shared by " + std::to_string(n) + " faces");
+  int open = 0;
+  std::pair<Index, Index> first{};
+  for (const auto& [e, n] : H.uses)
+    if (n == 1 && open++ == 0) first = e;
+  if (open)
+    fail("not closed: " + std::to_string(open) + " boundary edge(s), e.g. (" + str(first.first) + ", " +
+         str(first.second) + ")");
+  // One connected component (polygons connected through shared vertices: solids touching at
+  // a vertex are one component with a non-manifold vertex, reported by vertex_umbrellas).
+  UnionFind comp(np);
+  std::vector<bool> used(np, false);
+  for (const auto& poly : polygons)
+    for (std::size_t k = 0; k < poly.size(); ++k) used[poly[k]] = true, comp.join(poly[k], poly[(k + 1) % poly.size()]);
+  int n = 0;
+  for (Index v = 0; v < np; ++v) n += used[v] && comp.find(v) == v;
+  if (n > 1) fail(std::to_string(n) + " separate components (one connected solid is required)");
+  for (Index f = 0; f < nf; ++f) {
+    const auto& poly = polygons[f];
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      Index a = poly[k], b = poly[(k + 1) % poly.size()];
+      auto [it, fresh] = H.half.emplace(key(a, b), f);
+      if (!fresh)
+        fail("inconsistently oriented faces " + str(it->second) + " and " + str(f) + " (both use edge " + str(a) +
+             " -> " + str(b) + ")");
+    }
+  }
+  return H;
+}
+
+/// Vertex umbrellas: the polygons around each point form one cycle, counter-clockwise around
+/// the outward normal. Also returns, per point, its polygons in `incident`.
+std::vector<std::vector<Index>> vertex_umbrellas(const HalfEdges& H, Index np, std::vector<std::vector<Index>>& incident,
+                                                 const Fail& fail) {
+  incident.assign(np, {});
+  for (Index f = 0; f < static_cast<Index>(H.polygons.size()); ++f)
+    for (Index v : H.polygons[f]) incident[v].push_back(f);
   std::vector<std::vector<Index>> umbrella(np);
   for (Index v = 0; v < np; ++v) {
     if (incident[v].empty()) continue;
     Index f = incident[v].front();
     do {
       umbrella[v].push_back(f);
-      f = poly_of(v, prev_in(f, v));  // the polygon across the incoming edge
+      f = H.poly_of(v, H.prev_in(f, v));  // the polygon across the incoming edge
     } while (f != incident[v].front() && umbrella[v].size() <= incident[v].size());
-    if (umbrella[v].size() != incident[v].size())
-      fail("non-manifold vertex " + str(v) + " (its faces form several fans)");
+    if (umbrella[v].size() != incident[v].size()) fail("non-manifold vertex " + str(v) + " (its faces form several fans)");
   }
+  return umbrella;
+}
 
-  // ---- CGAL: self-intersection, volume (orientation).
-  double volume = detail::cgal_check_solid(points, polygons, source, opt.check_self_intersection);
-  if (volume < 0) fail("faces are oriented inward (negative volume " + std::to_string(volume) + ")");
-  if (!(volume > 1e-12 * diag * diag * diag)) fail("zero volume");
-
-  BRep b;
-  b.source = source;
-  b.points = points;
-  b.polygons = polygons;
-
-  // ---- Surfaces: edge-adjacent polygons with (nearly) parallel normals.
+/// Surfaces: edge-adjacent polygons with (nearly) parallel normals, or of one tag; tagged
+/// regions that are planar and coplanar with an adjacent one are one surface (e.g. a tet mesh
+/// whose feature edges split a plane into patches). Fills b's surfaces with their planes.
+void segment_surfaces(const HalfEdges& H, const PolygonGeometry& G, const ModelOptions& opt, bool triangle_mesh,
+                      const std::vector<int>& polygon_tags, BRep& b) {
+  const auto& points = b.points;
+  const auto& polygons = b.polygons;
+  const auto& normal = G.normal;
+  const auto& area = G.area;
+  const Index nf = static_cast<Index>(polygons.size());
   bool by_feature = opt.segmentation == ModelOptions::Segmentation::feature_angle ||
                     (opt.segmentation == ModelOptions::Segmentation::automatic && triangle_mesh);
-  double join_angle = by_feature ? std::max(opt.feature_angle_deg, opt.coplanar_angle_deg)
-                                 : opt.coplanar_angle_deg;
+  double join_angle = by_feature ? std::max(opt.feature_angle_deg, opt.coplanar_angle_deg) : opt.coplanar_angle_deg;
   UnionFind surf(nf);
-  for (const auto& [k, f] : half) {
+  for (const auto& [k, f] : H.half) {
     Index a = static_cast<Index>(k >> 32), bb = static_cast<Index>(k & 0xffffffffu);
-    Index g = poly_of(bb, a);
+    Index g = H.poly_of(bb, a);
     if (!polygon_tags.empty()) {  // tagged input: a surface is a connected region of one tag
       if (polygon_tags[f] == polygon_tags[g]) surf.join(f, g);
     } else if (angle_deg(normal[f], normal[g]) < join_angle) {
@@ -225,8 +227,6 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
     }
   }
   if (!polygon_tags.empty()) {
-    // Tagged regions that are planar and coplanar with an adjacent one are one surface
-    // (e.g. a tet mesh whose feature edges split a plane into patches).
     std::vector<Vec3> rn(nf);
     std::vector<double> ra(nf, 0);
     std::vector<bool> planar(nf, true);
@@ -241,12 +241,12 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
       off[r] += dot(normalized(rn[r]), points[polygons[f][0]]) * area[f];
     }
     std::vector<std::pair<int, int>> merge;
-    for (const auto& [k, f] : half) {
+    for (const auto& [k, f] : H.half) {
       Index a = static_cast<Index>(k >> 32), bb = static_cast<Index>(k & 0xffffffffu);
-      int r = surf.find(f), q = surf.find(poly_of(bb, a));
+      int r = surf.find(f), q = surf.find(H.poly_of(bb, a));
       if (r == q || !planar[r] || !planar[q]) continue;
       if (angle_deg(rn[r], rn[q]) < opt.coplanar_angle_deg &&
-          std::abs(off[r] / ra[r] - off[q] / ra[q]) <= opt.planarity_tol * diag)
+          std::abs(off[r] / ra[r] - off[q] / ra[q]) <= opt.planarity_tol * G.diag)
         merge.push_back({r, q});
     }
     for (auto [r, q] : merge) surf.join(r, q);
@@ -276,19 +276,23 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
     for (Index f : s.polygons) {
       if (angle_deg(normal[f], s.normal) > std::max(opt.coplanar_angle_deg, 1e-9)) s.planar = false;
       for (Index v : polygons[f])
-        if (std::abs(dot(points[v], s.normal) - s.offset) > opt.planarity_tol * diag) s.planar = false;
+        if (std::abs(dot(points[v], s.normal) - s.offset) > opt.planarity_tol * G.diag) s.planar = false;
     }
   }
+}
 
-  // ---- Feature edges (between two surfaces) and vertices (>= 3 feature edges at a point).
+/// Feature edges (between two surfaces) at each point, counter-clockwise (the outgoing edge
+/// of each umbrella polygon); vertices are the points with 3 or more.
+std::vector<std::vector<Index>> feature_vertices(const HalfEdges& H, const std::vector<std::vector<Index>>& umbrella,
+                                                 BRep& b) {
+  const Index np = static_cast<Index>(b.points.size());
   auto is_feature = [&](Index a, Index c) {
-    return b.polygon_surface[poly_of(a, c)] != b.polygon_surface[poly_of(c, a)];
+    return b.polygon_surface[H.poly_of(a, c)] != b.polygon_surface[H.poly_of(c, a)];
   };
-  // Feature edges at each point, counter-clockwise (outgoing edge of each umbrella polygon).
   std::vector<std::vector<Index>> feature_nbrs(np);
   for (Index v = 0; v < np; ++v)
     for (Index f : umbrella[v]) {
-      Index w = next_in(f, v);
+      Index w = H.next_in(f, v);
       if (is_feature(v, w)) feature_nbrs[v].push_back(w);
     }
   b.point_vertex.assign(np, -1);
@@ -297,8 +301,16 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
       b.point_vertex[v] = static_cast<int>(b.vertices.size());
       b.vertices.push_back({v, {}});
     }
+  return feature_nbrs;
+}
 
-  // ---- Curves: walk feature edges from each vertex through 2-valent points.
+/// Curves: feature edges walked from each vertex through 2-valent points (then the closed
+/// curves without a vertex), with their surfaces and mean dihedral angle; each vertex's
+/// curves in cyclic order and each surface's curves.
+void trace_curves(const HalfEdges& H, const PolygonGeometry& G, const std::vector<std::vector<Index>>& feature_nbrs,
+                  BRep& b) {
+  const auto& points = b.points;
+  const Index np = static_cast<Index>(points.size());
   std::map<std::pair<Index, Index>, int> edge_curve;  // undirected feature edge -> curve
   auto ekey = [](Index a, Index c) { return std::make_pair(std::min(a, c), std::max(a, c)); };
   auto trace = [&](Index start, Index second) {
@@ -318,13 +330,13 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
   };
   auto finish = [&](BRep::Curve k) {
     Index p0 = k.points[0], p1 = k.points[1];
-    k.surfaces = {b.polygon_surface[poly_of(p0, p1)], b.polygon_surface[poly_of(p1, p0)]};
+    k.surfaces = {b.polygon_surface[H.poly_of(p0, p1)], b.polygon_surface[H.poly_of(p1, p0)]};
     double len = 0, sum = 0;
     for (std::size_t i = 0; i + 1 < k.points.size(); ++i) {
       Index p = k.points[i], q = k.points[i + 1];
       Vec3 e = points[q] - points[p];
-      const Vec3& n0 = normal[poly_of(p, q)];  // left
-      const Vec3& n1 = normal[poly_of(q, p)];  // right
+      const Vec3& n0 = G.normal[H.poly_of(p, q)];  // left
+      const Vec3& n1 = G.normal[H.poly_of(q, p)];  // right
       double l = norm(e);
       double phi = std::atan2(dot(cross(n0, n1), e / l), dot(n0, n1)) * 180 / kPi;
       sum += (180 - phi) * l;
@@ -348,8 +360,6 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
         k.vertices = {-1, -1};
         finish(std::move(k));
       }
-
-  // ---- Vertex curves in cyclic order, surface curves.
   for (auto& vx : b.vertices) {
     for (Index w : feature_nbrs[vx.point]) vx.curves.push_back(edge_curve.at(ekey(vx.point, w)));
     std::rotate(vx.curves.begin(), std::min_element(vx.curves.begin(), vx.curves.end()), vx.curves.end());
@@ -359,11 +369,41 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
       auto& sc = b.surfaces[s].curves;
       if (sc.empty() || sc.back() != static_cast<int>(c)) sc.push_back(static_cast<int>(c));
     }
+}
 
-  // ---- Genus from the Euler characteristic of the closed polygon surface.
+}  // namespace
+
+BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygons,
+                const std::string& source, const ModelOptions& opt, bool triangle_mesh,
+                const std::vector<int>& polygon_tags) {
+  const Fail fail{source};
+  if (polygons.empty()) fail("empty model (no faces)");
+  const Index np = static_cast<Index>(points.size());
+  const Index nf = static_cast<Index>(polygons.size());
+  check_polygon_indices(polygons, np, fail);
+  weld_points(points, polygons, opt, fail);
+  const PolygonGeometry G = polygon_geometry(points, polygons, opt, fail);
+  const HalfEdges H = closed_manifold(polygons, np, fail);
+  std::vector<std::vector<Index>> incident;
+  const std::vector<std::vector<Index>> umbrella = vertex_umbrellas(H, np, incident, fail);
+
+  // CGAL: self-intersection, volume (orientation).
+  const double diag = G.diag;
+  double volume = detail::cgal_check_solid(points, polygons, source, opt.check_self_intersection);
+  if (volume < 0) fail("faces are oriented inward (negative volume " + std::to_string(volume) + ")");
+  if (!(volume > 1e-12 * diag * diag * diag)) fail("zero volume");
+
+  BRep b;
+  b.source = source;
+  b.points = points;
+  b.polygons = polygons;
+  segment_surfaces(H, G, opt, triangle_mesh, polygon_tags, b);
+  trace_curves(H, G, feature_vertices(H, umbrella, b), b);
+
+  // Genus from the Euler characteristic of the closed polygon surface.
   Index used = 0;
   for (Index v = 0; v < np; ++v) used += !incident[v].empty();
-  long chi = static_cast<long>(used) - static_cast<long>(uses.size()) + nf;
+  long chi = static_cast<long>(used) - static_cast<long>(H.uses.size()) + nf;
   b.genus = static_cast<int>((2 - chi) / 2);
   return b;
 }
@@ -384,12 +424,7 @@ static Vec3 area_centroid(const std::vector<Vec3>& p, const Vec3& n, const Vec3&
 std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
   std::vector<BRep::AxialPlane> out;
   if (b.points.empty()) return out;
-  Vec3 lo = b.points[0], hi = lo;
-  for (const Vec3& p : b.points) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  const double scale = norm(hi - lo);
+  const double scale = bbox_diagonal(b.points);
   struct Axis {
     Vec3 centre, dir;
     double radius = 0;
