@@ -266,13 +266,9 @@ void read_attributes(Scanner& sc, bool binary, int64_t n, std::vector<Field>& ou
   }
 }
 
-}  // namespace
-
-RawMesh parse_vtk(const Text& text, Fields* fields_out) {
-  Scanner sc(text);
-  RawMesh raw;
-  raw.node_base = 0;
-  raw.cell_word = "cell";
+/// Lines 1-3 and the DATASET line: whether the file is binary. A file without a title line
+/// (line 2 already holds ASCII/BINARY) is read with a note.
+bool read_header(const Text& text, Scanner& sc, RawMesh& raw) {
   std::string_view magic = sc.line();
   if (magic.size() < 14 || !iequals(magic.substr(0, 14), "# vtk DataFile"))
     text.fail("not a VTK legacy file (line 1 should start with '# vtk DataFile Version')");
@@ -281,7 +277,6 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
   bool binary = false;
   if (iequals(mode, "BINARY")) binary = true;
   else if (!iequals(mode, "ASCII")) {
-    // A file without a title line: line 2 already holds ASCII/BINARY.
     if ((iequals(title, "ASCII") || iequals(title, "BINARY")) && iequals(mode, "DATASET")) {
       binary = iequals(title, "BINARY");
       raw.notes.push_back("no title line (line 2 is " + std::string(title) + ")");
@@ -296,141 +291,119 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
   if (!iequals(dataset, "UNSTRUCTURED_GRID"))
     sc.fail("DATASET " + quoted(dataset) + " is not supported (only UNSTRUCTURED_GRID)");
   sc.skip_line();
+  return binary;
+}
 
-  bool have_points = false, have_cells = false, have_types = false;
-  CellList cells;
-  Fields fields;
-  for (;;) {
-    kw = sc.token();
-    if (kw.empty()) break;
-    if (iequals(kw, "POINTS")) {
-      if (have_points) sc.fail("second POINTS section");
-      int64_t n = positive_count(sc, "number of points");
-      DType t = parse_dtype(sc, sc.token());
-      end_header_line(sc, binary);
-      sc.check_count(n, binary ? 3 * dsize(t) : 6, "points");
-      raw.nodes.resize(static_cast<size_t>(n));
-      auto set = [&](size_t i, double v) {
-        Vec3& p = raw.nodes[i / 3];
-        (i % 3 == 0 ? p.x : i % 3 == 1 ? p.y : p.z) = v;
-      };
-      read_values(sc, binary, t, count_product(3, n), "point coordinates",
-                  [&](size_t i, int64_t v) { set(i, static_cast<double>(v)); }, set);
-      for (int64_t i = 0; i < n; ++i) check_finite(sc, raw.nodes[i], i);
-      have_points = true;
-    } else if (iequals(kw, "CELLS")) {
-      if (have_cells) sc.fail("second CELLS section");
-      int64_t n = positive_count(sc, "number of cells");
-      int64_t size = positive_count(sc, "CELLS size");
-      end_header_line(sc, binary);
-      if (!binary) sc.skip_ws();
-      if (starts_with_ci(sc, "OFFSETS")) {
-        // VTK 5.x: CELLS <offsets> <connectivity>, then two typed arrays.
-        sc.token();
-        DType ot = parse_dtype(sc, sc.token());
-        end_header_line(sc, binary);
-        if (n < 1) sc.fail("CELLS with " + std::to_string(n) + " offsets (at least 1)");
-        sc.check_count(n, binary ? dsize(ot) : 2, "cell offsets");
-        cells.offsets.assign(static_cast<size_t>(n), 0);
-        read_values(sc, binary, ot, n, "cell offsets", [&](size_t i, int64_t v) { cells.offsets[i] = v; },
-                    [&](size_t, double) { sc.fail("cell offsets must be integers"); });
-        for (int64_t i = 0; i < n; ++i)
-          if ((i == 0 && cells.offsets[0] != 0) || (i > 0 && cells.offsets[i] < cells.offsets[i - 1]) ||
-              cells.offsets[i] > size)
-            sc.fail("cell offsets are not increasing from 0 to " + std::to_string(size) + " (offset " +
-                    std::to_string(i) + " is " + std::to_string(cells.offsets[i]) + ")");
-        if (cells.offsets.back() != size)
-          sc.fail("last cell offset " + std::to_string(cells.offsets.back()) + " differs from the connectivity size " +
-                  std::to_string(size));
-        std::string_view ck = sc.token();
-        if (!iequals(ck, "CONNECTIVITY")) sc.fail("expected CONNECTIVITY, found " + quoted(ck));
-        DType ct = parse_dtype(sc, sc.token());
-        end_header_line(sc, binary);
-        sc.check_count(size, binary ? dsize(ct) : 2, "connectivity entries");
-        cells.conn.resize(static_cast<size_t>(size));
-        read_values(sc, binary, ct, size, "cell connectivity",
-                    [&](size_t i, int64_t v) { cells.conn[i] = to_index(sc, v, 0); },
-                    [&](size_t, double) { sc.fail("cell connectivity must be integers"); });
-      } else {
-        // Legacy: `size` integers, each cell as its node count followed by its nodes.
-        sc.check_count(size, binary ? 4 : 2, "CELLS integers");
-        if (n > size) sc.fail("CELLS " + std::to_string(n) + " " + std::to_string(size) + ": more cells than integers");
-        cells.offsets.reserve(static_cast<size_t>(n) + 1);
-        cells.conn.reserve(static_cast<size_t>(size - n));
-        if (!binary) {
-          int64_t used = 0;
-          for (int64_t c = 0; c < n; ++c) {
-            int64_t k = sc.integer("node count of a cell");
-            if (k < 0 || k > size - used - 1)
-              sc.fail("cell " + std::to_string(c) + " has " + std::to_string(k) +
-                      " nodes: more than the CELLS size " + std::to_string(size) + " allows (wrong count)");
-            for (int64_t a = 0; a < k; ++a) cells.conn.push_back(to_index(sc, sc.integer("node index"), 0));
-            used += 1 + k;
-            cells.offsets.push_back(static_cast<int64_t>(cells.conn.size()));
-          }
-          if (used != size)
-            sc.fail("CELLS size " + std::to_string(size) + " does not match the " + std::to_string(used) +
-                    " integers of its " + std::to_string(n) + " cells (wrong count)");
-        } else {
-          const char* p = sc.take_bytes(static_cast<size_t>(size) * 4, "CELLS data");
-          int64_t used = 0;
-          for (int64_t c = 0; c < n; ++c) {
-            if (used >= size)
-              sc.fail("CELLS " + std::to_string(n) + " " + std::to_string(size) + ": the integers end at cell " +
-                      std::to_string(c) + " (wrong count)");
-            int64_t k = load_be<int32_t>(p + 4 * used);
-            if (k < 0 || k > size - used - 1)
-              sc.fail("cell " + std::to_string(c) + " has " + std::to_string(k) +
-                      " nodes: more than the CELLS size " + std::to_string(size) + " allows (wrong count)");
-            for (int64_t a = 0; a < k; ++a) cells.conn.push_back(to_index(sc, load_be<int32_t>(p + 4 * (used + 1 + a)), 0));
-            used += 1 + k;
-            cells.offsets.push_back(static_cast<int64_t>(cells.conn.size()));
-          }
-          if (used != size)
-            sc.fail("CELLS size " + std::to_string(size) + " does not match the " + std::to_string(used) +
-                    " integers of its " + std::to_string(n) + " cells (wrong count)");
-        }
-      }
-      have_cells = true;
-    } else if (iequals(kw, "CELL_TYPES")) {
-      if (!have_cells) sc.fail("CELL_TYPES before CELLS");
-      if (have_types) sc.fail("second CELL_TYPES section");
-      int64_t n = positive_count(sc, "number of cell types");
-      if (n != cells.count())
-        sc.fail("CELL_TYPES " + std::to_string(n) + " differs from the " + std::to_string(cells.count()) +
-                " cells of CELLS (wrong count)");
-      end_header_line(sc, binary);
-      cells.types.assign(static_cast<size_t>(n), 0);
-      read_values(sc, binary, DType::I32, n, "cell type", [&](size_t i, int64_t v) {
-        if (v < 0 || v > 1000) sc.fail("invalid cell type " + std::to_string(v));
-        cells.types[i] = static_cast<int32_t>(v);
-      }, [](size_t, double) {});
-      have_types = true;
-    } else if (iequals(kw, "CELL_DATA") || iequals(kw, "POINT_DATA")) {
-      bool on_cells = iequals(kw, "CELL_DATA");
-      int64_t n = positive_count(sc, "number of data values");
-      int64_t expected = on_cells ? cells.count() : static_cast<int64_t>(raw.nodes.size());
-      if (n != expected)
-        sc.fail(std::string(kw) + " " + std::to_string(n) + " differs from the " + std::to_string(expected) +
-                (on_cells ? " cells" : " points") + " (wrong count)");
-      sc.skip_line();
-      read_attributes(sc, binary, n, on_cells ? fields.cell : fields.point);
-    } else if (iequals(kw, "FIELD")) {
-      // Dataset-level field data (e.g. TIME, CYCLE) before POINTS: read and dropped.
-      std::vector<Field> dropped;
-      sc.set_pos(kw.data());
-      read_attributes(sc, binary, -1, dropped);
-    } else if (iequals(kw, "METADATA")) {
-      skip_metadata(sc);
-    } else {
-      sc.fail("unexpected keyword " + quoted(kw) + (sc.remaining() == 0 ? " at the end of the file: truncated file" : ""));
-    }
+void read_points(Scanner& sc, bool binary, RawMesh& raw) {
+  int64_t n = positive_count(sc, "number of points");
+  DType t = parse_dtype(sc, sc.token());
+  end_header_line(sc, binary);
+  sc.check_count(n, binary ? 3 * dsize(t) : 6, "points");
+  raw.nodes.resize(static_cast<size_t>(n));
+  auto set = [&](size_t i, double v) {
+    Vec3& p = raw.nodes[i / 3];
+    (i % 3 == 0 ? p.x : i % 3 == 1 ? p.y : p.z) = v;
+  };
+  read_values(sc, binary, t, count_product(3, n), "point coordinates",
+              [&](size_t i, int64_t v) { set(i, static_cast<double>(v)); }, set);
+  for (int64_t i = 0; i < n; ++i) check_finite(sc, raw.nodes[i], i);
+}
+
+/// VTK 5.x: CELLS <offsets> <connectivity>, then two typed arrays.
+void read_cells_vtk5(Scanner& sc, bool binary, int64_t n, int64_t size, CellList& cells) {
+  sc.token();
+  DType ot = parse_dtype(sc, sc.token());
+  end_header_line(sc, binary);
+  if (n < 1) sc.fail("CELLS with " + std::to_string(n) + " offsets (at least 1)");
+  sc.check_count(n, binary ? dsize(ot) : 2, "cell offsets");
+  cells.offsets.assign(static_cast<size_t>(n), 0);
+  read_values(sc, binary, ot, n, "cell offsets", [&](size_t i, int64_t v) { cells.offsets[i] = v; },
+              [&](size_t, double) { sc.fail("cell offsets must be integers"); });
+  for (int64_t i = 0; i < n; ++i)
+    if ((i == 0 && cells.offsets[0] != 0) || (i > 0 && cells.offsets[i] < cells.offsets[i - 1]) ||
+        cells.offsets[i] > size)
+      sc.fail("cell offsets are not increasing from 0 to " + std::to_string(size) + " (offset " + std::to_string(i) +
+              " is " + std::to_string(cells.offsets[i]) + ")");
+  if (cells.offsets.back() != size)
+    sc.fail("last cell offset " + std::to_string(cells.offsets.back()) + " differs from the connectivity size " +
+            std::to_string(size));
+  std::string_view ck = sc.token();
+  if (!iequals(ck, "CONNECTIVITY")) sc.fail("expected CONNECTIVITY, found " + quoted(ck));
+  DType ct = parse_dtype(sc, sc.token());
+  end_header_line(sc, binary);
+  sc.check_count(size, binary ? dsize(ct) : 2, "connectivity entries");
+  cells.conn.resize(static_cast<size_t>(size));
+  read_values(sc, binary, ct, size, "cell connectivity", [&](size_t i, int64_t v) { cells.conn[i] = to_index(sc, v, 0); },
+              [&](size_t, double) { sc.fail("cell connectivity must be integers"); });
+}
+
+/// Legacy: `size` integers, each cell as its node count followed by its nodes; `count_at(used)`
+/// reads the integer at position `used`, `node_at(used)` a node index there.
+template <class CountAt, class NodeAt>
+void read_cell_counts(Scanner& sc, int64_t n, int64_t size, CellList& cells, CountAt&& count_at, NodeAt&& node_at,
+                      bool binary) {
+  int64_t used = 0;
+  for (int64_t c = 0; c < n; ++c) {
+    if (binary && used >= size)
+      sc.fail("CELLS " + std::to_string(n) + " " + std::to_string(size) + ": the integers end at cell " +
+              std::to_string(c) + " (wrong count)");
+    int64_t k = count_at(used);
+    if (k < 0 || k > size - used - 1)
+      sc.fail("cell " + std::to_string(c) + " has " + std::to_string(k) + " nodes: more than the CELLS size " +
+              std::to_string(size) + " allows (wrong count)");
+    for (int64_t a = 0; a < k; ++a) cells.conn.push_back(node_at(used + 1 + a));
+    used += 1 + k;
+    cells.offsets.push_back(static_cast<int64_t>(cells.conn.size()));
   }
-  if (!have_points) text.fail("no POINTS section (truncated file?)");
-  if (!have_cells) text.fail("no CELLS section (truncated file?)");
-  if (!have_types) text.fail("no CELL_TYPES section (truncated file?)");
+  if (used != size)
+    sc.fail("CELLS size " + std::to_string(size) + " does not match the " + std::to_string(used) + " integers of its " +
+            std::to_string(n) + " cells (wrong count)");
+}
 
-  // Classify the cells (see the quirk decisions at the top of this file).
+void read_cells_legacy(Scanner& sc, bool binary, int64_t n, int64_t size, CellList& cells) {
+  sc.check_count(size, binary ? 4 : 2, "CELLS integers");
+  if (n > size) sc.fail("CELLS " + std::to_string(n) + " " + std::to_string(size) + ": more cells than integers");
+  cells.offsets.reserve(static_cast<size_t>(n) + 1);
+  cells.conn.reserve(static_cast<size_t>(size - n));
+  if (!binary) {
+    read_cell_counts(
+        sc, n, size, cells, [&](int64_t) { return sc.integer("node count of a cell"); },
+        [&](int64_t) { return to_index(sc, sc.integer("node index"), 0); }, false);
+  } else {
+    const char* p = sc.take_bytes(static_cast<size_t>(size) * 4, "CELLS data");
+    read_cell_counts(
+        sc, n, size, cells, [&](int64_t at) { return static_cast<int64_t>(load_be<int32_t>(p + 4 * at)); },
+        [&](int64_t at) { return to_index(sc, load_be<int32_t>(p + 4 * at), 0); }, true);
+  }
+}
+
+void read_cells(Scanner& sc, bool binary, CellList& cells) {
+  int64_t n = positive_count(sc, "number of cells");
+  int64_t size = positive_count(sc, "CELLS size");
+  end_header_line(sc, binary);
+  if (!binary) sc.skip_ws();
+  if (starts_with_ci(sc, "OFFSETS"))
+    read_cells_vtk5(sc, binary, n, size, cells);
+  else
+    read_cells_legacy(sc, binary, n, size, cells);
+}
+
+void read_cell_types(Scanner& sc, bool binary, CellList& cells) {
+  int64_t n = positive_count(sc, "number of cell types");
+  if (n != cells.count())
+    sc.fail("CELL_TYPES " + std::to_string(n) + " differs from the " + std::to_string(cells.count()) +
+            " cells of CELLS (wrong count)");
+  end_header_line(sc, binary);
+  cells.types.assign(static_cast<size_t>(n), 0);
+  read_values(sc, binary, DType::I32, n, "cell type", [&](size_t i, int64_t v) {
+    if (v < 0 || v > 1000) sc.fail("invalid cell type " + std::to_string(v));
+    cells.types[i] = static_cast<int32_t>(v);
+  }, [](size_t, double) {});
+}
+
+/// Classifies the cells (see the quirk decisions at the top of this file); returns the ids
+/// of the quad cells.
+std::vector<int64_t> classify_cells(const Text& text, const CellList& cells, RawMesh& raw) {
   int64_t tetra_typed_hexes = 0, voxels = 0, quadratic = 0;
   std::vector<int64_t> quad_cells;
   for (int64_t c = 0; c < cells.count(); ++c) {
@@ -505,9 +478,14 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
   if (voxels) raw.notes.push_back(std::to_string(voxels) + " VTK_VOXEL (11) cells read as hexahedra (nodes reordered)");
   if (quadratic)
     raw.notes.push_back(std::to_string(quadratic) + " quadratic cells read as linear (corner nodes only)");
+  return quad_cells;
+}
 
-  // Surface tags of triangles: an integer cell array with one component. Preferred names
-  // first (meshio, gmsh, Medit conventions), else the first such array.
+/// Surface tags of triangles and quads, and hexes' blocks, from the cell arrays; a hex mesh's
+/// cell arrays are then handed out per hex.
+void attach_cell_fields(const CellList& cells, const std::vector<int64_t>& quad_cells, Fields& fields, RawMesh& raw) {
+  // Triangles: an integer cell array with one component. Preferred names first (meshio,
+  // gmsh, Medit conventions), else the first such array.
   const Field* tag_field = nullptr;
   for (const char* pref : {"surface_tag", "gmsh:geometrical", "gmsh:physical", "medit:ref", "CellEntityIds", "tag", "ref"})
     for (const Field& f : fields.cell)
@@ -522,8 +500,8 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
       raw.tri_tags.push_back(v >= INT32_MIN && v <= INT32_MAX ? static_cast<int>(v) : 0);
     }
   }
-  // Quads' tags: the same array (surface_tag is funsheet's 0-based model surface id; the
-  // other conventions number from 1); hexes' blocks: "block_id" (0-based).
+  // Quads: the same array (surface_tag is funsheet's 0-based model surface id; the other
+  // conventions number from 1); hexes' blocks: "block_id" (0-based).
   raw.quad_name = cell_type_name(9);
   if (tag_field && !raw.quads.empty()) {
     raw.quad_tag_base = iequals(tag_field->name, "surface_tag") ? 0 : 1;
@@ -537,8 +515,8 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
       raw.hex_tag_base = 0;
       for (int64_t id : raw.hex_ids) raw.hex_tags.push_back(static_cast<int64_t>(f.values[static_cast<size_t>(id)]));
     }
-  // A hex mesh's cell arrays are handed out per hex: the values on other cells (the boundary
-  // quads funsheet writes after the hexes, skipped cells) are dropped.
+  // The values on other cells (the boundary quads funsheet writes after the hexes, skipped
+  // cells) are dropped.
   if (raw.tets.empty() && !raw.hexes.empty() && static_cast<int64_t>(raw.hexes.size()) != cells.count())
     for (Field& f : fields.cell) {
       std::vector<double> v;
@@ -547,6 +525,60 @@ RawMesh parse_vtk(const Text& text, Fields* fields_out) {
         for (int c = 0; c < f.components; ++c) v.push_back(f.values[static_cast<size_t>(id) * f.components + c]);
       f.values = std::move(v);
     }
+}
+
+}  // namespace
+
+RawMesh parse_vtk(const Text& text, Fields* fields_out) {
+  Scanner sc(text);
+  RawMesh raw;
+  raw.node_base = 0;
+  raw.cell_word = "cell";
+  const bool binary = read_header(text, sc, raw);
+  bool have_points = false, have_cells = false, have_types = false;
+  CellList cells;
+  Fields fields;
+  for (;;) {
+    std::string_view kw = sc.token();
+    if (kw.empty()) break;
+    if (iequals(kw, "POINTS")) {
+      if (have_points) sc.fail("second POINTS section");
+      read_points(sc, binary, raw);
+      have_points = true;
+    } else if (iequals(kw, "CELLS")) {
+      if (have_cells) sc.fail("second CELLS section");
+      read_cells(sc, binary, cells);
+      have_cells = true;
+    } else if (iequals(kw, "CELL_TYPES")) {
+      if (!have_cells) sc.fail("CELL_TYPES before CELLS");
+      if (have_types) sc.fail("second CELL_TYPES section");
+      read_cell_types(sc, binary, cells);
+      have_types = true;
+    } else if (iequals(kw, "CELL_DATA") || iequals(kw, "POINT_DATA")) {
+      bool on_cells = iequals(kw, "CELL_DATA");
+      int64_t n = positive_count(sc, "number of data values");
+      int64_t expected = on_cells ? cells.count() : static_cast<int64_t>(raw.nodes.size());
+      if (n != expected)
+        sc.fail(std::string(kw) + " " + std::to_string(n) + " differs from the " + std::to_string(expected) +
+                (on_cells ? " cells" : " points") + " (wrong count)");
+      sc.skip_line();
+      read_attributes(sc, binary, n, on_cells ? fields.cell : fields.point);
+    } else if (iequals(kw, "FIELD")) {
+      // Dataset-level field data (e.g. TIME, CYCLE) before POINTS: read and dropped.
+      std::vector<Field> dropped;
+      sc.set_pos(kw.data());
+      read_attributes(sc, binary, -1, dropped);
+    } else if (iequals(kw, "METADATA")) {
+      skip_metadata(sc);
+    } else {
+      sc.fail("unexpected keyword " + quoted(kw) + (sc.remaining() == 0 ? " at the end of the file: truncated file" : ""));
+    }
+  }
+  if (!have_points) text.fail("no POINTS section (truncated file?)");
+  if (!have_cells) text.fail("no CELLS section (truncated file?)");
+  if (!have_types) text.fail("no CELL_TYPES section (truncated file?)");
+  const std::vector<int64_t> quad_cells = classify_cells(text, cells, raw);
+  attach_cell_fields(cells, quad_cells, fields, raw);
   if (fields_out) *fields_out = std::move(fields);
   return raw;
 }
