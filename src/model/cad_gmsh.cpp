@@ -62,6 +62,12 @@ double angle_deg(const Vec3& a, const Vec3& b) {
   return std::acos(std::clamp(c, -1.0, 1.0)) * 180 / kPi;
 }
 
+/// The bounding-box diagonal of the current Gmsh model (0 when it has no extent).
+double model_diagonal() {
+  const std::vector<double> box = gmsh_c::get_bounding_box(-1, -1);
+  return norm(Vec3{box[3], box[4], box[5]} - Vec3{box[0], box[1], box[2]});
+}
+
 /// The exact geometry of one part: its Gmsh model, and the faces of each BRep surface and
 /// the edges between each pair of surfaces.
 class GmshGeometry final : public CadGeometry {
@@ -251,8 +257,7 @@ std::string probe_in_child(const std::string& path, const CadOptions& opt) {
           gmsh_c::model_add("funsheet_probe");
           gmsh_c::occ_import_shapes(path, false);
           gmsh_c::occ_synchronize();
-          const std::vector<double> box = gmsh_c::get_bounding_box(-1, -1);
-          const double diag = norm(Vec3{box[3], box[4], box[5]} - Vec3{box[0], box[1], box[2]});
+          const double diag = model_diagonal();
           gmsh_c::set_number("Mesh.MeshSizeFromCurvature", opt.elements_per_circle);
           gmsh_c::set_number("Mesh.MeshSizeMax", opt.max_size_fraction * (diag > 0 ? diag : 1));
           gmsh_c::mesh_generate(2);
@@ -642,6 +647,217 @@ BRep imprinted(const std::string& path, Facets f, std::vector<BRep::AxialPlane> 
   return c;
 }
 
+using FailFn = std::function<void(const std::string&)>;
+
+/// Imports the part into the current Gmsh model: one volume whose boundary holds every face
+/// once. Returns its faces.
+gmsh_c::DimTags import_part(const std::string& path, const FailFn& fail) {
+  try {
+    Quiet q;
+    gmsh_c::occ_import_shapes(path, false);
+    gmsh_c::occ_synchronize();
+  } catch (const Error& e) {
+    fail("not a readable " + lower_extension(path) + " file (" + e.what() + ")");
+  }
+  const gmsh_c::DimTags volumes = gmsh_c::get_entities(3), surfaces = gmsh_c::get_entities(2);
+  if (volumes.empty())
+    fail(surfaces.empty() ? "no solid in the file (no volume, no surface)"
+                          : "no volume: " + std::to_string(surfaces.size()) +
+                                " faces that bound no solid (an open shell?); one solid is required");
+  if (volumes.size() > 1) fail(std::to_string(volumes.size()) + " volumes; one solid is required");
+  std::map<int, int> face_uses;
+  for (auto [d, t] : gmsh_c::get_boundary(volumes, false, false, false)) ++face_uses[std::abs(t)];
+  for (auto [d, t] : surfaces) {
+    auto it = face_uses.find(t);
+    if (it == face_uses.end()) fail("face " + std::to_string(t) + " is not on the volume's boundary (a non-manifold part)");
+    if (it->second != 1) fail("face " + std::to_string(t) + " is on both sides of the volume (a non-manifold part)");
+  }
+  return surfaces;
+}
+
+/// Triangles of every face, sized by Gmsh from the curvature. Returns the part's diagonal.
+double mesh_faces(const CadOptions& opt, const FailFn& fail) {
+  const double diag = model_diagonal();
+  if (!(diag > 0)) fail("the part has no extent");
+  gmsh_c::set_number("Mesh.MeshSizeFromCurvature", opt.elements_per_circle);
+  gmsh_c::set_number("Mesh.MeshSizeMax", opt.max_size_fraction * diag);
+  gmsh_c::set_number("Mesh.MeshSizeMin", 0);
+  try {
+    Quiet q;
+    gmsh_c::mesh_generate(2);
+  } catch (const Error& e) {
+    fail(std::string("Gmsh could not mesh the faces (") + e.what() + ")");
+  }
+  return diag;
+}
+
+/// The triangles at each mesh edge (a sorted node pair).
+using TrianglesAt = std::map<std::pair<Index, Index>, std::vector<Index>>;
+
+/// The angle between the two faces' outward normals along a CAD edge, sampled at 8 points of
+/// its parameter range: the exact normals (the edge reparametrized on each face), turned
+/// outward like the triangles beside the sample. 0 where they meet tangentially; the interior
+/// dihedral is 180 minus it (convex) or 180 plus it (concave). Empty when the edge cannot be
+/// reparametrized on a face.
+std::vector<double> normal_angles(const Facets& facets, const TrianglesAt& tri_at, int edge, const std::array<int, 2>& f) {
+  const auto& points = facets.points;
+  const auto& index_of = facets.index_of;
+  auto normal = [&](Index t) {
+    const auto& q = facets.polygons[t];
+    return cross(points[q[1]] - points[q[0]], points[q[2]] - points[q[0]]);
+  };
+  std::vector<double> lo, hi, out;
+  gmsh_c::get_parametrization_bounds(1, edge, lo, hi);
+  if (lo.empty() || hi.empty()) return out;
+  std::vector<double> ts;
+  for (int k = 0; k < 8; ++k) ts.push_back(lo[0] + (hi[0] - lo[0]) * (k + 0.5) / 8);
+  std::vector<std::size_t> elems, nodes;
+  gmsh_c::get_elements_by_type(1, edge, elems, nodes);
+  if (elems.empty()) return out;
+  std::vector<double> xyz, nn[2];
+  try {
+    xyz = gmsh_c::get_value(1, edge, ts);
+    for (int k = 0; k < 2; ++k) nn[k] = gmsh_c::get_normal(f[k], gmsh_c::reparametrize_on_surface(1, edge, ts, f[k]));
+  } catch (const Error&) {
+    return out;
+  }
+  if (xyz.size() != 3 * ts.size() || nn[0].size() != xyz.size() || nn[1].size() != xyz.size()) return out;
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    const Vec3 x{xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+    std::size_t near = 0;  // the mesh segment of the edge nearest to the sample
+    double d = -1;
+    for (std::size_t e = 0; e < elems.size(); ++e) {
+      const Vec3 m = (points[index_of.at(nodes[2 * e])] + points[index_of.at(nodes[2 * e + 1])]) * 0.5;
+      if (d < 0 || norm(m - x) < d) d = norm(m - x), near = e;
+    }
+    const Index a = index_of.at(nodes[2 * near]), c = index_of.at(nodes[2 * near + 1]);
+    auto at = tri_at.find({std::min(a, c), std::max(a, c)});
+    if (at == tri_at.end() || at->second.size() != 2) return std::vector<double>{};
+    const auto& tris = at->second;
+    Vec3 n[2];
+    for (int k = 0; k < 2; ++k) {
+      const Index t = facets.polygon_face[tris[0]] == f[k] ? tris[0] : tris[1];
+      n[k] = {nn[k][3 * i], nn[k][3 * i + 1], nn[k][3 * i + 2]};
+      if (dot(n[k], normal(t)) < 0) n[k] = n[k] * -1.0;
+    }
+    out.push_back(angle_deg(n[0], n[1]));
+  }
+  return out;
+}
+
+/// The CAD edges between two faces, with the normal angles sampled along each.
+struct CadEdges {
+  std::vector<std::pair<int, std::array<int, 2>>> faces;  // CAD edge, its two faces
+  std::map<int, std::vector<double>> angles;
+};
+
+/// Tangent faces are one surface: faces whose triangles meet at every mesh edge of a common
+/// CAD edge within tangent_angle_deg of flat. Returns each triangle's surface tag.
+std::vector<int> tangent_surface_tags(const Facets& facets, const gmsh_c::DimTags& surfaces, const CadOptions& opt,
+                                      CadEdges& edges) {
+  const auto& polygons = facets.polygons;
+  UnionFind same(surfaces.size());
+  std::map<int, int> face_index;
+  for (std::size_t i = 0; i < surfaces.size(); ++i) face_index[surfaces[i].second] = static_cast<int>(i);
+  TrianglesAt tri_at;
+  for (Index t = 0; t < static_cast<Index>(polygons.size()); ++t)
+    for (int k = 0; k < 3; ++k) {
+      Index a = polygons[t][k], b = polygons[t][(k + 1) % 3];
+      tri_at[{std::min(a, b), std::max(a, b)}].push_back(t);
+    }
+  for (auto [d, edge] : gmsh_c::get_entities(1)) {
+    std::vector<int> up, down;
+    gmsh_c::get_adjacencies(1, edge, up, down);
+    std::set<int> fs(up.begin(), up.end());
+    if (fs.size() != 2) continue;  // a seam (a face meeting itself) or a free edge
+    const std::array<int, 2> f{*fs.begin(), *fs.rbegin()};
+    edges.faces.push_back({edge, f});
+    const std::vector<double> angles = normal_angles(facets, tri_at, edge, f);
+    bool tangent = !angles.empty();
+    for (double a : angles) tangent = tangent && a < opt.tangent_angle_deg;
+    edges.angles[edge] = angles;
+    if (tangent) same.join(face_index.at(f[0]), face_index.at(f[1]));
+  }
+  std::vector<int> tags(polygons.size());
+  for (std::size_t t = 0; t < polygons.size(); ++t) tags[t] = same.find(face_index.at(facets.polygon_face[t]));
+  return tags;
+}
+
+/// The BRep's surfaces and curves in CAD terms: the faces of each surface, the edges between
+/// each pair; each curve's dihedral from the exact normals along its edges (the facets'
+/// normals are chords' normals: a cylinder's rim would come out at 93 degrees, not 90), its
+/// convexity from the facets. Returns the surface of each CAD face.
+std::map<int, int> attach_cad_geometry(const std::map<int, std::vector<Index>>& face_triangles, const CadEdges& edges,
+                                       GmshGeometry& geom, BRep& b) {
+  geom.faces.assign(b.surfaces.size(), {});
+  geom.kinds.assign(b.surfaces.size(), {});
+  std::map<int, int> surface_of_face;
+  for (auto& [face, ts] : face_triangles) {
+    const int s = b.polygon_surface[ts.front()];
+    surface_of_face[face] = s;
+    geom.faces[s].push_back(face);
+    geom.kinds[s].push_back(gmsh_c::get_type(2, face));
+  }
+  for (auto& [edge, f] : edges.faces) {
+    const int a = surface_of_face.at(f[0]), c = surface_of_face.at(f[1]);
+    if (a != c) geom.edges[{std::min(a, c), std::max(a, c)}].push_back(edge);
+  }
+  for (auto& k : b.curves) {
+    auto it = geom.edges.find({std::min(k.surfaces[0], k.surfaces[1]), std::max(k.surfaces[0], k.surfaces[1])});
+    if (it == geom.edges.end()) continue;
+    double sum = 0;
+    int n = 0;
+    for (int edge : it->second)
+      if (auto a = edges.angles.find(edge); a != edges.angles.end())
+        for (double x : a->second) sum += x, ++n;
+    if (n == 0) continue;
+    k.dihedral_deg = k.convex ? 180 - sum / n : 180 + sum / n;
+  }
+  return surface_of_face;
+}
+
+/// The axial planes (classify's axial cuts) imprinted on the faces: the part meshed again, its
+/// faces first cut by the planes (OpenCASCADE's fragment), so that its facets have edges along
+/// every line where a plane meets the boundary and the plane's section of the faceted solid
+/// runs along them, exactly (not in a zigzag across the triangles of a curved wall). Its
+/// surfaces, curves and vertices are those of b, with the same ids. A failure is kept in
+/// b.imprint_problem.
+void imprint_axial_planes(const std::string& path, const std::map<std::size_t, Index>& index_of,
+                          const gmsh_c::DimTags& surfaces, const std::map<int, int>& surface_of_face,
+                          const ModelOptions& model_options, const CadOptions& opt, double diag,
+                          const std::shared_ptr<GmshGeometry>& geom, BRep& b) {
+  std::vector<BRep::AxialPlane> planes = find_axial_planes(b);
+  if (planes.empty()) return;
+  std::vector<std::pair<Index, Vec3>> at;  // the CAD vertices' nodes, by point
+  for (auto [d, t] : gmsh_c::get_entities(0)) {
+    std::vector<std::size_t> nt;
+    std::vector<double> xyz;
+    gmsh_c::get_nodes(nt, xyz, 0, t, true);
+    for (std::size_t n : nt)
+      if (auto it = index_of.find(n); it != index_of.end()) at.push_back({it->second, b.points[it->second]});
+  }
+  std::sort(at.begin(), at.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<Vec3> cad_vertices;
+  for (const auto& [i, x] : at) cad_vertices.push_back(x);
+  try {
+    std::string crash;
+    const std::string facets = in_child(
+        [&] {
+          std::vector<BRep::AxialPlane> p = planes;
+          return pack(imprinted_facets(path, geom->model, p, surfaces, cad_vertices, opt, diag), p);
+        },
+        crash, opt);
+    if (!crash.empty()) throw Error("Gmsh/OpenCASCADE crashed imprinting them " + crash);
+    Facets f = unpack(facets, planes);
+    BRep c = imprinted(path, std::move(f), planes, b, surface_of_face, model_options, diag);
+    c.cad = geom;
+    b = std::move(c);
+  } catch (const Error& e) {
+    b.imprint_problem = e.what();
+  }
+  gmsh_c::model_set_current(geom->model);
+}
+
 }  // namespace
 
 BRep read_cad(const std::string& path, const ModelOptions& model_options, const CadOptions& opt) {
@@ -667,194 +883,18 @@ BRep read_cad(const std::string& path, const ModelOptions& model_options, const 
     }
   } drop;
 
-  // The part: one volume whose boundary holds every face.
-  try {
-    Quiet q;
-    gmsh_c::occ_import_shapes(path, false);
-    gmsh_c::occ_synchronize();
-  } catch (const Error& e) {
-    fail("not a readable " + lower_extension(path) + " file (" + e.what() + ")");
-  }
-  const gmsh_c::DimTags volumes = gmsh_c::get_entities(3), surfaces = gmsh_c::get_entities(2);
-  if (volumes.empty())
-    fail(surfaces.empty() ? "no solid in the file (no volume, no surface)"
-                          : "no volume: " + std::to_string(surfaces.size()) +
-                                " faces that bound no solid (an open shell?); one solid is required");
-  if (volumes.size() > 1) fail(std::to_string(volumes.size()) + " volumes; one solid is required");
-  std::map<int, int> face_uses;
-  for (auto [d, t] : gmsh_c::get_boundary(volumes, false, false, false)) ++face_uses[std::abs(t)];
-  for (auto [d, t] : surfaces) {
-    auto it = face_uses.find(t);
-    if (it == face_uses.end()) fail("face " + std::to_string(t) + " is not on the volume's boundary (a non-manifold part)");
-    if (it->second != 1) fail("face " + std::to_string(t) + " is on both sides of the volume (a non-manifold part)");
-  }
-
-  // Triangles of every face, sized by Gmsh from the curvature.
-  const std::vector<double> box = gmsh_c::get_bounding_box(-1, -1);
-  const double diag = norm(Vec3{box[3], box[4], box[5]} - Vec3{box[0], box[1], box[2]});
-  if (!(diag > 0)) fail("the part has no extent");
-  gmsh_c::set_number("Mesh.MeshSizeFromCurvature", opt.elements_per_circle);
-  gmsh_c::set_number("Mesh.MeshSizeMax", opt.max_size_fraction * diag);
-  gmsh_c::set_number("Mesh.MeshSizeMin", 0);
-  try {
-    Quiet q;
-    gmsh_c::mesh_generate(2);
-  } catch (const Error& e) {
-    fail(std::string("Gmsh could not mesh the faces (") + e.what() + ")");
-  }
+  const gmsh_c::DimTags surfaces = import_part(path, fail);
+  const double diag = mesh_faces(opt, fail);
   std::vector<gmsh_c::DimTags> own;
   for (const auto& f : surfaces) own.push_back({f});
   Facets facets = facets_of(surfaces, own, {}, fail);
-  std::vector<Vec3>& points = facets.points;
-  const std::map<std::size_t, Index>& index_of = facets.index_of;
-  std::vector<std::vector<Index>>& polygons = facets.polygons;
-  const std::vector<int>& polygon_face = facets.polygon_face;
-  const std::map<int, std::vector<Index>>& face_triangles = facets.face_triangles;
-
-  // Tangent faces are one surface: faces whose triangles meet at every mesh edge of a common
-  // CAD edge within tangent_angle_deg of flat.
-  UnionFind same(surfaces.size());
-  std::map<int, int> face_index;
-  for (std::size_t i = 0; i < surfaces.size(); ++i) face_index[surfaces[i].second] = static_cast<int>(i);
-  auto normal = [&](Index t) {
-    const auto& q = polygons[t];
-    return cross(points[q[1]] - points[q[0]], points[q[2]] - points[q[0]]);
-  };
-  std::map<std::pair<Index, Index>, std::vector<Index>> tri_at;
-  for (Index t = 0; t < static_cast<Index>(polygons.size()); ++t)
-    for (int k = 0; k < 3; ++k) {
-      Index a = polygons[t][k], b = polygons[t][(k + 1) % 3];
-      tri_at[{std::min(a, b), std::max(a, b)}].push_back(t);
-    }
-  // The angle between the two faces' outward normals along a CAD edge, sampled at 8 points of
-  // its parameter range: the exact normals (the edge reparametrized on each face), turned
-  // outward like the triangles beside the sample. 0 where they meet tangentially; the
-  // interior dihedral is 180 minus it (convex) or 180 plus it (concave). Empty when the edge
-  // cannot be reparametrized on a face.
-  auto normal_angles = [&](int edge, const std::array<int, 2>& f) {
-    std::vector<double> lo, hi, out;
-    gmsh_c::get_parametrization_bounds(1, edge, lo, hi);
-    if (lo.empty() || hi.empty()) return out;
-    std::vector<double> ts;
-    for (int k = 0; k < 8; ++k) ts.push_back(lo[0] + (hi[0] - lo[0]) * (k + 0.5) / 8);
-    std::vector<std::size_t> elems, nodes;
-    gmsh_c::get_elements_by_type(1, edge, elems, nodes);
-    if (elems.empty()) return out;
-    std::vector<double> xyz, nn[2];
-    try {
-      xyz = gmsh_c::get_value(1, edge, ts);
-      for (int k = 0; k < 2; ++k) nn[k] = gmsh_c::get_normal(f[k], gmsh_c::reparametrize_on_surface(1, edge, ts, f[k]));
-    } catch (const Error&) {
-      return out;
-    }
-    if (xyz.size() != 3 * ts.size() || nn[0].size() != xyz.size() || nn[1].size() != xyz.size()) return out;
-    for (std::size_t i = 0; i < ts.size(); ++i) {
-      const Vec3 x{xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
-      std::size_t near = 0;  // the mesh segment of the edge nearest to the sample
-      double d = -1;
-      for (std::size_t e = 0; e < elems.size(); ++e) {
-        const Vec3 m = (points[index_of.at(nodes[2 * e])] + points[index_of.at(nodes[2 * e + 1])]) * 0.5;
-        if (d < 0 || norm(m - x) < d) d = norm(m - x), near = e;
-      }
-      const Index a = index_of.at(nodes[2 * near]), c = index_of.at(nodes[2 * near + 1]);
-      const auto& tris = tri_at[{std::min(a, c), std::max(a, c)}];
-      if (tris.size() != 2) return std::vector<double>{};
-      Vec3 n[2];
-      for (int k = 0; k < 2; ++k) {
-        const Index t = polygon_face[tris[0]] == f[k] ? tris[0] : tris[1];
-        n[k] = {nn[k][3 * i], nn[k][3 * i + 1], nn[k][3 * i + 2]};
-        if (dot(n[k], normal(t)) < 0) n[k] = n[k] * -1.0;
-      }
-      out.push_back(angle_deg(n[0], n[1]));
-    }
-    return out;
-  };
-  std::map<int, std::vector<double>> edge_angles;
-  const gmsh_c::DimTags curves = gmsh_c::get_entities(1);
-  std::vector<std::pair<int, std::array<int, 2>>> edge_faces;  // CAD edge, its two faces
-  for (auto [d, edge] : curves) {
-    std::vector<int> up, down;
-    gmsh_c::get_adjacencies(1, edge, up, down);
-    std::set<int> fs(up.begin(), up.end());
-    if (fs.size() != 2) continue;  // a seam (a face meeting itself) or a free edge
-    const std::array<int, 2> f{*fs.begin(), *fs.rbegin()};
-    edge_faces.push_back({edge, f});
-    const std::vector<double> angles = normal_angles(edge, f);
-    bool tangent = !angles.empty();
-    for (double a : angles) tangent = tangent && a < opt.tangent_angle_deg;
-    edge_angles[edge] = angles;
-    if (tangent) same.join(face_index.at(f[0]), face_index.at(f[1]));
-  }
-  std::vector<int> tags(polygons.size());
-  for (std::size_t t = 0; t < polygons.size(); ++t) tags[t] = same.find(face_index.at(polygon_face[t]));
-
-  BRep b = build_brep(std::move(points), std::move(polygons), path, model_options, true, tags);
-
-  // The BRep's surfaces and curves in CAD terms.
-  geom->faces.assign(b.surfaces.size(), {});
-  geom->kinds.assign(b.surfaces.size(), {});
-  std::map<int, int> surface_of_face;
-  for (auto& [face, ts] : face_triangles) {
-    const int s = b.polygon_surface[ts.front()];
-    surface_of_face[face] = s;
-    geom->faces[s].push_back(face);
-    geom->kinds[s].push_back(gmsh_c::get_type(2, face));
-  }
-  for (auto& [edge, f] : edge_faces) {
-    const int a = surface_of_face.at(f[0]), c = surface_of_face.at(f[1]);
-    if (a != c) geom->edges[{std::min(a, c), std::max(a, c)}].push_back(edge);
-  }
-  // Each curve's dihedral from the exact normals along its edges (the facets' normals are
-  // chords' normals: a cylinder's rim would come out at 93 degrees, not 90); its convexity
-  // from the facets.
-  for (auto& k : b.curves) {
-    auto it = geom->edges.find({std::min(k.surfaces[0], k.surfaces[1]), std::max(k.surfaces[0], k.surfaces[1])});
-    if (it == geom->edges.end()) continue;
-    double sum = 0;
-    int n = 0;
-    for (int edge : it->second)
-      for (double a : edge_angles[edge]) sum += a, ++n;
-    if (n == 0) continue;
-    k.dihedral_deg = k.convex ? 180 - sum / n : 180 + sum / n;
-  }
+  CadEdges edges;
+  const std::vector<int> tags = tangent_surface_tags(facets, surfaces, opt, edges);
+  BRep b = build_brep(std::move(facets.points), std::move(facets.polygons), path, model_options, true, tags);
+  const std::map<int, int> surface_of_face = attach_cad_geometry(facets.face_triangles, edges, *geom, b);
   b.cad = geom;
   drop.armed = false;  // the geometry owns the model now
-
-  // The axial planes (classify's axial cuts) imprinted on the faces: the part meshed again,
-  // its faces first cut by the planes (OpenCASCADE's fragment), so that its facets have edges
-  // along every line where a plane meets the boundary and the plane's section of the faceted
-  // solid runs along them, exactly (not in a zigzag across the triangles of a curved wall).
-  // Its surfaces, curves and vertices are those found above, with the same ids.
-  if (std::vector<BRep::AxialPlane> planes = find_axial_planes(b); !planes.empty()) {
-    std::vector<std::pair<Index, Vec3>> at;  // the CAD vertices' nodes, by point
-    for (auto [d, t] : gmsh_c::get_entities(0)) {
-      std::vector<std::size_t> nt;
-      std::vector<double> xyz;
-      gmsh_c::get_nodes(nt, xyz, 0, t, true);
-      for (std::size_t n : nt)
-        if (auto it = index_of.find(n); it != index_of.end()) at.push_back({it->second, b.points[it->second]});
-    }
-    std::sort(at.begin(), at.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    std::vector<Vec3> cad_vertices;
-    for (const auto& [i, x] : at) cad_vertices.push_back(x);
-    try {
-      std::string crash;
-      const std::string facets = in_child(
-          [&] {
-            std::vector<BRep::AxialPlane> p = planes;
-            return pack(imprinted_facets(path, geom->model, p, surfaces, cad_vertices, opt, diag), p);
-          },
-          crash, opt);
-      if (!crash.empty()) throw Error("Gmsh/OpenCASCADE crashed imprinting them " + crash);
-      Facets f = unpack(facets, planes);
-      BRep c = imprinted(path, std::move(f), planes, b, surface_of_face, model_options, diag);
-      c.cad = geom;
-      b = std::move(c);
-    } catch (const Error& e) {
-      b.imprint_problem = e.what();
-    }
-    gmsh_c::model_set_current(geom->model);
-  }
+  imprint_axial_planes(path, facets.index_of, surfaces, surface_of_face, model_options, opt, diag, geom, b);
   return b;
 }
 
