@@ -24,6 +24,7 @@
 #include <set>
 #include <sstream>
 
+#include "mesh/bbox.hpp"
 #include "model/brep.hpp"
 #include "model/exact_planar.hpp"
 
@@ -564,34 +565,26 @@ std::vector<Seg> split_segments(const std::set<Seg>& input, Points& pts) {
   return {out.begin(), out.end()};
 }
 
-}  // namespace
-
-// ---- the builder -----------------------------------------------------------------------
-
-Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double snap_tolerance) {
-  const std::string src = model.source.empty() ? std::string("model") : model.source;
-  if (model.points.empty() || model.polygons.empty()) throw Error(src + ": empty model");
-  Vec3 lo = model.points[0], hi = model.points[0];
-  for (const Vec3& p : model.points) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+/// The snapping tolerance: `snap_tolerance` if positive, else 1e-9 of the model's bbox
+/// diagonal, widened to 4 times how far a surface read as planar within the reader's
+/// tolerance (e.g. an STL in float32) lies off its plane: cut corners computed on that plane
+/// are snapped within it.
+double plc_tolerance(const BRep& model, double snap_tolerance) {
+  if (snap_tolerance > 0) return snap_tolerance;
+  double tol = 1e-9 * bbox_diagonal(model.points);
+  double flat = 0;
+  for (const BRep::Surface& S : model.surfaces) {
+    if (!S.planar) continue;
+    for (Index pi : S.polygons)
+      if (pi >= 0 && pi < static_cast<Index>(model.polygons.size()))
+        for (Index v : model.polygons[pi])
+          if (v >= 0 && v < static_cast<Index>(model.points.size()))
+            flat = std::max(flat, std::abs(dot(S.normal, model.points[v]) - S.offset));
   }
-  double tol = snap_tolerance > 0 ? snap_tolerance : 1e-9 * norm(hi - lo);
-  // A surface read as planar within the reader's tolerance (e.g. an STL in float32) lies off
-  // its plane by up to `flat`; cut corners computed on that plane are snapped within it.
-  if (snap_tolerance <= 0) {
-    double flat = 0;
-    for (const BRep::Surface& S : model.surfaces) {
-      if (!S.planar) continue;
-      for (Index pi : S.polygons)
-        if (pi >= 0 && pi < static_cast<Index>(model.polygons.size()))
-          for (Index v : model.polygons[pi])
-            if (v >= 0 && v < static_cast<Index>(model.points.size()))
-              flat = std::max(flat, std::abs(dot(S.normal, model.points[v]) - S.offset));
-    }
-    tol = std::max(tol, 4 * flat);
-  }
+  return std::max(tol, 4 * flat);
+}
 
+void check_model_polygons(const BRep& model, const std::string& src) {
   for (size_t i = 0; i < model.polygons.size(); ++i) {
     for (Index v : model.polygons[i])
       if (v < 0 || v >= static_cast<Index>(model.points.size()))
@@ -600,56 +593,65 @@ Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double sna
     if (marker < 0 || marker >= kCutLabelBase)
       throw Error(src + ": polygon " + std::to_string(i) + " has no valid surface id");
   }
-  // One facet per planar surface (outline.hpp); only the points the facets use enter the
-  // PLC (a point inside a merged surface would otherwise be inserted into its facet).
-  Points pts;
-  // (The surfaces must partition the polygons as polygon_surface says; a BRep edited by
-  // hand may not, and then its polygons are used as they are.)
+}
+
+/// One facet per planar surface (outline.hpp). The surfaces must partition the polygons as
+/// polygon_surface says; a BRep edited by hand may not, and then its polygons are used as
+/// they are.
+std::vector<SurfaceFacet> model_surface_facets(const BRep& model) {
   bool partition = !model.surfaces.empty() && model.polygon_surface.size() == model.polygons.size();
-  {
-    size_t listed = 0;
-    for (size_t sid = 0; sid < model.surfaces.size() && partition; ++sid)
-      for (Index pi : model.surfaces[sid].polygons) {
-        ++listed;
-        if (pi < 0 || pi >= static_cast<Index>(model.polygons.size()) ||
-            model.polygon_surface[pi] != static_cast<int>(sid))
-          partition = false;
-      }
-    partition = partition && listed == model.polygons.size();
-  }
+  size_t listed = 0;
+  for (size_t sid = 0; sid < model.surfaces.size() && partition; ++sid)
+    for (Index pi : model.surfaces[sid].polygons) {
+      ++listed;
+      if (pi < 0 || pi >= static_cast<Index>(model.polygons.size()) ||
+          model.polygon_surface[pi] != static_cast<int>(sid))
+        partition = false;
+    }
+  partition = partition && listed == model.polygons.size();
   std::vector<SurfaceFacet> surface = partition ? surface_facets(model) : std::vector<SurfaceFacet>{};
   if (surface.empty())
     for (size_t i = 0; i < model.polygons.size(); ++i)
       surface.push_back({model.polygons[i], i < model.polygon_surface.size() ? model.polygon_surface[i] : 0});
-  // The model's points on their surfaces' exact planes (model/exact_planar.hpp), so that
-  // each surface's facet is exactly planar and the cut corners snap onto it consistently.
+  return surface;
+}
+
+/// The model's facets; only the points they use enter the PLC (a point inside a merged
+/// surface would otherwise be inserted into its facet), on their surfaces' exact planes
+/// (model/exact_planar.hpp), so that each surface's facet is exactly planar and the cut
+/// corners snap onto it consistently. Adds the points used to `input_points`.
+std::vector<Facet> add_model_facets(const BRep& model, const std::string& src, Points& pts, std::set<Index>& input_points) {
+  const std::vector<SurfaceFacet> surface = model_surface_facets(model);
   const ExactPlanarModel planar = exact_planar(model);
   std::vector<Index> model_ids(model.points.size(), kNone);
   for (const SurfaceFacet& f : surface)
     for (Index v : f.loop)
       if (model_ids[v] == kNone) model_ids[v] = pts.add(planar.points[v]);
-  const size_t num_model_points = pts.p.size();
   std::vector<Facet> facets;
   for (const SurfaceFacet& sf : surface) {
     std::vector<Index> loop;
     for (Index v : sf.loop) loop.push_back(model_ids[v]);
     add_polygon(facets, pts, loop, sf.surface, src + ": surface " + std::to_string(sf.surface));
   }
-  const size_t num_model_facets = facets.size();
-  std::vector<Facet> model_facets(facets.begin(), facets.end());
-  std::set<Index> input_points;
   for (Index v : model_ids)
     if (v != kNone) input_points.insert(v);
-  // The imprinted axial planes (a CAD part's, BRep::axial_planes), exactly, as exact_planar
-  // has the model's points on them: a cut corner within tol of one is put on it too (a ruled
-  // extension's end on a face, whose ruling runs in the plane: off it by an ulp, it would
-  // cross the plane's cut in a sliver).
+  return facets;
+}
+
+/// The cut polygons' loops, their corners snapped onto the model's facets and onto the
+/// imprinted axial planes (a CAD part's, BRep::axial_planes), exactly, as exact_planar has
+/// the model's points on them: a cut corner within tol of one is put on it too (a ruled
+/// extension's end on a face, whose ruling runs in the plane: off it by an ulp, it would
+/// cross the plane's cut in a sliver). Adds the corners to `input_points`.
+std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>& cuts, const std::string& src,
+                               const std::vector<Facet>& model_facets, double tol, Points& pts,
+                               std::set<Index>& input_points) {
   std::vector<std::pair<K::Plane_3, std::array<double, 4>>> axial;
   for (const BRep::AxialPlane& a : model.axial_planes) {
     const K::Plane_3 pl(exact(a.through[0]), exact(a.through[1]), exact(a.through[2]));
     if (!pl.is_degenerate()) axial.push_back({pl, {a.normal.x, a.normal.y, a.normal.z, dot(a.normal, a.through[0])}});
   }
-  std::vector<CutLoop> cut_loops;
+  std::vector<CutLoop> loops;
   for (const CutPolygon& c : cuts) {
     if (c.id < 0) throw Error(src + ": cut with negative id " + std::to_string(c.id));
     CutLoop cl;
@@ -666,28 +668,31 @@ Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double sna
     cl.loop = dedup_loop(std::move(cl.loop));
     cl.marker = cut_label(c.id);
     cl.name = src + ": cut " + std::to_string(c.id);
-    cut_loops.push_back(std::move(cl));
+    loops.push_back(std::move(cl));
   }
-  add_crossings(cut_loops, pts, model_facets, tol);
-  for (const CutLoop& c : cut_loops) add_polygon(facets, pts, c.loop, c.marker, c.name, c.inside);
-  (void)num_model_facets;
-  (void)num_model_points;
+  add_crossings(loops, pts, model_facets, tol);
+  return loops;
+}
 
-  // (2) facet borders and pairwise intersections.
+/// Facet borders and the pairwise intersections of facets (a cut's with any other: the
+/// model's facets are closed already), split wherever they meet.
+std::vector<Seg> facet_segments(const std::vector<Facet>& facets, Points& pts) {
   std::set<Seg> segments;
   std::vector<Index> loose;
   for (const Facet& f : facets)
-    for (size_t i = 0; i < f.loop.size(); ++i)
-      segments.insert(seg(f.loop[i], f.loop[(i + 1) % f.loop.size()]));
+    for (size_t i = 0; i < f.loop.size(); ++i) segments.insert(seg(f.loop[i], f.loop[(i + 1) % f.loop.size()]));
   for (size_t i = 0; i < facets.size(); ++i)
     for (size_t j = i + 1; j < facets.size(); ++j) {
-      if (!is_cut_label(facets[i].marker) && !is_cut_label(facets[j].marker)) continue;  // model: closed already
+      if (!is_cut_label(facets[i].marker) && !is_cut_label(facets[j].marker)) continue;
       intersect_facets(facets[i], facets[j], pts, segments, loose);
     }
-  // (3) split everything where it meets.
-  std::vector<Seg> subs = split_segments(segments, pts);
+  return split_segments(segments, pts);
+}
 
-  // (4) triangulate each facet with everything lying in it.
+/// Triangulates each facet with every point and segment lying in it (a constrained Delaunay
+/// triangulation in its plane); the PLC's points are those the triangles use.
+Plc triangulate_facets(const std::vector<Facet>& facets, const std::vector<Seg>& subs, const Points& pts,
+                       const std::set<Index>& input_points) {
   Plc plc;
   std::vector<Index> used(pts.p.size(), kNone);
   auto out_id = [&](Index v) {
@@ -728,6 +733,29 @@ Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double sna
       plc.markers.push_back(f.marker);
     }
   }
+  return plc;
+}
+
+}  // namespace
+
+// ---- the builder -----------------------------------------------------------------------
+
+Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double snap_tolerance) {
+  const std::string src = model.source.empty() ? std::string("model") : model.source;
+  if (model.points.empty() || model.polygons.empty()) throw Error(src + ": empty model");
+  const double tol = plc_tolerance(model, snap_tolerance);
+  check_model_polygons(model, src);
+  // (1) the model's facets and the cuts' polygons.
+  Points pts;
+  std::set<Index> input_points;
+  std::vector<Facet> facets = add_model_facets(model, src, pts, input_points);
+  const std::vector<Facet> model_only(facets.begin(), facets.end());
+  for (const CutLoop& c : cut_loops(model, cuts, src, model_only, tol, pts, input_points))
+    add_polygon(facets, pts, c.loop, c.marker, c.name, c.inside);
+  // (2) facet borders and pairwise intersections, (3) split where they meet, (4) each facet
+  // triangulated with everything lying in it.
+  const std::vector<Seg> subs = facet_segments(facets, pts);
+  Plc plc = triangulate_facets(facets, subs, pts, input_points);
   // (5) TetGen must never see a bad PLC.
   std::vector<std::string> problems = validate_plc(plc, 1);
   if (!problems.empty()) throw Error(src + ": the PLC for TetGen is invalid: " + problems.front());
