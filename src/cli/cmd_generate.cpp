@@ -53,7 +53,7 @@ void run(const Args& a) {
   // Options first: an impossible option fails before any work.
   const std::string ext = extension(a.format);
   // Neither --solver nor --rules: the default chain. Either one: it, with the other at its
-  // own default (greedy, paper), and no chain.
+  // own default (greedy, paper), exactly as before the chain existed.
   const bool chain = a.solver.empty() && a.rules.empty();
   classify::ClassifyOptions co;
   co.solver = classify::parse_solver(a.solver.empty() ? "greedy" : a.solver);
