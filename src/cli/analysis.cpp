@@ -29,6 +29,13 @@ void add_analysis_options(CLI::App& app, AnalysisOptions& o) {
                "boundary, face in 3 hexes, ...) instead of rejecting it");
 }
 
+namespace {
+template <class T>
+void release(std::vector<T>& v) {
+  std::vector<T>().swap(v);
+}
+}  // namespace
+
 std::unique_ptr<Analysis> analyse(const AnalysisOptions& o) {
   auto a = std::make_unique<Analysis>();
   a->options = o;
@@ -38,7 +45,7 @@ std::unique_ptr<Analysis> analyse(const AnalysisOptions& o) {
   if (a->mesh.hexes.empty()) throw Error(o.mesh_path + ": the mesh has no hexahedron");
   if (!(o.feature_angle > 0 && o.feature_angle <= 180))
     throw Error("--feature-angle " + std::to_string(o.feature_angle) + ": must be in (0, 180]");
-  a->topo = build_topology(a->mesh);
+  a->topo = build_topology(a->mesh, /*with_adjacency=*/false);
   a->diagnostics = validate(a->mesh, a->topo);
   size_t combinatorial = 0;
   const Diagnostic* first = nullptr;
@@ -51,8 +58,18 @@ std::unique_ptr<Analysis> analyse(const AnalysisOptions& o) {
     throw Error(o.mesh_path + ": invalid hex mesh: " + first->message + " (" +
                 std::to_string(combinatorial) +
                 " combinatorial problem(s); --allow-invalid checks it anyway)");
+  const bool lean = !o.keep_intermediates;
+  if (lean) release(a->topo.face_valence);
   a->sheets = primal_sheets(a->mesh, a->topo);
+  if (lean) {
+    release(a->sheets.edge_sheet);
+    a->sheets.sheet_edges = Csr{};
+  }
   a->chords = primal_chords(a->mesh, a->topo, a->sheets);
+  if (lean) {
+    release(a->chords.face_chord);
+    release(a->topo.hex_faces);
+  }
   if (o.model_path.empty()) {
     a->assoc = infer_association(a->mesh, a->topo, o.feature_angle);
   } else {

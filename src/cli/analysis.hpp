@@ -22,12 +22,17 @@ struct AnalysisOptions {
   double feature_angle = kDefaultFeatureAngle;
   double tolerance = 0;                 // model association; <= 0: 1e-3 of the model's bbox
   bool allow_invalid = false;           // go on despite combinatorial validity problems
+  /// false (funsheet check): once the stage that last reads them is done, free the arrays
+  /// that no output of check (check_json, check_summary, check_fields) reads, leaving them
+  /// empty: topo.face_valence, topo.hex_faces, sheets.edge_sheet, sheets.sheet_edges,
+  /// chords.face_chord. Their counts (faces, edges, sheets, chords) stay available.
+  bool keep_intermediates = true;
 };
 
 struct Analysis {
   AnalysisOptions options;
   HexMesh mesh;
-  Topology topo;
+  Topology topo;  // built without edge_hexes and node_hexes (build_topology(mesh, false))
   std::vector<Diagnostic> diagnostics;
   Sheets sheets;
   Chords chords;

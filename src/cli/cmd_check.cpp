@@ -19,6 +19,7 @@ funsheet::cli::Command reg{
     "check", "Check a hex mesh for the paper's definitions (capture, fun sheets, Def. 14)",
     [](CLI::App& app) {
       auto a = std::make_shared<CheckArgs>();
+      a->analysis.keep_intermediates = false;  // check's outputs do not read them
       funsheet::cli::add_analysis_options(app, a->analysis);
       app.add_flag("--json", a->json, "print one JSON object (schema in docs/checking.md)");
       app.add_option("--vtk", a->vtk,

@@ -11,16 +11,15 @@ namespace funsheet {
 namespace {
 
 
-/// Relabel union-find roots to 0..k-1 in order of first appearance (= smallest member).
-std::vector<Index> compact_classes(UnionFind& uf, Index n, Index& classes) {
-  std::vector<Index> id(n, kNone), out(n);
+/// Relabel union-find classes to 0..k-1 in order of their smallest member, in place: the
+/// parent array becomes the class array. A parent is never larger than its child (the root
+/// is the smallest member and path halving only moves to ancestors), so when i is reached
+/// every j < i already holds its class id, and i's class is its parent's.
+std::vector<Index> compact_classes(UnionFind& uf, Index& classes) {
+  std::vector<Index> c = std::move(uf.p);
   classes = 0;
-  for (Index i = 0; i < n; ++i) {
-    Index r = uf.find(i);
-    if (id[r] == kNone) id[r] = classes++;
-    out[i] = id[r];
-  }
-  return out;
+  for (Index i = 0; i < static_cast<Index>(c.size()); ++i) c[i] = c[i] == i ? classes++ : c[c[i]];
+  return c;
 }
 
 /// CSR of (class -> hexes), each hex once per class, ascending.
@@ -57,7 +56,7 @@ Sheets primal_sheets(const HexMesh& m, const Topology& t) {
         if (a != kNone && b != kNone) uf.join(a, b);
       }
   Index count = 0;
-  s.edge_sheet = compact_classes(uf, ne, count);
+  s.edge_sheet = compact_classes(uf, count);
   s.hex_sheet.resize(nh);
   for (Index h = 0; h < nh; ++h)
     for (int g = 0; g < 3; ++g) {
@@ -83,17 +82,34 @@ Sheets primal_sheets(const HexMesh& m, const Topology& t) {
     if (a[1] == a[2]) s.self_intersecting[a[1]] = 1;
   }
 
-  // Self-touching: a node that is an end of >= 2 edges of one sheet. Per node, sort the
-  // sheets of its incident edges; a repeat is a touch (or an intersection).
+  // Self-touching: a node that is an end of >= 2 edges of one sheet. Edges are sorted by
+  // node pair, so the edges whose first (smaller) node is n are a run of `edges`; those whose
+  // second node is n are gathered per node (their sheets, by counting). A sheet seen twice
+  // at one node (stamped with the node) touches itself there (or intersects).
   s.self_touching.assign(count, 0);
   {
-    std::vector<std::vector<Index>> node_sheets(m.nodes.size());
-    for (Index e = 0; e < ne; ++e)
-      for (Index n : t.edges[e]) node_sheets[n].push_back(s.edge_sheet[e]);
-    for (auto& v : node_sheets) {
-      std::sort(v.begin(), v.end());
-      for (size_t i = 1; i < v.size(); ++i)
-        if (v[i] == v[i - 1] && !s.self_intersecting[v[i]]) s.self_touching[v[i]] = 1;
+    const Index nn = m.num_nodes();
+    Csr second;  // per node, the sheets of the edges whose second node it is
+    second.offsets.assign(nn + 1, 0);
+    for (Index e = 0; e < ne; ++e) ++second.offsets[t.edges[e][1] + 1];
+    for (Index n = 0; n < nn; ++n) second.offsets[n + 1] += second.offsets[n];
+    second.items.resize(ne);
+    {
+      std::vector<Index> fill(second.offsets.begin(), second.offsets.end() - 1);
+      for (Index e = 0; e < ne; ++e) second.items[fill[t.edges[e][1]]++] = s.edge_sheet[e];
+    }
+    std::vector<Index> seen_at(count, kNone);
+    auto see = [&](Index P, Index n) {
+      if (seen_at[P] == n) {
+        if (!s.self_intersecting[P]) s.self_touching[P] = 1;
+      } else {
+        seen_at[P] = n;
+      }
+    };
+    Index e = 0;
+    for (Index n = 0; n < nn; ++n) {
+      for (; e < ne && t.edges[e][0] == n; ++e) see(s.edge_sheet[e], n);
+      for (Index P : second[n]) see(P, n);
     }
   }
 
@@ -113,7 +129,7 @@ Chords primal_chords(const HexMesh& m, const Topology& t, const Sheets& s) {
       if (f0 != kNone && f1 != kNone) uf.join(f0, f1);
     }
   Index count = 0;
-  c.face_chord = compact_classes(uf, nf, count);
+  c.face_chord = compact_classes(uf, count);
   c.hex_chord.resize(nh);
   for (Index h = 0; h < nh; ++h)
     for (int a = 0; a < 3; ++a) {

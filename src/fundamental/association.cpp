@@ -25,18 +25,53 @@ std::array<Index, 4> face_edge_ids(const Topology& t, Index f) {
           t.hex_edges[hf.hex][le[3]]};
 }
 
-/// Per edge, the boundary faces containing it (CSR over all edges).
-Csr boundary_faces_of_edges(const Topology& t) {
-  Csr c;
-  c.offsets.assign(t.num_edges() + 1, 0);
+/// The boundary edges (those of boundary faces) with, per edge, its boundary faces. Indexed
+/// locally: local edge i is global edge `edges[i]` (ascending, so local order is global
+/// order), its faces are `faces[i]`, as positions in topo.boundary_faces (ascending). Sized
+/// by the boundary, not by the mesh.
+struct BoundaryEdges {
+  std::vector<Index> edges;
+  Csr faces;
+  Index size() const { return static_cast<Index>(edges.size()); }
+  /// Local index of global edge e (which must be a boundary edge).
+  Index local(Index e) const {
+    return static_cast<Index>(std::lower_bound(edges.begin(), edges.end(), e) - edges.begin());
+  }
+};
+
+BoundaryEdges boundary_edges(const Topology& t) {
+  BoundaryEdges b;
+  b.edges.reserve(4 * t.boundary_faces.size());
   for (Index f : t.boundary_faces)
-    for (Index e : face_edge_ids(t, f)) ++c.offsets[e + 1];
+    for (Index e : face_edge_ids(t, f))
+      if (e != kNone) b.edges.push_back(e);  // kNone: a collapsed edge of a degenerate hex
+  std::sort(b.edges.begin(), b.edges.end());
+  b.edges.erase(std::unique(b.edges.begin(), b.edges.end()), b.edges.end());
+  const Index nb = static_cast<Index>(t.boundary_faces.size());
+  std::vector<std::array<Index, 4>> local(nb);
+  for (Index i = 0; i < nb; ++i) {
+    auto ids = face_edge_ids(t, t.boundary_faces[i]);
+    for (int k = 0; k < 4; ++k) local[i][k] = ids[k] == kNone ? kNone : b.local(ids[k]);
+  }
+  Csr& c = b.faces;
+  c.offsets.assign(b.edges.size() + 1, 0);
+  for (const auto& l : local)
+    for (Index e : l)
+      if (e != kNone) ++c.offsets[e + 1];
   for (size_t i = 1; i < c.offsets.size(); ++i) c.offsets[i] += c.offsets[i - 1];
   c.items.resize(c.offsets.back());
   std::vector<Index> fill(c.offsets.begin(), c.offsets.end() - 1);
-  for (Index f : t.boundary_faces)
-    for (Index e : face_edge_ids(t, f)) c.items[fill[e]++] = f;
-  return c;
+  for (Index i = 0; i < nb; ++i)
+    for (Index e : local[i])
+      if (e != kNone) c.items[fill[e]++] = i;
+  return b;
+}
+
+/// The sorted distinct values of v (a handful).
+template <class T>
+void sort_unique(std::vector<T>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
 }  // namespace
@@ -53,61 +88,96 @@ Association derive_curves_and_vertices(const HexMesh& m, const Topology& t,
   a.num_surfaces = num_surfaces;
   a.face_surface = std::move(face_surface);
   const Index ne = t.num_edges(), nn = m.num_nodes();
-  Csr ef = boundary_faces_of_edges(t);
+  // Only boundary edges and nodes can be on a curve or a vertex: the work below is indexed by
+  // the boundary (local ids, in the order of the global ones), not by the mesh.
+  const BoundaryEdges be = boundary_edges(t);
+  const Index nbe = be.size();
 
   // Curve edges: boundary edges whose boundary quads lie on >= 2 different surfaces. The key
   // is the sorted surface pair (for a non-manifold edge, its two smallest surfaces).
-  std::vector<std::array<int, 2>> edge_pair(ne, {-1, -1});
-  std::vector<char> is_curve_edge(ne, 0);
-  for (Index e = 0; e < ne; ++e) {
-    std::vector<int> s;
-    for (Index f : ef[e])
-      if (a.face_surface[f] >= 0) s.push_back(a.face_surface[f]);
-    std::sort(s.begin(), s.end());
-    s.erase(std::unique(s.begin(), s.end()), s.end());
+  std::vector<std::array<int, 2>> edge_pair(nbe, {-1, -1});
+  std::vector<char> is_curve_edge(nbe, 0);
+  std::vector<int> s;
+  for (Index i = 0; i < nbe; ++i) {
+    s.clear();
+    for (Index p : be.faces[i]) {
+      int x = a.face_surface[t.boundary_faces[p]];
+      if (x >= 0) s.push_back(x);
+    }
+    sort_unique(s);
     if (s.size() >= 2) {
-      is_curve_edge[e] = 1;
-      edge_pair[e] = {s[0], s[1]};
+      is_curve_edge[i] = 1;
+      edge_pair[i] = {s[0], s[1]};
     }
   }
+
+  // Boundary nodes (ascending), and per boundary node its surfaces and its curve edges.
+  std::vector<Index> bnodes;
+  bnodes.reserve(4 * t.boundary_faces.size());
+  for (Index f : t.boundary_faces)
+    for (Index n : t.faces[f]) bnodes.push_back(n);
+  sort_unique(bnodes);
+  const Index nbn = static_cast<Index>(bnodes.size());
+  auto node_local = [&](Index n) {
+    return static_cast<Index>(std::lower_bound(bnodes.begin(), bnodes.end(), n) - bnodes.begin());
+  };
+  Csr node_surfaces;  // surface ids (repeats included) per boundary node
+  {
+    std::vector<std::pair<Index, int>> ns;
+    ns.reserve(4 * t.boundary_faces.size());
+    for (Index f : t.boundary_faces)
+      if (a.face_surface[f] >= 0)
+        for (Index n : t.faces[f]) ns.emplace_back(node_local(n), a.face_surface[f]);
+    node_surfaces.offsets.assign(nbn + 1, 0);
+    for (const auto& x : ns) ++node_surfaces.offsets[x.first + 1];
+    for (Index i = 1; i <= nbn; ++i) node_surfaces.offsets[i] += node_surfaces.offsets[i - 1];
+    node_surfaces.items.resize(ns.size());
+    std::vector<Index> fill(node_surfaces.offsets.begin(), node_surfaces.offsets.end() - 1);
+    for (const auto& x : ns) node_surfaces.items[fill[x.first]++] = x.second;
+  }
+  // Per boundary node, its curve edges (local ids, ascending), at most 2 kept plus a count.
+  std::vector<std::array<Index, 2>> node_ce(nbn, {kNone, kNone});
+  std::vector<Index> node_ce_count(nbn, 0);
+  for (Index i = 0; i < nbe; ++i)
+    if (is_curve_edge[i])
+      for (Index n : t.edges[be.edges[i]]) {
+        Index l = node_local(n);
+        if (node_ce_count[l] < 2) node_ce[l][node_ce_count[l]] = i;
+        ++node_ce_count[l];
+      }
 
   // Vertices: >= 3 surfaces at the node, or curve edges ending/branching there, or two curve
   // edges of different surface pairs meeting there.
-  std::vector<std::vector<int>> node_surfaces(nn);
-  for (Index f : t.boundary_faces)
-    if (a.face_surface[f] >= 0)
-      for (Index n : t.faces[f]) node_surfaces[n].push_back(a.face_surface[f]);
-  std::vector<std::vector<Index>> node_curve_edges(nn);
-  for (Index e = 0; e < ne; ++e)
-    if (is_curve_edge[e])
-      for (Index n : t.edges[e]) node_curve_edges[n].push_back(e);
   a.node_vertex.assign(nn, -1);
-  for (Index n = 0; n < nn; ++n) {
-    auto& s = node_surfaces[n];
-    std::sort(s.begin(), s.end());
-    s.erase(std::unique(s.begin(), s.end()), s.end());
-    const auto& ce = node_curve_edges[n];
-    bool vertex = s.size() >= 3 || (!ce.empty() && ce.size() != 2) ||
-                  (ce.size() == 2 && edge_pair[ce[0]] != edge_pair[ce[1]]);
-    if (vertex) a.node_vertex[n] = a.num_vertices++;
+  std::vector<char> is_vertex(nbn, 0);
+  std::vector<int> row;
+  for (Index l = 0; l < nbn; ++l) {
+    auto r = node_surfaces[l];
+    row.assign(r.begin(), r.end());
+    sort_unique(row);
+    const Index ce = node_ce_count[l];
+    bool vertex = row.size() >= 3 || (ce != 0 && ce != 2) ||
+                  (ce == 2 && edge_pair[node_ce[l][0]] != edge_pair[node_ce[l][1]]);
+    if (vertex) {
+      a.node_vertex[bnodes[l]] = a.num_vertices++;
+      is_vertex[l] = 1;
+    }
   }
 
   // Curves: curve edges joined through non-vertex nodes (exactly two curve edges there).
-  UnionFind uf(ne);
-  for (Index n = 0; n < nn; ++n) {
-    const auto& ce = node_curve_edges[n];
-    if (a.node_vertex[n] < 0 && ce.size() == 2) uf.join(ce[0], ce[1]);
-  }
+  UnionFind uf(nbe);
+  for (Index l = 0; l < nbn; ++l)
+    if (!is_vertex[l] && node_ce_count[l] == 2) uf.join(node_ce[l][0], node_ce[l][1]);
   a.edge_curve.assign(ne, -1);
-  std::vector<int> root_curve(ne, -1);
-  for (Index e = 0; e < ne; ++e) {
-    if (!is_curve_edge[e]) continue;
-    Index r = uf.find(e);
+  std::vector<int> root_curve(nbe, -1);
+  for (Index i = 0; i < nbe; ++i) {
+    if (!is_curve_edge[i]) continue;
+    Index r = uf.find(i);
     if (root_curve[r] < 0) {
       root_curve[r] = a.num_curves();
-      a.curve_surfaces.push_back(edge_pair[e]);
+      a.curve_surfaces.push_back(edge_pair[i]);
     }
-    a.edge_curve[e] = root_curve[r];
+    a.edge_curve[be.edges[i]] = root_curve[r];
   }
   return a;
 }
@@ -117,23 +187,24 @@ Association infer_association(const HexMesh& m, const Topology& t, double featur
     throw Error("feature angle " + std::to_string(feature_angle_deg) +
                 " is out of range: it must be in (0, 180] degrees");
   const double cos_limit = std::cos(feature_angle_deg * M_PI / 180.0);
-  const Index nf = t.num_faces();
-  std::vector<Vec3> normal(nf);
-  for (Index f : t.boundary_faces) normal[f] = face_normal(m, t, f);
-  Csr ef = boundary_faces_of_edges(t);
-  UnionFind uf(nf);
-  for (Index e = 0; e < t.num_edges(); ++e) {
-    auto fs = ef[e];
+  const Index nf = t.num_faces(), nb = static_cast<Index>(t.boundary_faces.size());
+  // Indexed by position in boundary_faces (ascending face ids).
+  std::vector<Vec3> normal(nb);
+  for (Index i = 0; i < nb; ++i) normal[i] = face_normal(m, t, t.boundary_faces[i]);
+  const BoundaryEdges be = boundary_edges(t);
+  UnionFind uf(nb);
+  for (Index i = 0; i < be.size(); ++i) {
+    auto fs = be.faces[i];
     // Join across a manifold boundary edge when the normals differ by less than the angle
     // (strictly: a 90-degree box edge with feature angle 90 stays a curve).
     if (fs.size() == 2 && dot(normal[fs[0]], normal[fs[1]]) > cos_limit) uf.join(fs[0], fs[1]);
   }
-  std::vector<int> face_surface(nf, -1), root_id(nf, -1);
+  std::vector<int> face_surface(nf, -1), root_id(nb, -1);
   int ns = 0;
-  for (Index f : t.boundary_faces) {  // boundary_faces ascending: ids by smallest face
-    Index r = uf.find(f);
+  for (Index i = 0; i < nb; ++i) {  // boundary_faces ascending: ids by smallest face
+    Index r = uf.find(i);
     if (root_id[r] < 0) root_id[r] = ns++;
-    face_surface[f] = root_id[r];
+    face_surface[t.boundary_faces[i]] = root_id[r];
   }
   return derive_curves_and_vertices(m, t, std::move(face_surface), ns);
 }
@@ -298,13 +369,13 @@ Association associate_with_model(const HexMesh& m, const Topology& t, const BRep
 
   // Edges: a boundary edge between faces of the curve's two surfaces, lying on the curve's
   // polyline within tol (its two nodes and its midpoint).
-  Csr ef = boundary_faces_of_edges(t);
+  const BoundaryEdges be = boundary_edges(t);
   a.edge_curve.assign(t.num_edges(), -1);
   std::vector<char> curve_used(g.curves.size(), 0);
-  for (Index e = 0; e < t.num_edges(); ++e) {
-    if (!t.is_boundary_edge[e]) continue;
+  for (Index i = 0; i < be.size(); ++i) {
+    const Index e = be.edges[i];
     std::vector<int> s;
-    for (Index f : ef[e]) s.push_back(a.face_surface[f]);
+    for (Index p : be.faces[i]) s.push_back(a.face_surface[t.boundary_faces[p]]);
     const Vec3 &p = m.nodes[t.edges[e][0]], &q = m.nodes[t.edges[e][1]];
     Vec3 mid = (p + q) / 2.0;
     const double chord = std::max(tol, kChord * norm(q - p));  // as for faces: an edge is a chord of a curved curve

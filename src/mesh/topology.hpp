@@ -1,6 +1,7 @@
 #pragma once
 // Explicit topology of a HexMesh (paper Def. 1: the sets F and E, and the incidences).
-// Built in O(n log n) by sorting keys; rebuilt after an operation (cheap enough to start with).
+// Built in O(n) (per node, a sort of the dozen edges and faces that start there); rebuilt
+// after an operation.
 #include <array>
 #include <span>
 #include <vector>
@@ -26,9 +27,9 @@ struct HexFace {
 };
 
 struct Topology {
-  /// Unique edges, nodes sorted ascending.
+  /// Unique edges, nodes sorted ascending; in lexicographic order of the node pair.
   std::vector<std::array<Index, 2>> edges;
-  /// Unique faces, with the node order (and so the outward orientation) of the first hex
+  /// Unique faces (in lexicographic order of their sorted nodes), with the node order (and so the outward orientation) of the first hex
   /// that has it.
   std::vector<std::array<Index, 4>> faces;
   std::vector<std::array<Index, 12>> hex_edges;  // per hex, local edge -> edge id
@@ -64,9 +65,13 @@ struct Topology {
 };
 
 /// Builds the topology. Nodes referenced by hexes must be in range (readers check this).
-Topology build_topology(const HexMesh& mesh);
+/// with_adjacency = false leaves edge_hexes and node_hexes empty (rows() == 0): the checks
+/// (validity, sheets, chords, association, Defs. 9-14) do not read them, and on a large
+/// mesh they are 20 ids per hex.
+Topology build_topology(const HexMesh& mesh, bool with_adjacency = true);
 
-/// The edge id of node pair (a, b), or kNone. O(log valence) via node_hexes.
+/// The edge id of node pair (a, b), or kNone: a binary search in `edges` (which
+/// build_topology sorts by node pair), O(log E). The mesh is not read.
 Index find_edge(const HexMesh& mesh, const Topology& topo, Index a, Index b);
 
 /// Nodes of a face rotated so that the smallest node comes first, keeping the cyclic order.

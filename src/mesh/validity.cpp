@@ -119,25 +119,39 @@ std::vector<Diagnostic> validate(const HexMesh& m, const Topology& t, size_t cap
 
   // Boundary manifoldness: each boundary edge in exactly 2 boundary quads; the boundary
   // quads around a boundary node form a single cycle (no pinch).
-  std::vector<Index> edge_bcount(t.edges.size(), 0);
-  std::vector<std::vector<std::array<Index, 2>>> node_links(m.nodes.size());
+  // Sized by the boundary, not by the mesh: per boundary quad, its 4 edge ids and, per
+  // corner, (node, its two neighbours in the quad); sorted, each edge's count is a run, and
+  // each node's link a run.
+  std::vector<Index> bedges;
+  std::vector<std::pair<Index, std::array<Index, 2>>> links;
+  bedges.reserve(4 * t.boundary_faces.size());
+  links.reserve(4 * t.boundary_faces.size());
   for (Index f : t.boundary_faces) {
     auto [h, lf] = t.face_hexes[f][0];
     for (int k = 0; k < 4; ++k) {
       Index e = t.hex_edges[h][ref::face_edges(lf)[k]];
-      if (e != kNone) ++edge_bcount[e];
+      if (e != kNone) bedges.push_back(e);
     }
     const auto& q = t.faces[f];
-    for (int k = 0; k < 4; ++k) node_links[q[k]].push_back({q[(k + 3) % 4], q[(k + 1) % 4]});
+    for (int k = 0; k < 4; ++k) links.push_back({q[k], {q[(k + 3) % 4], q[(k + 1) % 4]}});
   }
-  for (Index e = 0; e < t.num_edges(); ++e)
-    if (t.is_boundary_edge[e] && edge_bcount[e] != 2)
+  std::sort(bedges.begin(), bedges.end());
+  for (size_t i = 0, j = 0; i < bedges.size(); i = j) {
+    while (j < bedges.size() && bedges[j] == bedges[i]) ++j;
+    const Index e = bedges[i], count = static_cast<Index>(j - i);
+    if (t.is_boundary_edge[e] && count != 2)
       add(Problem::NonManifoldBoundaryEdge, e, kNone,
           "boundary edge " + std::to_string(e) + " (nodes " + std::to_string(t.edges[e][0]) +
-              ", " + std::to_string(t.edges[e][1]) + ") lies in " +
-              std::to_string(edge_bcount[e]) + " boundary quads instead of 2");
-  for (Index n = 0; n < m.num_nodes(); ++n) {
-    auto& L = node_links[n];
+              ", " + std::to_string(t.edges[e][1]) + ") lies in " + std::to_string(count) +
+              " boundary quads instead of 2");
+  }
+  std::stable_sort(links.begin(), links.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::array<Index, 2>> L;
+  for (size_t i0 = 0, i1 = 0; i0 < links.size(); i0 = i1) {
+    const Index n = links[i0].first;
+    L.clear();
+    for (i1 = i0; i1 < links.size() && links[i1].first == n; ++i1) L.push_back(links[i1].second);
     if (L.size() < 2) continue;
     // Count connected components of the link graph (quads around n glued by shared edges).
     std::vector<Index> parent(L.size());
