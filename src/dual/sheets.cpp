@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "mesh/huge_pages.hpp"
 #include "mesh/reference_hex.hpp"
 #include "mesh/union_find.hpp"
 
@@ -35,6 +36,7 @@ Csr group_hexes(const std::vector<std::array<Index, 3>>& hex_class, Index classe
     for (int g = 0; g < 3; ++g)
       if (distinct(a, g)) ++c.offsets[a[g] + 1];
   for (size_t i = 1; i < c.offsets.size(); ++i) c.offsets[i] += c.offsets[i - 1];
+  reserve_huge(c.items, c.offsets.back());
   c.items.resize(c.offsets.back());
   std::vector<Index> fill(c.offsets.begin(), c.offsets.end() - 1);
   for (Index h = 0; h < static_cast<Index>(hex_class.size()); ++h)
@@ -48,7 +50,10 @@ Csr group_hexes(const std::vector<std::array<Index, 3>>& hex_class, Index classe
 Sheets primal_sheets(const HexMesh& m, const Topology& t) {
   Sheets s;
   const Index ne = t.num_edges(), nh = m.num_hexes();
-  UnionFind uf(ne);
+  UnionFind uf(0);
+  reserve_huge(uf.p, ne);
+  uf.p.resize(ne);
+  std::iota(uf.p.begin(), uf.p.end(), 0);
   for (Index h = 0; h < nh; ++h)
     for (int g = 0; g < 3; ++g)
       for (int k = 1; k < 4; ++k) {
@@ -57,6 +62,7 @@ Sheets primal_sheets(const HexMesh& m, const Topology& t) {
       }
   Index count = 0;
   s.edge_sheet = compact_classes(uf, count);
+  reserve_huge(s.hex_sheet, nh);
   s.hex_sheet.resize(nh);
   for (Index h = 0; h < nh; ++h)
     for (int g = 0; g < 3; ++g) {
@@ -122,7 +128,10 @@ Sheets primal_sheets(const HexMesh& m, const Topology& t) {
 Chords primal_chords(const HexMesh& m, const Topology& t, const Sheets& s) {
   Chords c;
   const Index nf = t.num_faces(), nh = m.num_hexes();
-  UnionFind uf(nf);
+  UnionFind uf(0);
+  reserve_huge(uf.p, nf);
+  uf.p.resize(nf);
+  std::iota(uf.p.begin(), uf.p.end(), 0);
   for (Index h = 0; h < nh; ++h)
     for (int a = 0; a < 3; ++a) {
       Index f0 = t.hex_faces[h][2 * a], f1 = t.hex_faces[h][2 * a + 1];
@@ -130,6 +139,7 @@ Chords primal_chords(const HexMesh& m, const Topology& t, const Sheets& s) {
     }
   Index count = 0;
   c.face_chord = compact_classes(uf, count);
+  reserve_huge(c.hex_chord, nh);
   c.hex_chord.resize(nh);
   for (Index h = 0; h < nh; ++h)
     for (int a = 0; a < 3; ++a) {

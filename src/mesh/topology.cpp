@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <tuple>
 
+#include "mesh/huge_pages.hpp"
 #include "mesh/reference_hex.hpp"
 
 namespace funsheet {
@@ -49,6 +50,7 @@ Csr build_node_hexes(const HexMesh& m) {
     for (int k = 0; k < 8; ++k)
       if (first_at(x, k)) ++c.offsets[x[k] + 1];
   for (size_t i = 1; i < c.offsets.size(); ++i) c.offsets[i] += c.offsets[i - 1];
+  reserve_huge(c.items, c.offsets.back());
   c.items.resize(c.offsets.back());
   std::vector<Index> fill(c.offsets.begin(), c.offsets.end() - 1);
   for (Index h = 0; h < m.num_hexes(); ++h)
@@ -96,15 +98,17 @@ Topology build_topology(const HexMesh& m, bool with_adjacency) {
   no_edges.fill(kNone);
   std::array<Index, 6> no_faces;
   no_faces.fill(kNone);
+  reserve_huge(t.hex_edges, nh);
+  reserve_huge(t.hex_faces, nh);
   t.hex_edges.assign(nh, no_edges);
   t.hex_faces.assign(nh, no_faces);
   // A hex mesh has about 3 edges and 3 faces per hex; room for 4 (the vectors grow beyond
   // that for small or unusual meshes) keeps them from being copied as they grow.
   const size_t estimate = 4 * static_cast<size_t>(nh) + 16;
-  t.edges.reserve(estimate);
-  t.faces.reserve(estimate);
-  t.face_hexes.reserve(estimate);
-  t.face_valence.reserve(estimate);
+  reserve_huge(t.edges, estimate);
+  reserve_huge(t.faces, estimate);
+  reserve_huge(t.face_hexes, estimate);
+  reserve_huge(t.face_valence, estimate);
 
   // Edges and faces are numbered by their smallest node: for each node a, gather the local
   // edges/faces of its hexes whose smallest node is a, sort by the remaining key, dedup. So

@@ -4,6 +4,7 @@
 #include <map>
 #include <numeric>
 
+#include "mesh/huge_pages.hpp"
 #include "mesh/reference_hex.hpp"
 
 namespace funsheet {
@@ -76,7 +77,7 @@ std::vector<Diagnostic> validate(const HexMesh& m, const Topology& t, size_t cap
 
   // Repeated nodes and duplicate hexes (same sorted node set).
   std::vector<std::pair<Hex, Index>> keys;
-  keys.reserve(m.hexes.size());
+  reserve_huge(keys, m.hexes.size());
   for (Index h = 0; h < m.num_hexes(); ++h) {
     Hex s = m.hexes[h];
     std::sort(s.begin(), s.end());
