@@ -77,9 +77,14 @@ struct FaceRec {
   }
 };
 
-/// Insertion sort: the per-node buffers hold a dozen records or so.
+/// Insertion sort for the usual dozen records of a node's buffer; std::sort for a node of
+/// high valence (a THex mesh's tet vertices), where insertion sort would be quadratic.
 template <class T, class Less>
 void small_sort(std::vector<T>& v, Less less) {
+  if (v.size() > 32) {
+    std::sort(v.begin(), v.end(), less);
+    return;
+  }
   for (size_t i = 1; i < v.size(); ++i) {
     T x = v[i];
     size_t j = i;
