@@ -49,6 +49,7 @@ struct Chords {
 
 /// Primal sheets (Def. 3): the edge classes closed under "topologically parallel in a hex".
 /// Sheet ids are numbered in order of their smallest edge id, so they are stable for a mesh.
+/// Relies on topo.edges being in node-pair order, as build_topology makes them.
 Sheets primal_sheets(const HexMesh& mesh, const Topology& topo);
 
 /// Primal chords (Def. 4): the face classes closed under "opposite in a hex".
