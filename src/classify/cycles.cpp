@@ -6,6 +6,7 @@
 #include <set>
 
 #include "classify/decompose.hpp"
+#include "mesh/bbox.hpp"
 #include "model/read_model.hpp"
 
 namespace funsheet::classify {
@@ -126,12 +127,9 @@ long euler_characteristic(const BRep& b) {
 /// cube-sphere's sheets: pillowed with the boundary's, their triple points are the core block
 /// and the six around it (7 blocks).
 std::vector<BRep::AxialPlane> centre_planes(const BRep& b) {
-  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (const Vec3& p : b.points) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  const Vec3 c = (lo + hi) * 0.5;
+  BBox box;
+  for (const Vec3& p : b.points) box.add(p);
+  const Vec3 c = (box.lo + box.hi) * 0.5;
   const Vec3 e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   std::vector<BRep::AxialPlane> out;
   for (int k = 0; k < 3; ++k) {

@@ -11,6 +11,7 @@
 
 #include "dual/sheets.hpp"
 #include "generate/steps.hpp"
+#include "mesh/bbox.hpp"
 #include "mesh/reference_hex.hpp"
 #include "mesh/topology.hpp"
 #include "model/brep.hpp"
@@ -62,15 +63,6 @@ std::vector<int> sheet_divisions(const HexMesh& blocks, const Topology& t, const
     }
   }
   return count;
-}
-
-double bbox_diagonal(const BRep& model) {
-  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (const Vec3& p : model.points) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  return model.points.empty() ? 0 : norm(hi - lo);
 }
 
 /// Whether a node's entity (one surface, or the curve between two) is curved: a non-planar
@@ -184,7 +176,7 @@ RefinedStage refine_to_tolerance(const BRep& model, const Projector& targets, co
   R.refine_k = opt.refine;
   const Topology bt = build_topology(b.blocks);
   const Sheets sheets = primal_sheets(b.blocks, bt);
-  const double tolerance = opt.hausdorff_tolerance * bbox_diagonal(model);
+  const double tolerance = opt.hausdorff_tolerance * bbox_diagonal(model.points);
   R.hausdorff_bound = tolerance;
   std::vector<double> sagitta;
   std::vector<int> count =
