@@ -6,6 +6,7 @@
 
 #include "cli/command.hpp"
 #include "dual/sheets.hpp"
+#include "fundamental/analysis.hpp"
 #include "fundamental/association.hpp"
 #include "fundamental/fundamental.hpp"
 #include "mesh/examples.hpp"
@@ -117,14 +118,10 @@ Command reg{"example", "Write one of the paper's example meshes with sheets and 
                 if (name.empty()) throw Error("example: give an example name or --list");
                 const examples::Example& ex = examples::find(name);
                 HexMesh m = ex.build();
-                Topology t = build_topology(m);
-                Sheets sheets = primal_sheets(m, t);
-                Chords chords = primal_chords(m, t, sheets);
-                Association a = infer_association(m, t);
-                MeshOnModel g(m, t, sheets, chords, a);
-                FundamentalReport r = is_fundamental(g);
-                if (!out.empty()) io::write_hex_mesh(out, m, dual_fields(m, sheets, chords, r.levels));
-                if (json) std::cout << summary(ex, m, t, sheets, chords, a, r).dump(2) << "\n";
+                const MeshAnalysis x(m, build_topology(m), [&](const Topology& t) { return infer_association(m, t); });
+                FundamentalReport r = is_fundamental(x.on_model);
+                if (!out.empty()) io::write_hex_mesh(out, m, dual_fields(m, x.sheets, x.chords, r.levels));
+                if (json) std::cout << summary(ex, m, x.topo, x.sheets, x.chords, x.assoc, r).dump(2) << "\n";
                 if (out.empty() && !json) throw Error("example: nothing to do: give -o OUT and/or --json");
               });
             }};

@@ -21,6 +21,7 @@
 #include "cli/command.hpp"
 #include "cli/labelled_mesh.hpp"
 #include "dual/sheets.hpp"
+#include "fundamental/analysis.hpp"
 #include "fundamental/association.hpp"
 #include "fundamental/fundamental.hpp"
 #include "io/face_labels.hpp"
@@ -132,10 +133,8 @@ void extract_set(const ExtractArgs& a) {
   const Sheets S = primal_sheets(mesh, t);
   std::vector<Index> set = a.sheets;
   if (a.secondary) {
-    const Chords ch = primal_chords(mesh, t, S);
-    const Association as = association_from_labels(mesh, t, labels);
-    const MeshOnModel g(mesh, t, S, ch, as);
-    const FunSheetLevels levels = fun_sheet_levels(g);
+    const MeshAnalysis x(mesh, labels);
+    const FunSheetLevels levels = fun_sheet_levels(x.on_model);
     set.clear();
     for (Index s = 0; s < S.count(); ++s)
       if (!levels.sheets[s].fun()) set.push_back(s);

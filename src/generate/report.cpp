@@ -1,5 +1,6 @@
 // The generator's checks and report.json (generate.hpp; docs/generator.md).
 #include "dual/sheets.hpp"
+#include "fundamental/analysis.hpp"
 #include "fundamental/association.hpp"
 #include "fundamental/fundamental.hpp"
 #include "generate/generate.hpp"
@@ -9,12 +10,9 @@ namespace funsheet::generate {
 
 FundamentalSummary summarize_fundamental(const HexMesh& mesh, const FaceLabels& labels) {
   FundamentalSummary out;
-  Topology t = build_topology(mesh);
-  Sheets sh = primal_sheets(mesh, t);
-  Chords ch = primal_chords(mesh, t, sh);
-  Association a = association_from_labels(mesh, t, labels);
-  MeshOnModel g(mesh, t, sh, ch, a);
-  FundamentalReport rep = is_fundamental(g);
+  const MeshAnalysis a(mesh, labels);
+  const Sheets& sh = a.sheets;
+  FundamentalReport rep = is_fundamental(a.on_model);
   out.fundamental = rep.fundamental;
   out.fun.assign(sh.count(), 0);
   out.lowest_level.assign(sh.count(), 0);
@@ -30,7 +28,7 @@ FundamentalSummary summarize_fundamental(const HexMesh& mesh, const FaceLabels& 
     if (!out.fun[s] && (sh.self_intersecting[s] || sh.self_touching[s])) ++out.dead_secondary;
   }
   for (const Violation& v : rep.violations) out.violations.push_back(v.definition + ", " + v.entity + ": " + v.reason);
-  out.sheets = std::move(sh);
+  out.sheets = sh;
   out.sheet_levels = std::move(rep.levels);
   return out;
 }
