@@ -233,24 +233,19 @@ funsheet::cli::Command reg{
         ExtractResult r = extract_sheet(m.mesh, m.labels, t, s, a->sheet, opt);
         double analysis = t1 - t0, seconds = cpu_seconds() - t1;  // CPU time
         if (r.ok()) cli::write_labelled_mesh(a->out, m.mesh, m.labels, {}, a->binary);
-        if (a->json) {
-          nlohmann::json j{{"input", a->in},
-                           {"sheet", a->sheet},
-                           {"sheet_hexes", sheet_hexes},
-                           {"hexes_before", hexes_before},
-                           {"extracted", r.ok()},
-                           {"refusal", to_string(r.refusal)},
-                           {"message", r.message},
-                           {"hexes_after", m.mesh.num_hexes()},
-                           {"topology_seconds", analysis},
-                           {"extract_seconds", seconds}};
-          if (r.ok()) j["output"] = a->out;
-          std::cout << j.dump(2) << "\n";
-        }
-        if (!r.ok()) {
-          std::cerr << "funsheet: " << a->in << ": " << r.message << "\n";
-          throw cli::Exit{1};
-        }
+        nlohmann::json j;
+        if (a->json)
+          j = nlohmann::json{{"input", a->in},
+                             {"sheet", a->sheet},
+                             {"sheet_hexes", sheet_hexes},
+                             {"hexes_before", hexes_before},
+                             {"extracted", r.ok()},
+                             {"refusal", to_string(r.refusal)},
+                             {"message", r.message},
+                             {"hexes_after", m.mesh.num_hexes()},
+                             {"topology_seconds", analysis},
+                             {"extract_seconds", seconds}};
+        cli::finish_operation(a->json ? &j : nullptr, r.ok(), a->in, a->out, r.message);
         if (!a->json)
           std::cerr << a->out << ": extracted sheet " << a->sheet << " (" << r.removed_hexes
                     << " hexes removed), " << m.mesh.num_hexes() << " hexahedra\n";

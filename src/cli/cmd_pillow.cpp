@@ -146,25 +146,20 @@ funsheet::cli::Command reg{
           sheets_after = primal_sheets(m.mesh, t2).count();
           cli::write_labelled_mesh(a->out, m.mesh, m.labels, {}, a->binary);
         }
-        if (a->json) {
-          nlohmann::json j{{"input", a->in},
-                           {"quads", F.size()},
-                           {"pillowed", r.ok()},
-                           {"refusal", to_string(r.refusal)},
-                           {"message", r.message},
-                           {"hexes_before", hexes_before},
-                           {"hexes_after", m.mesh.num_hexes()},
-                           {"sheets_before", sheets_before},
-                           {"sheets_after", sheets_after},
-                           {"labels_from_file", m.labels_from_file},
-                           {"pillow_seconds", seconds}};
-          if (r.ok()) j["output"] = a->out;
-          std::cout << j.dump(2) << "\n";
-        }
-        if (!r.ok()) {
-          std::cerr << "funsheet: " << a->in << ": " << r.message << "\n";
-          throw cli::Exit{1};
-        }
+        nlohmann::json j;
+        if (a->json)
+          j = nlohmann::json{{"input", a->in},
+                             {"quads", F.size()},
+                             {"pillowed", r.ok()},
+                             {"refusal", to_string(r.refusal)},
+                             {"message", r.message},
+                             {"hexes_before", hexes_before},
+                             {"hexes_after", m.mesh.num_hexes()},
+                             {"sheets_before", sheets_before},
+                             {"sheets_after", sheets_after},
+                             {"labels_from_file", m.labels_from_file},
+                             {"pillow_seconds", seconds}};
+        cli::finish_operation(a->json ? &j : nullptr, r.ok(), a->in, a->out, r.message);
         if (!a->json)
           std::cerr << a->out << ": pillowed " << F.size() << " quads, " << m.mesh.num_hexes()
                     << " hexahedra, " << sheets_after << " sheets\n";

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "cli/command.hpp"
 #include "mesh/topology.hpp"
 #include "ops/node_entities.hpp"
 
@@ -38,6 +39,18 @@ void write_labelled_mesh(const std::string& path, const HexMesh& mesh, const Fac
   io::WriteOptions opt;
   opt.binary = binary;
   io::write_hex_mesh(path, mesh, extra, opt);
+}
+
+void finish_operation(nlohmann::json* j, bool ok, const std::string& in, const std::string& out,
+                      const std::string& message) {
+  if (j) {
+    if (ok) (*j)["output"] = out;
+    std::cout << j->dump(2) << "\n";
+  }
+  if (!ok) {
+    std::cerr << "funsheet: " << in << ": " << message << "\n";
+    throw Exit{1};
+  }
 }
 
 }  // namespace funsheet::cli

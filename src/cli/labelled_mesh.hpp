@@ -5,6 +5,7 @@
 // reference_hex.hpp) of each hex. A mesh without them whose tagged boundary quads
 // (io/tags.hpp) cover its boundary gets the quads' surfaces; any other gets labels from its
 // boundary by the feature angle (ops/node_entities.hpp: surfaces 0, 1, ...).
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,12 @@ struct LabelledMesh {
 };
 
 LabelledMesh read_labelled_mesh(const std::string& path, double feature_angle_deg = 30.0);
+
+/// The end of an operation command (pillow, extract): with --json its report `j` on stdout,
+/// with the output path when the operation succeeded; a refusal on stderr ("funsheet: IN:
+/// message") and exit 1.
+void finish_operation(nlohmann::json* j, bool ok, const std::string& in, const std::string& out,
+                      const std::string& message);
 
 /// Writes the mesh with its labels (VTK keeps them; MSH and Medit drop them).
 void write_labelled_mesh(const std::string& path, const HexMesh& mesh, const FaceLabels& labels,

@@ -7,6 +7,7 @@
 #include <map>
 #include <numeric>
 
+#include "mesh/bbox.hpp"
 #include "mesh/reference_hex.hpp"
 #include "mesh/union_find.hpp"
 #include "model/brep.hpp"
@@ -305,12 +306,7 @@ Association associate_with_model(const HexMesh& m, const Topology& t, const BRep
                                  double tol) {
   const std::string src = g.source.empty() ? "model" : g.source;
   if (g.surfaces.empty()) throw Error(src + ": the model has no surfaces");
-  Vec3 lo = g.points.at(0), hi = lo;
-  for (const Vec3& x : g.points) {
-    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
-    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
-  }
-  const double diagonal = norm(hi - lo);
+  const double diagonal = bbox_diagonal(g.points);
   if (tol <= 0) tol = 1e-3 * diagonal;
   std::vector<Polygon3> poly;
   for (const auto& ids : g.polygons) poly.push_back(make_polygon(g, ids));

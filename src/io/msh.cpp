@@ -156,6 +156,19 @@ struct MshParser {
     return p;
   }
 
+  /// A MSH 4.1 $Nodes or $Elements header: its number of blocks and of entries (the tag range
+  /// is read and not used), each checked against what the rest of the file can hold (an
+  /// entry takes at least `entry_bytes`).
+  std::pair<int64_t, int64_t> block_header(const std::string& noun, size_t entry_bytes) {
+    const int64_t blocks = sc.integer(("number of " + noun + " blocks").c_str());
+    const int64_t n = sc.integer(("number of " + noun + "s").c_str());
+    sc.integer(("minimum " + noun + " tag").c_str());
+    sc.integer(("maximum " + noun + " tag").c_str());
+    sc.check_count(blocks, 8, noun + " blocks");
+    sc.check_count(n, entry_bytes, noun + "s");
+    return {blocks, n};
+  }
+
   void nodes() {
     if (!major) sc.fail("$Nodes before $MeshFormat");
     if (have_nodes) sc.fail("second $Nodes section (only one is supported)");
@@ -170,12 +183,7 @@ struct MshParser {
         raw.nodes.push_back(coordinates(node_tags.back()));
       }
     } else {
-      int64_t blocks = sc.integer("number of node blocks");
-      int64_t n = sc.integer("number of nodes");
-      sc.integer("minimum node tag");
-      sc.integer("maximum node tag");
-      sc.check_count(blocks, 8, "node blocks");
-      sc.check_count(n, 8, "nodes");
+      const auto [blocks, n] = block_header("node", 8);
       raw.nodes.reserve(static_cast<size_t>(n));
       node_tags.reserve(static_cast<size_t>(n));
       for (int64_t b = 0; b < blocks; ++b) {
@@ -268,12 +276,7 @@ struct MshParser {
         element(id, type, ntags >= 2 ? elementary : physical);
       }
     } else {
-      int64_t blocks = sc.integer("number of element blocks");
-      int64_t n = sc.integer("number of elements");
-      sc.integer("minimum element tag");
-      sc.integer("maximum element tag");
-      sc.check_count(blocks, 8, "element blocks");
-      sc.check_count(n, 4, "elements");
+      const auto [blocks, n] = block_header("element", 4);
       int64_t seen = 0;
       for (int64_t b = 0; b < blocks; ++b) {
         sc.integer("entity dimension");
