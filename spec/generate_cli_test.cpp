@@ -419,11 +419,10 @@ TEST(GenerateCad, SphereGivesTheCubeSpheresSevenBlocks) {
 }
 
 // The default chain judges a link by its blocks (docs/classification-default.md): the arch's
-// first link (greedy/paper) gives 12 valid, fundamental blocks, so it is used, and step 6
-// refines once. Its refined mesh at the default divisions has inverted hexes (a block face
-// spans over 90 degrees of the tunnel), so the status is inverted, and report.json's
-// status_reason names step 6. (Before, a refined mesh that was not ok sent the chain on to
-// the next link, each refining the same blocks again: 4 refinements.)
+// first link (greedy/paper) gives valid, fundamental blocks, so it is used, and step 6
+// refines once, whatever the refined mesh's quality: a link is not passed over, and its blocks
+// refined again by the next, for what step 6 made of them. Should the refined mesh not be ok
+// (a block face spans over 90 degrees of the tunnel), report.json's status_reason names step 6.
 TEST(GenerateChain, Step6RefinesOnceTheLinkWhoseBlocksAreOk) {
   const std::string step = corpus("cad/arch.step");
   fs::path out = scratch("cad_arch");
@@ -439,7 +438,7 @@ TEST(GenerateChain, Step6RefinesOnceTheLinkWhoseBlocksAreOk) {
   nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
   EXPECT_EQ(j["classification_chain"].size(), 1u);
   EXPECT_EQ(j["classification_chain"][0]["outcome"], "used");
-  EXPECT_EQ(j["blocks"], 12);
+  EXPECT_TRUE(j["block_mesh"]["fundamental"].get<bool>());  // what the chain judged it by
   EXPECT_EQ(j["block_mesh"]["inverted"], 0);
   if (j["status"] != "ok") {  // the status says which step made it so
     EXPECT_EQ(j["status"], "inverted");

@@ -113,26 +113,28 @@ TEST(GenerateOptionsCli, KeptSheetsAreRefinedAtOneDivisionOnly) {
       "generate " + square_torus_obj() + " -o " + out.string() + " --segment feature-angle --feature-angle 100";
   CliRun r = run(args);
   ASSERT_EQ(r.code, 3) << r.err;
-  EXPECT_NE(r.err.find("step 6: 20 secondary sheets kept (status kept_sheets): refined at k = 1 only (288 hexes), no "
-                       "Hausdorff rounds\n"),
-            std::string::npos)
-      << r.err;
   const json j = report(out);
   ASSERT_EQ(j["status"], "kept_sheets");
+  // The progress line names the sheets kept and the block mesh's hexes, as report.json does.
+  const std::string line = "step 6: " + std::to_string(j["extraction"]["kept"].size()) +
+                           " secondary sheets kept (status kept_sheets): refined at k = 1 only (" +
+                           std::to_string(j["blocks"].get<int>()) + " hexes), no Hausdorff rounds\n";
+  EXPECT_NE(r.err.find(line), std::string::npos) << line << "\n" << r.err;
   const json& f = j["refined"];
   EXPECT_EQ(f["k"], 1);
   EXPECT_EQ(f["rounds"], 0);
   EXPECT_EQ(f["hexes"], j["blocks"]);
   EXPECT_TRUE(f["hausdorff"].is_null());
   EXPECT_NE(f["skipped_reason"].get<std::string>().find("secondary sheets kept"), std::string::npos);
-  EXPECT_TRUE(j["block_mesh"]["smoothed"].get<bool>());  // 288 blocks: small enough to smooth
+  EXPECT_LE(j["blocks"].get<int>(), 500);  // small enough to smooth
+  EXPECT_TRUE(j["block_mesh"]["smoothed"].get<bool>());
   CliRun quiet = run(args + " --quiet");
   EXPECT_EQ(quiet.code, 3);
   EXPECT_EQ(lines(quiet.err), 1) << quiet.err;
   EXPECT_NE(quiet.err.find("mesh.vtk is the block mesh, refined at k = 1 only"), std::string::npos) << quiet.err;
 }
 
-// Over 500 kept "blocks" (a finer tet mesh: 6,912), the block mesh is not smoothed either.
+// Over 500 kept "blocks" (a finer tet mesh), the block mesh is not smoothed either.
 TEST(GenerateOptionsCli, ManyKeptBlocksAreNotSmoothed) {
   const fs::path out = scratch() / "kept_many";
   fs::remove_all(out);
