@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <numeric>
-#include <set>
 
 #include "classify/decompose.hpp"
 #include "mesh/bbox.hpp"
@@ -110,19 +109,8 @@ Decomposition decompose(const BRep& b, const CurveTypes& t) {
 
 namespace {
 
-/// V - E + F of the model's polygons: 2 for a surface of genus 0 (a sphere), 0 for a torus.
-long euler_characteristic(const BRep& b) {
-  std::set<std::pair<Index, Index>> edges;
-  for (const auto& poly : b.polygons)
-    for (size_t i = 0; i < poly.size(); ++i)
-      edges.insert(std::minmax(poly[i], poly[(i + 1) % poly.size()]));
-  std::set<Index> used;
-  for (const auto& poly : b.polygons) used.insert(poly.begin(), poly.end());
-  return static_cast<long>(used.size()) - static_cast<long>(edges.size()) + static_cast<long>(b.polygons.size());
-}
-
-/// A solid bounded by one smooth surface of genus 0 and no curve (a sphere): its fun sheet alone gives no
-/// hex (paper Sect. 3, item 5: "if you remove all the sheets but the one fundamental sheet, you
+/// A solid bounded by one smooth surface of genus 0 and no curve (a sphere): its fun sheet
+/// alone gives no hex (paper Sect. 3, item 5: "if you remove all the sheets but the one fundamental sheet, you
 /// do not keep any hexahedron"). Three planes through its centre, along the axes, give the
 /// cube-sphere's sheets: pillowed with the boundary's, their triple points are the core block
 /// and the six around it (7 blocks).
@@ -150,7 +138,7 @@ void add_axial_cuts(const BRep& b, const detail::Solid& solid, Decomposition& d)
   // on the boundary, model/cad.hpp): the section is then taken of exactly that plane.
   const bool imprinted = !b.axial_planes.empty();
   std::vector<BRep::AxialPlane> planes = imprinted ? b.axial_planes : find_axial_planes(b);
-  if (b.curves.empty() && b.surfaces.size() == 1 && planes.empty() && euler_characteristic(b) == 2)
+  if (b.curves.empty() && b.surfaces.size() == 1 && planes.empty() && b.genus == 0)
     planes = centre_planes(b);
   for (const BRep::AxialPlane& pl : planes) {
     std::string circles;
