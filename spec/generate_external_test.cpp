@@ -183,19 +183,47 @@ TEST(GenerateExternalMatch, SevenEighthsCubeIsTheCorpusNotch) {
 // sections differ only by a notch one of them is blocked at). Two level 2 sheets along one
 // another cannot be built; it was refused in the PLC ("triangles 3348 and 7071 are the same"),
 // it is now refused at classification (a plan that cannot be built: exit 2), naming the surfaces.
-TEST(GenerateExternalRefusal, OverlappingCoplanarExtensionsAreRefusedAtClassification) {
+// B36 (gmds/MAMBO, a tet mesh): surfaces 2 and 13 are two pentagons on the plane x = -5,
+// both facing +x, mirror images of each other across z = 0 (S2 above z = 1, S13 below
+// z = -1; their corners read off `funsheet model`). Each is continued into the volume past its
+// concave curves, and the two continuations run over one another on that plane: one level 2
+// sheet captures both (Fig. 7b), along one extension cut. The cut is the plane's section of the
+// solid beside the curves, so it must not cover the faces themselves (the solid is on one side
+// of them only): S13's centre (-5, 0, -4) and S2's (-5, 0, 8) lie in no polygon of it.
+TEST(GenerateExternalClassify, OverlappingCoplanarExtensionsShareOneSheetAndCut) {
   fs::path model = fs::path(FUNSHEET_SHARED_DIR) / "external/models/gmds_mambo_tets/B36.vtk";
   if (!fs::exists(model)) GTEST_SKIP() << model << " absent";
-  const fs::path out = fs::temp_directory_path() / ("funsheet_b36_" + std::to_string(::getpid()));
-  const fs::path err = out.string() + ".err";
-  const std::string cmd = std::string(FUNSHEET_BIN) + " generate " + model.string() + " -o " + out.string() +
-                          " --rules derived --solver exact --quiet 2> " + err.string();
-  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
-  EXPECT_FALSE(fs::exists(out / "blocks.vtk"));
-  const std::string text = slurp(err);
-  EXPECT_NE(text.find("classification failed: extension of surface "), std::string::npos) << text;
-  EXPECT_NE(text.find("'s extension, facing the same way, over part of its region"), std::string::npos) << text;
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;  // one line
-  fs::remove_all(out);
-  fs::remove(err);
+  const fs::path out = fs::temp_directory_path() / ("funsheet_b36_" + std::to_string(::getpid()) + ".json");
+  const std::string cmd = std::string(FUNSHEET_BIN) + " classify " + model.string() +
+                          " --rules derived --solver exact --json > " + out.string();
+  ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0);
+  const nlohmann::json j = nlohmann::json::parse(slurp(out));
+  fs::remove(out);
+  EXPECT_TRUE(j["valid"].get<bool>());
+  for (const auto& p : j["problems"]) ADD_FAILURE() << p;
+  const nlohmann::json* both = nullptr;
+  for (const auto& f : j["fun_sheets"])
+    if (f["level"] == 2 && f["surfaces"] == nlohmann::json::array({2, 13})) both = &f;
+  ASSERT_NE(both, nullptr) << "no level 2 sheet of surfaces 2 and 13";
+  ASSERT_EQ((*both)["cuts"].size(), 1u);
+  const auto& cut = j["cuts"][(*both)["cuts"][0].get<int>()];
+  EXPECT_EQ(cut["kind"], "extension");
+  // Point in polygon in the (y, z) plane (every polygon lies on x = -5).
+  auto covers = [&](double y, double z) {
+    for (const auto& q : cut["polygons"]) {
+      bool in = false;
+      for (size_t k = 0; k < q.size(); ++k) {
+        const double y0 = q[k][1], z0 = q[k][2], y1 = q[(k + 1) % q.size()][1], z1 = q[(k + 1) % q.size()][2];
+        if ((z0 > z) != (z1 > z) && y < y0 + (z - z0) * (y1 - y0) / (z1 - z0)) in = !in;
+      }
+      if (in) return true;
+    }
+    return false;
+  };
+  for (const auto& q : cut["polygons"])
+    for (const auto& p : q) EXPECT_NEAR(p[0].get<double>(), -5.0, 1e-9);
+  EXPECT_FALSE(covers(0, -4)) << "the cut covers surface 13";
+  EXPECT_FALSE(covers(0, 8)) << "the cut covers surface 2";
+  EXPECT_TRUE(covers(0, 0)) << "the cut misses the strip between the two faces, inside the solid";
+  EXPECT_TRUE(covers(6, 0)) << "the cut misses the solid beside the faces";
 }

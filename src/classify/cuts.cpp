@@ -167,10 +167,22 @@ Sectioned section(const Solid::Impl& solid, const std::array<Vec3, 3>& pts,
     P2 a = drop(p, s.axis), c = drop(q, s.axis);
     if (a != c) s.cdt.insert_constraint(a, c);
   };
+  // Boundary triangles on the plane only up to rounding (two coplanar faces of the model,
+  // each made exactly planar on its own): their edges bound the section as an exactly
+  // coplanar triangle's do, and no part of the section lies on them (the solid is on one
+  // side there only).
+  const double eps2 = solid.eps * solid.eps;
+  auto near_plane = [&](const P3& p) { return CGAL::to_double(CGAL::squared_distance(s.plane, p)) <= eps2; };
+  std::vector<K::Triangle_2> on_plane;
   for (const auto& t : solid.triangles) {
     auto o0 = s.plane.oriented_side(t[0]), o1 = s.plane.oriented_side(t[1]), o2 = s.plane.oriented_side(t[2]);
     if (o0 == CGAL::ON_ORIENTED_BOUNDARY && o1 == CGAL::ON_ORIENTED_BOUNDARY && o2 == CGAL::ON_ORIENTED_BOUNDARY) {
       add(t[0], t[1]), add(t[1], t[2]), add(t[2], t[0]);
+      continue;
+    }
+    if (near_plane(t[0]) && near_plane(t[1]) && near_plane(t[2])) {
+      add(t[0], t[1]), add(t[1], t[2]), add(t[2], t[0]);
+      on_plane.emplace_back(drop(t[0], s.axis), drop(t[1], s.axis), drop(t[2], s.axis));
       continue;
     }
     if (o0 == o1 && o1 == o2) continue;
@@ -202,6 +214,8 @@ Sectioned section(const Solid::Impl& solid, const std::array<Vec3, 3>& pts,
   for (auto f = s.cdt.finite_faces_begin(); f != s.cdt.finite_faces_end(); ++f) {
     P2 c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
     f->info() = (*solid.side)(lift(s.plane, c, s.axis)) == CGAL::ON_BOUNDED_SIDE ? 1 : 0;
+    for (const auto& t : on_plane)
+      if (f->info() && !t.is_degenerate() && !t.has_on_unbounded_side(c)) f->info() = 0;
     if (f->info()) s.inside.push_back(f);
   }
   return s;

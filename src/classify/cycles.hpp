@@ -46,7 +46,9 @@ struct Cut {
   /// empty for a planar cut (all polygons in the plane of `normal`, `offset`).
   std::vector<Vec3> polygon_normals;
   std::string problem;                      // non-empty when the cut is not usable
-  std::vector<int> curves;                  // kind "axial": the circles whose axis it holds
+  std::vector<int> curves;                  // kind "axial": the circles whose axis it holds; kind
+                                            // "extension" of several coplanar surfaces: every
+                                            // Type 3 curve it starts from
   std::string reason;                       // kind "axial": why it is planned, one line
 };
 

@@ -180,17 +180,38 @@ void add_planar_extension(const Context& x, UnionFind& glued, const std::vector<
       }
     }
   // Another surface's extension on the same plane, facing the same way, over part of the same
-  // region: the two level 2 sheets would run along one another (the PLC's facets would be the
-  // same triangles); one sheet capturing both is not built.
+  // region (two coplanar surfaces whose continuations run into one another, e.g. two floors
+  // at one height on either side of a rib; or one surface's from two curves, its set's
+  // blockers grown in between): the two level 2 sheets would run along one
+  // another, so one sheet captures both (Fig. 7b), along one cut: the section adjacent to
+  // the Type 3 curves of both, bounded by the blockers of their joined set.
   if (cut.problem.empty())
-    for (const Cut& o : d.cuts)
-      if (o.kind == "extension" && o.problem.empty() && o.surface != s && o.polygon_normals.empty() &&
-          dot(o.normal, cut.normal) > 1 - 1e-9 && std::abs(o.offset - cut.offset) <= x.tol &&
-          overlap(cut.polygons, o.polygons, cut.normal, x.tol)) {
+    for (std::size_t e = 0; e < d.cuts.size(); ++e) {
+      Cut& o = d.cuts[e];
+      if (o.kind != "extension" || !o.problem.empty() || !o.polygon_normals.empty() ||
+          dot(o.normal, cut.normal) <= 1 - 1e-9 || std::abs(o.offset - cut.offset) > x.tol ||
+          !overlap(cut.polygons, o.polygons, cut.normal, x.tol))
+        continue;
+      glued.join(s, o.surface);
+      std::vector<std::array<Vec3, 2>> seeds = segs;
+      if (o.curves.empty()) o.curves = {o.curve};
+      for (int oc : o.curves) {
+        const auto& op = b.curves[oc].points;
+        for (std::size_t j = 0; j + 1 < op.size(); ++j) seeds.push_back({b.points[op[j]], b.points[op[j + 1]]});
+      }
+      detail::Section merged = detail::section_at_segments(x.solid(), plane, seeds, blockers_of(x, glued, extended, s));
+      merged.polygons = without_rounded_corners(std::move(merged.polygons), 1e-9 * x.scale);
+      if (!merged.problem.empty() || merged.polygons.empty()) {
         cut.problem = "it lies on the plane of surface " + std::to_string(o.surface) +
-                      "'s extension, facing the same way, over part of its region (one sheet for both is not built)";
+                      "'s extension, facing the same way, over part of its region, and the section of both " +
+                      (merged.problem.empty() ? std::string("is empty") : "fails: " + merged.problem);
         break;
       }
+      o.polygons = std::move(merged.polygons);
+      o.curves.push_back(c);
+      ext[s].push_back(static_cast<int>(e));
+      return;
+    }
   if (!cut.problem.empty())
     d.problems.push_back("extension of surface " + std::to_string(s) + " at " + curve_name(b, c) + ": " + cut.problem);
   ext[s].push_back(static_cast<int>(d.cuts.size()));

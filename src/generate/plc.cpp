@@ -38,6 +38,8 @@ using FT = K::FT;
 
 // ---- exact points, one id per distinct point -------------------------------------------
 
+Vec3 to_vec(const P3& q) { return {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}; }
+
 struct Points {
   std::vector<P3> p;
   std::vector<Vec3> approx;
@@ -46,7 +48,7 @@ struct Points {
     auto [it, inserted] = id.emplace(q, static_cast<Index>(p.size()));
     if (inserted) {
       p.push_back(q);
-      approx.push_back({CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())});
+      approx.push_back(to_vec(q));
     }
     return it->second;
   }
@@ -131,6 +133,34 @@ std::vector<Index> dedup_loop(std::vector<Index> loop) {
   return out;
 }
 
+/// Where two of a non-planar polygon's constraints (its edges, the segments where other cuts
+/// cross it) meet in their projection other than at a shared end: " near (x, y, z) (an edge of
+/// the polygon and a crossing)", for the message; "" when none do.
+std::string first_crossing(const Points& pts, const std::vector<Index>& loop, const Inside& inside, int drop) {
+  std::vector<std::pair<Seg, bool>> all;  // segment, whether it is an edge of the loop
+  for (size_t i = 0; i < loop.size(); ++i) all.push_back({{loop[i], loop[(i + 1) % loop.size()]}, true});
+  for (const Seg& g : inside.segments) all.push_back({g, false});
+  for (size_t i = 0; i < all.size(); ++i)
+    for (size_t j = i + 1; j < all.size(); ++j) {
+      const auto [a, b] = all[i].first;
+      const auto [c, d] = all[j].first;
+      const K::Segment_2 u(project(pts.p[a], drop), project(pts.p[b], drop)),
+          v(project(pts.p[c], drop), project(pts.p[d], drop));
+      if (seg(a, b) == seg(c, d) || u.is_degenerate() || v.is_degenerate() || !CGAL::do_intersect(u, v)) continue;
+      if (a == c || a == d || b == c || b == d) {  // meeting only at their shared end is allowed
+        const auto x = CGAL::intersection(u, v);
+        if (x && boost::get<P2>(&*x)) continue;
+      }
+      std::ostringstream o;
+      const Vec3 m = (pts.approx[a] + pts.approx[b] + pts.approx[c] + pts.approx[d]) * 0.25;
+      o << " near (" << m.x << ", " << m.y << ", " << m.z << ") ("
+        << (all[i].second ? "an edge of the polygon" : "a crossing") << " and "
+        << (all[j].second ? "an edge of the polygon" : "a crossing") << ")";
+      return o.str();
+    }
+  return "";
+}
+
 /// Makes facets from one input polygon: itself when exactly planar, else the triangles of
 /// its constrained triangulation in its best-fit projection (each one exactly planar).
 void add_polygon(std::vector<Facet>& facets, const Points& pts, std::vector<Index> loop,
@@ -198,7 +228,7 @@ void add_polygon(std::vector<Facet>& facets, const Points& pts, std::vector<Inde
   } catch (const Error&) {
     throw;
   } catch (const std::exception&) {
-    throw Error(name + ": the segments where other cuts cross it cross each other");
+    throw Error(name + ": the segments where other cuts cross it cross each other" + first_crossing(pts, loop, inside, drop));
   }
   bool ccw = CGAL::orientation_2(poly.begin(), poly.end(), K()) == CGAL::COUNTERCLOCKWISE;
   int t = 0;
@@ -219,15 +249,22 @@ double dist(const Vec3& a, const Vec3& b) { return norm(a - b); }
 /// The exact point that lies on the given planes (on the first three independent ones),
 /// nearest q along them.
 P3 onto_planes(const P3& q, const std::vector<K::Plane_3>& planes) {
+  // Planes within rounding of parallel to one already used (a cut on a model face's plane,
+  // each made exactly planar on its own) are the same plane here: their line of
+  // intersection would lie anywhere.
+  auto unit = [](const K::Plane_3& pl) {
+    const K::Vector_3 n = pl.orthogonal_vector();
+    return normalized(Vec3{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())});
+  };
   std::vector<K::Plane_3> use;
+  std::vector<Vec3> un;
   for (const K::Plane_3& pl : planes) {
     if (use.size() == 3) break;
-    const K::Vector_3 n = pl.orthogonal_vector();
-    if (use.size() == 1 && CGAL::cross_product(use[0].orthogonal_vector(), n) == CGAL::NULL_VECTOR) continue;
-    if (use.size() == 2 &&
-        CGAL::determinant(use[0].orthogonal_vector(), use[1].orthogonal_vector(), n) == 0)
-      continue;
+    const Vec3 n = unit(pl);
+    if (use.size() >= 1 && norm(cross(un[0], n)) < 1e-9) continue;
+    if (use.size() == 2 && (norm(cross(un[1], n)) < 1e-9 || std::abs(dot(cross(un[0], un[1]), n)) < 1e-9)) continue;
     use.push_back(pl);
+    un.push_back(n);
   }
   if (use.size() == 1) return use[0].has_on(q) ? q : use[0].projection(q);
   if (use.size() == 2)
@@ -257,9 +294,11 @@ P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, doubl
       if (t <= 0 || t >= 1) continue;
       if (dist(a + d * t, p) > tol) continue;
       const K::Line_3 edge(pts.p[f.loop[i]], pts.p[f.loop[(i + 1) % f.loop.size()]]);
+      // On the edge and on the planes it must stay on, where the edge crosses one near p (a
+      // plane the edge does not meet near p is one p is not on: a cut p is not in).
       for (const K::Plane_3& pl : on)
         if (auto r = CGAL::intersection(edge, pl))
-          if (const P3* x = boost::get<P3>(&*r)) return *x;
+          if (const P3* x = boost::get<P3>(&*r); x && dist(to_vec(*x), p) <= tol) return *x;
       return edge.projection(q);
     }
   for (const Facet& f : model) {
@@ -272,7 +311,7 @@ P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, doubl
     std::vector<K::Plane_3> planes{f.plane};
     planes.insert(planes.end(), on.begin(), on.end());
     P3 onp = onto_planes(q, planes);
-    if (in_closed(f, onp)) return onp;
+    if (in_closed(f, onp) && dist(to_vec(onp), p) <= tol) return onp;
   }
   return onto_planes(q, on);
 }
@@ -799,7 +838,9 @@ std::vector<std::string> validate_plc(const Plc& plc, size_t max_problems) {
     std::array<Index, 3> s = v;
     std::sort(s.begin(), s.end());
     auto [it, ok] = sorted_tris.emplace(s, t);
-    if (!ok) report("triangles " + std::to_string(it->second) + " and " + std::to_string(t) + " are the same");
+    if (!ok)
+      report("triangles " + std::to_string(it->second) + " (marker " + std::to_string(plc.markers[it->second]) + ") and " +
+             std::to_string(t) + " (marker " + std::to_string(plc.markers[t]) + ") are the same");
   }
   if (!out.empty()) return out;
   // The model's boundary: closed, each edge in two model triangles, in opposite directions.
