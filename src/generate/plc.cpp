@@ -133,6 +133,56 @@ std::vector<Index> dedup_loop(std::vector<Index> loop) {
   return out;
 }
 
+/// The loop without its spikes: corners where it turns back on itself (the next corner on the
+/// segment to the previous one, within tol), as a section has where its plane only touches the
+/// model along an edge. Repeated until none is left.
+std::vector<Index> without_spikes(std::vector<Index> loop, const Points& pts, double tol) {
+  for (bool changed = true; changed && loop.size() >= 3;) {
+    changed = false;
+    for (size_t k = 0; k < loop.size() && loop.size() >= 3; ++k) {
+      const Vec3& a = pts.approx[loop[(k + loop.size() - 1) % loop.size()]];
+      const Vec3& v = pts.approx[loop[k]];
+      const Vec3& c = pts.approx[loop[(k + 1) % loop.size()]];
+      const Vec3 u = v - a, w = c - v;
+      const double lu = norm(u), lw = norm(w);
+      if (lu == 0 || lw == 0) continue;
+      // Turning back: the shorter leg lies along the longer one, within tol of it.
+      const bool back = dot(u, w) < 0 && norm(cross(u, w)) / std::max(lu, lw) <= tol;
+      if (!back) continue;
+      loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(k));
+      changed = true;
+      break;
+    }
+    loop = dedup_loop(std::move(loop));
+  }
+  return loop;
+}
+
+/// A loop that passes through one corner twice or more (pinched), as its simple loops: each
+/// time the walk comes back to a corner it is on, the loop between the two visits is one part.
+/// Parts with fewer than 3 corners (a spike, there and back) are dropped.
+std::vector<std::vector<Index>> simple_parts(const std::vector<Index>& loop) {
+  std::vector<std::vector<Index>> out;
+  std::vector<Index> path;
+  std::map<Index, size_t> at;  // corner -> its position on the path
+  auto close = [&](size_t from) {
+    std::vector<Index> part(path.begin() + static_cast<std::ptrdiff_t>(from), path.end());
+    for (size_t k = from + 1; k < path.size(); ++k) at.erase(path[k]);
+    path.resize(from + 1);
+    if (part.size() >= 3) out.push_back(std::move(part));
+  };
+  for (Index v : loop) {
+    if (auto it = at.find(v); it != at.end()) {
+      close(it->second);
+      continue;
+    }
+    at[v] = path.size();
+    path.push_back(v);
+  }
+  if (path.size() >= 3) out.push_back(std::move(path));
+  return out;
+}
+
 /// Where two of a non-planar polygon's constraints (its edges, the segments where other cuts
 /// cross it) meet in their projection other than at a shared end: " near (x, y, z) (an edge of
 /// the polygon and a crossing)", for the message; "" when none do.
@@ -704,10 +754,15 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
       cl.loop.push_back(id);
       input_points.insert(id);
     }
-    cl.loop = dedup_loop(std::move(cl.loop));
     cl.marker = cut_label(c.id);
     cl.name = src + ": cut " + std::to_string(c.id);
-    loops.push_back(std::move(cl));
+    // A thin polygon (a section between two planes a few degrees apart) may touch itself
+    // once its corners are snapped onto the model: one loop per simple part.
+    for (std::vector<Index>& part : simple_parts(without_spikes(dedup_loop(std::move(cl.loop)), pts, tol))) {
+      CutLoop pl = cl;
+      pl.loop = std::move(part);
+      loops.push_back(std::move(pl));
+    }
   }
   add_crossings(loops, pts, model_facets, tol);
   return loops;
