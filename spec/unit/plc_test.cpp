@@ -231,3 +231,20 @@ TEST(Plc, ValidatorFindsCrossingAndRepeatedTriangles) {
   for (auto& s : p) repeated |= s.find("same") != std::string::npos;
   EXPECT_TRUE(repeated);
 }
+
+TEST(Plc, ASpikeIsDroppedAndAPinchedCutIsSplitIntoItsParts) {
+  // The square z = 1/2 with a spike up its right edge and back, (1,0) -> (1,0.5) -> (1,0), as
+  // a section whose plane only touches the model along an edge has one: the same PLC as the
+  // plain square (2 cut triangles, area 1).
+  Plc spiked = build_plc(box_brep(), {{{{0, 0, .5}, {1, 0, .5}, {1, .5, .5}, {1, 0, .5}, {1, 1, .5}, {0, 1, .5}}, 0}});
+  EXPECT_TRUE(validate_plc(spiked).empty());
+  EXPECT_EQ(count_marker(spiked, cut_label(0)), 2);
+  EXPECT_NEAR(area_per_marker(spiked)[cut_label(0)], 1.0, 1e-12);
+  // Two triangles of z = 1/2 touching at the centre, given as one loop through it twice:
+  // (0,0) (1,0) (.5,.5) (1,1) (0,1) (.5,.5). Its parts: (.5,.5) (1,1) (0,1) and (0,0) (1,0)
+  // (.5,.5), each a quarter of the square: 2 cut triangles, area 1/2 in all.
+  Plc pinched = build_plc(box_brep(), {{{{0, 0, .5}, {1, 0, .5}, {.5, .5, .5}, {1, 1, .5}, {0, 1, .5}, {.5, .5, .5}}, 0}});
+  EXPECT_TRUE(validate_plc(pinched).empty());
+  EXPECT_EQ(count_marker(pinched, cut_label(0)), 2);
+  EXPECT_NEAR(area_per_marker(pinched)[cut_label(0)], 0.5, 1e-12);
+}

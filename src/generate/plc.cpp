@@ -744,23 +744,31 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
   for (const CutPolygon& c : cuts) {
     if (c.id < 0) throw Error(src + ": cut with negative id " + std::to_string(c.id));
     CutLoop cl;
+    cl.marker = cut_label(c.id);
+    cl.name = src + ": cut " + std::to_string(c.id);
+    Points corners;  // the snapped corners, numbered on their own until the loop is cleaned
+    std::vector<Index> loop;
     for (const Vec3& p : c.points) {
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        throw Error(src + ": cut " + std::to_string(c.id) + " has a non-finite corner");
+        throw Error(cl.name + " has a non-finite corner");
       std::vector<K::Plane_3> on;
       for (const auto& [pl, n] : axial)
         if (std::abs(n[0] * p.x + n[1] * p.y + n[2] * p.z - n[3]) <= tol) on.push_back(pl);
-      Index id = pts.add(snap(p, pts, model_facets, tol, on));
-      cl.loop.push_back(id);
-      input_points.insert(id);
+      loop.push_back(corners.add(snap(p, pts, model_facets, tol, on)));
     }
-    cl.marker = cut_label(c.id);
-    cl.name = src + ": cut " + std::to_string(c.id);
-    // A thin polygon (a section between two planes a few degrees apart) may touch itself
-    // once its corners are snapped onto the model: one loop per simple part.
-    for (std::vector<Index>& part : simple_parts(without_spikes(dedup_loop(std::move(cl.loop)), pts, tol))) {
+    // A thin polygon (a section between two planes a few degrees apart) may turn back on
+    // itself or touch itself once its corners are snapped onto the model: one loop per simple
+    // part, without the spikes (a loop left with no part is reported by add_polygon).
+    loop = without_spikes(dedup_loop(std::move(loop)), corners, tol);
+    std::vector<std::vector<Index>> parts = simple_parts(loop);
+    if (parts.empty()) parts.push_back(std::move(loop));
+    for (const std::vector<Index>& part : parts) {
       CutLoop pl = cl;
-      pl.loop = std::move(part);
+      for (Index v : part) {
+        const Index id = pts.add(corners.p[v]);
+        pl.loop.push_back(id);
+        input_points.insert(id);
+      }
       loops.push_back(std::move(pl));
     }
   }
