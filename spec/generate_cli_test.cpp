@@ -188,7 +188,8 @@ TEST(GenerateCli, BadInputIsOneLineAndNoOutput) {
         "generate " + corpus("cube.off") + " -o " + out.string() + " --refine 0",
         "generate " + corpus("cube.off") + " -o " + out.string() + " --solver magic",
         "generate " + corpus("cube.off") + " -o " + out.string() + " --max-volume -3",
-        "generate " + corpus("pentagonal_pyramid.off") + " -o " + out.string() + " --quiet"}) {
+        // the apex (valence 5) is outside the paper table: no assignment under it
+        "generate " + corpus("pentagonal_pyramid.off") + " -o " + out.string() + " --rules paper --quiet"}) {
     CmdResult r = run_funsheet(args);
     EXPECT_NE(r.code, 0) << args;
     EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;

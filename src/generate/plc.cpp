@@ -21,10 +21,13 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "mesh/bbox.hpp"
+#include "mesh/union_find.hpp"
 #include "model/brep.hpp"
 #include "model/exact_planar.hpp"
 
@@ -145,10 +148,7 @@ std::vector<Index> without_spikes(std::vector<Index> loop, const Points& pts, do
       const Vec3& c = pts.approx[loop[(k + 1) % loop.size()]];
       const Vec3 u = v - a, w = c - v;
       const double lu = norm(u), lw = norm(w);
-      if (lu == 0 || lw == 0) continue;
-      // Turning back: the shorter leg lies along the longer one, within tol of it.
-      const bool back = dot(u, w) < 0 && norm(cross(u, w)) / std::max(lu, lw) <= tol;
-      if (!back) continue;
+      if (lu == 0 || lw == 0 || dot(u, w) >= 0 || norm(cross(u, w)) / std::max(lu, lw) > tol) continue;
       loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(k));
       changed = true;
       break;
@@ -746,12 +746,38 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
     CutLoop cl;
     cl.marker = cut_label(c.id);
     cl.name = src + ": cut " + std::to_string(c.id);
+    for (const Vec3& p : c.points)
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw Error(cl.name + " has a non-finite corner");
+    // The plane of the corners that are model points, when there are three not on one line
+    // and every corner is within tol of it: the other corners (on model edges and faces) are
+    // snapped onto it too, so that the polygon stays exactly planar (a tilted section's
+    // corners, each rounded on its own, would make it a zigzag of triangles across the model).
+    std::optional<K::Plane_3> own;
+    {
+      std::vector<P3> at_model;
+      for (const Vec3& p : c.points)
+        for (size_t i = 0; i < pts.approx.size(); ++i)
+          if (dist(pts.approx[i], p) <= tol) {
+            at_model.push_back(pts.p[i]);
+            break;
+          }
+      for (size_t i = 2; i < at_model.size() && !own; ++i)
+        if (!CGAL::collinear(at_model[0], at_model[1], at_model[i])) own = K::Plane_3(at_model[0], at_model[1], at_model[i]);
+      if (own) {
+        const K::Vector_3 n = own->orthogonal_vector();
+        const double nn = std::sqrt(CGAL::to_double(n.squared_length()));
+        const Vec3 nu{CGAL::to_double(n.x()) / nn, CGAL::to_double(n.y()) / nn, CGAL::to_double(n.z()) / nn};
+        const Vec3 o = to_vec(at_model[0]);
+        for (const Vec3& p : c.points)
+          if (std::abs(dot(p - o, nu)) > tol) own.reset();
+      }
+    }
     Points corners;  // the snapped corners, numbered on their own until the loop is cleaned
     std::vector<Index> loop;
     for (const Vec3& p : c.points) {
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        throw Error(cl.name + " has a non-finite corner");
       std::vector<K::Plane_3> on;
+      if (own) on.push_back(*own);
       for (const auto& [pl, n] : axial)
         if (std::abs(n[0] * p.x + n[1] * p.y + n[2] * p.z - n[3]) <= tol) on.push_back(pl);
       loop.push_back(corners.add(snap(p, pts, model_facets, tol, on)));
@@ -794,13 +820,14 @@ std::vector<Seg> facet_segments(const std::vector<Facet>& facets, Points& pts) {
 /// Triangulates each facet with every point and segment lying in it (a constrained Delaunay
 /// triangulation in its plane); the PLC's points are those the triangles use.
 Plc triangulate_facets(const std::vector<Facet>& facets, const std::vector<Seg>& subs, const Points& pts,
-                       const std::set<Index>& input_points) {
+                       const std::set<Index>& input_points, std::vector<char>& input) {
   Plc plc;
   std::vector<Index> used(pts.p.size(), kNone);
   auto out_id = [&](Index v) {
     if (used[v] == kNone) {
       used[v] = static_cast<Index>(plc.points.size());
       plc.points.push_back(pts.approx[v]);
+      input.push_back(input_points.count(v) ? 1 : 0);
       if (!input_points.count(v)) ++plc.intersection_points;
     }
     return used[v];
@@ -838,7 +865,43 @@ Plc triangulate_facets(const std::vector<Facet>& facets, const std::vector<Seg>&
   return plc;
 }
 
+
 }  // namespace
+
+void merge_close_points(Plc& plc, double tol, std::vector<char>& input) {
+  const size_t n = plc.points.size();
+  std::vector<Index> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](Index a, Index b) { return plc.points[a].x < plc.points[b].x; });
+  UnionFind uf(n);
+  bool any = false;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n && plc.points[order[j]].x - plc.points[order[i]].x <= tol; ++j)
+      if (dist(plc.points[order[i]], plc.points[order[j]]) <= tol) uf.join(order[i], order[j]), any = true;
+  if (!any) return;
+  std::vector<Index> id(n, kNone);
+  std::vector<Vec3> points;
+  std::vector<char> in;
+  for (size_t v = 0; v < n; ++v) {
+    const Index r = uf.find(static_cast<Index>(v));
+    if (id[r] == kNone) id[r] = static_cast<Index>(points.size()), points.push_back(plc.points[r]), in.push_back(0);
+    id[v] = id[r];
+    in[id[v]] |= input[v];
+  }
+  std::vector<std::array<Index, 3>> triangles;
+  std::vector<int> markers;
+  for (size_t t = 0; t < plc.triangles.size(); ++t) {
+    std::array<Index, 3> tri{id[plc.triangles[t][0]], id[plc.triangles[t][1]], id[plc.triangles[t][2]]};
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
+    triangles.push_back(tri);
+    markers.push_back(plc.markers[t]);
+  }
+  plc.points = std::move(points);
+  plc.triangles = std::move(triangles);
+  plc.markers = std::move(markers);
+  input = std::move(in);
+  plc.intersection_points = static_cast<int>(std::count(input.begin(), input.end(), 0));
+}
 
 // ---- the builder -----------------------------------------------------------------------
 
@@ -857,7 +920,9 @@ Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double sna
   // (2) facet borders and pairwise intersections, (3) split where they meet, (4) each facet
   // triangulated with everything lying in it.
   const std::vector<Seg> subs = facet_segments(facets, pts);
-  Plc plc = triangulate_facets(facets, subs, pts, input_points);
+  std::vector<char> input;  // per PLC point: whether it is a model or cut corner
+  Plc plc = triangulate_facets(facets, subs, pts, input_points, input);
+  merge_close_points(plc, tol, input);
   // (5) TetGen must never see a bad PLC.
   std::vector<std::string> problems = validate_plc(plc, 1);
   if (!problems.empty()) throw Error(src + ": the PLC for TetGen is invalid: " + problems.front());
