@@ -248,27 +248,3 @@ TEST(Plc, ASpikeIsDroppedAndAPinchedCutIsSplitIntoItsParts) {
   EXPECT_EQ(count_marker(pinched, cut_label(0)), 2);
   EXPECT_NEAR(area_per_marker(pinched)[cut_label(0)], 0.5, 1e-12);
 }
-
-TEST(Plc, PointsCloserThanTheToleranceAreMergedAndTheirSliverDropped) {
-  // On z = 0: the triangle (0,0) (1,0) (0,1); point 3 is 1e-13 from (1,0), so the sliver
-  // (1,0) (1+1e-13,0) (0,1) goes and the triangle (1+1e-13,0) (1,1) (0,1) is put on (1,0):
-  // 5 points become 4 (the last renumbered 3), 3 triangles become 2.
-  Plc plc;
-  plc.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1 + 1e-13, 0, 0}, {1, 1, 0}};
-  plc.triangles = {{0, 1, 2}, {1, 3, 2}, {3, 4, 2}};
-  plc.markers = {0, 0, 1};
-  std::vector<char> input{1, 1, 1, 0, 1};  // point 3 an intersection point
-  plc.intersection_points = 1;
-  merge_close_points(plc, 1e-9, input);
-  ASSERT_EQ(plc.points.size(), 4u);
-  ASSERT_EQ(plc.triangles.size(), 2u);
-  EXPECT_EQ(plc.triangles[0], (std::array<Index, 3>{0, 1, 2}));
-  EXPECT_EQ(plc.triangles[1], (std::array<Index, 3>{1, 3, 2}));  // (1,0) (1,1) (0,1)
-  EXPECT_EQ(plc.markers, (std::vector<int>{0, 1}));
-  EXPECT_EQ(plc.intersection_points, 0);  // merged into an input point
-  // Points farther apart than the tolerance stay.
-  Plc apart = plc;
-  std::vector<char> in2(apart.points.size(), 1);
-  merge_close_points(apart, 1e-15, in2);
-  EXPECT_EQ(apart.points.size(), 4u);
-}

@@ -171,7 +171,7 @@ struct RefinedStage {
   std::vector<int> sheet_divisions;  // per primal sheet of `blocks`: its divisions in `refined`
   int refine_rounds = 0;             // refinements made to meet the Hausdorff tolerance
   int refine_k = 0;                  // the least divisions per sheet (opt.refine; 1 when skipped)
-  std::string refine_skipped;        // non-empty: why step 6 refined at k = 1 only (kept sheets)
+  std::string refine_skipped;        // non-empty: why step 6 refined at k = 1 only (kept sheets, inverted blocks)
   double hausdorff_bound = 0;        // the tolerance in model units (0: none)
   int smooth_sweeps_refined = 0;
   bool refined_run = false;          // step 6's refinement ran (generate_blocks alone: false)

@@ -21,13 +21,11 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <numeric>
 #include <optional>
 #include <set>
 #include <sstream>
 
 #include "mesh/bbox.hpp"
-#include "mesh/union_find.hpp"
 #include "model/brep.hpp"
 #include "model/exact_planar.hpp"
 
@@ -820,14 +818,13 @@ std::vector<Seg> facet_segments(const std::vector<Facet>& facets, Points& pts) {
 /// Triangulates each facet with every point and segment lying in it (a constrained Delaunay
 /// triangulation in its plane); the PLC's points are those the triangles use.
 Plc triangulate_facets(const std::vector<Facet>& facets, const std::vector<Seg>& subs, const Points& pts,
-                       const std::set<Index>& input_points, std::vector<char>& input) {
+                       const std::set<Index>& input_points) {
   Plc plc;
   std::vector<Index> used(pts.p.size(), kNone);
   auto out_id = [&](Index v) {
     if (used[v] == kNone) {
       used[v] = static_cast<Index>(plc.points.size());
       plc.points.push_back(pts.approx[v]);
-      input.push_back(input_points.count(v) ? 1 : 0);
       if (!input_points.count(v)) ++plc.intersection_points;
     }
     return used[v];
@@ -868,40 +865,6 @@ Plc triangulate_facets(const std::vector<Facet>& facets, const std::vector<Seg>&
 
 }  // namespace
 
-void merge_close_points(Plc& plc, double tol, std::vector<char>& input) {
-  const size_t n = plc.points.size();
-  std::vector<Index> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](Index a, Index b) { return plc.points[a].x < plc.points[b].x; });
-  UnionFind uf(n);
-  bool any = false;
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 1; j < n && plc.points[order[j]].x - plc.points[order[i]].x <= tol; ++j)
-      if (dist(plc.points[order[i]], plc.points[order[j]]) <= tol) uf.join(order[i], order[j]), any = true;
-  if (!any) return;
-  std::vector<Index> id(n, kNone);
-  std::vector<Vec3> points;
-  std::vector<char> in;
-  for (size_t v = 0; v < n; ++v) {
-    const Index r = uf.find(static_cast<Index>(v));
-    if (id[r] == kNone) id[r] = static_cast<Index>(points.size()), points.push_back(plc.points[r]), in.push_back(0);
-    id[v] = id[r];
-    in[id[v]] |= input[v];
-  }
-  std::vector<std::array<Index, 3>> triangles;
-  std::vector<int> markers;
-  for (size_t t = 0; t < plc.triangles.size(); ++t) {
-    std::array<Index, 3> tri{id[plc.triangles[t][0]], id[plc.triangles[t][1]], id[plc.triangles[t][2]]};
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
-    triangles.push_back(tri);
-    markers.push_back(plc.markers[t]);
-  }
-  plc.points = std::move(points);
-  plc.triangles = std::move(triangles);
-  plc.markers = std::move(markers);
-  input = std::move(in);
-  plc.intersection_points = static_cast<int>(std::count(input.begin(), input.end(), 0));
-}
 
 // ---- the builder -----------------------------------------------------------------------
 
@@ -920,9 +883,7 @@ Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double sna
   // (2) facet borders and pairwise intersections, (3) split where they meet, (4) each facet
   // triangulated with everything lying in it.
   const std::vector<Seg> subs = facet_segments(facets, pts);
-  std::vector<char> input;  // per PLC point: whether it is a model or cut corner
-  Plc plc = triangulate_facets(facets, subs, pts, input_points, input);
-  merge_close_points(plc, tol, input);
+  Plc plc = triangulate_facets(facets, subs, pts, input_points);
   // (5) TetGen must never see a bad PLC.
   std::vector<std::string> problems = validate_plc(plc, 1);
   if (!problems.empty()) throw Error(src + ": the PLC for TetGen is invalid: " + problems.front());

@@ -53,13 +53,6 @@ struct Plc {
 /// degenerate (zero area) or self-intersecting polygon, or a PLC that validate_plc rejects.
 Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double snap_tolerance = 0);
 
-/// Merges the PLC points closer than tol in doubles (each exact, computed along different
-/// facets: a section corner and a crossing of facets 1e-12 apart), which TetGen cannot tell
-/// apart (it crashes on them), into the first of them, and drops the triangles left with a
-/// repeated corner. `input` (per point: a model or cut corner, not an intersection) is merged
-/// alike, and intersection_points recounted from it.
-void merge_close_points(Plc& plc, double tol, std::vector<char>& input);
-
 /// Everything TetGen needs to hold before it runs (it may abort or crash otherwise), checked
 /// on the final double coordinates with exact predicates: no degenerate or repeated
 /// triangle; the model triangles (marker < kCutLabelBase) form a closed, consistently

@@ -116,14 +116,15 @@ std::string divisions_range(const std::vector<int>& count) {
 /// 63 s, each link of the default chain), so 500 hexes stay within about 1.5 s.
 constexpr Index kKeptSmoothMaxHexes = 500;
 
-/// A kept_sheets result: its "blocks" include the kept THex sheets, so it is refined at k = 1
-/// (the refined mesh is the block mesh, smoothed when small) and the Hausdorff rounds are
-/// skipped.
-RefinedStage refine_kept_sheets(const BlockStage& b, const ExtractStage& e) {
+/// A result whose blocks cannot give an ok mesh, refined at k = 1 only (the refined mesh is
+/// the block mesh) and without the Hausdorff rounds, for `why`:
+///  - kept_sheets: its "blocks" include the kept THex sheets (smoothed when small);
+///  - inverted: blocks still inverted after the block smoothing (refining them gives inverted
+///    hexes, and takes minutes on a CAD part).
+RefinedStage refine_at_k1(const BlockStage& b, const std::string& why) {
   RefinedStage R;
   R.refine_k = 1;
-  R.refine_skipped = std::to_string(e.kept.size()) + " secondary sheets kept (status kept_sheets): refined at k = 1 only (" +
-                     std::to_string(b.blocks.num_hexes()) + " hexes), no Hausdorff rounds";
+  R.refine_skipped = why + ": refined at k = 1 only (" + std::to_string(b.blocks.num_hexes()) + " hexes), no Hausdorff rounds";
   if (b.blocks_smoothing_skipped)
     R.refine_skipped += "; the block mesh is not smoothed (over " + std::to_string(kKeptSmoothMaxHexes) + " hexes)";
   R.refined = b.blocks;
@@ -229,7 +230,7 @@ BlockStage smooth_blocks_step(Extracted x, const Projector& targets, const Gener
                  std::to_string(b.blocks_quality.min_scaled_jacobian) + ", " + std::to_string(b.blocks_quality.inverted) +
                  " inverted");
   } else {
-    b.blocks_smoothing_skipped = true;  // refine_kept_sheets says so
+    b.blocks_smoothing_skipped = true;  // refine_at_k1 says so
     b.blocks_quality = x.stage.blocks_quality_before_smoothing;
   }
   if (stages) stages->push_back(hex_stage("05_blocks", b.blocks, b.block_labels));
@@ -238,7 +239,12 @@ BlockStage smooth_blocks_step(Extracted x, const Projector& targets, const Gener
 
 RefinedStage refine_step(const BRep& model, const BlockStage& b, const ExtractStage& e, const Projector& targets,
                          const GenerateOptions& opt, Stages stages) {
-  RefinedStage R = e.kept.empty() ? refine_to_tolerance(model, targets, opt, b) : refine_kept_sheets(b, e);
+  RefinedStage R =
+      !e.kept.empty() ? refine_at_k1(b, std::to_string(e.kept.size()) + " secondary sheets kept (status kept_sheets)")
+      : b.blocks_quality.inverted > 0
+          ? refine_at_k1(b, std::to_string(b.blocks_quality.inverted) + " of " + std::to_string(b.blocks.num_hexes()) +
+                                " blocks inverted after smoothing (status inverted)")
+          : refine_to_tolerance(model, targets, opt, b);
   R.refined_run = true;
   say(opt, "step 6: " + (R.refine_skipped.empty() ? refined_summary(R) : R.refine_skipped));
   if (stages) stages->push_back(hex_stage("06_refined", R.refined, R.refined_labels));
