@@ -29,13 +29,6 @@ void add_analysis_options(CLI::App& app, AnalysisOptions& o) {
                "boundary, face in 3 hexes, ...) instead of rejecting it");
 }
 
-namespace {
-template <class T>
-void release(std::vector<T>& v) {
-  std::vector<T>().swap(v);
-}
-}  // namespace
-
 std::unique_ptr<Analysis> analyse(const AnalysisOptions& o) {
   auto a = std::make_unique<Analysis>();
   a->options = o;
@@ -45,8 +38,8 @@ std::unique_ptr<Analysis> analyse(const AnalysisOptions& o) {
   if (a->mesh.hexes.empty()) throw Error(o.mesh_path + ": the mesh has no hexahedron");
   if (!(o.feature_angle > 0 && o.feature_angle <= 180))
     throw Error("--feature-angle " + std::to_string(o.feature_angle) + ": must be in (0, 180]");
-  a->topo = build_topology(a->mesh, /*with_adjacency=*/false);
-  a->diagnostics = validate(a->mesh, a->topo);
+  Topology topo = build_topology(a->mesh, /*with_adjacency=*/false);
+  a->diagnostics = validate(a->mesh, topo);
   size_t combinatorial = 0;
   const Diagnostic* first = nullptr;
   for (const auto& d : a->diagnostics)
@@ -58,29 +51,16 @@ std::unique_ptr<Analysis> analyse(const AnalysisOptions& o) {
     throw Error(o.mesh_path + ": invalid hex mesh: " + first->message + " (" +
                 std::to_string(combinatorial) +
                 " combinatorial problem(s); --allow-invalid checks it anyway)");
-  const bool lean = !o.keep_intermediates;
-  if (lean) release(a->topo.face_valence);
-  a->sheets = primal_sheets(a->mesh, a->topo);
-  if (lean) {
-    release(a->sheets.edge_sheet);
-    a->sheets.sheet_edges = Csr{};
-  }
-  a->chords = primal_chords(a->mesh, a->topo, a->sheets);
-  if (lean) {
-    release(a->chords.face_chord);
-    release(a->topo.hex_faces);
-  }
-  if (o.model_path.empty()) {
-    a->assoc = infer_association(a->mesh, a->topo, o.feature_angle);
-  } else {
+  auto associate = [&](const Topology& t) {
+    if (o.model_path.empty()) return infer_association(a->mesh, t, o.feature_angle);
     ModelOptions mo;
     mo.feature_angle_deg = o.feature_angle;
-    BRep model = read_model(o.model_path, mo);
-    a->assoc = associate_with_model(a->mesh, a->topo, model, o.tolerance);
-  }
-  for (auto& x : a->assoc.warnings) a->warnings.push_back(x);
-  a->g = std::make_unique<MeshOnModel>(a->mesh, a->topo, a->sheets, a->chords, a->assoc);
-  a->report = is_fundamental(*a->g);
+    const BRep model = read_model(o.model_path, mo);
+    return associate_with_model(a->mesh, t, model, o.tolerance);
+  };
+  a->dual = std::make_unique<MeshAnalysis>(a->mesh, std::move(topo), associate, !o.keep_intermediates);
+  for (auto& x : a->dual->assoc.warnings) a->warnings.push_back(x);
+  a->report = is_fundamental(a->dual->on_model);
   return a;
 }
 
@@ -105,20 +85,20 @@ json counts_json(const Analysis& a) {
   j["mesh"] = a.options.mesh_path;
   j["hexes"] = a.mesh.num_hexes();
   j["nodes"] = a.mesh.num_nodes();
-  j["edges"] = a.topo.num_edges();
-  j["faces"] = a.topo.num_faces();
-  j["boundary_faces"] = a.topo.boundary_faces.size();
-  j["sheets"] = a.sheets.count();
-  j["chords"] = a.chords.count();
-  j["self_intersecting_sheets"] = count_flags(a.sheets.self_intersecting);
-  j["self_touching_sheets"] = count_flags(a.sheets.self_touching);
-  j["closed_sheets"] = count_flags(a.sheets.closed);
+  j["edges"] = a.dual->topo.num_edges();
+  j["faces"] = a.dual->topo.num_faces();
+  j["boundary_faces"] = a.dual->topo.boundary_faces.size();
+  j["sheets"] = a.dual->sheets.count();
+  j["chords"] = a.dual->chords.count();
+  j["self_intersecting_sheets"] = count_flags(a.dual->sheets.self_intersecting);
+  j["self_touching_sheets"] = count_flags(a.dual->sheets.self_touching);
+  j["closed_sheets"] = count_flags(a.dual->sheets.closed);
   j["model"] = {{"source", a.options.model_path.empty() ? "inferred" : a.options.model_path},
                 {"feature_angle", a.options.feature_angle},
-                {"surfaces", a.assoc.num_surfaces},
-                {"curves", a.assoc.num_curves()},
-                {"vertices", a.assoc.num_vertices},
-                {"unassociated_faces", a.assoc.unassociated_faces.size()}};
+                {"surfaces", a.dual->assoc.num_surfaces},
+                {"curves", a.dual->assoc.num_curves()},
+                {"vertices", a.dual->assoc.num_vertices},
+                {"unassociated_faces", a.dual->assoc.unassociated_faces.size()}};
   return j;
 }
 
@@ -126,22 +106,22 @@ json check_json(const Analysis& a) {
   json j = counts_json(a);
   const auto& L = a.report.levels;
   j["surfaces"] = json::array();
-  for (int s = 0; s < a.assoc.num_surfaces; ++s) {
+  for (int s = 0; s < a.dual->assoc.num_surfaces; ++s) {
     const Capture& c = L.surfaces[s];
     json by = json::array();
     if (c.captures)
       by.push_back({{"sheet", c.sheet},
                     {"level", a.report.levels.sheets[c.sheet].level1.empty() ? 2 : 1}});
     j["surfaces"].push_back({{"id", s},
-                             {"faces", a.g->surface_hexfaces[s].size()},
+                             {"faces", a.dual->on_model.surface_hexfaces[s].size()},
                              {"hexes", c.hexes},
                              {"captured_by", by},
                              {"candidate_sheet", id_or_null(c.sheet)},
-                             {"transversal_sheets", transversal_sheets(*a.g, s)},
+                             {"transversal_sheets", transversal_sheets(a.dual->on_model, s)},
                              {"reason", c.reason()}});
   }
   j["curves"] = json::array();
-  for (int k = 0; k < a.assoc.num_curves(); ++k) {
+  for (int k = 0; k < a.dual->assoc.num_curves(); ++k) {
     std::set<Index> fun;
     json sides = json::array();
     for (const ChordCapture& x : L.curves[k]) {
@@ -152,13 +132,13 @@ json check_json(const Analysis& a) {
                        {"reason", x.reason()}});
     }
     j["curves"].push_back({{"id", k},
-                           {"surfaces", a.assoc.curve_surfaces[k]},
+                           {"surfaces", a.dual->assoc.curve_surfaces[k]},
                            {"fundamental_chords", std::vector<Index>(fun.begin(), fun.end())},
                            {"level3_sheets", L.curve_level3[k]},
                            {"sides", sides}});
   }
   j["fun_sheets"] = json::array();
-  for (Index P = 0; P < a.sheets.count(); ++P) {
+  for (Index P = 0; P < a.dual->sheets.count(); ++P) {
     const SheetLevels& s = L.sheets[P];
     if (!s.fun()) continue;
     j["fun_sheets"].push_back({{"sheet", P}, {"levels", s.levels()}, {"level1_surfaces", s.level1},
@@ -188,20 +168,20 @@ json sheets_json(const Analysis& a) {
   j["mesh"] = a.options.mesh_path;
   j["sheets"] = json::array();
   const auto& L = a.report.levels;
-  for (Index P = 0; P < a.sheets.count(); ++P) {
+  for (Index P = 0; P < a.dual->sheets.count(); ++P) {
     std::set<int> touched;
-    for (Index h : a.sheets.sheet_hexes[P])
+    for (Index h : a.dual->sheets.sheet_hexes[P])
       for (int lf = 0; lf < 6; ++lf) {
-        int s = a.assoc.face_surface[a.topo.hex_faces[h][lf]];
+        int s = a.dual->assoc.face_surface[a.dual->topo.hex_faces[h][lf]];
         if (s >= 0) touched.insert(s);
       }
     const SheetLevels& s = L.sheets[P];
     j["sheets"].push_back({{"id", P},
-                           {"hexes", a.sheets.sheet_hexes[P].size()},
-                           {"edges", a.sheets.sheet_edges[P].size()},
-                           {"self_intersecting", a.sheets.self_intersecting[P] != 0},
-                           {"self_touching", a.sheets.self_touching[P] != 0},
-                           {"closed", a.sheets.closed[P] != 0},
+                           {"hexes", a.dual->sheets.sheet_hexes[P].size()},
+                           {"edges", a.dual->sheets.sheet_edges[P].size()},
+                           {"self_intersecting", a.dual->sheets.self_intersecting[P] != 0},
+                           {"self_touching", a.dual->sheets.self_touching[P] != 0},
+                           {"closed", a.dual->sheets.closed[P] != 0},
                            {"surfaces_touched", std::vector<int>(touched.begin(), touched.end())},
                            {"levels", s.levels()},
                            {"level1_surfaces", s.level1},
@@ -209,17 +189,17 @@ json sheets_json(const Analysis& a) {
                            {"level3_curves", s.level3}});
   }
   j["chords"] = json::array();
-  for (Index k = 0; k < a.chords.count(); ++k) {
+  for (Index k = 0; k < a.dual->chords.count(); ++k) {
     bool closed = true;
-    for (Index h : a.chords.chord_hexes[k])
+    for (Index h : a.dual->chords.chord_hexes[k])
       for (int ax = 0; ax < 3; ++ax)
-        if (a.chords.hex_chord[h][ax] == k)
+        if (a.dual->chords.hex_chord[h][ax] == k)
           for (int lf : {2 * ax, 2 * ax + 1})
-            if (a.topo.face_valence[a.topo.hex_faces[h][lf]] == 1) closed = false;
+            if (a.dual->topo.face_valence[a.dual->topo.hex_faces[h][lf]] == 1) closed = false;
     j["chords"].push_back({{"id", k},
-                           {"hexes", a.chords.chord_hexes[k].size()},
-                           {"sheets", a.chords.chord_sheets[k]},
-                           {"self_intersection", a.chords.chord_sheets[k][0] == a.chords.chord_sheets[k][1]},
+                           {"hexes", a.dual->chords.chord_hexes[k].size()},
+                           {"sheets", a.dual->chords.chord_sheets[k]},
+                           {"self_intersection", a.dual->chords.chord_sheets[k][0] == a.dual->chords.chord_sheets[k][1]},
                            {"closed", closed}});
   }
   return j;
@@ -229,40 +209,40 @@ std::string check_summary(const Analysis& a) {
   std::ostringstream o;
   const auto& L = a.report.levels;
   o << a.options.mesh_path << ": " << a.mesh.num_hexes() << " hexes, " << a.mesh.num_nodes()
-    << " nodes, " << a.topo.num_edges() << " edges, " << a.topo.num_faces() << " faces ("
-    << a.topo.boundary_faces.size() << " on the boundary)\n";
-  o << "dual: " << a.sheets.count() << " sheets (" << count_flags(a.sheets.self_intersecting)
-    << " self-intersecting, " << count_flags(a.sheets.self_touching) << " self-touching), "
-    << a.chords.count() << " chords\n";
+    << " nodes, " << a.dual->topo.num_edges() << " edges, " << a.dual->topo.num_faces() << " faces ("
+    << a.dual->topo.boundary_faces.size() << " on the boundary)\n";
+  o << "dual: " << a.dual->sheets.count() << " sheets (" << count_flags(a.dual->sheets.self_intersecting)
+    << " self-intersecting, " << count_flags(a.dual->sheets.self_touching) << " self-touching), "
+    << a.dual->chords.count() << " chords\n";
   o << "model (" << (a.options.model_path.empty() ? "inferred, feature angle " + std::to_string(int(a.options.feature_angle)) + " deg" : a.options.model_path)
-    << "): " << a.assoc.num_surfaces << " surfaces, " << a.assoc.num_curves() << " curves, "
-    << a.assoc.num_vertices << " vertices\n";
+    << "): " << a.dual->assoc.num_surfaces << " surfaces, " << a.dual->assoc.num_curves() << " curves, "
+    << a.dual->assoc.num_vertices << " vertices\n";
   size_t comb = 0, geom = 0;
   for (const Diagnostic& d : a.diagnostics) (is_combinatorial(d.problem) ? comb : geom)++;
   o << "validity: " << (a.diagnostics.empty() ? "valid" : std::to_string(comb) + " combinatorial, " +
                                                               std::to_string(geom) + " geometric problem(s)")
     << "\n";
   const int show = 40;
-  for (int s = 0; s < a.assoc.num_surfaces && s < show; ++s) {
+  for (int s = 0; s < a.dual->assoc.num_surfaces && s < show; ++s) {
     const Capture& c = L.surfaces[s];
-    o << "  surface " << s << " (" << a.g->surface_hexfaces[s].size() << " faces): ";
+    o << "  surface " << s << " (" << a.dual->on_model.surface_hexfaces[s].size() << " faces): ";
     if (c.captures)
       o << "captured by sheet " << c.sheet << " (level "
         << (L.sheets[c.sheet].level1.empty() ? 2 : 1) << ")\n";
     else
-      o << "not captured (" << transversal_sheets(*a.g, s).size() << " sheets cross it)\n";
+      o << "not captured (" << transversal_sheets(a.dual->on_model, s).size() << " sheets cross it)\n";
   }
-  if (a.assoc.num_surfaces > show) o << "  ... " << a.assoc.num_surfaces - show << " more surfaces\n";
-  for (int k = 0; k < a.assoc.num_curves() && k < show; ++k) {
-    o << "  curve " << k << " (surfaces " << a.assoc.curve_surfaces[k][0] << ", "
-      << a.assoc.curve_surfaces[k][1] << "): fundamental chords";
+  if (a.dual->assoc.num_surfaces > show) o << "  ... " << a.dual->assoc.num_surfaces - show << " more surfaces\n";
+  for (int k = 0; k < a.dual->assoc.num_curves() && k < show; ++k) {
+    o << "  curve " << k << " (surfaces " << a.dual->assoc.curve_surfaces[k][0] << ", "
+      << a.dual->assoc.curve_surfaces[k][1] << "): fundamental chords";
     for (const ChordCapture& x : L.curves[k]) o << " " << (x.fundamental ? std::to_string(x.chord) : "-");
     o << "; level 3 sheets";
     if (L.curve_level3[k].empty()) o << " none";
     for (Index P : L.curve_level3[k]) o << " " << P;
     o << "\n";
   }
-  if (a.assoc.num_curves() > show) o << "  ... " << a.assoc.num_curves() - show << " more curves\n";
+  if (a.dual->assoc.num_curves() > show) o << "  ... " << a.dual->assoc.num_curves() - show << " more curves\n";
   int l1 = 0, l2 = 0, l3 = 0;
   for (const auto& s : L.sheets) l1 += !s.level1.empty(), l2 += !s.level2.empty(), l3 += !s.level3.empty();
   o << "fun sheets: " << l1 << " level 1, " << l2 << " level 2, " << l3 << " level 3\n";
@@ -286,17 +266,17 @@ io::Fields check_fields(const Analysis& a) {
   };
   for (int g = 0; g < 3; ++g) {
     auto& v = cell("sheet_" + std::to_string(g), true);
-    for (Index h = 0; h < nh; ++h) v[h] = a.sheets.hex_sheet[h][g];
+    for (Index h = 0; h < nh; ++h) v[h] = a.dual->sheets.hex_sheet[h][g];
   }
   for (int ax = 0; ax < 3; ++ax) {
     auto& v = cell("chord_" + std::to_string(ax), true);
-    for (Index h = 0; h < nh; ++h) v[h] = a.chords.hex_chord[h][ax];
+    for (Index h = 0; h < nh; ++h) v[h] = a.dual->chords.hex_chord[h][ax];
   }
   const auto& L = a.report.levels.sheets;
   for (int g = 0; g < 3; ++g) {
     auto& v = cell("level_" + std::to_string(g), true);
     for (Index h = 0; h < nh; ++h) {
-      const SheetLevels& s = L[a.sheets.hex_sheet[h][g]];
+      const SheetLevels& s = L[a.dual->sheets.hex_sheet[h][g]];
       v[h] = (s.level1.empty() ? 0 : 1) + (s.level2.empty() ? 0 : 2) + (s.level3.empty() ? 0 : 4);
     }
   }
@@ -313,7 +293,7 @@ io::Fields check_fields(const Analysis& a) {
     auto& v = cell("scaled_jacobian", false);
     for (Index h = 0; h < nh; ++h) v[h] = scaled_jacobian(a.mesh, h);
   }
-  auto ent = node_entities(a.mesh, a.topo, a.assoc);
+  auto ent = node_entities(a.mesh, a.dual->topo, a.dual->assoc);
   io::Field dim{"entity_dim", {}, 1, true}, id{"entity_id", {}, 1, true};
   for (const NodeEntity& e : ent) dim.values.push_back(e.dim), id.values.push_back(e.id);
   f.point.push_back(std::move(dim));

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dual/sheets.hpp"
+#include "fundamental/analysis.hpp"
 #include "fundamental/association.hpp"
 #include "fundamental/fundamental.hpp"
 #include "io/mesh_io.hpp"
@@ -32,12 +33,10 @@ struct AnalysisOptions {
 struct Analysis {
   AnalysisOptions options;
   HexMesh mesh;
-  Topology topo;  // built without edge_hexes and node_hexes (build_topology(mesh, false))
   std::vector<Diagnostic> diagnostics;
-  Sheets sheets;
-  Chords chords;
-  Association assoc;
-  std::unique_ptr<MeshOnModel> g;
+  /// The mesh's dual and association (fundamental/analysis.hpp); its topology built without
+  /// edge_hexes and node_hexes (build_topology(mesh, false)), lean unless keep_intermediates.
+  std::unique_ptr<MeshAnalysis> dual;
   FundamentalReport report;
   std::vector<std::string> warnings;
 };

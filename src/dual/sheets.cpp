@@ -11,6 +11,28 @@ namespace funsheet {
 
 namespace {
 
+/// A union-find over n items (edges or faces), its array in huge pages (mesh/huge_pages.hpp).
+UnionFind huge_union_find(Index n) {
+  UnionFind uf(0);
+  reserve_huge(uf.p, n);
+  uf.p.resize(n);
+  std::iota(uf.p.begin(), uf.p.end(), 0);
+  return uf;
+}
+
+/// Per hex and direction g = 0, 1, 2: the class of item(h, g) (kNone where it is kNone).
+template <class Item>
+std::vector<std::array<Index, 3>> hex_classes(Index nh, const std::vector<Index>& item_class, Item item) {
+  std::vector<std::array<Index, 3>> out;
+  reserve_huge(out, nh);
+  out.resize(nh);
+  for (Index h = 0; h < nh; ++h)
+    for (int g = 0; g < 3; ++g) {
+      const Index i = item(h, g);
+      out[h][g] = i == kNone ? kNone : item_class[i];
+    }
+  return out;
+}
 
 /// Relabel union-find classes to 0..k-1 in order of their smallest member, in place: the
 /// parent array becomes the class array. A parent is never larger than its child (the root
@@ -50,10 +72,7 @@ Csr group_hexes(const std::vector<std::array<Index, 3>>& hex_class, Index classe
 Sheets primal_sheets(const HexMesh& m, const Topology& t) {
   Sheets s;
   const Index ne = t.num_edges(), nh = m.num_hexes();
-  UnionFind uf(0);
-  reserve_huge(uf.p, ne);
-  uf.p.resize(ne);
-  std::iota(uf.p.begin(), uf.p.end(), 0);
+  UnionFind uf = huge_union_find(ne);
   for (Index h = 0; h < nh; ++h)
     for (int g = 0; g < 3; ++g)
       for (int k = 1; k < 4; ++k) {
@@ -62,13 +81,7 @@ Sheets primal_sheets(const HexMesh& m, const Topology& t) {
       }
   Index count = 0;
   s.edge_sheet = compact_classes(uf, count);
-  reserve_huge(s.hex_sheet, nh);
-  s.hex_sheet.resize(nh);
-  for (Index h = 0; h < nh; ++h)
-    for (int g = 0; g < 3; ++g) {
-      Index e = t.hex_edges[h][4 * g];
-      s.hex_sheet[h][g] = e == kNone ? kNone : s.edge_sheet[e];
-    }
+  s.hex_sheet = hex_classes(nh, s.edge_sheet, [&](Index h, int g) { return t.hex_edges[h][4 * g]; });
   s.sheet_hexes = group_hexes(s.hex_sheet, count);
 
   // Edges per sheet.
@@ -128,10 +141,7 @@ Sheets primal_sheets(const HexMesh& m, const Topology& t) {
 Chords primal_chords(const HexMesh& m, const Topology& t, const Sheets& s) {
   Chords c;
   const Index nf = t.num_faces(), nh = m.num_hexes();
-  UnionFind uf(0);
-  reserve_huge(uf.p, nf);
-  uf.p.resize(nf);
-  std::iota(uf.p.begin(), uf.p.end(), 0);
+  UnionFind uf = huge_union_find(nf);
   for (Index h = 0; h < nh; ++h)
     for (int a = 0; a < 3; ++a) {
       Index f0 = t.hex_faces[h][2 * a], f1 = t.hex_faces[h][2 * a + 1];
@@ -139,13 +149,7 @@ Chords primal_chords(const HexMesh& m, const Topology& t, const Sheets& s) {
     }
   Index count = 0;
   c.face_chord = compact_classes(uf, count);
-  reserve_huge(c.hex_chord, nh);
-  c.hex_chord.resize(nh);
-  for (Index h = 0; h < nh; ++h)
-    for (int a = 0; a < 3; ++a) {
-      Index f = t.hex_faces[h][2 * a];
-      c.hex_chord[h][a] = f == kNone ? kNone : c.face_chord[f];
-    }
+  c.hex_chord = hex_classes(nh, c.face_chord, [&](Index h, int a) { return t.hex_faces[h][2 * a]; });
   c.chord_hexes = group_hexes(c.hex_chord, count);
   c.chord_sheets.assign(count, {kNone, kNone});
   for (Index h = 0; h < nh; ++h)
