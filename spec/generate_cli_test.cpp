@@ -419,6 +419,19 @@ TEST(GenerateCad, SphereGivesTheCubeSpheresSevenBlocks) {
   fs::remove_all(out);
 }
 
+// A torus (corpus/cad/torus.geo: one surface, genus 1, no curve): its fun sheet alone gives no
+// hex, and no sheets are planned for a genus above 0 (three centre planes, the sphere's, leave
+// blocks that glue boundary faces: step 5 would keep a thousand THex sheets). It is refused at
+// classification, in one line naming the surface and the reason, with no output.
+TEST(GenerateCad, TorusWithoutCurvesIsRefusedInOneLine) {
+  fs::path out = scratch("cad_torus");
+  CmdResult r = run_funsheet("generate " + corpus("cad/torus.step") + " -o " + out.string() + " --quiet");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("surface 0 (genus 1) has no curve"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // The default chain judges a link by its blocks (docs/classification-default.md): the arch's
 // first link (greedy/paper) gives valid, fundamental blocks, so it is used, and step 6
 // refines once, whatever the refined mesh's quality: a link is not passed over, and its blocks
