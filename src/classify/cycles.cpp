@@ -139,17 +139,19 @@ void add_axial_cuts(const BRep& b, const detail::Solid& solid, Decomposition& d)
   const bool imprinted = !b.axial_planes.empty();
   std::vector<BRep::AxialPlane> planes = imprinted ? b.axial_planes : find_axial_planes(b);
   if (b.curves.empty() && b.surfaces.size() == 1 && planes.empty()) {
-    if (b.genus > 0) {
-      // A torus, a cup: three centre planes leave blocks whose faces would glue boundary
-      // faces together (step 5 keeps a thousand THex sheets); the ring of blocks around the
-      // hole with an O-grid across the tube is not planned.
+    if (b.genus > 0 && b.cad) {
+      // A CAD torus: three centre planes leave blocks whose faces would glue boundary faces
+      // together (step 5 keeps a thousand THex sheets); the ring of blocks around the hole
+      // with an O-grid across the tube is not planned.
       d.problems.push_back("surface 0 (genus " + std::to_string(b.genus) +
                            ") has no curve: its fun sheet alone gives no hex (Sect. 3, item 5), and the sheets a "
                            "genus above 0 needs (a ring of blocks around each hole, an O-grid across the tube) "
                            "are not planned");
       return;
     }
-    planes = centre_planes(b);
+    // A faceted one (a polygonal torus merged into one surface by the feature angle) goes on
+    // without planned sheets, to step 5's kept sheets.
+    if (b.genus == 0) planes = centre_planes(b);
   }
   for (const BRep::AxialPlane& pl : planes) {
     std::string circles;
