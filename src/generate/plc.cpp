@@ -747,10 +747,11 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
     for (const Vec3& p : c.points)
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
         throw Error(cl.name + " has a non-finite corner");
-    // The plane of the corners that are model points, when there are three not on one line
-    // and every corner is within tol of it: the other corners (on model edges and faces) are
-    // snapped onto it too, so that the polygon stays exactly planar (a tilted section's
-    // corners, each rounded on its own, would make it a zigzag of triangles across the model).
+    // The plane of the corners that are PLC points already (model vertices, earlier cuts'
+    // corners), when three are not on one line and every corner is within tol of it: the other
+    // corners (on model edges and faces) are snapped onto it too, so that the polygon stays
+    // exactly planar (a tilted section's corners, each rounded on its own, would make it a
+    // zigzag of triangles across the model).
     std::optional<K::Plane_3> own;
     {
       std::vector<P3> at_model;
