@@ -208,6 +208,7 @@ TEST(GenerateExternalClassify, OverlappingCoplanarExtensionsShareOneSheetAndCut)
   ASSERT_EQ((*both)["cuts"].size(), 1u);
   const auto& cut = j["cuts"][(*both)["cuts"][0].get<int>()];
   EXPECT_EQ(cut["kind"], "extension");
+  EXPECT_GE(cut["curves"].size(), 2u) << "the merged cut names the Type 3 curves of both surfaces";
   // Point in polygon in the (y, z) plane (every polygon lies on x = -5).
   auto covers = [&](double y, double z) {
     for (const auto& q : cut["polygons"]) {

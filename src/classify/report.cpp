@@ -200,7 +200,10 @@ nlohmann::json report_json(const BRep& b, const Classification& c, bool trace) {
     json o = {{"kind", k.kind}, {"normal", pt(k.normal)}, {"offset", k.offset}, {"polygons", polys}};
     if (k.kind == "cycle") o["cycle"] = k.cycle;
     else if (k.kind == "axial") o["curves"] = k.curves, o["reason"] = k.reason;
-    else o["surface"] = k.surface, o["curve"] = k.curve;
+    else {
+      o["surface"] = k.surface, o["curve"] = k.curve;
+      if (!k.curves.empty()) o["curves"] = k.curves;  // an extension of coplanar surfaces: every curve
+    }
     if (!k.polygon_normals.empty()) {  // a curved surface's ruled extension, a non-planar cycle's spanning surface
       json ns = json::array();
       for (const Vec3& x : k.polygon_normals) ns.push_back(pt(x));
