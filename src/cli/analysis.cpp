@@ -81,47 +81,49 @@ double min_scaled_jacobian(const HexMesh& m) {
 }  // namespace
 
 json counts_json(const Analysis& a) {
+  const MeshAnalysis& dual = *a.dual;
   json j;
   j["mesh"] = a.options.mesh_path;
   j["hexes"] = a.mesh.num_hexes();
   j["nodes"] = a.mesh.num_nodes();
-  j["edges"] = a.dual->topo.num_edges();
-  j["faces"] = a.dual->topo.num_faces();
-  j["boundary_faces"] = a.dual->topo.boundary_faces.size();
-  j["sheets"] = a.dual->sheets.count();
-  j["chords"] = a.dual->chords.count();
-  j["self_intersecting_sheets"] = count_flags(a.dual->sheets.self_intersecting);
-  j["self_touching_sheets"] = count_flags(a.dual->sheets.self_touching);
-  j["closed_sheets"] = count_flags(a.dual->sheets.closed);
+  j["edges"] = dual.topo.num_edges();
+  j["faces"] = dual.topo.num_faces();
+  j["boundary_faces"] = dual.topo.boundary_faces.size();
+  j["sheets"] = dual.sheets.count();
+  j["chords"] = dual.chords.count();
+  j["self_intersecting_sheets"] = count_flags(dual.sheets.self_intersecting);
+  j["self_touching_sheets"] = count_flags(dual.sheets.self_touching);
+  j["closed_sheets"] = count_flags(dual.sheets.closed);
   j["model"] = {{"source", a.options.model_path.empty() ? "inferred" : a.options.model_path},
                 {"feature_angle", a.options.feature_angle},
-                {"surfaces", a.dual->assoc.num_surfaces},
-                {"curves", a.dual->assoc.num_curves()},
-                {"vertices", a.dual->assoc.num_vertices},
-                {"unassociated_faces", a.dual->assoc.unassociated_faces.size()}};
+                {"surfaces", dual.assoc.num_surfaces},
+                {"curves", dual.assoc.num_curves()},
+                {"vertices", dual.assoc.num_vertices},
+                {"unassociated_faces", dual.assoc.unassociated_faces.size()}};
   return j;
 }
 
 json check_json(const Analysis& a) {
+  const MeshAnalysis& dual = *a.dual;
   json j = counts_json(a);
   const auto& L = a.report.levels;
   j["surfaces"] = json::array();
-  for (int s = 0; s < a.dual->assoc.num_surfaces; ++s) {
+  for (int s = 0; s < dual.assoc.num_surfaces; ++s) {
     const Capture& c = L.surfaces[s];
     json by = json::array();
     if (c.captures)
       by.push_back({{"sheet", c.sheet},
                     {"level", a.report.levels.sheets[c.sheet].level1.empty() ? 2 : 1}});
     j["surfaces"].push_back({{"id", s},
-                             {"faces", a.dual->on_model.surface_hexfaces[s].size()},
+                             {"faces", dual.on_model.surface_hexfaces[s].size()},
                              {"hexes", c.hexes},
                              {"captured_by", by},
                              {"candidate_sheet", id_or_null(c.sheet)},
-                             {"transversal_sheets", transversal_sheets(a.dual->on_model, s)},
+                             {"transversal_sheets", transversal_sheets(dual.on_model, s)},
                              {"reason", c.reason()}});
   }
   j["curves"] = json::array();
-  for (int k = 0; k < a.dual->assoc.num_curves(); ++k) {
+  for (int k = 0; k < dual.assoc.num_curves(); ++k) {
     std::set<Index> fun;
     json sides = json::array();
     for (const ChordCapture& x : L.curves[k]) {
@@ -132,13 +134,13 @@ json check_json(const Analysis& a) {
                        {"reason", x.reason()}});
     }
     j["curves"].push_back({{"id", k},
-                           {"surfaces", a.dual->assoc.curve_surfaces[k]},
+                           {"surfaces", dual.assoc.curve_surfaces[k]},
                            {"fundamental_chords", std::vector<Index>(fun.begin(), fun.end())},
                            {"level3_sheets", L.curve_level3[k]},
                            {"sides", sides}});
   }
   j["fun_sheets"] = json::array();
-  for (Index P = 0; P < a.dual->sheets.count(); ++P) {
+  for (Index P = 0; P < dual.sheets.count(); ++P) {
     const SheetLevels& s = L.sheets[P];
     if (!s.fun()) continue;
     j["fun_sheets"].push_back({{"sheet", P}, {"levels", s.levels()}, {"level1_surfaces", s.level1},
@@ -164,24 +166,25 @@ json check_json(const Analysis& a) {
 }
 
 json sheets_json(const Analysis& a) {
+  const MeshAnalysis& dual = *a.dual;
   json j;
   j["mesh"] = a.options.mesh_path;
   j["sheets"] = json::array();
   const auto& L = a.report.levels;
-  for (Index P = 0; P < a.dual->sheets.count(); ++P) {
+  for (Index P = 0; P < dual.sheets.count(); ++P) {
     std::set<int> touched;
-    for (Index h : a.dual->sheets.sheet_hexes[P])
+    for (Index h : dual.sheets.sheet_hexes[P])
       for (int lf = 0; lf < 6; ++lf) {
-        int s = a.dual->assoc.face_surface[a.dual->topo.hex_faces[h][lf]];
+        int s = dual.assoc.face_surface[dual.topo.hex_faces[h][lf]];
         if (s >= 0) touched.insert(s);
       }
     const SheetLevels& s = L.sheets[P];
     j["sheets"].push_back({{"id", P},
-                           {"hexes", a.dual->sheets.sheet_hexes[P].size()},
-                           {"edges", a.dual->sheets.sheet_edges[P].size()},
-                           {"self_intersecting", a.dual->sheets.self_intersecting[P] != 0},
-                           {"self_touching", a.dual->sheets.self_touching[P] != 0},
-                           {"closed", a.dual->sheets.closed[P] != 0},
+                           {"hexes", dual.sheets.sheet_hexes[P].size()},
+                           {"edges", dual.sheets.sheet_edges[P].size()},
+                           {"self_intersecting", dual.sheets.self_intersecting[P] != 0},
+                           {"self_touching", dual.sheets.self_touching[P] != 0},
+                           {"closed", dual.sheets.closed[P] != 0},
                            {"surfaces_touched", std::vector<int>(touched.begin(), touched.end())},
                            {"levels", s.levels()},
                            {"level1_surfaces", s.level1},
@@ -189,60 +192,61 @@ json sheets_json(const Analysis& a) {
                            {"level3_curves", s.level3}});
   }
   j["chords"] = json::array();
-  for (Index k = 0; k < a.dual->chords.count(); ++k) {
+  for (Index k = 0; k < dual.chords.count(); ++k) {
     bool closed = true;
-    for (Index h : a.dual->chords.chord_hexes[k])
+    for (Index h : dual.chords.chord_hexes[k])
       for (int ax = 0; ax < 3; ++ax)
-        if (a.dual->chords.hex_chord[h][ax] == k)
+        if (dual.chords.hex_chord[h][ax] == k)
           for (int lf : {2 * ax, 2 * ax + 1})
-            if (a.dual->topo.face_valence[a.dual->topo.hex_faces[h][lf]] == 1) closed = false;
+            if (dual.topo.face_valence[dual.topo.hex_faces[h][lf]] == 1) closed = false;
     j["chords"].push_back({{"id", k},
-                           {"hexes", a.dual->chords.chord_hexes[k].size()},
-                           {"sheets", a.dual->chords.chord_sheets[k]},
-                           {"self_intersection", a.dual->chords.chord_sheets[k][0] == a.dual->chords.chord_sheets[k][1]},
+                           {"hexes", dual.chords.chord_hexes[k].size()},
+                           {"sheets", dual.chords.chord_sheets[k]},
+                           {"self_intersection", dual.chords.chord_sheets[k][0] == dual.chords.chord_sheets[k][1]},
                            {"closed", closed}});
   }
   return j;
 }
 
 std::string check_summary(const Analysis& a) {
+  const MeshAnalysis& dual = *a.dual;
   std::ostringstream o;
   const auto& L = a.report.levels;
   o << a.options.mesh_path << ": " << a.mesh.num_hexes() << " hexes, " << a.mesh.num_nodes()
-    << " nodes, " << a.dual->topo.num_edges() << " edges, " << a.dual->topo.num_faces() << " faces ("
-    << a.dual->topo.boundary_faces.size() << " on the boundary)\n";
-  o << "dual: " << a.dual->sheets.count() << " sheets (" << count_flags(a.dual->sheets.self_intersecting)
-    << " self-intersecting, " << count_flags(a.dual->sheets.self_touching) << " self-touching), "
-    << a.dual->chords.count() << " chords\n";
+    << " nodes, " << dual.topo.num_edges() << " edges, " << dual.topo.num_faces() << " faces ("
+    << dual.topo.boundary_faces.size() << " on the boundary)\n";
+  o << "dual: " << dual.sheets.count() << " sheets (" << count_flags(dual.sheets.self_intersecting)
+    << " self-intersecting, " << count_flags(dual.sheets.self_touching) << " self-touching), "
+    << dual.chords.count() << " chords\n";
   o << "model (" << (a.options.model_path.empty() ? "inferred, feature angle " + std::to_string(int(a.options.feature_angle)) + " deg" : a.options.model_path)
-    << "): " << a.dual->assoc.num_surfaces << " surfaces, " << a.dual->assoc.num_curves() << " curves, "
-    << a.dual->assoc.num_vertices << " vertices\n";
+    << "): " << dual.assoc.num_surfaces << " surfaces, " << dual.assoc.num_curves() << " curves, "
+    << dual.assoc.num_vertices << " vertices\n";
   size_t comb = 0, geom = 0;
   for (const Diagnostic& d : a.diagnostics) (is_combinatorial(d.problem) ? comb : geom)++;
   o << "validity: " << (a.diagnostics.empty() ? "valid" : std::to_string(comb) + " combinatorial, " +
                                                               std::to_string(geom) + " geometric problem(s)")
     << "\n";
   const int show = 40;
-  for (int s = 0; s < a.dual->assoc.num_surfaces && s < show; ++s) {
+  for (int s = 0; s < dual.assoc.num_surfaces && s < show; ++s) {
     const Capture& c = L.surfaces[s];
-    o << "  surface " << s << " (" << a.dual->on_model.surface_hexfaces[s].size() << " faces): ";
+    o << "  surface " << s << " (" << dual.on_model.surface_hexfaces[s].size() << " faces): ";
     if (c.captures)
       o << "captured by sheet " << c.sheet << " (level "
         << (L.sheets[c.sheet].level1.empty() ? 2 : 1) << ")\n";
     else
-      o << "not captured (" << transversal_sheets(a.dual->on_model, s).size() << " sheets cross it)\n";
+      o << "not captured (" << transversal_sheets(dual.on_model, s).size() << " sheets cross it)\n";
   }
-  if (a.dual->assoc.num_surfaces > show) o << "  ... " << a.dual->assoc.num_surfaces - show << " more surfaces\n";
-  for (int k = 0; k < a.dual->assoc.num_curves() && k < show; ++k) {
-    o << "  curve " << k << " (surfaces " << a.dual->assoc.curve_surfaces[k][0] << ", "
-      << a.dual->assoc.curve_surfaces[k][1] << "): fundamental chords";
+  if (dual.assoc.num_surfaces > show) o << "  ... " << dual.assoc.num_surfaces - show << " more surfaces\n";
+  for (int k = 0; k < dual.assoc.num_curves() && k < show; ++k) {
+    o << "  curve " << k << " (surfaces " << dual.assoc.curve_surfaces[k][0] << ", "
+      << dual.assoc.curve_surfaces[k][1] << "): fundamental chords";
     for (const ChordCapture& x : L.curves[k]) o << " " << (x.fundamental ? std::to_string(x.chord) : "-");
     o << "; level 3 sheets";
     if (L.curve_level3[k].empty()) o << " none";
     for (Index P : L.curve_level3[k]) o << " " << P;
     o << "\n";
   }
-  if (a.dual->assoc.num_curves() > show) o << "  ... " << a.dual->assoc.num_curves() - show << " more curves\n";
+  if (dual.assoc.num_curves() > show) o << "  ... " << dual.assoc.num_curves() - show << " more curves\n";
   int l1 = 0, l2 = 0, l3 = 0;
   for (const auto& s : L.sheets) l1 += !s.level1.empty(), l2 += !s.level2.empty(), l3 += !s.level3.empty();
   o << "fun sheets: " << l1 << " level 1, " << l2 << " level 2, " << l3 << " level 3\n";
@@ -258,6 +262,7 @@ std::string check_summary(const Analysis& a) {
 }
 
 io::Fields check_fields(const Analysis& a) {
+  const MeshAnalysis& dual = *a.dual;
   io::Fields f;
   const Index nh = a.mesh.num_hexes();
   auto cell = [&](const std::string& name, bool integer) -> std::vector<double>& {
@@ -266,17 +271,17 @@ io::Fields check_fields(const Analysis& a) {
   };
   for (int g = 0; g < 3; ++g) {
     auto& v = cell("sheet_" + std::to_string(g), true);
-    for (Index h = 0; h < nh; ++h) v[h] = a.dual->sheets.hex_sheet[h][g];
+    for (Index h = 0; h < nh; ++h) v[h] = dual.sheets.hex_sheet[h][g];
   }
   for (int ax = 0; ax < 3; ++ax) {
     auto& v = cell("chord_" + std::to_string(ax), true);
-    for (Index h = 0; h < nh; ++h) v[h] = a.dual->chords.hex_chord[h][ax];
+    for (Index h = 0; h < nh; ++h) v[h] = dual.chords.hex_chord[h][ax];
   }
   const auto& L = a.report.levels.sheets;
   for (int g = 0; g < 3; ++g) {
     auto& v = cell("level_" + std::to_string(g), true);
     for (Index h = 0; h < nh; ++h) {
-      const SheetLevels& s = L[a.dual->sheets.hex_sheet[h][g]];
+      const SheetLevels& s = L[dual.sheets.hex_sheet[h][g]];
       v[h] = (s.level1.empty() ? 0 : 1) + (s.level2.empty() ? 0 : 2) + (s.level3.empty() ? 0 : 4);
     }
   }
@@ -293,7 +298,7 @@ io::Fields check_fields(const Analysis& a) {
     auto& v = cell("scaled_jacobian", false);
     for (Index h = 0; h < nh; ++h) v[h] = scaled_jacobian(a.mesh, h);
   }
-  auto ent = node_entities(a.mesh, a.dual->topo, a.dual->assoc);
+  auto ent = node_entities(a.mesh, dual.topo, dual.assoc);
   io::Field dim{"entity_dim", {}, 1, true}, id{"entity_id", {}, 1, true};
   for (const NodeEntity& e : ent) dim.values.push_back(e.dim), id.values.push_back(e.id);
   f.point.push_back(std::move(dim));
