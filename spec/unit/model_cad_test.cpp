@@ -147,6 +147,28 @@ TEST(ModelCad, AxialPlanesAreImprintedOnTheFacets) {
   EXPECT_EQ(f.imprint_problem, "");
 }
 
+TEST(ModelCad, AnArcTurningOver190DegreesGetsOnePlaneThroughItsMiddle) {
+  // The arch (corpus/cad/arch.geo): the tunnel's circle, centre (5, *, 0.69), radius 3.08, is
+  // cut by the bottom face z = 0, so its rims on the faces y = 0 and y = 5 are arcs turning
+  // 180 + 2 asin(0.69 / 3.08) = 205.9 degrees, both on one axis (along y). One plane goes
+  // through the axis and the arcs' middle (the crown, x = 5): normal +-x, offset +-5.
+  BRep b = read_model(cad("arch.step"));
+  EXPECT_EQ(b.imprint_problem, "");
+  ASSERT_EQ(b.axial_planes.size(), 1u);
+  const BRep::AxialPlane& a = b.axial_planes[0];
+  EXPECT_EQ(a.curves.size(), 2u);
+  EXPECT_NEAR(a.arc_deg, 180 + 2 * std::asin(0.69 / 3.08) * 180 / M_PI, 0.01);
+  EXPECT_NEAR(std::abs(a.normal.x), 1, 1e-9);
+  EXPECT_NEAR(std::abs(dot(a.normal, a.through[0])), 5, 1e-6);
+  EXPECT_GT(a.points.size(), 4u);  // imprinted: the crown's line on the wall, the faces' above it
+  for (Index p : a.points) EXPECT_NEAR(b.points[p].x, 5, 1e-9) << p;
+  // A semicircle (the half cylinder's rims under the boss, 180 degrees) gets none: only the
+  // boss circle's two planes.
+  BRep c = read_model(cad("boss_on_half_cylinder.step"));
+  EXPECT_EQ(c.axial_planes.size(), 2u);
+  for (const BRep::AxialPlane& q : c.axial_planes) EXPECT_EQ(q.arc_deg, 0);
+}
+
 TEST(ModelCad, BadCadInputIsOneLineNamingTheFile) {
   const fs::path dir = fs::temp_directory_path() / ("funsheet_cad_" + std::to_string(::getpid()));
   fs::create_directories(dir);

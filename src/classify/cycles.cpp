@@ -161,8 +161,14 @@ void add_axial_cuts(const BRep& b, const detail::Solid& solid, Decomposition& d)
     cut.normal = pl.normal;
     cut.offset = dot(pl.normal, pl.through[0]);
     cut.curves = pl.curves;
-    cut.reason = "a plane through the axis of circle" + std::string(pl.curves.size() > 1 ? "s " : " ") + circles +
-                 ": the surfaces along " + (pl.curves.size() > 1 ? "them" : "it") + " have no corner";
+    const std::string many = pl.curves.size() > 1 ? "s " : " ";
+    if (pl.arc_deg > 0)
+      cut.reason = "a plane through the axis and the middle of arc" + many + circles + ": turning " +
+                   std::to_string(static_cast<int>(std::lround(pl.arc_deg))) +
+                   " degrees, a block face along it would span over 90";
+    else
+      cut.reason = "a plane through the axis of circle" + many + circles + ": the surfaces along " +
+                   (pl.curves.size() > 1 ? "them" : "it") + " have no corner";
     detail::Section sec = detail::section_all(solid, pl.through, imprinted);
     cut.polygons = parts::without_rounded_corners(std::move(sec.polygons), 1e-9 * scale);
     cut.problem = cut.polygons.empty() && sec.problem.empty() ? "empty section" : sec.problem;

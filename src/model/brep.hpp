@@ -64,6 +64,7 @@ struct BRep {
     Vec3 normal;                  // unit normal
     std::vector<int> curves;      // the circles whose axis it holds
     std::vector<Index> points;    // the input points on it (exact_planar puts them on it exactly)
+    double arc_deg = 0;           // through the middle of arcs turning this much (0: circles)
   };
   std::vector<Surface> surfaces;
   std::vector<Curve> curves;

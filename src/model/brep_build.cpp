@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
@@ -421,6 +422,44 @@ static Vec3 area_centroid(const std::vector<Vec3>& p, const Vec3& n, const Vec3&
   return std::abs(area) > 0 ? sum / area : c0;
 }
 
+/// Whether the open curve k is an arc of a circle (its points on the circle through its ends
+/// and middle point, within 1e-3 of the radius, turning one way) that turns over kWideArcDeg:
+/// then its circle's centre, unit axis (turning positively about it), radius, turning in
+/// degrees, and the radial direction at half of it.
+static bool wide_arc(const BRep& b, const BRep::Curve& k, Vec3& centre, Vec3& axis, double& radius, double& deg,
+                     Vec3& middle) {
+  // Along an arc between two vertices the fun sheets alone leave a block face over about half
+  // of it: the arch's tunnel (206 degrees) had block faces over 103 and 117 degrees, along a
+  // layer 0.6 thick, and its refined mesh min scaled Jacobian 0.15. With the plane through the
+  // arc's middle its faces span 48-109 degrees of thicker blocks: 0.95 (docs/models.md).
+  // A semicircle (180 degrees, the half cylinder's rims) is left as it is.
+  constexpr double kWideArcDeg = 190;
+  const Vec3 a = b.points[k.points.front()], m = b.points[k.points[k.points.size() / 2]], e = b.points[k.points.back()];
+  const Vec3 u = m - a, v = e - a, n = cross(u, v);
+  const double nn = dot(n, n);
+  if (!(nn > 0)) return false;
+  centre = a + (cross(n, u) * dot(v, v) + cross(v, n) * dot(u, u)) / (2 * nn);  // circumcentre
+  axis = normalized(n);
+  radius = norm(a - centre);
+  double turn = 0;
+  for (std::size_t i = 0; i < k.points.size(); ++i) {
+    const Vec3 p = b.points[k.points[i]];
+    if (std::abs(norm(p - centre) - radius) > 1e-3 * radius || std::abs(dot(p - centre, axis)) > 1e-3 * radius)
+      return false;
+    if (i == 0) continue;
+    const Vec3 r0 = b.points[k.points[i - 1]] - centre, r1 = p - centre;
+    const double step = std::atan2(dot(cross(r0, r1), axis), dot(r0, r1));
+    if (!(step > 0)) return false;  // turning back, or a repeated point
+    turn += step;
+  }
+  deg = turn * 180 / std::numbers::pi;
+  if (deg <= kWideArcDeg) return false;
+  // The radial direction at half the turning: a rotated about the axis by turn/2.
+  const Vec3 r = normalized(a - centre), s = cross(axis, r);
+  middle = normalized(r * std::cos(turn / 2) + s * std::sin(turn / 2));
+  return true;
+}
+
 std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
   std::vector<BRep::AxialPlane> out;
   if (b.points.empty()) return out;
@@ -430,11 +469,28 @@ std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
     double radius = 0;
     Vec3 first;  // a point of the first circle
     std::vector<int> curves;
+    double arc_deg = 0;  // of arcs: the first one's turning (its circle's radial direction
+    Vec3 middle{};       // at half of it is `middle`); of circles 0
   };
   std::vector<Axis> axes;
   for (std::size_t c = 0; c < b.curves.size(); ++c) {
     const BRep::Curve& k = b.curves[c];
-    if (k.vertices[0] >= 0 || k.points.size() < 4) continue;  // circles are closed curves
+    if (k.points.size() < 4) continue;
+    if (k.vertices[0] >= 0) {  // an open curve: a wide arc?
+      Axis a;
+      if (!wide_arc(b, k, a.centre, a.dir, a.radius, a.arc_deg, a.middle)) continue;
+      bool joined = false;
+      for (Axis& o : axes)
+        if (o.arc_deg > 0 && norm(cross(o.dir, a.dir)) < 1e-6 &&
+            norm((a.centre - o.centre) - o.dir * dot(a.centre - o.centre, o.dir)) < 1e-6 * scale &&
+            norm(cross(o.middle, a.middle)) < 1e-3) {
+          o.curves.push_back(static_cast<int>(c));
+          joined = true;
+          break;
+        }
+      if (!joined) a.curves = {static_cast<int>(c)}, axes.push_back(a);
+      continue;
+    }
     // Centre, plane normal (Newell) and radii of the polyline: a circle when the points are
     // on one plane and at one distance from their centre, within 1e-3 of the radius.
     std::vector<Vec3> p;
@@ -459,6 +515,7 @@ std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
     if (rmax - rmin > 1e-3 * rmax) centre = area_centroid(p, n, centre);
     bool joined = false;  // coaxial with an earlier circle: one axis
     for (Axis& a : axes) {
+      if (a.arc_deg > 0) continue;
       const Vec3 w = centre - a.centre;
       if (norm(cross(a.dir, n)) < 1e-6 && norm(w - a.dir * dot(w, a.dir)) < 1e-6 * scale) {
         a.curves.push_back(static_cast<int>(c));
@@ -469,6 +526,12 @@ std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
     if (!joined) axes.push_back({centre, n, rmax, p.front(), {static_cast<int>(c)}});
   }
   for (const Axis& a : axes) {
+    if (a.arc_deg > 0) {  // an arc: one plane, through its middle
+      const Vec3 normal = normalized(cross(a.dir, a.middle));
+      out.push_back({{a.centre, a.centre + a.dir * a.radius, a.centre + a.middle * a.radius}, normal, a.curves, {},
+                     a.arc_deg});
+      continue;
+    }
     Vec3 u{0, 0, 0};
     for (const auto& S : b.surfaces)
       if (S.planar && std::abs(dot(S.normal, a.dir)) < 1e-6) {
