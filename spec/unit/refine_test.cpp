@@ -2,6 +2,7 @@
 // sheets x k and chords x k^2, labels carried with their areas.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -192,4 +193,41 @@ TEST(Refine, PlaceOnModelPutsTheBlockFacesOnTheirSurface) {
   // The middle node of the block lies between the floor and the dome's top: the interior bent.
   const Vec3 mid = r.mesh.nodes[r.mesh.hexes[(3 * 6 + 3) * 6 + 3][0]];
   EXPECT_NEAR(mid.z, 0.5 * dome(0.5, 0.5), 0.02);
+}
+
+// place_on_model across a gap: two blocks stacked along y in [0, 0.6] x [0, 1] x [0, 1], the
+// lower one lining a wall that bulges up to y = 0.45 sin(pi x) (the targets: a fine grid of the
+// same box, its side y = 0 bent so), the upper one under the flat side y = 0.6. At x = 1/2 the
+// gap between the wall and that side is 0.15, while the blocks' interface starts 0.18 from
+// the wall (the nearest wall point to (0, 0.3) lies near x = 0.15). Its chord y = 0.3 passes
+// 0.15 beyond the wall's bulge; following the wall at the ends' offsets would take it 0.03
+// beyond the side y = 0.6. Kept to its share of the gap, both layers keep a part of it: at
+// x = 1/2 each at least 40 % of the 0.15 (the cap at half the gap gives 56 % and 44 %), and
+// no refined hex inverts.
+TEST(Refine, PlaceOnModelKeepsBothLayersOfANarrowingGap) {
+  const double kPi = 3.14159265358979323846;
+  auto wall = [&](double x) { return 0.45 * std::sin(kPi * x); };
+  HexMesh fine = box_grid(48, 12, 2);
+  const FaceLabels fine_labels = funsheet::testing::box_side_labels(fine);
+  for (auto& p : fine.nodes) p.y = 0.6 * p.y + (1 - p.y) * wall(p.x);
+  Topology ft = build_topology(fine);
+  Projector targets = Projector::from_mesh(fine, ft, fine_labels);
+
+  HexMesh blocks = box_grid(1, 2, 1);
+  const FaceLabels labels = funsheet::testing::box_side_labels(blocks);
+  for (auto& p : blocks.nodes) p.y *= 0.6;
+  const Divisions d(2, {6, 6, 6});
+  Refined r = refine(blocks, labels, d);
+  place_on_model(r, blocks, d, targets);
+  std::vector<double> column;  // the middle column of nodes on the face z = 0 (x within 0.02 of 1/2), by y
+  for (const Vec3& p : r.mesh.nodes)
+    if (std::abs(p.x - 0.5) < 0.02 && std::abs(p.z) < 1e-9) column.push_back(p.y);
+  std::sort(column.begin(), column.end());
+  ASSERT_EQ(column.size(), 13u);  // 6 + 6 divisions along y
+  EXPECT_NEAR(column.front(), 0.45, 0.005);  // on the wall's bulge (within the fine facets)
+  EXPECT_NEAR(column.back(), 0.6, 1e-9);
+  const double gap = column.back() - column.front(), interface = column[6];
+  EXPECT_GE(interface - column.front(), 0.4 * gap);
+  EXPECT_GE(column.back() - interface, 0.4 * gap);
+  EXPECT_EQ(summarize_quality(r.mesh).inverted, 0);
 }

@@ -42,7 +42,9 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
 /// circles (closed curves whose points lie on a circle within 1e-3 of its radius; coaxial
 /// circles share one), two perpendicular planes through it. The first plane's normal is the
 /// first planar surface normal perpendicular to the axis, else the direction from the
-/// circle's centre to its first point. Their `points` are left empty.
+/// circle's centre to its first point. For every axis of open arcs turning over 190 degrees
+/// (within the same 1e-3), one plane through it and the first arc's middle (`arc_deg` set).
+/// Their `points` are left empty.
 std::vector<BRep::AxialPlane> find_axial_planes(const BRep& brep);
 
 namespace detail {

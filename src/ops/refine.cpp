@@ -1,6 +1,7 @@
 #include "ops/refine.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -155,37 +156,75 @@ namespace {
 /// surface's point nearest the chord's, moved by the offsets of a and b blended linearly. On a
 /// plane this is the chord itself; across the layer (a on the surface, b off it along the
 /// normal) it is the chord too; along a curved wall it is the parallel curve, so the layer's
-/// far side bends with the wall instead of being cut by its bulge. The surface: the one that
-/// both ends are nearest to (the larger of their two distances), when that is at most half
-/// the edge's length and the chord's middle lies less than `pinch` times the ends' nearer
-/// distance from the wall, on their side, or beyond the wall: where the layer would be pinched
-/// or cut.
+/// far side bends with the wall instead of being cut by its bulge. The surface: one that both
+/// ends are within half the edge's length of, where the chord's middle lies less than `pinch`
+/// times the ends' nearer distance from it, on their side, or beyond it: where the layer would
+/// be pinched or cut (of several, the most pinched).
+/// Where another model surface faces the wall across a gap (a hole near a side), the offset
+/// is at most the ends' share of that gap, blended likewise, and at most half of it: the
+/// layers on both sides of the edge keep their part where the gap narrows (a hole 0.25 from a
+/// side: refined min scaled Jacobian 0.07 along the chord, 0.63 so; docs/generator.md).
 struct AlongSurface {
   int surface = -1;
   Vec3 offset_a, offset_b;
+  std::vector<int> across;       // the surfaces that may face the wall across a gap
+  double share_a = 1, share_b = 1;  // the ends' offsets over their gaps (1: no gap)
 };
 
+/// The gap from the wall point w along the unit normal n to the nearest surface of `across`
+/// (infinite when none faces it): the surface's point nearest w + n o, when it lies within
+/// 45 degrees of n from w, measured along n.
+double gap_across(const std::vector<int>& across, const Vec3& w, const Vec3& n, double o, const Projector& targets) {
+  double g = std::numeric_limits<double>::infinity();
+  for (int s : across) {
+    const Vec3 v = targets.project_to_surface(s, w + n * o) - w;
+    const double along_n = dot(v, n);
+    if (along_n > 0.7071 * norm(v)) g = std::min(g, along_n);
+  }
+  return g;
+}
+
 AlongSurface surface_along(const Vec3& a, const Vec3& b, const std::vector<int>& surfaces, const Projector& targets,
-                           double pinch = 0.5) {
+                           const std::vector<int>& own, double pinch = 0.5) {
   AlongSurface best;
-  double best_d = 0.5 * norm(b - a);
+  const Vec3 m = (a + b) * 0.5;
+  double best_r = std::numeric_limits<double>::infinity();
   for (int s : surfaces) {
     const Vec3 oa = a - targets.project_to_surface(s, a), ob = b - targets.project_to_surface(s, b);
-    const double d = std::max(norm(oa), norm(ob));
-    if (d < best_d) best_d = d, best = {s, oa, ob};
+    if (!(std::max(norm(oa), norm(ob)) < 0.5 * norm(b - a))) continue;
+    // Bent only where the chord would come too close to the wall: of such walls, the one the
+    // chord's middle comes closest to, over the ends' nearer distance (in a gap between two
+    // surfaces, the curved wall whose bulge the chord cuts, not the plane across the gap).
+    const Vec3 om = m - targets.project_to_surface(s, m);
+    const double side = dot(om, oa + ob) >= 0 ? 1.0 : -1.0;
+    const double near = std::min(norm(oa), norm(ob));
+    if (side * norm(om) >= pinch * near) continue;
+    const double r = side * norm(om) / std::max(near, 1e-300);
+    if (r < best_r) best_r = r, best.surface = s, best.offset_a = oa, best.offset_b = ob;
   }
-  if (best.surface >= 0) {  // bent only where the chord would come too close to the wall
-    const Vec3 m = (a + b) * 0.5;
-    const Vec3 om = m - targets.project_to_surface(best.surface, m);
-    const double side = dot(om, best.offset_a + best.offset_b) >= 0 ? 1.0 : -1.0;
-    if (side * norm(om) >= pinch * std::min(norm(best.offset_a), norm(best.offset_b))) best.surface = -1;
-  }
+  if (best.surface < 0) return best;
+  for (int s : surfaces)
+    if (s != best.surface && !std::count(own.begin(), own.end(), s)) best.across.push_back(s);
+  auto share = [&](const Vec3& p, const Vec3& o) {
+    const double d = norm(o);
+    if (!(d > 0)) return 1.0;
+    return std::min(1.0, d / gap_across(best.across, p - o, o / d, d, targets));
+  };
+  best.share_a = share(a, best.offset_a), best.share_b = share(b, best.offset_b);
   return best;
 }
 
 Vec3 along(const AlongSurface& w, const Vec3& a, const Vec3& b, double t, const Projector& targets) {
   const Vec3 p = a + (b - a) * t;
-  return targets.project_to_surface(w.surface, p) + w.offset_a * (1 - t) + w.offset_b * t;
+  const Vec3 on = targets.project_to_surface(w.surface, p);
+  const Vec3 off = w.offset_a * (1 - t) + w.offset_b * t;
+  // At most half the gap, except near an end that lies beyond the middle of its own gap (the
+  // cap falls from the end's share to 1/2 as (1 - t)^4, so the edge still ends at its end).
+  const double cap = 0.5 + std::max(0.0, w.share_a - 0.5) * std::pow(1 - t, 4) + std::max(0.0, w.share_b - 0.5) * std::pow(t, 4);
+  const double o = norm(off), share = std::min(cap, w.share_a * (1 - t) + w.share_b * t);
+  if (!(o > 0) || w.across.empty()) return on + off;
+  const double g = gap_across(w.across, on, off / o, o, targets);
+  return on + off * std::min(1.0, share * g / o);
 }
 
 /// The n - 1 points that divide the polyline s into n parts of equal measure: arc length,
@@ -270,7 +309,7 @@ void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const
       const Index mid = node(n / 2);
       const Vec3 a = m.nodes[node(0)], b = m.nodes[node(n)];
       if (ent[mid].empty()) {  // in the volume: straight, or along the surface it runs beside
-        const AlongSurface w = surface_along(a, b, surfaces, targets);
+        const AlongSurface w = surface_along(a, b, surfaces, targets, {});
         for (int t = 1; t < n; ++t) {
           if (w.surface >= 0) m.nodes[node(t)] = along(w, a, b, double(t) / n, targets);
           placed[node(t)] = 1;
@@ -289,7 +328,7 @@ void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const
         std::vector<int> others;
         for (int l : surfaces)
           if (l != ent[mid][0]) others.push_back(l);
-        w = surface_along(a, b, others, targets, 0.0);
+        w = surface_along(a, b, others, targets, ent[mid]);
       }
       auto chord = [&](double t) { return w.surface >= 0 ? along(w, a, b, t, targets) : a + (b - a) * t; };
       for (int k = 0; k <= M; ++k) s[k] = k == 0 ? a : k == M ? b : project(mid, chord(double(k) / M));
