@@ -189,12 +189,24 @@ AlongSurface surface_along(const Vec3& a, const Vec3& b, const std::vector<int>&
   AlongSurface best;
   const Vec3 m = (a + b) * 0.5;
   double best_r = std::numeric_limits<double>::infinity();
+  auto along_own = [&](const Vec3& p, const Vec3& o) {  // o within 30 degrees of own's tangents
+    for (int s : own) {
+      Vec3 n{0, 0, 0};
+      targets.project_to_surface(s, p, &n);
+      if (std::abs(dot(o, n)) > 0.5 * norm(o) * norm(n)) return false;
+    }
+    return true;
+  };
   for (int s : surfaces) {
     const Vec3 oa = a - targets.project_to_surface(s, a), ob = b - targets.project_to_surface(s, b);
     if (!(std::max(norm(oa), norm(ob)) < 0.5 * norm(b - a))) continue;
     // Bent only where the chord would come too close to the wall: of such walls, the one the
     // chord's middle comes closest to, over the ends' nearer distance (in a gap between two
     // surfaces, the curved wall whose bulge the chord cuts, not the plane across the gap).
+    // An edge on a surface of its own bends along the wall only where its offsets lie along
+    // that surface (a layer's far edge on an end face), not where the surface faces the wall
+    // (a side across a gap: bent, it would leave the side and be pressed back onto it).
+    if (!own.empty() && !(along_own(a, oa) && along_own(b, ob))) continue;
     const Vec3 om = m - targets.project_to_surface(s, m);
     const double side = dot(om, oa + ob) >= 0 ? 1.0 : -1.0;
     const double near = std::min(norm(oa), norm(ob));
