@@ -157,13 +157,13 @@ namespace {
 /// plane this is the chord itself; across the layer (a on the surface, b off it along the
 /// normal) it is the chord too; along a curved wall it is the parallel curve, so the layer's
 /// far side bends with the wall instead of being cut by its bulge. The surface: one that both
-/// ends are within half the edge's length of, where the chord's middle lies less than `pinch`
-/// times the ends' nearer distance from it, on their side, or beyond it: where the layer would
+/// ends are within half the edge's length of, where the chord's middle lies less than half
+/// the ends' nearer distance from it, on their side, or beyond it: where the layer would
 /// be pinched or cut (of several, the most pinched).
 /// Where another model surface faces the wall across a gap (a hole near a side), the offset
 /// is at most the ends' share of that gap, blended likewise, and at most half of it: the
 /// layers on both sides of the edge keep their part where the gap narrows (a hole 0.25 from a
-/// side: refined min scaled Jacobian 0.07 along the chord, 0.63 so; docs/generator.md).
+/// side: refined min scaled Jacobian 0.07 along the chord, 0.90 so; docs/generator.md).
 struct AlongSurface {
   int surface = -1;
   Vec3 offset_a, offset_b;
@@ -185,7 +185,8 @@ double gap_across(const std::vector<int>& across, const Vec3& w, const Vec3& n, 
 }
 
 AlongSurface surface_along(const Vec3& a, const Vec3& b, const std::vector<int>& surfaces, const Projector& targets,
-                           const std::vector<int>& own, double pinch = 0.5) {
+                           const std::vector<int>& own) {
+  constexpr double kPinch = 0.5;
   AlongSurface best;
   const Vec3 m = (a + b) * 0.5;
   double best_r = std::numeric_limits<double>::infinity();
@@ -210,7 +211,7 @@ AlongSurface surface_along(const Vec3& a, const Vec3& b, const std::vector<int>&
     const Vec3 om = m - targets.project_to_surface(s, m);
     const double side = dot(om, oa + ob) >= 0 ? 1.0 : -1.0;
     const double near = std::min(norm(oa), norm(ob));
-    if (side * norm(om) >= pinch * near) continue;
+    if (side * norm(om) >= kPinch * near) continue;
     const double r = side * norm(om) / std::max(near, 1e-300);
     if (r < best_r) best_r = r, best.surface = s, best.offset_a = oa, best.offset_b = ob;
   }
