@@ -47,13 +47,14 @@ std::string box_with_hole_geo(const Vec3& size, int axis, double u, double v, do
 constexpr int kHoleCases = 10;
 
 /// A random box with a hole: sides 2-5, radius 15-35 % of the smaller cross side, axis x, y or
-/// z, the hole 0.2 or more from the sides; tagged by axis, radius band and nearness to a side.
+/// z, the hole min_gap (0.2) or more from the sides (with near_side, also within 0.4 of the
+/// side at 0 along the first cross axis); tagged by axis, radius band and nearness to a side.
 struct Hole {
   Vec3 size;
   int axis = 0;
   double r = 0, u = 0, v = 0;
 };
-Hole draw_hole() {
+Hole draw_hole(double min_gap = 0.2, bool near_side = false) {
   Hole h;
   h.axis = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(0, 3));
   h.size = {draw(2000, 5000), draw(2000, 5000), draw(2000, 5000)};
@@ -61,9 +62,9 @@ Hole draw_hole() {
   const double cross_side = std::min(h.size[a], h.size[b]);
   const double fraction = draw(150, 350);
   h.r = fraction * cross_side;
-  // The hole at least 0.2 from the sides: its centre in [r + 0.2, side - r - 0.2].
-  h.u = h.r + 0.2 + draw(0, 1000) * (h.size[a] - 2 * h.r - 0.4);
-  h.v = h.r + 0.2 + draw(0, 1000) * (h.size[b] - 2 * h.r - 0.4);
+  // The hole at least min_gap from the sides: its centre in [r + min_gap, side - r - min_gap].
+  h.u = h.r + min_gap + draw(0, 1000) * (near_side ? 0.4 - min_gap : h.size[a] - 2 * h.r - 2 * min_gap);
+  h.v = h.r + min_gap + draw(0, 1000) * (h.size[b] - 2 * h.r - 2 * min_gap);
   const double gap = std::min({h.u - h.r, h.size[a] - h.u - h.r, h.v - h.r, h.size[b] - h.v - h.r});
   RC_TAG(std::string("axis: ") + "xyz"[h.axis]);
   const int bin = std::min(3, static_cast<int>((fraction - 0.15) / 0.05));
@@ -112,4 +113,25 @@ TEST(GenerateCadFamilies, RandomBoxesWithOneCylindricalBlindHoleGiveValidFundame
         fs::remove_all(dir);
       },
       {.default_cases = kHoleCases});
+}
+
+TEST(GenerateCadFamilies, RandomThroughHolesNearASideRefineWithoutPoorHexes) {
+  // Issue 20's bar for holes, at the default refinement (at least 4 divisions per sheet, more
+  // until within 1e-3 of the diagonal): the hole 0.15 or more from the sides, one of them
+  // within 0.15-0.4 (where a block face's arc bulges towards the side, docs/generator.md
+  // "Step 6"). Status ok, no inverted refined hex, refined min scaled Jacobian at least 0.3.
+  CaseFolders folders("funsheet_holes_refined");
+  test::check_covered(
+      [&] {
+        const Hole h = draw_hole(0.15, true);
+        const fs::path dir = folders.next();
+        const BRep model = export_and_read(dir, box_with_hole_geo(h.size, h.axis, h.u, h.v, h.r), 7, 14, 1);
+        const generate::ChainResult c = generate::generate_with_chain(model, generate::GenerateOptions{});
+        const generate::GenerateResult& res = c.result;
+        RC_ASSERT(generate::result_status(res) == "ok");
+        RC_ASSERT(res.refined_quality.inverted == 0);
+        RC_ASSERT(res.refined_quality.min_scaled_jacobian >= 0.3);
+        fs::remove_all(dir);
+      },
+      {.default_cases = 6});
 }
