@@ -154,8 +154,8 @@ void add_axial_cuts(const BRep& b, const detail::Solid& solid, Decomposition& d)
     if (b.genus == 0) planes = centre_planes(b);
   }
   for (const BRep::AxialPlane& pl : planes) {
-    std::string circles;
-    for (int c : pl.curves) circles += (circles.empty() ? "" : ", ") + curve_name(b, c);
+    std::string names;  // of its circles or arcs
+    for (int c : pl.curves) names += (names.empty() ? "" : ", ") + curve_name(b, c);
     Cut cut;
     cut.kind = "axial";
     cut.normal = pl.normal;
@@ -163,17 +163,17 @@ void add_axial_cuts(const BRep& b, const detail::Solid& solid, Decomposition& d)
     cut.curves = pl.curves;
     const std::string many = pl.curves.size() > 1 ? "s " : " ";
     if (pl.arc_deg > 0)
-      cut.reason = "a plane through the axis and the middle of arc" + many + circles + ": turning " +
+      cut.reason = "a plane through the axis and the middle of arc" + many + names + ": turning " +
                    std::to_string(static_cast<int>(std::lround(pl.arc_deg))) +
                    " degrees, a block face along it would span over 90";
     else
-      cut.reason = "a plane through the axis of circle" + many + circles + ": the surfaces along " +
+      cut.reason = "a plane through the axis of circle" + many + names + ": the surfaces along " +
                    (pl.curves.size() > 1 ? "them" : "it") + " have no corner";
     detail::Section sec = detail::section_all(solid, pl.through, imprinted);
     cut.polygons = parts::without_rounded_corners(std::move(sec.polygons), 1e-9 * scale);
     cut.problem = cut.polygons.empty() && sec.problem.empty() ? "empty section" : sec.problem;
     if (!cut.problem.empty()) {
-      d.problems.push_back("axial cut of " + circles + ": " + cut.problem);
+      d.problems.push_back("axial cut of " + names + ": " + cut.problem);
       d.cuts.push_back(std::move(cut));
       continue;
     }

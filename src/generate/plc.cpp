@@ -863,9 +863,7 @@ Plc triangulate_facets(const std::vector<Facet>& facets, const std::vector<Seg>&
   return plc;
 }
 
-
 }  // namespace
-
 
 // ---- the builder -----------------------------------------------------------------------
 

@@ -62,7 +62,7 @@ struct BRep {
     std::array<Vec3, 3> through;  // exactly through these: the circle's centre, a point on the
                                   // axis, a point of the circle in the plane
     Vec3 normal;                  // unit normal
-    std::vector<int> curves;      // the circles whose axis it holds
+    std::vector<int> curves;      // the circles (or wide arcs) whose axis it holds
     std::vector<Index> points;    // the input points on it (exact_planar puts them on it exactly)
     double arc_deg = 0;           // through the middle of arcs turning this much (0: circles)
   };
