@@ -400,6 +400,35 @@ TEST(GenerateCad, BossOnAHalfCylinderGivesFundamentalBlocks) {
   }
 }
 
+// The curved wall on a floor (corpus/cad/curved_wall.geo, its blocks derived there by hand):
+// with the derived table its open concave arc is Type 3 and the wall's cylinder continues
+// below it as an open strip (it was refused: "its extension is built along a closed curve
+// only"): 6/2/2 fun sheets, 24 blocks. The default chain's first link, the paper's table,
+// makes the arc Type 2 instead: 18 blocks. Both ok and fundamental on the STEP file.
+TEST(GenerateCad, CurvedWallAtAnOpenArcGivesFundamentalBlocksWithEitherTable) {
+  const std::string step = corpus("cad/curved_wall.step");
+  struct Run {
+    const char* flags;
+    int l1, l2, l3, blocks;
+  };
+  for (const Run& run : {Run{"--solver exact --rules derived", 6, 2, 2, 24}, Run{"", 7, 0, 2, 18}}) {
+    SCOPED_TRACE(run.flags);
+    fs::path out = scratch("cad_curved_wall");
+    CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --quiet " + run.flags);
+    ASSERT_EQ(r.code, 0) << r.err;
+    nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+    EXPECT_EQ(j["status"], "ok");
+    EXPECT_EQ(j["fun_sheets"]["level1"], run.l1);
+    EXPECT_EQ(j["fun_sheets"]["level2"], run.l2);
+    EXPECT_EQ(j["fun_sheets"]["level3"], run.l3);
+    EXPECT_EQ(j["blocks"], run.blocks);
+    EXPECT_EQ(j["block_mesh"]["inverted"], 0);
+    EXPECT_EQ(j["refined"]["inverted"], 0);
+    for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
+    fs::remove_all(out);
+  }
+}
+
 // A sphere (corpus/cad/sphere.geo): no curve, one surface of genus 0. The three planes planned
 // through its centre give the cube-sphere (7 blocks, derived in the .geo), valid and
 // fundamental on the STEP file, within seconds.

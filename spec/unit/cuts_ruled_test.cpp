@@ -131,3 +131,88 @@ TEST(CutsRuled, BossBaseOnACurvedTopContinuesAsTheDiscOnTheTopsCylinder) {
       EXPECT_GE(q.z, -1e-9);
     }
 }
+
+// The curved wall on a floor (corpus/cad/curved_wall.geo: a floor slab 4 x 3 x 1 whose wall's
+// front is the vertical cylinder (x - 2)^2 + (y - 5)^2 = 3.2^2, meeting the floor along an open
+// arc from x = 0 to x = 4). Derived by hand, with the derived table: the arc is Type 3 and has
+// vertices; the wall's extension is the strip of its cylinder below the arc, its rulings
+// exactly -z down to the bottom z = 0, its first and last on the side faces x = 0 and x = 4,
+// its area the arc's length 6.4 asin(0.625) = 4.321 times 1 (a little less: chords), its "+"
+// side (the wall's outward normal) away from the axis. The floor's is the plane z = 1 between
+// the arc and the back: 2 sqrt(6.24) + 10.24 asin(0.625) - 8 = 3.909 (a little less).
+TEST(CutsRuled, CurvedWallAtAnOpenArcContinuesAsAStripDownToTheBottom) {
+  const BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/cad/curved_wall.step");
+  classify::ClassifyOptions co;
+  co.solver = classify::Solver::exact;
+  co.rules = classify::Rules::derived;
+  const classify::Classification c = classify::classify(b, co);
+  const classify::Decomposition& d = c.decomposition;
+  ASSERT_TRUE(d.problems.empty()) << d.problems.front();
+  const classify::Cut* strip = nullptr;
+  const classify::Cut* floor = nullptr;
+  for (const classify::Cut& k : d.cuts) {
+    ASSERT_EQ(k.kind, "extension");
+    (k.polygon_normals.empty() ? floor : strip) = &k;
+  }
+  ASSERT_NE(strip, nullptr);
+  ASSERT_NE(floor, nullptr);
+  EXPECT_EQ(strip->curve, floor->curve);
+  EXPECT_EQ(c.types[strip->curve], 3);
+  EXPECT_GE(b.curves[strip->curve].vertices[0], 0);  // open
+  const double arc = 6.4 * std::asin(0.625);
+  double area = 0, lo_x = 4, hi_x = 0;
+  int on_bottom = 0;
+  for (size_t i = 0; i < strip->polygons.size(); ++i) {
+    const auto& p = strip->polygons[i];
+    area += polygon_area(p);
+    Vec3 centre{0, 0, 0};
+    for (const Vec3& q : p) {
+      EXPECT_NEAR(std::hypot(q.x - 2, q.y - 5), 3.2, 1e-6);
+      EXPECT_TRUE(std::abs(q.z - 1) < 1e-9 || q.z == 0) << q.z;
+      on_bottom += q.z == 0;
+      lo_x = std::min(lo_x, q.x), hi_x = std::max(hi_x, q.x);
+      centre += q / 3.0;
+    }
+    EXPECT_NEAR(strip->polygon_normals[i].z, 0, 1e-12);
+    EXPECT_LT(dot(strip->polygon_normals[i], Vec3{2, 5, centre.z} - centre), 0);  // "+": away from the axis
+  }
+  EXPECT_GT(on_bottom, 0);
+  EXPECT_NEAR(lo_x, 0, 1e-9);  // the end rulings on the side faces
+  EXPECT_NEAR(hi_x, 4, 1e-9);
+  EXPECT_LT(area, arc);
+  EXPECT_GT(area, arc - 0.01);
+  double floor_area = 0;
+  for (const auto& p : floor->polygons) {
+    floor_area += polygon_area(p);
+    for (const Vec3& q : p) EXPECT_NEAR(q.z, 1, 1e-12);
+  }
+  // Less the circular segments between the arc and its k chords (the strip's 2k triangles):
+  // 3.2^2 (t - sin t) / 2 each, for chords of t = 2 asin(0.625) / k if they are even.
+  const double ring = 2 * std::sqrt(6.24) + 10.24 * std::asin(0.625) - 8;
+  const double k = static_cast<double>(strip->polygons.size()) / 2, t = 2 * std::asin(0.625) / k;
+  EXPECT_NEAR(floor_area, ring - k * 10.24 * (t - std::sin(t)) / 2, 0.005) << k << " chords";
+  // Fun sheets: each surface's level 2 sheet along its extension, a level 3 sheet per extension.
+  int l2 = 0, l3 = 0;
+  for (const classify::FunSheet& f : d.fun_sheets) {
+    l2 += f.level == 2 && f.cuts.size() == 1;
+    l3 += f.level == 3 && f.side == "+";
+  }
+  EXPECT_EQ(l2, 2);
+  EXPECT_EQ(l3, 2);
+}
+
+// The same wall on a floor 1 wider on either side (corpus/cad/curved_wall_on_wider_floor.geo):
+// the strip's end rulings, x = 0 and x = 4 below the arc's ends, run through the slab, on no
+// surface. Refused in one line naming the wall's surface, its curve and the end.
+TEST(CutsRuled, AnOpenArcWhoseEndRulingsRunInsideTheSolidIsRefusedInOneLine) {
+  const BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/cad/curved_wall_on_wider_floor.step");
+  classify::ClassifyOptions co;
+  co.solver = classify::Solver::exact;
+  co.rules = classify::Rules::derived;
+  const classify::Decomposition d = classify::classify(b, co).decomposition;
+  ASSERT_EQ(d.problems.size(), 1u);
+  const std::string& p = d.problems.front();
+  EXPECT_NE(p.find(" is not planar and its extension's side at the curve's end ("), std::string::npos) << p;
+  EXPECT_NE(p.find("runs inside the solid, on no surface"), std::string::npos) << p;
+  EXPECT_EQ(p.find('\n'), std::string::npos);
+}

@@ -129,11 +129,12 @@ Section section_at_segments(const Solid& solid, const std::array<Vec3, 3>& plane
                             const std::array<Vec3, 2>* side = nullptr);
 /// Whether p lies strictly inside the solid.
 bool inside(const Solid& solid, const Vec3& p);
-/// The extension of curved surface s beyond the closed Type 3 curve c (ruled_extension.cpp):
-/// the surface swept from each curve point along its tangent direction normal to the curve
-/// (away from s) to where that ruling leaves the solid, given as triangles with their "+"
-/// normals (s's outward side). A problem when c has vertices or the rulings leave the solid
-/// through more than one surface or a curved one.
+/// The extension of curved surface s beyond the Type 3 curve c (ruled_extension.cpp): the
+/// surface swept from each curve point along its tangent direction normal to the curve (away
+/// from s) to where that ruling leaves the solid, given as triangles with their "+" normals
+/// (s's outward side). A problem when the rulings leave the solid through more than one
+/// surface or a curved one, or when an open curve's first or last ruling does not run along
+/// the boundary.
 struct RuledExtension {
   std::vector<std::vector<Vec3>> polygons;
   std::vector<Vec3> normals;

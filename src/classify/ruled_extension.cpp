@@ -1,4 +1,4 @@
-// The extension cut of a curved surface at a closed Type 3 curve (Sect. 3.3: "the surfaces
+// The extension cut of a curved surface at a Type 3 curve (Sect. 3.3: "the surfaces
 // adjacent to a Type 3 curve are extended into the volume"): the surface continued beyond
 // the curve, as the ruled surface swept from each point of the curve along the surface's
 // tangent direction normal to the curve. Where the surface is a cylinder (a blind hole's
@@ -171,23 +171,25 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
   // in the planes its point is on.
   const std::vector<Vec3>& at_plane = solid.planar_points();
   const BRep::Curve& C = b.curves[c];
-  if (C.vertices[0] >= 0) {
-    out.problem = "its extension is built along a closed curve only (this curve has vertices)";
-    return out;
-  }
-  std::vector<Index> pts(C.points.begin(), C.points.end() - 1);  // closed: front == back
+  // A closed curve's points once (front == back); an open one's from vertex to vertex, whose
+  // first and last rulings are the extension's sides.
+  const bool open = C.vertices[0] >= 0;
+  std::vector<Index> pts(C.points.begin(), C.points.end() - (open ? 0 : 1));
   const size_t n = pts.size();
-  if (n < 3) {
-    out.problem = "the curve has fewer than 3 points";
+  if (n < (open ? 2u : 3u)) {
+    out.problem = "the curve has fewer than " + std::string(open ? "2" : "3") + " points";
     return out;
   }
+  // Neighbours along the curve: around a closed one, clamped at an open one's ends.
+  auto prev = [&](size_t i) { return open ? (i == 0 ? 0 : i - 1) : (i + n - 1) % n; };
+  auto next = [&](size_t i) { return open ? std::min(i + 1, n - 1) : (i + 1) % n; };
   const auto at = polygons_at_points(b, s);
   const double diag = parts::bbox_diag(b);
   // Per curve point: the surface's outward normal and the ruling, normal to the curve in the
   // surface's tangent plane, pointing away from the surface.
   std::vector<Vec3> normal(n), ruling(n);
   for (size_t i = 0; i < n; ++i) {
-    const Vec3 tau = b.points[pts[(i + 1) % n]] - b.points[pts[(i + n - 1) % n]];
+    const Vec3 tau = b.points[pts[next(i)]] - b.points[pts[prev(i)]];
     if (!normal_and_ruling(b, s, at, pts[i], tau, diag, normal[i], ruling[i], out.problem)) return out;
   }
   // Rulings that all run into the region the curve bounds (a boss standing on a curved face:
@@ -197,8 +199,9 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
   // A ruling turned against both its neighbours' was oriented from a misleading facet: along
   // the curve the rulings turn smoothly.
   for (size_t i = 0; i < n; ++i)
-    if (dot(ruling[i], ruling[(i + n - 1) % n]) < 0 && dot(ruling[i], ruling[(i + 1) % n]) < 0) ruling[i] = ruling[i] * -1.0;
-  if (converging(b, pts, ruling)) return surface_disc(b, solid, s, pts, normal);
+    if (prev(i) != i && next(i) != i && dot(ruling[i], ruling[prev(i)]) < 0 && dot(ruling[i], ruling[next(i)]) < 0)
+      ruling[i] = ruling[i] * -1.0;
+  if (!open && converging(b, pts, ruling)) return surface_disc(b, solid, s, pts, normal);
   along_generators(normal, ruling);
   // Parallel rulings (a cylinder) are made one direction, exactly an axis where they are
   // one to rounding, so that the strips between them are planar and meet the model's
@@ -241,7 +244,8 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
       if (std::all_of(q.begin(), q.end(), [&](Index v) { return at_plane[v][k] == c; })) *e = c;
     }
   }
-  for (size_t i = 0; i < n; ++i) {
+  const size_t strips = open ? n - 1 : n;
+  for (size_t i = 0; i < strips; ++i) {
     const int a = exit_surface[i], e = exit_surface[(i + 1) % n];
     if (a != e || !b.surfaces[a].planar) {
       out.problem = "its extension leaves the solid through " +
@@ -251,8 +255,27 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
       return out;
     }
   }
+  // An open curve's extension ends at its first and last rulings: each must run along the
+  // boundary (a surface at the end vertex holding it, as a side wall normal to the curve holds
+  // a cylinder's generator), the solid beyond it empty; else the level 2 sheet would end inside.
+  if (open)
+    for (size_t i : {size_t{0}, n - 1}) {
+      const Vec3 p = at_plane[pts[i]];
+      const Vec3 along = b.points[pts[i == 0 ? 0 : n - 1]] - b.points[pts[i == 0 ? 1 : n - 2]];  // out past the end
+      Vec3 away = along - ruling[i] * dot(along, ruling[i]);
+      if (!(norm(away) > 0)) continue;
+      away = normalized(away);
+      for (double f : {0.25, 0.5, 0.75}) {
+        const Vec3 q = p + (exit[i] - p) * f + away * (1e-6 * diag);
+        if (inside(solid, q)) {
+          out.problem = "its extension's side at the curve's end (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                        ", " + std::to_string(p.z) + ") runs inside the solid, on no surface";
+          return out;
+        }
+      }
+    }
   // The strips, as triangles facing the surface's outward normal (the cut's "+" side).
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = 0; i < strips; ++i) {
     const size_t j = (i + 1) % n;
     const Vec3 side = normal[i] + normal[j];
     for (std::vector<Vec3> tri : {std::vector<Vec3>{at_plane[pts[i]], at_plane[pts[j]], exit[j]},
