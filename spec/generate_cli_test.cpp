@@ -350,7 +350,11 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
     int blocks;
   };
   for (const Part& p : {Part{"cylinder", 10}, Part{"plate_hole", 24}, Part{"l_bracket", 39}, Part{"filleted_box", 6},
-                        Part{"blind_hole", 58}, Part{"hole_near_side", 24}, Part{"arch", 16}}) {
+                        Part{"blind_hole", 58}, Part{"hole_near_side", 24}, Part{"arch", 16},
+                        // the blind hole's tube leaving through a curved bottom, two bottom
+                        // planes, and a bottom and a groove's ceiling (ruled_extension.cpp)
+                        Part{"blind_hole_curved_bottom", 58}, Part{"blind_hole_vee_bottom", 65},
+                        Part{"blind_hole_over_groove", 176}}) {
     SCOPED_TRACE(p.name);
     const std::string step = corpus(std::string("cad/") + p.name + ".step");
     fs::path out = scratch(std::string("cad_") + p.name);

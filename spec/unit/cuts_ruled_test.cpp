@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <stdexcept>
 
 #include "classify/classify.hpp"
 #include "classify/cycles.hpp"
@@ -215,4 +217,122 @@ TEST(CutsRuled, AnOpenArcWhoseEndRulingsRunInsideTheSolidIsRefusedInOneLine) {
   EXPECT_NE(p.find(" is not planar and its extension's side at the curve's end ("), std::string::npos) << p;
   EXPECT_NE(p.find("runs inside the solid, on no surface"), std::string::npos) << p;
   EXPECT_EQ(p.find('\n'), std::string::npos);
+}
+
+namespace {
+
+/// The blind hole's tube in a corpus variant (its only curved extension), with its area.
+const classify::Cut& tube_of(const classify::Decomposition& d, double& area) {
+  const classify::Cut* tube = nullptr;
+  for (const classify::Cut& k : d.cuts)
+    if (k.kind == "extension" && !k.polygon_normals.empty()) tube = &k;
+  if (!tube) throw std::runtime_error("no curved extension");
+  area = 0;
+  for (const auto& p : tube->polygons) area += polygon_area(p);
+  return *tube;
+}
+
+/// Whether q lies on a facet of surface s: within 1e-9 of its plane and inside it, seen along
+/// z (the bottom's facets face down).
+bool on_facet_of(const BRep& b, int s, const Vec3& q) {
+  for (Index p : b.surfaces[s].polygons) {
+    const auto& poly = b.polygons[p];
+    const Vec3 &a = b.points[poly[0]];
+    for (size_t k = 1; k + 1 < poly.size(); ++k) {
+      const Vec3 &u = b.points[poly[k]], &w = b.points[poly[k + 1]];
+      const Vec3 n = cross(u - a, w - a);
+      if (std::abs(dot(q - a, n)) > 1e-9 * norm(n)) continue;
+      auto side = [&](const Vec3& e0, const Vec3& e1) { return (e1.x - e0.x) * (q.y - e0.y) - (e1.y - e0.y) * (q.x - e0.x); };
+      const double s0 = side(a, u), s1 = side(u, w), s2 = side(w, a), e = 1e-12;
+      if ((s0 >= -e && s1 >= -e && s2 >= -e) || (s0 <= e && s1 <= e && s2 <= e)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+// The blind hole over a curved bottom (corpus/cad/blind_hole_curved_bottom.geo, derived there:
+// the bottom the cylinder (y - 1.5)^2 + (z - 4)^2 = 16). The tube leaves through a different
+// facet of it between most pairs of rulings, so rulings are added where its exit changes
+// facet: more strips than the circle has points, every exit on a facet of the bottom (and so
+// near its cylinder), every corner within the hole's radius of its axis, and the area the
+// circle's length times the mean height, 2 pi 0.6 (1 - 0.0225) = 3.686 (along its chords).
+TEST(CutsRuled, TubeLeavingThroughACurvedBottomEndsOnItFacetByFacet) {
+  const BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/cad/blind_hole_curved_bottom.step");
+  const classify::Decomposition d = classify::classify(b, {}).decomposition;
+  ASSERT_TRUE(d.problems.empty()) << d.problems.front();
+  double area = 0;
+  const classify::Cut& tube = tube_of(d, area);
+  int bottom = -1;  // the curved surface other than the hole's wall
+  for (size_t s = 0; s < b.surfaces.size(); ++s)
+    if (!b.surfaces[s].planar && static_cast<int>(s) != tube.surface) bottom = static_cast<int>(s);
+  ASSERT_GE(bottom, 0);
+  int exits = 0;
+  for (const auto& p : tube.polygons)
+    for (const Vec3& q : p) {
+      EXPECT_LE(std::hypot(q.x - 1.5, q.y - 1.5), 0.6 + 1e-9);
+      if (std::abs(q.z - 1) < 1e-9) continue;  // a foot, on the floor circle
+      ++exits;
+      EXPECT_NEAR(std::hypot(q.y - 1.5, q.z - 4), 4, 0.01) << q.x << " " << q.y << " " << q.z;
+      EXPECT_TRUE(on_facet_of(b, bottom, q)) << q.x << " " << q.y << " " << q.z;
+    }
+  EXPECT_GT(exits, 0);
+  EXPECT_GT(tube.polygons.size(), 2 * (b.curves[tube.curve].points.size() - 1));
+  // The circle's perimeter along its chords (the facets' polygon), times the mean height; less
+  // up to the bottom facets' sagitta (they are chords of the bottom too, inside the solid).
+  double perimeter = 0;
+  const auto& cp = b.curves[tube.curve].points;
+  for (size_t k = 0; k + 1 < cp.size(); ++k) perimeter += norm(b.points[cp[k + 1]] - b.points[cp[k]]);
+  EXPECT_LT(area, perimeter * (1 - 0.0225) + 1e-3);
+  EXPECT_GT(area, perimeter * (1 - 0.0225) - 0.01);
+}
+
+// The blind hole over a groove (corpus/cad/blind_hole_over_groove.geo, derived there): the
+// tube leaves through the bottom z = 0 where x < 1.8, through the groove's ceiling z = 0.3
+// where x > 1.8, and jumps from one to the other along the groove's wall x = 1.8: corners on
+// that line at both heights; area 2 pi 0.6 (2/3 + 0.7/3) = 3.393 (a little less).
+TEST(CutsRuled, TubeOverAGrooveJumpsAlongItsWall) {
+  const BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/cad/blind_hole_over_groove.step");
+  const classify::Decomposition d = classify::classify(b, {}).decomposition;
+  ASSERT_TRUE(d.problems.empty()) << d.problems.front();
+  double area = 0;
+  const classify::Cut& tube = tube_of(d, area);
+  int low_at_wall = 0, high_at_wall = 0;
+  for (const auto& p : tube.polygons)
+    for (const Vec3& q : p) {
+      if (std::abs(q.z - 1) < 1e-9) continue;
+      const bool low = std::abs(q.z) < 1e-9, high = std::abs(q.z - 0.3) < 1e-9;
+      EXPECT_TRUE(low || high) << q.z;
+      if (low) EXPECT_LE(q.x, 1.8 + 1e-9);
+      if (high) EXPECT_GE(q.x, 1.8 - 1e-9);
+      low_at_wall += low && std::abs(q.x - 1.8) < 1e-9;
+      high_at_wall += high && std::abs(q.x - 1.8) < 1e-9;
+    }
+  EXPECT_GT(low_at_wall, 0);
+  EXPECT_GT(high_at_wall, 0);
+  const double expected = 2 * M_PI * 0.6 * (2.0 / 3 + 0.7 / 3);
+  EXPECT_LT(area, expected);
+  EXPECT_GT(area, expected - 0.03);
+}
+
+// The blind hole in a block with a vee bottom (corpus/cad/blind_hole_vee_bottom.geo, derived
+// there: the planes z = 0.3 (1.3 - x) / 1.3 and z = 0.3 (x - 1.3) / 1.7 meeting along x = 1.3,
+// z = 0): every exit on the plane of its side of the ridge, and a ruling ending on the ridge
+// at each of the circle's two points with x = 1.3.
+TEST(CutsRuled, TubeLeavingThroughTwoBottomPlanesEndsOnTheRidgeBetweenThem) {
+  const BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/cad/blind_hole_vee_bottom.step");
+  const classify::Decomposition d = classify::classify(b, {}).decomposition;
+  ASSERT_TRUE(d.problems.empty()) << d.problems.front();
+  double area = 0;
+  const classify::Cut& tube = tube_of(d, area);
+  std::set<std::pair<long, long>> on_ridge;  // distinct points, in 1e-6 units
+  for (const auto& p : tube.polygons)
+    for (const Vec3& q : p) {
+      if (std::abs(q.z - 1) < 1e-9) continue;
+      const double bottom = q.x < 1.3 ? 0.3 * (1.3 - q.x) / 1.3 : 0.3 * (q.x - 1.3) / 1.7;
+      EXPECT_NEAR(q.z, bottom, 1e-9) << q.x << " " << q.y;
+      if (std::abs(q.x - 1.3) < 1e-9) on_ridge.insert({std::lround(q.y * 1e6), std::lround(q.z * 1e6)});
+    }
+  EXPECT_EQ(on_ridge.size(), 2u);
 }

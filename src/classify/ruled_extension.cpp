@@ -162,6 +162,173 @@ void along_generators(const std::vector<Vec3>& normal, std::vector<Vec3>& ruling
   for (Vec3& r : ruling) r = axis * side;
 }
 
+/// Where a ruling leaves the solid: the point, and the facet it leaves through, as a key that
+/// is the same for every facet of one planar surface (its surface id) and different for each
+/// facet of a curved one (-2 - the polygon), so that between two rulings with one key the
+/// exit is one plane.
+struct Exit {
+  Vec3 at;
+  int key = -1;
+  int surface = -1;
+};
+
+/// A ruling of the extension: its foot p on the curve, direction r, the surface's outward
+/// normal n there, and its exit as seen from the rulings before it (left) and after it
+/// (right); the two differ only where the exit jumps (the ruling grazes an edge of the exit,
+/// and the solid goes on along it: a slot's wall parallel to the rulings).
+struct Column {
+  Vec3 p, r, n;
+  Exit left, right;
+};
+
+bool shoot(const BRep& b, const std::vector<Vec3>& at_plane, const Vec3& p, const Vec3& r, Index skip, double tol,
+           Exit& e) {
+  size_t hit = 0;
+  const double t = first_hit(b, p, r, skip, tol, e.surface, hit);
+  if (t < 0) return false;
+  e.at = p + r * t;
+  e.key = b.surfaces[e.surface].planar ? e.surface : -2 - static_cast<int>(hit);
+  // A ruling along an axis that ends on a polygon perpendicular to it (all its corners with
+  // one coordinate there): the exit takes that coordinate exactly, so that it lies on the
+  // model's face, not an ulp off (the PLC would have a sliver there).
+  const auto& q = b.polygons[hit];
+  for (auto [rc, x, k] : {std::tuple{r.x, &e.at.x, 0}, std::tuple{r.y, &e.at.y, 1}, std::tuple{r.z, &e.at.z, 2}}) {
+    if (std::abs(rc) != 1) continue;
+    const double c = at_plane[q[0]][k];
+    if (std::all_of(q.begin(), q.end(), [&](Index v) { return at_plane[v][k] == c; })) *x = c;
+  }
+  return true;
+}
+
+/// Whether a point is within d of the outside of the solid: one of the six axis steps of
+/// length d from it leaves the solid (a segment on the boundary has its points so).
+bool at_boundary(const Solid& solid, const Vec3& q, double d) {
+  for (const Vec3& e : {Vec3{1, 0, 0}, Vec3{-1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, -1, 0}, Vec3{0, 0, 1}, Vec3{0, 0, -1}})
+    if (!inside(solid, q + e * d)) return true;
+  return false;
+}
+
+/// The rulings from column a to column c (both included): where their exits leave through
+/// different facets (keys), the ruling at the change, found by bisection along the curve
+/// segment (the foot and direction interpolated); at a jump, with its two exits. A problem
+/// (and no column) when a ruling misses the boundary, a jump runs inside the solid, or the
+/// changes do not end.
+std::vector<Column> exit_columns(const BRep& b, const Solid& solid, const std::vector<Vec3>& at_plane, const Column& a,
+                                 const Column& c, double tol, double diag, std::string& problem) {
+  const Index none = std::numeric_limits<Index>::max();
+  auto column_at = [&](double t, Column& out) {
+    out.p = a.p + (c.p - a.p) * t;
+    out.r = a.r == c.r ? a.r : normalized(a.r * (1 - t) + c.r * t);
+    out.n = normalized(a.n * (1 - t) + c.n * t);
+    if (!shoot(b, at_plane, out.p, out.r, none, tol, out.left)) return false;
+    out.right = out.left;
+    return true;
+  };
+  std::vector<Column> cols{a, c};
+  std::vector<double> ts{0, 1};
+  std::vector<char> checked{0, 0};  // whether the span after column k was sampled
+  for (size_t k = 0; k + 1 < cols.size();) {
+    if (cols.size() > 4096) {
+      problem = "its extension's exit changes facet more than 4096 times between two curve points";
+      return {};
+    }
+    const int ka = cols[k].right.key, kc = cols[k + 1].left.key;
+    if (ka == kc) {
+      // One key at both ends: a facet in between (an island of another surface) shows at a
+      // sample; then the span is split there and its changes found.
+      bool split = false;
+      if (!checked[k])
+        for (double f : {0.25, 0.5, 0.75}) {
+          Column x;
+          const double t = ts[k] + (ts[k + 1] - ts[k]) * f;
+          if (!column_at(t, x)) break;
+          if (x.left.key != ka) {
+            cols.insert(cols.begin() + k + 1, x);
+            ts.insert(ts.begin() + k + 1, t);
+            checked.insert(checked.begin() + k + 1, 0);
+            split = true;
+            break;
+          }
+        }
+      checked[k] = 1;
+      if (!split) ++k;
+      continue;
+    }
+    double lo = ts[k], hi = ts[k + 1];
+    Column L = cols[k], H = cols[k + 1];
+    for (int it = 0; it < 80 && hi - lo > 1e-16; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      Column x;
+      if (!column_at(mid, x)) {
+        problem = "a ruling of its extension does not meet the boundary";
+        return {};
+      }
+      if (x.left.key == ka) lo = mid, L = x;
+      else hi = mid, H = x;
+    }
+    Column x = H;
+    x.left = L.right;  // the exit before the change
+    if (norm(x.left.at - x.right.at) > tol) {
+      // A jump: the segment between the two exits must lie on the boundary.
+      for (double f : {0.25, 0.5, 0.75})
+        if (!at_boundary(solid, x.left.at + (x.right.at - x.left.at) * f, 1e-6 * diag)) {
+          problem = "its extension's rulings jump at (" + std::to_string(x.p.x) + ", " + std::to_string(x.p.y) + ", " +
+                    std::to_string(x.p.z) + ") from surface " + std::to_string(x.left.surface) + " to surface " +
+                    std::to_string(x.right.surface) + " across the solid";
+          return {};
+        }
+    } else {
+      x.left.at = x.right.at;  // one point on the edge between the two facets
+    }
+    // A change at a column's foot (its exit on a facet's edge): that column takes the exit on
+    // the change's side, rather than a strip of no width beside it.
+    auto take = [&](Exit& e, const Exit& from) {
+      const Vec3 at = e.at;
+      e = from;
+      if (norm(from.at - at) <= tol) e.at = at;  // the same point: no jump
+    };
+    if (norm(x.p - cols[k].p) <= 1e-6 * diag) {
+      take(cols[k].right, x.right);
+      continue;
+    }
+    if (norm(x.p - cols[k + 1].p) <= 1e-6 * diag) {
+      take(cols[k + 1].left, x.left);
+      continue;
+    }
+    cols.insert(cols.begin() + k + 1, x);
+    ts.insert(ts.begin() + k + 1, 0.5 * (lo + hi));
+    checked.insert(checked.begin() + k + 1, 0);  // the span up to it is sampled next
+  }
+  return cols;
+}
+
+/// The strip between two columns as triangles: the feet, the exits facing each other, and at
+/// a jump the nearer exit too (it lies on the edge to the farther one, which would otherwise
+/// meet the next strip's edge in a T); ears clipped where they are not flat.
+std::vector<std::vector<Vec3>> strip_triangles(const Column& a, const Column& c) {
+  std::vector<Vec3> poly{a.p, c.p};
+  if (norm(c.left.at - c.p) > norm(c.right.at - c.p) && !(c.left.at == c.right.at)) poly.push_back(c.right.at);
+  poly.push_back(c.left.at);
+  poly.push_back(a.right.at);
+  if (norm(a.right.at - a.p) > norm(a.left.at - a.p) && !(a.left.at == a.right.at)) poly.push_back(a.left.at);
+  std::vector<std::vector<Vec3>> out;
+  while (poly.size() > 3) {
+    size_t best = 0;
+    double quality = -1;
+    for (size_t k = 0; k < poly.size(); ++k) {
+      const Vec3 &u = poly[(k + poly.size() - 1) % poly.size()], &v = poly[k], &w = poly[(k + 1) % poly.size()];
+      const double per = norm(v - u) + norm(w - v) + norm(u - w);
+      const double q = per > 0 ? norm(cross(v - u, w - u)) / (per * per) : 0;
+      if (q > quality) quality = q, best = k;
+    }
+    const size_t n = poly.size();
+    out.push_back({poly[(best + n - 1) % n], poly[best], poly[(best + 1) % n]});
+    poly.erase(poly.begin() + best);
+  }
+  out.push_back(poly);
+  return out;
+}
+
 }  // namespace
 
 RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, double tol) {
@@ -221,40 +388,26 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
       std::fill(ruling.begin(), ruling.end(), mean);
     }
   }
-  // Each ruling to where it leaves the solid.
-  std::vector<Vec3> exit(n);
-  std::vector<int> exit_surface(n);
+  // Each ruling to where it leaves the solid, and between two rulings leaving through
+  // different facets of the exit (exit_columns), the rulings where the exit changes facet.
+  const size_t strips = open ? n - 1 : n;
+  std::vector<Column> cols;
   for (size_t i = 0; i < n; ++i) {
-    const Vec3& p = at_plane[pts[i]];
-    size_t hit = 0;
-    const double t = first_hit(b, p, ruling[i], pts[i], tol, exit_surface[i], hit);
-    if (t < 0) {
+    Column c{at_plane[pts[i]], ruling[i], normal[i], {}, {}};
+    if (!shoot(b, at_plane, c.p, c.r, pts[i], tol, c.left)) {
       out.problem = "the ruling at curve point " + std::to_string(pts[i]) + " does not meet the boundary";
       return out;
     }
-    exit[i] = p + ruling[i] * t;
-    // A ruling along an axis that ends on a polygon perpendicular to it (all its corners with
-    // one coordinate there): the exit takes that coordinate exactly, so that it lies on the
-    // model's face, not an ulp off (the PLC would have a sliver there).
-    const auto& q = b.polygons[hit];
-    for (auto [r, e, k] : {std::tuple{ruling[i].x, &exit[i].x, 0}, std::tuple{ruling[i].y, &exit[i].y, 1},
-                           std::tuple{ruling[i].z, &exit[i].z, 2}}) {
-      if (std::abs(r) != 1) continue;
-      const double c = at_plane[q[0]][k];
-      if (std::all_of(q.begin(), q.end(), [&](Index v) { return at_plane[v][k] == c; })) *e = c;
-    }
+    c.right = c.left;
+    cols.push_back(c);
   }
-  const size_t strips = open ? n - 1 : n;
+  std::vector<Column> all;
   for (size_t i = 0; i < strips; ++i) {
-    const int a = exit_surface[i], e = exit_surface[(i + 1) % n];
-    if (a != e || !b.surfaces[a].planar) {
-      out.problem = "its extension leaves the solid through " +
-                    (a != e ? "two surfaces (" + std::to_string(a) + ", " + std::to_string(e) + ")"
-                            : "the curved surface " + std::to_string(a)) +
-                    " between two rulings (only a planar exit is built)";
-      return out;
-    }
+    std::vector<Column> strip = exit_columns(b, solid, at_plane, cols[i], cols[(i + 1) % n], tol, diag, out.problem);
+    if (!out.problem.empty()) return out;
+    all.insert(all.end(), strip.begin(), strip.end() - 1);
   }
+  if (open) all.push_back(cols.back());
   // An open curve's extension ends at its first and last rulings: each must run along the
   // boundary (a surface at the end vertex holding it, as a side wall normal to the curve holds
   // a cylinder's generator), the solid beyond it empty; else the level 2 sheet would end inside.
@@ -265,8 +418,9 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
       Vec3 away = along - ruling[i] * dot(along, ruling[i]);
       if (!(norm(away) > 0)) continue;
       away = normalized(away);
+      const Vec3 e = i == 0 ? all.front().right.at : all.back().left.at;
       for (double f : {0.25, 0.5, 0.75}) {
-        const Vec3 q = p + (exit[i] - p) * f + away * (1e-6 * diag);
+        const Vec3 q = p + (e - p) * f + away * (1e-6 * diag);
         if (inside(solid, q)) {
           out.problem = "its extension's side at the curve's end (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
                         ", " + std::to_string(p.z) + ") runs inside the solid, on no surface";
@@ -275,11 +429,11 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
       }
     }
   // The strips, as triangles facing the surface's outward normal (the cut's "+" side).
-  for (size_t i = 0; i < strips; ++i) {
-    const size_t j = (i + 1) % n;
-    const Vec3 side = normal[i] + normal[j];
-    for (std::vector<Vec3> tri : {std::vector<Vec3>{at_plane[pts[i]], at_plane[pts[j]], exit[j]},
-                                  std::vector<Vec3>{at_plane[pts[i]], exit[j], exit[i]}}) {
+  const size_t m = all.size();
+  for (size_t k = 0; k < (open ? m - 1 : m); ++k) {
+    const Column &a = all[k], &c = all[(k + 1) % m];
+    const Vec3 side = a.n + c.n;
+    for (std::vector<Vec3> tri : strip_triangles(a, c)) {
       Vec3 tn = cross(tri[1] - tri[0], tri[2] - tri[0]);
       if (!(norm(tn) > 0)) continue;
       tn = normalized(tn);
