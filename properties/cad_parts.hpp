@@ -100,6 +100,7 @@ inline BRep export_and_read(const fs::path& dir, const std::string& geo, size_t 
 /// slides their corners along the wall until a block face spans a whole round end, 180
 /// degrees, beyond what Def. 8's association admits of a chord; docs/models.md).
 inline void assert_valid_fundamental_blocks(const BRep& model, Index blocks, bool on_cad = true) {
+  // (blocks < 0: any count)
   generate::GenerateOptions go;
   go.refine = 1;
   go.hausdorff_tolerance = 0;
@@ -114,7 +115,7 @@ inline void assert_valid_fundamental_blocks(const BRep& model, Index blocks, boo
   const generate::GenerateResult& res = c.result;
   RC_ASSERT(res.failure == "");
   RC_ASSERT(generate::result_status(res) == "ok");
-  RC_ASSERT(res.blocks.num_hexes() == blocks);
+  if (blocks >= 0) RC_ASSERT(res.blocks.num_hexes() == blocks);
   RC_ASSERT(first_combinatorial_problem(res.blocks) == "");
   RC_ASSERT(res.blocks_quality.inverted == 0);
   RC_ASSERT(res.blocks_fundamental);
