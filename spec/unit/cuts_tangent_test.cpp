@@ -18,7 +18,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "classify/classify.hpp"
 #include "classify/cycles.hpp"
@@ -93,4 +96,35 @@ TEST(CutsTangent, CurvedWallAtAStraightConcaveEdgeContinuesAlongItsTangentPlane)
     EXPECT_GE(q.y, -eps);
     EXPECT_LE(q.y, 1 + eps);
   }
+}
+
+// The nightmare polycubes' tray with a step as STL (../shared/external/models/
+// nightmare_of_polycubes/cuboid_tray_with_step.stl; its sloped top merged into one curved
+// surface 2 by the feature angle). Derived by hand, under the derived table: the step's concave
+// curve [6,17] runs from (1, 0.9, 3) to (1, 0.9, 2) between surface 2 and the wall x = 1; surface
+// 2's tangent plane along it is y = 0.9, whose section is kept on the side x < 1, along the
+// curve's line x = 1. That line runs on past the curve's end z = 2: to z = 1 on the pocket's
+// wall (the solid empty past it), then to z = 0 through the solid. The one edge of the section
+// along the line covers all three; the extension is refused, near a point with z < 1 (it was
+// accepted, and step 4 stopped on the level 2 sheet's border inside the solid).
+TEST(CutsTangent, TangentPlaneRunningOnInsideOverPartOfAnEdgePastTheCurveIsRefused) {
+  std::filesystem::path f = std::filesystem::path(FUNSHEET_SHARED_DIR) /
+                            "external/models/nightmare_of_polycubes/cuboid_tray_with_step.stl";
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << f << " absent";
+  const BRep b = read_model(f.string());
+  classify::ClassifyOptions co;
+  co.solver = classify::Solver::exact;
+  co.rules = classify::Rules::derived;
+  const classify::Decomposition d = classify::classify(b, co).decomposition;
+  const std::string want = "extension of surface 2 at [6,17]: its tangent plane continues past the curve's end inside the solid, near (";
+  const std::string* found = nullptr;
+  for (const std::string& p : d.problems)
+    if (p.rfind(want, 0) == 0) found = &p;
+  ASSERT_NE(found, nullptr) << (d.problems.empty() ? std::string("no problem") : d.problems.front());
+  double x = 0, y = 0, z = 0;
+  ASSERT_EQ(std::sscanf(found->c_str() + want.size(), "%lf, %lf, %lf", &x, &y, &z), 3) << *found;
+  EXPECT_NEAR(x, 1, 1e-6);
+  EXPECT_NEAR(y, 0.9, 1e-6);
+  EXPECT_GT(z, 0);
+  EXPECT_LT(z, 1);
 }

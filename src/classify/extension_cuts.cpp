@@ -70,12 +70,18 @@ std::string border_inside(const Context& x, int c, const std::vector<std::vector
     for (size_t k = 0; k < q.size(); ++k) {
       const Vec3 &p = q[k], &r = q[(k + 1) % q.size()];
       if (norm(cross(t, p - a)) > x.tol || norm(cross(t, r - a)) > x.tol) continue;  // not on the line
-      const Vec3 m = (p + r) * 0.5;
-      const double u = dot(m - a, t);
-      if (u > x.tol && u < len - x.tol) continue;  // along c
-      if (detail::inside(x.solid(), m - ruling * (1e-6 * x.scale)))
-        return "its tangent plane continues past the curve's end inside the solid, near (" + std::to_string(m.x) + ", " +
-               std::to_string(m.y) + ", " + std::to_string(m.z) + ")";
+      // The parts of the edge past c's ends (one edge may run along c and on past it, and
+      // meet the boundary over part of that only), each tested at 8 points.
+      const double u0 = std::min(dot(p - a, t), dot(r - a, t)), u1 = std::max(dot(p - a, t), dot(r - a, t));
+      for (auto [lo, hi] : {std::pair{u0, std::min(u1, 0.0)}, std::pair{std::max(u0, len), u1}}) {
+        if (hi - lo <= x.tol) continue;
+        for (int k = 0; k < 8; ++k) {
+          const Vec3 m = a + t * (lo + (hi - lo) * (k + 0.5) / 8);
+          if (detail::inside(x.solid(), m - ruling * (1e-6 * x.scale)))
+            return "its tangent plane continues past the curve's end inside the solid, near (" + std::to_string(m.x) +
+                   ", " + std::to_string(m.y) + ", " + std::to_string(m.z) + ")";
+        }
+      }
     }
   return "";
 }
