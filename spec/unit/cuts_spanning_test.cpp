@@ -125,3 +125,37 @@ TEST(CutsSpanning, SkewOctahedronGivesTheOctahedronsSixteenFundamentalBlocks) {
   EXPECT_TRUE(r.blocks_fundamental);
   EXPECT_EQ(generate::result_status(r), "ok");
 }
+
+// Two bores crossing in a block (corpus/cad/crossing_bores.geo, derived there): the axial
+// planes of the two bores share z = 0, planned once with the four rims (two cuts on one plane
+// would give TetGen the same triangles twice); and the cycle round the void where the bores
+// meet is refused in one line, naming it.
+TEST(CutsSpanning, CrossingBoresShareTheirAxialPlaneAndTheirEllipseCutIsRefused) {
+  const BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/cad/crossing_bores.step");
+  ASSERT_EQ(b.surfaces.size(), 10u);
+  ASSERT_EQ(b.curves.size(), 20u);
+  const classify::Decomposition d = classify::classify(b, {}).decomposition;
+  std::vector<const classify::Cut*> axial;
+  for (const classify::Cut& k : d.cuts)
+    if (k.kind == "axial") axial.push_back(&k);
+  ASSERT_EQ(axial.size(), 3u);
+  int on_z = 0;
+  for (const classify::Cut* k : axial) {
+    EXPECT_NEAR(k->offset, 0, 1e-9);
+    int axes = 0;
+    for (double c : {k->normal.x, k->normal.y, k->normal.z}) axes += std::abs(std::abs(c) - 1) < 1e-9;
+    EXPECT_EQ(axes, 1);
+    if (std::abs(std::abs(k->normal.z) - 1) < 1e-9) {
+      ++on_z;
+      EXPECT_EQ(k->curves.size(), 4u);  // the four rims
+    } else {
+      EXPECT_EQ(k->curves.size(), 2u);  // one bore's two rims
+    }
+  }
+  EXPECT_EQ(on_z, 1);
+  ASSERT_EQ(d.cycles.size(), 1u);
+  ASSERT_FALSE(d.problems.empty());
+  EXPECT_NE(d.problems.front().find(": the polygon bounded by the cycle lies outside the solid (the cycle goes round a void"),
+            std::string::npos)
+      << d.problems.front();
+}

@@ -32,6 +32,13 @@ CyclePolygon polygon_of(const BRep& b, const Cycle& cy) {
   return p;
 }
 
+/// The area of a planar polygon (Newell).
+double area(const std::vector<Vec3>& q) {
+  Vec3 n{0, 0, 0};
+  for (std::size_t i = 0; i < q.size(); ++i) n += cross(q[i], q[(i + 1) % q.size()]);
+  return 0.5 * norm(n);
+}
+
 /// The virtual curve closing open chain ci: a straight segment on a planar surface holding
 /// both ends (kind "surface"), else the section of the chain's plane (kind "plane").
 VirtualCurve close_chain(const Context& x, int ci, const Cycle& cy) {
@@ -188,6 +195,17 @@ void cut_cycle(const Context& x, int ci, Decomposition& d) {
   detail::Section sec = !pl.straight && !by_plane_section
                             ? detail::section_inside_polygon(x.solid(), pl.plane, cp.poly)
                             : detail::section_at_segments(x.solid(), pl.plane, cp.segs);
+  if (!pl.straight && !by_plane_section && !sec.problem.empty()) {
+    // All but a sliver of the polygon void (the ellipse where two crossing bores meet): the
+    // cycle goes round a void, and no surface inside the solid spans it. The section of the
+    // plane beside it, out to the boundary, would separate its sides; it is not built (its
+    // level 3 sheets do not meet the curves as Def. 13 asks at the cycle's 4-valent vertices).
+    double inside = 0;
+    for (const auto& q : sec.polygons) inside += area(q);
+    if (inside < 0.01 * area(cp.poly))
+      sec.problem = "the polygon bounded by the cycle lies outside the solid (the cycle goes round a void, and no "
+                    "surface inside the solid spans it; a cut beside it is not built)";
+  }
   if (!pl.straight && by_plane_section) add_closure_curves(x, sec.polygons, pl.n, d);
   cut.polygons = std::move(sec.polygons);
   cut.problem = sec.problem;

@@ -154,6 +154,18 @@ void add_axial_cuts(const BRep& b, const detail::Solid& solid, Decomposition& d)
     if (b.genus == 0) planes = centre_planes(b);
   }
   for (const BRep::AxialPlane& pl : planes) {
+    // The plane of an earlier axial cut (two crossing bores' axes span one plane, each
+    // bore's pair holding it): one cut, along the curves of both.
+    const double off = dot(pl.normal, pl.through[0]);
+    bool same = false;
+    for (Cut& o : d.cuts)
+      if (o.kind == "axial" && std::abs(std::abs(dot(o.normal, pl.normal)) - 1) < 1e-9 &&
+          std::abs(o.offset - off * (dot(o.normal, pl.normal) > 0 ? 1 : -1)) <= 1e-9 * scale) {
+        for (int c : pl.curves)
+          if (std::find(o.curves.begin(), o.curves.end(), c) == o.curves.end()) o.curves.push_back(c);
+        same = true;
+      }
+    if (same) continue;
     std::string names;  // of its circles or arcs
     for (int c : pl.curves) names += (names.empty() ? "" : ", ") + curve_name(b, c);
     Cut cut;
