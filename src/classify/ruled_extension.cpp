@@ -304,7 +304,8 @@ std::vector<Column> exit_columns(const BRep& b, const Solid& solid, const std::v
 
 /// The strip between two columns as triangles: the feet, the exits facing each other, and at
 /// a jump the nearer exit too (it lies on the edge to the farther one, which would otherwise
-/// meet the next strip's edge in a T); ears clipped where they are not flat.
+/// meet the next strip's edge in a T). A quad is split along the diagonal from a's foot, a
+/// longer polygon by clipping its fattest ears.
 std::vector<std::vector<Vec3>> strip_triangles(const Column& a, const Column& c) {
   std::vector<Vec3> poly{a.p, c.p};
   if (norm(c.left.at - c.p) > norm(c.right.at - c.p) && !(c.left.at == c.right.at)) poly.push_back(c.right.at);
@@ -312,6 +313,7 @@ std::vector<std::vector<Vec3>> strip_triangles(const Column& a, const Column& c)
   poly.push_back(a.right.at);
   if (norm(a.right.at - a.p) > norm(a.left.at - a.p) && !(a.left.at == a.right.at)) poly.push_back(a.left.at);
   std::vector<std::vector<Vec3>> out;
+  if (poly.size() == 4) return {{poly[0], poly[1], poly[2]}, {poly[0], poly[2], poly[3]}};  // the foot a.p's diagonal
   while (poly.size() > 3) {
     size_t best = 0;
     double quality = -1;
