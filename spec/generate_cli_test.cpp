@@ -351,9 +351,12 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
   };
   for (const Part& p : {Part{"cylinder", 10}, Part{"plate_hole", 24}, Part{"l_bracket", 39}, Part{"filleted_box", 6},
                         Part{"blind_hole", 58}, Part{"hole_near_side", 24}, Part{"arch", 16},
-                        // the blind hole's tube leaving through a curved bottom and through
-                        // two bottom planes (ruled_extension.cpp; the groove: below)
-                        Part{"blind_hole_curved_bottom", 58}, Part{"blind_hole_vee_bottom", 65}}) {
+                        // the blind hole's tube leaving through a curved bottom, two bottom
+                        // planes, and a bottom and a groove's ceiling (ruled_extension.cpp; the
+                        // groove's Hausdorff distance was 1.1e-3 of the diagonal over three
+                        // rounds while its floor's rim was measured on the facets' chords)
+                        Part{"blind_hole_curved_bottom", 58}, Part{"blind_hole_vee_bottom", 65},
+                        Part{"blind_hole_over_groove", 176}}) {
     SCOPED_TRACE(p.name);
     const std::string step = corpus(std::string("cad/") + p.name + ".step");
     fs::path out = scratch(std::string("cad_") + p.name);
@@ -401,27 +404,6 @@ TEST(GenerateCad, BossOnAHalfCylinderGivesFundamentalBlocks) {
     for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
     fs::remove_all(out);
   }
-}
-
-// The blind hole over a groove (corpus/cad/blind_hole_over_groove.geo): its tube leaves through
-// the bottom and the groove's ceiling, jumping between them along the groove's wall (it was
-// refused: "leaves the solid through two surfaces"). 176 blocks (measured), ok, none inverted,
-// fundamental on the STEP file. At the default refinement report.json's sampled Hausdorff
-// distance stays at 1.1e-3 of the diagonal over three rounds (scripts/distance measures
-// 3.6e-4: docs/models.md), so the blocks are refined twice here, without the tolerance.
-TEST(GenerateCad, BlindHoleOverAGrooveGivesFundamentalBlocks) {
-  const std::string step = corpus("cad/blind_hole_over_groove.step");
-  fs::path out = scratch("cad_blind_hole_over_groove");
-  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --quiet --refine 2 --hausdorff-tolerance 0");
-  ASSERT_EQ(r.code, 0) << r.err;
-  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
-  EXPECT_EQ(j["status"], "ok");
-  EXPECT_EQ(j["blocks"], 176);
-  EXPECT_EQ(j["block_mesh"]["inverted"], 0);
-  EXPECT_EQ(j["refined"]["inverted"], 0);
-  EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), 0.3);
-  for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
-  fs::remove_all(out);
 }
 
 // The curved wall on a floor (corpus/cad/curved_wall.geo, its blocks derived there by hand):

@@ -261,9 +261,14 @@ double hausdorff_to_model(const HexMesh& m, const FaceLabels& labels, const BRep
   std::vector<int> surfaces;
   for (size_t s = 0; s < model.surfaces.size(); ++s)
     if (targets.has_surface(static_cast<int>(s))) surfaces.push_back(static_cast<int>(s));
+  // A CAD part's projector may hold a planar face by its facets, whose chords cut off the
+  // face's round border (a hole's floor: a node on the circle is off the inscribed polygon by
+  // its sagitta): a distance that would raise the maximum is taken again on the exact faces.
   auto to_model = [&](const Vec3& p) {
     double best = std::numeric_limits<double>::infinity();
     for (int s : surfaces) best = std::min(best, norm(targets.project_to_surface(s, p) - p));
+    if (model.cad && best > d)
+      for (int s : surfaces) best = std::min(best, norm(model.cad->closest_on_surface(s, p) - p));
     return best;
   };
   std::vector<char> seen(m.nodes.size(), 0);
