@@ -302,6 +302,22 @@ std::vector<Column> exit_columns(const BRep& b, const Solid& solid, const std::v
   return cols;
 }
 
+/// An open curve's extension ends at its first and last rulings: each must run along the
+/// boundary (a surface at the end vertex holding it, as a side wall normal to the curve holds
+/// a cylinder's generator), the solid just past it (`along`: out past the curve's end) empty;
+/// else the level 2 sheet would end inside. `exit`: its exit on the extension's side. The
+/// problem, or "".
+std::string side_inside(const Solid& solid, const Column& end, const Vec3& exit, const Vec3& along, double diag) {
+  Vec3 away = along - end.r * dot(along, end.r);
+  if (!(norm(away) > 0)) return "";
+  away = normalized(away);
+  for (double f : {0.25, 0.5, 0.75})
+    if (inside(solid, end.p + (exit - end.p) * f + away * (1e-6 * diag)))
+      return "its extension's side at the curve's end (" + std::to_string(end.p.x) + ", " + std::to_string(end.p.y) +
+             ", " + std::to_string(end.p.z) + ") runs inside the solid, on no surface";
+  return "";
+}
+
 /// The strip between two columns as triangles: the feet, the exits facing each other, and at
 /// a jump the nearer exit too (it lies on the edge to the farther one, which would otherwise
 /// meet the next strip's edge in a T). A quad is split along the diagonal from a's foot, a
@@ -410,26 +426,13 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
     all.insert(all.end(), strip.begin(), strip.end() - 1);
   }
   if (open) all.push_back(cols.back());
-  // An open curve's extension ends at its first and last rulings: each must run along the
-  // boundary (a surface at the end vertex holding it, as a side wall normal to the curve holds
-  // a cylinder's generator), the solid beyond it empty; else the level 2 sheet would end inside.
-  if (open)
-    for (size_t i : {size_t{0}, n - 1}) {
-      const Vec3 p = at_plane[pts[i]];
-      const Vec3 along = b.points[pts[i == 0 ? 0 : n - 1]] - b.points[pts[i == 0 ? 1 : n - 2]];  // out past the end
-      Vec3 away = along - ruling[i] * dot(along, ruling[i]);
-      if (!(norm(away) > 0)) continue;
-      away = normalized(away);
-      const Vec3 e = i == 0 ? all.front().right.at : all.back().left.at;
-      for (double f : {0.25, 0.5, 0.75}) {
-        const Vec3 q = p + (e - p) * f + away * (1e-6 * diag);
-        if (inside(solid, q)) {
-          out.problem = "its extension's side at the curve's end (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
-                        ", " + std::to_string(p.z) + ") runs inside the solid, on no surface";
-          return out;
-        }
-      }
-    }
+  if (open) {
+    const Column &first = all.front(), &last = all.back();
+    out.problem = side_inside(solid, first, first.right.at, b.points[pts[0]] - b.points[pts[1]], diag);
+    if (out.problem.empty())
+      out.problem = side_inside(solid, last, last.left.at, b.points[pts[n - 1]] - b.points[pts[n - 2]], diag);
+    if (!out.problem.empty()) return out;
+  }
   // The strips, as triangles facing the surface's outward normal (the cut's "+" side).
   const size_t m = all.size();
   for (size_t k = 0; k < (open ? m - 1 : m); ++k) {
