@@ -384,9 +384,10 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
 // ("extension leaves the solid through the curved surface"): the curved top's rulings under the
 // boss crossed. Its top is now continued as the disc on its own cylinder; the blocks (38, as
 // measured) and the refined mesh must be valid and fundamental on the STEP file.
-// corpus/cad/boss_off_crest.geo, found by the boss property, is the same part off the crest.
+// corpus/cad/boss_off_crest.geo and boss_wide.geo, found by the boss property, are the same part
+// off the crest and with a wide boss.
 TEST(GenerateCad, BossOnAHalfCylinderGivesFundamentalBlocks) {
-  for (const char* part : {"boss_on_half_cylinder", "boss_off_crest"}) {
+  for (const char* part : {"boss_on_half_cylinder", "boss_off_crest", "boss_wide"}) {
     SCOPED_TRACE(part);
     const std::string step = corpus(std::string("cad/") + part + ".step");
     fs::path out = scratch(std::string("cad_") + part);

@@ -27,13 +27,16 @@ Vec3 newell(const BRep& b, const std::vector<Index>& poly) {
 }
 
 /// First hit of the ray o + s d (s > smin) with the model's polygons (fan-triangulated),
-/// skipping those with corner `skip`; s < 0 when none.
-double first_hit(const BRep& b, const Vec3& o, const Vec3& d, Index skip, double smin, int& surface, size_t& polygon) {
+/// skipping those with a corner `skip` or `skip2` (the ray's foot's, or the ends of the curve
+/// segment it stands on); s < 0 when none.
+double first_hit(const BRep& b, const Vec3& o, const Vec3& d, Index skip, Index skip2, double smin, int& surface,
+                 size_t& polygon) {
   double best = std::numeric_limits<double>::infinity();
   surface = -1;
   for (size_t p = 0; p < b.polygons.size(); ++p) {
     const auto& poly = b.polygons[p];
-    if (std::find(poly.begin(), poly.end(), skip) != poly.end()) continue;
+    if (std::find(poly.begin(), poly.end(), skip) != poly.end() || std::find(poly.begin(), poly.end(), skip2) != poly.end())
+      continue;
     for (size_t k = 1; k + 1 < poly.size(); ++k) {
       // Moller-Trumbore
       const Vec3 &a = b.points[poly[0]], &e1 = b.points[poly[k]] - a, &e2 = b.points[poly[k + 1]] - a;
@@ -181,10 +184,10 @@ struct Column {
   Exit left, right;
 };
 
-bool shoot(const BRep& b, const std::vector<Vec3>& at_plane, const Vec3& p, const Vec3& r, Index skip, double tol,
-           Exit& e) {
+bool shoot(const BRep& b, const std::vector<Vec3>& at_plane, const Vec3& p, const Vec3& r, Index skip, Index skip2,
+           double tol, Exit& e) {
   size_t hit = 0;
-  const double t = first_hit(b, p, r, skip, tol, e.surface, hit);
+  const double t = first_hit(b, p, r, skip, skip2, tol, e.surface, hit);
   if (t < 0) return false;
   e.at = p + r * t;
   e.key = b.surfaces[e.surface].planar ? e.surface : -2 - static_cast<int>(hit);
@@ -208,19 +211,20 @@ bool at_boundary(const Solid& solid, const Vec3& q, double d) {
   return false;
 }
 
-/// The rulings from column a to column c (both included): where their exits leave through
+/// The rulings from column a to column c (both included; the feet of curve points a_point and
+/// c_point, whose polygons the rulings between them skip): where their exits leave through
 /// different facets (keys), the ruling at the change, found by bisection along the curve
 /// segment (the foot and direction interpolated); at a jump, with its two exits. A problem
 /// (and no column) when a ruling misses the boundary, a jump runs inside the solid, or the
 /// changes do not end.
 std::vector<Column> exit_columns(const BRep& b, const Solid& solid, const std::vector<Vec3>& at_plane, const Column& a,
-                                 const Column& c, double tol, double diag, std::string& problem) {
-  const Index none = std::numeric_limits<Index>::max();
+                                 const Column& c, Index a_point, Index c_point, double tol, double diag,
+                                 std::string& problem) {
   auto column_at = [&](double t, Column& out) {
     out.p = a.p + (c.p - a.p) * t;
     out.r = a.r == c.r ? a.r : normalized(a.r * (1 - t) + c.r * t);
     out.n = normalized(a.n * (1 - t) + c.n * t);
-    if (!shoot(b, at_plane, out.p, out.r, none, tol, out.left)) return false;
+    if (!shoot(b, at_plane, out.p, out.r, a_point, c_point, tol, out.left)) return false;
     out.right = out.left;
     return true;
   };
@@ -412,7 +416,7 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
   std::vector<Column> cols;
   for (size_t i = 0; i < n; ++i) {
     Column c{at_plane[pts[i]], ruling[i], normal[i], {}, {}};
-    if (!shoot(b, at_plane, c.p, c.r, pts[i], tol, c.left)) {
+    if (!shoot(b, at_plane, c.p, c.r, pts[i], pts[i], tol, c.left)) {
       out.problem = "the ruling at curve point " + std::to_string(pts[i]) + " does not meet the boundary";
       return out;
     }
@@ -421,7 +425,8 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
   }
   std::vector<Column> all;
   for (size_t i = 0; i < strips; ++i) {
-    std::vector<Column> strip = exit_columns(b, solid, at_plane, cols[i], cols[(i + 1) % n], tol, diag, out.problem);
+    std::vector<Column> strip =
+        exit_columns(b, solid, at_plane, cols[i], cols[(i + 1) % n], pts[i], pts[(i + 1) % n], tol, diag, out.problem);
     if (!out.problem.empty()) return out;
     all.insert(all.end(), strip.begin(), strip.end() - 1);
   }
