@@ -92,7 +92,8 @@ inline BRep export_and_read(const fs::path& dir, const std::string& geo, size_t 
 }
 
 /// Generates the part with the default classification chain and asserts its blocks: status
-/// ok, `blocks` valid blocks, none inverted, fundamental by their labels and on the CAD.
+/// ok, `blocks` valid blocks (any number when negative), none inverted, fundamental by their
+/// labels and on the CAD.
 /// The blocks' own status: `refine` 1 without the Hausdorff tolerance (the refined mesh is
 /// the block mesh). At the default refinement a through hole of this family (3.706 x 4.097 x
 /// 3.996, r 1.086 along z) takes a sheet to 64 divisions and min SJ 0.19: open, docs/models.md.
@@ -100,7 +101,6 @@ inline BRep export_and_read(const fs::path& dir, const std::string& geo, size_t 
 /// slides their corners along the wall until a block face spans a whole round end, 180
 /// degrees, beyond what Def. 8's association admits of a chord; docs/models.md).
 inline void assert_valid_fundamental_blocks(const BRep& model, Index blocks, bool on_cad = true) {
-  // (blocks < 0: any count)
   generate::GenerateOptions go;
   go.refine = 1;
   go.hausdorff_tolerance = 0;

@@ -332,8 +332,8 @@ std::vector<std::vector<Vec3>> strip_triangles(const Column& a, const Column& c)
   poly.push_back(c.left.at);
   poly.push_back(a.right.at);
   if (norm(a.right.at - a.p) > norm(a.left.at - a.p) && !(a.left.at == a.right.at)) poly.push_back(a.left.at);
-  std::vector<std::vector<Vec3>> out;
   if (poly.size() == 4) return {{poly[0], poly[1], poly[2]}, {poly[0], poly[2], poly[3]}};  // the foot a.p's diagonal
+  std::vector<std::vector<Vec3>> out;
   while (poly.size() > 3) {
     size_t best = 0;
     double quality = -1;
