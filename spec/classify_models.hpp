@@ -62,6 +62,13 @@ inline Soup extruded_l() {
   return extrusion({{{0, 0}}, {{2, 0}}, {{2, 1}}, {{1, 1}}, {{1, 2}}, {{0, 2}}}, 1);
 }
 
+/// A Z profile extruded along z by 1: the bars [0,7]x[0,4] and [3,10]x[4,8]. Its two concave
+/// curves are at (7,4) (points 2, 10) and (3,4) (points 6, 14); the faces y = 4 beside them
+/// (x in [7,10] facing -y, x in [0,3] facing +y) lie on one plane, facing each other.
+inline Soup z_profile() {
+  return extrusion({{{0, 0}}, {{7, 0}}, {{7, 4}}, {{10, 4}}, {{10, 8}}, {{3, 8}}, {{3, 4}}, {{0, 4}}}, 1);
+}
+
 /// The cube [0,2]^3 with the corner cube [1,2]^3 removed: point 7 = (1,1,1) has three
 /// concave curves (to points 9, 11, 13).
 inline Soup notched_box() {

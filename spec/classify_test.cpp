@@ -477,6 +477,50 @@ TEST(Rules, ExtrudedLDerivedKeepsType3AndExtendsBothWalls) {
   EXPECT_EQ(l[3], 2);
 }
 
+TEST(Rules, ZProfileDerivedExtensionsFacingEachOtherShareTheirFaces) {
+  // Both concave curves keep Type 3 ((3,1,1) is derived). Each wall continues across the other
+  // bar (x = 7 up to y = 8, x = 3 down to y = 0: 4 x 1 each); both faces y = 4 continue over
+  // the bars' overlap [3,7] x [0,1] at y = 4, from either side: the same rectangle of area 4,
+  // once with normal -y (the face at x in [7,10]) and once with +y (x in [0,3]). The second
+  // lies on the first's faces. Fun sheets, by hand: level 1 the bottom, the top, y = 0,
+  // x = 10, y = 8 and x = 0 (6); level 2 the four faces at the concave curves with their
+  // extensions (4); level 3 the outer side of the two wall extensions (2). The y = 4 cuts
+  // have none of their own: each one's "+" side holds the other face's level 2 sheet, which
+  // reaches the curve at its far end (Sect. 3.1: locally a level 3 and a level 2 sheet are
+  // alike).
+  BRep b = tmod::z_profile().brep();
+  GreedyResult g = solve_greedy(b, Rules::derived);
+  ASSERT_TRUE(g.ended);
+  EXPECT_TRUE(g.trace.empty());
+  EXPECT_EQ(g.types[curve(b, 2, 10)], 3);
+  EXPECT_EQ(g.types[curve(b, 6, 14)], 3);
+  Decomposition dec = decompose(b, g.types);
+  ASSERT_EQ(dec.cuts.size(), 4u);
+  std::vector<int> on_y4;
+  for (std::size_t k = 0; k < dec.cuts.size(); ++k) {
+    const Cut& cut = dec.cuts[k];
+    EXPECT_EQ(cut.kind, "extension");
+    EXPECT_TRUE(cut.problem.empty()) << cut.problem;
+    ASSERT_EQ(cut.polygons.size(), 1u);
+    EXPECT_NEAR(area(cut.polygons[0]), 4.0, 1e-9);
+    if (std::abs(std::abs(cut.normal.y) - 1) < 1e-12) on_y4.push_back(static_cast<int>(k));
+  }
+  ASSERT_EQ(on_y4.size(), 2u);
+  const Cut &first = dec.cuts[on_y4[0]], &second = dec.cuts[on_y4[1]];
+  EXPECT_NEAR(first.normal.y, -second.normal.y, 1e-12);
+  EXPECT_EQ(first.faces_of, -1);
+  EXPECT_EQ(second.faces_of, on_y4[0]);
+  int l[4] = {0, 0, 0, 0};
+  for (const auto& s : dec.fun_sheets) {
+    ++l[s.level];
+    if (s.level == 3)
+      for (int k : s.cuts) EXPECT_TRUE(k != on_y4[0] && k != on_y4[1]) << "a level 3 sheet on the y = 4 cut " << k;
+  }
+  EXPECT_EQ(l[1], 6);
+  EXPECT_EQ(l[2], 4);
+  EXPECT_EQ(l[3], 2);
+}
+
 TEST(Rules, NotchedBoxDerivedExtensionsAreLShapes) {
   BRep b = tmod::notched_box().brep();
   GreedyResult g = solve_greedy(b, Rules::derived);

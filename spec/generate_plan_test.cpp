@@ -7,6 +7,7 @@
 #include "classify/report.hpp"
 #include "generate/generate.hpp"
 #include "model/read_model.hpp"
+#include "classify_models.hpp"
 #include "unit/plc_fixtures.hpp"
 
 using namespace funsheet;
@@ -145,4 +146,27 @@ TEST(GenerateFig17, HouseCornerUnderTheDerivedTableGivesAFundamentalBlockMesh) {
   for (auto& k : r.kept) ADD_FAILURE() << "kept sheet " << k.sheet << ": " << k.reason;
   EXPECT_EQ(r.blocks_quality.inverted, 0);
   EXPECT_GT(r.refined_quality.min_scaled_jacobian, 0);
+}
+
+TEST(GenerateFacingExtensions, ZProfileUnderTheDerivedTableGivesThirtyTwoFundamentalBlocks) {
+  // The Z profile (spec/classify_models.hpp) with Type 3 at both concave curves: its two
+  // extensions on y = 4 face each other over one rectangle, embedded once (Cut::faces_of),
+  // each face's level 2 sheet pillowed on its own side. Before, the PLC held the rectangle's
+  // triangles twice and was refused. Blocks, by hand: in (x, y) the bottom bar is crossed
+  // by the sheets y = 0+, y = 4- (2 rows) and x = 0+, 3-, 3+, 7- (4 columns), the top bar by
+  // y = 4+, 8- and x = 3+, 7-, 7+, 10-: 8 + 8, times 2 layers along z: 32.
+  BRep b = funsheet::testmodels::z_profile().brep("z_profile");
+  classify::ClassifyOptions co;
+  co.rules = classify::Rules::derived;
+  GenerateOptions go;
+  go.refine = 2;
+  GenerateResult r = funsheet::generate::generate(b, co, go);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_EQ(r.inserted, (std::array<int, 3>{6, 4, 2}));
+  EXPECT_TRUE(r.is_fundamental);
+  for (auto& v : r.violations) ADD_FAILURE() << v;
+  EXPECT_EQ(r.blocks.num_hexes(), 32);
+  EXPECT_TRUE(r.blocks_fundamental);
+  for (auto& k : r.kept) ADD_FAILURE() << "kept sheet " << k.sheet << ": " << k.reason;
+  EXPECT_EQ(r.blocks_quality.inverted, 0);
 }

@@ -248,3 +248,41 @@ TEST(Plc, ASpikeIsDroppedAndAPinchedCutIsSplitIntoItsParts) {
   EXPECT_EQ(count_marker(pinched, cut_label(0)), 2);
   EXPECT_NEAR(area_per_marker(pinched)[cut_label(0)], 0.5, 1e-12);
 }
+
+TEST(PlcExternal, ScrewThreadCutsOnFacingFlanksAndAlongBentFacetsMakeAValidPlc) {
+  // nightmare_of_polycubes' cuboid screw thread under the derived table. Two of its cut
+  // pairs are the extensions of two faces on one plane facing each other (y = 4000 from the
+  // thread's faces at x in [1000, 9000] and y = 6000 likewise): each pair is one set of
+  // triangles (the second cut has faces_of), where the PLC held them twice ("triangles ...
+  // are the same"). And the extension of the face x = 8000 runs along the slanted faces of
+  // the thread, each a fan of facets planar on their own in the file's rounded coordinates:
+  // its border now has a corner on every facet edge it crosses (before, a chord across them
+  // gave a sliver of cut outside the model, its centroid 1e-10 outside).
+  const std::filesystem::path f =
+      std::filesystem::path(FUNSHEET_SHARED_DIR) / "external/models/nightmare_of_polycubes/cuboid_screw_thread.step";
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << f << " absent";
+  BRep b = read_model(f.string());
+  classify::ClassifyOptions co;
+  co.rules = classify::Rules::derived;
+  const classify::Classification c = classify::classify(b, co);
+  ASSERT_TRUE(c.valid);
+  int shared = 0;
+  for (const classify::Cut& k : c.decomposition.cuts)
+    if (k.faces_of >= 0) {
+      ++shared;
+      const classify::Cut& o = c.decomposition.cuts[k.faces_of];
+      EXPECT_NEAR(dot(k.normal, o.normal), -1, 1e-9);
+      EXPECT_NEAR(k.offset, -o.offset, 1e-6);
+    }
+  EXPECT_GE(shared, 2);
+  const Plan plan = plan_from_classification(b, c);
+  Plc plc;
+  ASSERT_NO_THROW(plc = build_plc(b, plan.cuts));
+  EXPECT_TRUE(validate_plc(plc, 1).empty());
+  // A cut on another's faces has no triangle of its own; the other has.
+  for (const CutPolygon& p : plan.cuts)
+    if (p.faces_of >= 0) {
+      EXPECT_EQ(count_marker(plc, cut_label(p.id)), 0);
+      EXPECT_GT(count_marker(plc, cut_label(p.faces_of)), 0);
+    }
+}

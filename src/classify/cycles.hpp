@@ -50,6 +50,10 @@ struct Cut {
                                             // "extension" of several coplanar surfaces: every
                                             // Type 3 curve it starts from
   std::string reason;                       // kind "axial": why it is planned, one line
+  /// Kind "extension": the cut whose polygons these are, facing the other way (two surfaces
+  /// on one plane, facing each other, whose continuations cover the same region): its own
+  /// sheet, pillowed on the other side of the same faces; -1 when it has faces of its own.
+  int faces_of = -1;
 };
 
 /// A fun sheet to insert, described by the quad surface it is pillowed from. Level 0: a

@@ -218,6 +218,19 @@ void add_planar_extension(const Context& x, UnionFind& glued, const std::vector<
       ext[s].push_back(static_cast<int>(e));
       return;
     }
+  // The same region as another surface's extension, facing the other way (two surfaces on
+  // one plane facing each other across the solid, e.g. the flanks of a thread): two sheets,
+  // one on each side of one set of faces.
+  if (cut.problem.empty())
+    for (std::size_t e = 0; e < d.cuts.size(); ++e) {
+      const Cut& o = d.cuts[e];
+      if (o.kind == "extension" && o.problem.empty() && o.faces_of < 0 && o.polygon_normals.empty() &&
+          dot(o.normal, cut.normal) < -1 + 1e-9 && std::abs(o.offset + cut.offset) <= x.tol &&
+          same_polygons(o.polygons, cut.polygons, x.tol)) {
+        cut.faces_of = static_cast<int>(e);
+        break;
+      }
+    }
   if (!cut.problem.empty())
     d.problems.push_back("extension of surface " + std::to_string(s) + " at " + curve_name(b, c) + ": " + cut.problem);
   ext[s].push_back(static_cast<int>(d.cuts.size()));

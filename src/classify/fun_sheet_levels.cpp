@@ -21,6 +21,17 @@ bool share_an_edge(const Cut& a, const Cut& c, double tol) {
 
 bool usable_extension(const Cut& c) { return c.kind == "extension" && c.problem.empty(); }
 
+/// Whether another cut lies on the faces of cut k, or k on another's (Cut::faces_of): two
+/// surfaces on one plane, facing each other, continued over the same region. Each one's
+/// level 2 sheet then runs on the other's "+" side and reaches the other's Type 3 curve
+/// there, where it is the level 3 sheet that curve needs ("locally to a curve, it is
+/// impossible to distinguish a level 3 from a level 2 fun sheet", Sect. 3.1): such a cut
+/// has no level 3 sheet of its own.
+bool faces_shared(const Decomposition& d, std::size_t k) {
+  if (d.cuts[k].faces_of >= 0) return true;
+  return std::any_of(d.cuts.begin(), d.cuts.end(), [&](const Cut& c) { return c.faces_of == static_cast<int>(k); });
+}
+
 }  // namespace
 
 void level12_sheets(const Context& x, UnionFind& glued, const std::vector<std::vector<int>>& extensions,
@@ -64,8 +75,9 @@ void level3_sheets(const Context& x, UnionFind& glued, Decomposition& d) {
     } else if (joined.find(k) == static_cast<Index>(k)) {
       FunSheet f{3, {}, {}, "+"};
       for (std::size_t k2 = k; k2 < K; ++k2)
-        if (usable_extension(d.cuts[k2]) && joined.find(k2) == static_cast<Index>(k)) f.cuts.push_back(static_cast<int>(k2));
-      d.fun_sheets.push_back(std::move(f));
+        if (usable_extension(d.cuts[k2]) && joined.find(k2) == static_cast<Index>(k) && !faces_shared(d, k2))
+          f.cuts.push_back(static_cast<int>(k2));
+      if (!f.cuts.empty()) d.fun_sheets.push_back(std::move(f));
     }
   }
 }

@@ -203,6 +203,7 @@ nlohmann::json report_json(const BRep& b, const Classification& c, bool trace) {
     else {
       o["surface"] = k.surface, o["curve"] = k.curve;
       if (!k.curves.empty()) o["curves"] = k.curves;  // an extension of coplanar surfaces: every curve
+      if (k.faces_of >= 0) o["faces_of"] = k.faces_of;  // on the faces of that cut, facing the other way
     }
     if (!k.polygon_normals.empty()) {  // a curved surface's ruled extension, a non-planar cycle's spanning surface
       json ns = json::array();

@@ -364,6 +364,89 @@ P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, doubl
   return onto_planes(q, on);
 }
 
+/// The model surfaces (facet markers) within tol of p: a facet's plane within tol, and p's
+/// projection onto it inside the facet or within tol of its border.
+std::set<int> surfaces_near(const Vec3& p, const std::vector<Facet>& model, const Points& pts, double tol) {
+  std::set<int> out;
+  CGAL::Bbox_3 pb(p.x - tol, p.y - tol, p.z - tol, p.x + tol, p.y + tol, p.z + tol);
+  for (const Facet& f : model) {
+    if (out.count(f.marker) || !CGAL::do_overlap(f.box, pb)) continue;
+    const P3 q = f.plane.projection(exact(p));
+    if (dist(to_vec(q), p) > tol) continue;
+    bool on = in_closed(f, q);
+    for (size_t k = 0; k < f.loop.size() && !on; ++k) {
+      const Vec3 a = pts.approx[f.loop[k]], e = pts.approx[f.loop[(k + 1) % f.loop.size()]] - a;
+      const double E2 = dot(e, e);
+      const double t = E2 > 0 ? std::clamp(dot(p - a, e) / E2, 0.0, 1.0) : 0.0;
+      on = dist(a + e * t, p) <= tol;
+    }
+    if (on) out.insert(f.marker);
+  }
+  return out;
+}
+
+/// The loop with a corner wherever an edge of it that runs along a model surface crosses an
+/// edge between two of that surface's facets (within tol; the corner exactly on that edge).
+/// The surface's facets, each planar on its own in rounded coordinates, meet there at a
+/// bend of rounding; a straight border across them would be a chord that leaves the solid by
+/// the bend (a sliver of cut outside the model).
+std::vector<Index> along_model_edges(const std::vector<Index>& loop, Points& corners, const std::vector<Facet>& model,
+                                     const Points& pts, double tol, const std::optional<K::Plane_3>& own) {
+  std::map<Seg, std::set<int>> edge_surfaces;  // model edge -> the markers of its facets
+  for (const Facet& f : model)
+    for (size_t k = 0; k < f.loop.size(); ++k) edge_surfaces[seg(f.loop[k], f.loop[(k + 1) % f.loop.size()])].insert(f.marker);
+  std::vector<std::set<int>> near(loop.size());
+  for (size_t i = 0; i < loop.size(); ++i) near[i] = surfaces_near(corners.approx[loop[i]], model, pts, tol);
+  std::vector<Index> out;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const size_t j = (i + 1) % loop.size();
+    const Index ia = loop[i], ib = loop[j];
+    out.push_back(ia);
+    std::set<int> along;  // the surfaces both ends are on
+    std::set_intersection(near[i].begin(), near[i].end(), near[j].begin(), near[j].end(),
+                          std::inserter(along, along.begin()));
+    if (along.empty()) continue;
+    const Vec3 a = corners.approx[ia], b = corners.approx[ib];
+    const Vec3 d = b - a;
+    const double L2 = dot(d, d);
+    if (L2 <= tol * tol) continue;
+    CGAL::Bbox_3 eb = corners.p[ia].bbox() + corners.p[ib].bbox();
+    eb = CGAL::Bbox_3(eb.xmin() - tol, eb.ymin() - tol, eb.zmin() - tol, eb.xmax() + tol, eb.ymax() + tol, eb.zmax() + tol);
+    std::vector<std::pair<double, P3>> found;  // parameter along a-b, the point
+    for (const auto& [e, markers] : edge_surfaces) {
+      if (markers.size() != 1 || !along.count(*markers.begin())) continue;  // a curve, or another surface
+      const auto [u, v] = e;
+      if (!CGAL::do_overlap(pts.p[u].bbox() + pts.p[v].bbox(), eb)) continue;
+      const Vec3 pu = pts.approx[u], ev = pts.approx[v] - pu;
+      const double E2 = dot(ev, ev);
+      if (E2 <= tol * tol) continue;
+      // The closest points of the lines a + s d and pu + t ev.
+      const Vec3 w = a - pu;
+      const double B = dot(d, ev), den = L2 * E2 - B * B;
+      if (den <= 1e-12 * L2 * E2) continue;  // parallel: along the edge, not across it
+      const double sd = (B * dot(ev, w) - E2 * dot(d, w)) / den, te = (L2 * dot(ev, w) - B * dot(d, w)) / den;
+      if (sd <= 0 || sd >= 1 || te <= 0 || te >= 1) continue;
+      const Vec3 x = a + d * sd;
+      if (norm(x - (pu + ev * te)) > tol || norm(x - a) <= tol || norm(x - b) <= tol) continue;
+      if (norm(x - pu) <= tol || norm(x - pts.approx[v]) <= tol) continue;  // at the edge's end: its vertex is not crossed
+      const K::Line_3 edge(pts.p[u], pts.p[v]);
+      P3 q = edge.projection(exact(x));
+      if (own)  // and on the polygon's own plane, where the edge crosses it
+        if (auto r = CGAL::intersection(edge, *own))
+          if (const P3* z = boost::get<P3>(&*r)) q = *z;
+      found.push_back({sd, q});
+    }
+    std::sort(found.begin(), found.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
+    for (const auto& [t, q] : found) {
+      const Vec3 x = to_vec(q);
+      if (dist(x, corners.approx[out.back()]) <= tol || dist(x, b) <= tol) continue;  // at a vertex of the model: one
+      const Index id = corners.add(q);
+      if (id != out.back() && id != ib) out.push_back(id);
+    }
+  }
+  return out;
+}
+
 // ---- where two cut polygons cross ------------------------------------------------------
 //
 // A cut polygon through model vertices of a model given in rounded coordinates (any rotated
@@ -741,6 +824,12 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
   std::vector<CutLoop> loops;
   for (const CutPolygon& c : cuts) {
     if (c.id < 0) throw Error(src + ": cut with negative id " + std::to_string(c.id));
+    if (c.faces_of >= 0) {  // on another cut's faces: that cut's triangles carry it
+      if (std::none_of(cuts.begin(), cuts.end(), [&](const CutPolygon& o) { return o.id == c.faces_of && o.faces_of < 0; }))
+        throw Error(src + ": cut " + std::to_string(c.id) + " lies on the faces of cut " + std::to_string(c.faces_of) +
+                    ", which has none");
+      continue;
+    }
     CutLoop cl;
     cl.marker = cut_label(c.id);
     cl.name = src + ": cut " + std::to_string(c.id);
@@ -785,6 +874,7 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
     // itself or touch itself once its corners are snapped onto the model: one loop per simple
     // part, without the spikes (a loop left with no part is reported by add_polygon).
     loop = without_spikes(dedup_loop(std::move(loop)), corners, tol);
+    loop = along_model_edges(loop, corners, model_facets, pts, tol, own);
     std::vector<std::vector<Index>> parts = simple_parts(loop);
     if (parts.empty()) parts.push_back(std::move(loop));
     for (const std::vector<Index>& part : parts) {

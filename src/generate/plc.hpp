@@ -33,6 +33,9 @@ struct CutPolygon {
   std::vector<Vec3> points;  // the polygon's corners, in order
   int id = 0;
   Vec3 normal{0, 0, 0};      // the cut's "+" side; zero: the corners' right-hand-rule normal
+  /// The id of the cut whose faces this polygon lies on (classify::Cut::faces_of): not put
+  /// into the PLC itself; -1: its own faces.
+  int faces_of = -1;
 };
 
 inline int cut_label(int cut_id) { return kCutLabelBase + cut_id; }

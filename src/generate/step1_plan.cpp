@@ -20,7 +20,7 @@ Plan plan_from_classification(const BRep& model, const classify::Classification&
     const classify::Cut& cut = d.cuts[k];
     for (size_t i = 0; i < cut.polygons.size(); ++i)
       plan.cuts.push_back({cut.polygons[i], static_cast<int>(k),
-                           cut.polygon_normals.empty() ? cut.normal : cut.polygon_normals[i]});
+                           cut.polygon_normals.empty() ? cut.normal : cut.polygon_normals[i], cut.faces_of});
   }
   for (size_t i = 0; i < d.fun_sheets.size(); ++i) {
     const classify::FunSheet& f = d.fun_sheets[i];

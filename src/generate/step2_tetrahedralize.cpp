@@ -95,7 +95,7 @@ Tetrahedralized tetrahedralize_step(const BRep& model, const Plan& plan, const G
   t.tets = static_cast<Index>(out.mesh.tets.size());
   const std::set<int> seen(out.mesh.triangle_tags.begin(), out.mesh.triangle_tags.end());
   for (const CutPolygon& c : plan.cuts)
-    if (!seen.count(cut_label(c.id)))
+    if (!seen.count(cut_label(c.faces_of >= 0 ? c.faces_of : c.id)))
       throw Error(src + ": cut " + std::to_string(c.id) + " has no triangle in TetGen's mesh");
   say(opt, "step 2: PLC of " + std::to_string(t.plc.triangles.size()) + " triangles (" +
                std::to_string(plan.cuts.size()) + " cuts, " + std::to_string(t.plc.intersection_points) +

@@ -17,15 +17,20 @@ Vec3 centroid(const HexMesh& m, Index h) {
   return c / 8.0;
 }
 
-CutFaces cut_faces_from_labels(const HexMesh& m, const FaceLabels& labels, const std::map<int, int>& cut_index) {
+/// A face labelled with a cut lies on it and on the cuts that lie on its faces
+/// (CutPolygon::faces_of).
+CutFaces cut_faces_from_labels(const HexMesh& m, const FaceLabels& labels, const Plan& plan,
+                               const std::map<int, int>& cut_index) {
+  std::map<int, CutMask> mask;  // cut id -> the bits of its faces
+  for (const CutPolygon& c : plan.cuts) mask[c.faces_of >= 0 ? c.faces_of : c.id] |= CutMask{1} << cut_index.at(c.id);
   CutFaces cf(m.hexes.size());
   for (size_t h = 0; h < m.hexes.size(); ++h)
     for (int k = 0; k < 6; ++k) {
       cf[h][k] = 0;
       const int l = labels[h][k];
       if (!is_cut_label(l)) continue;
-      auto it = cut_index.find(l - kCutLabelBase);
-      if (it != cut_index.end()) cf[h][k] = CutMask{1} << it->second;
+      auto it = mask.find(l - kCutLabelBase);
+      if (it != mask.end()) cf[h][k] = it->second;
     }
   return cf;
 }
@@ -121,7 +126,7 @@ Working thex_step(const TetMesh& tm, const Plan& plan, const std::string& src) {
       w.side[h][k] = dot(pl.n, c) >= pl.d ? 1 : -1;
     }
   }
-  w.cut_faces = cut_faces_from_labels(m, w.labels, w.cut_index);
+  w.cut_faces = cut_faces_from_labels(m, w.labels, plan, w.cut_index);
   return w;
 }
 
