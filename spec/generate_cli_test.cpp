@@ -356,7 +356,9 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
                         // groove's Hausdorff distance was 1.1e-3 of the diagonal over three
                         // rounds while its floor's rim was measured on the facets' chords)
                         Part{"blind_hole_curved_bottom", 58}, Part{"blind_hole_vee_bottom", 65},
-                        Part{"blind_hole_over_groove", 176}}) {
+                        Part{"blind_hole_over_groove", 176},
+                        // the tube entering the solid again below a tunnel (179: measured)
+                        Part{"blind_hole_over_tunnel", 179}}) {
     SCOPED_TRACE(p.name);
     const std::string step = corpus(std::string("cad/") + p.name + ".step");
     fs::path out = scratch(std::string("cad_") + p.name);

@@ -316,6 +316,40 @@ TEST(CutsRuled, TubeOverAGrooveJumpsAlongItsWall) {
   EXPECT_GT(area, expected - 0.03);
 }
 
+// The blind hole over a tunnel through the block (corpus/cad/blind_hole_over_tunnel.geo,
+// derived there): where x > 1.8 the tube's rulings leave through the tunnel's ceiling z = 0.6
+// and enter the solid again through its floor z = 0.3; the pieces below the floor are part of
+// the tube (they join the first pieces at the tunnel's wall x = 1.8). No point of the tube is
+// in the tunnel; every point below the floor's rim is at z = 0, 0.3 or 0.6, those at 0.3 and
+// 0.6 with x >= 1.8; the area is 2 pi 0.6 (1 - 0.3 / 3) = 3.393 less the chords. Refused
+// before ("its extension's rulings jump ... across the solid").
+TEST(CutsRuled, TubeOverATunnelEntersTheSolidAgainBelowIt) {
+  const BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/cad/blind_hole_over_tunnel.step");
+  const classify::Decomposition d = classify::classify(b, {}).decomposition;
+  ASSERT_TRUE(d.problems.empty()) << d.problems.front();
+  double area = 0;
+  const classify::Cut& tube = tube_of(d, area);
+  int ceiling = 0, floor = 0, bottom = 0;
+  for (const auto& p : tube.polygons) {
+    Vec3 c{0, 0, 0};
+    for (const Vec3& q : p) c += q / 3.0;
+    EXPECT_FALSE(c.x > 1.8 + 1e-9 && c.z > 0.3 + 1e-9 && c.z < 0.6 - 1e-9) << "a triangle in the tunnel at " << c.x << " " << c.z;
+    for (const Vec3& q : p) {
+      if (std::abs(q.z - 1) < 1e-9) continue;
+      const bool low = std::abs(q.z) < 1e-9, mid = std::abs(q.z - 0.3) < 1e-9, high = std::abs(q.z - 0.6) < 1e-9;
+      EXPECT_TRUE(low || mid || high) << q.x << " " << q.z;
+      if (mid || high) EXPECT_GE(q.x, 1.8 - 1e-9);
+      bottom += low, floor += mid, ceiling += high;
+    }
+  }
+  EXPECT_GT(ceiling, 0);
+  EXPECT_GT(floor, 0);
+  EXPECT_GT(bottom, 0);
+  const double expected = 2 * M_PI * 0.6 * (1 - 0.3 / 3);
+  EXPECT_LT(area, expected);
+  EXPECT_GT(area, expected - 0.03);
+}
+
 // The blind hole in a block with a vee bottom (corpus/cad/blind_hole_vee_bottom.geo, derived
 // there: the planes z = 0.3 (1.3 - x) / 1.3 and z = 0.3 (x - 1.3) / 1.7 meeting along x = 1.3,
 // z = 0): every exit on the plane of its side of the ridge, and a ruling ending on the ridge

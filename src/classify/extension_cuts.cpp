@@ -131,6 +131,20 @@ bool overlap(const std::vector<std::vector<Vec3>>& a, const std::vector<std::vec
   return false;
 }
 
+/// The planar extension over the same region as `cut`, facing the other way (two surfaces on
+/// one plane facing each other across the solid, e.g. a Z profile's treads): two sheets, one
+/// on each side of one set of faces (Cut::faces_of). -1 when there is none.
+int facing_extension(const Context& x, const Decomposition& d, const Cut& cut) {
+  for (std::size_t e = 0; e < d.cuts.size(); ++e) {
+    const Cut& o = d.cuts[e];
+    if (o.kind == "extension" && o.problem.empty() && o.faces_of < 0 && o.polygon_normals.empty() &&
+        dot(o.normal, cut.normal) < -1 + 1e-9 && std::abs(o.offset + cut.offset) <= x.tol &&
+        same_polygons(o.polygons, cut.polygons, x.tol))
+      return static_cast<int>(e);
+  }
+  return -1;
+}
+
 /// Surface s at Type 3 curve c, continued along `plane` (its own, or its tangent plane along
 /// c), whose "+" normal is s's outward one: the parts of the plane's section adjacent to c,
 /// bounded by the blockers' lines; with a ruling direction, only the parts on its side of c.
@@ -218,19 +232,7 @@ void add_planar_extension(const Context& x, UnionFind& glued, const std::vector<
       ext[s].push_back(static_cast<int>(e));
       return;
     }
-  // The same region as another surface's extension, facing the other way (two surfaces on
-  // one plane facing each other across the solid, e.g. the flanks of a thread): two sheets,
-  // one on each side of one set of faces.
-  if (cut.problem.empty())
-    for (std::size_t e = 0; e < d.cuts.size(); ++e) {
-      const Cut& o = d.cuts[e];
-      if (o.kind == "extension" && o.problem.empty() && o.faces_of < 0 && o.polygon_normals.empty() &&
-          dot(o.normal, cut.normal) < -1 + 1e-9 && std::abs(o.offset + cut.offset) <= x.tol &&
-          same_polygons(o.polygons, cut.polygons, x.tol)) {
-        cut.faces_of = static_cast<int>(e);
-        break;
-      }
-    }
+  if (cut.problem.empty()) cut.faces_of = facing_extension(x, d, cut);
   if (!cut.problem.empty())
     d.problems.push_back("extension of surface " + std::to_string(s) + " at " + curve_name(b, c) + ": " + cut.problem);
   ext[s].push_back(static_cast<int>(d.cuts.size()));

@@ -14,6 +14,7 @@
 
 #include "classify/cycles.hpp"
 #include "classify/decompose.hpp"
+#include "mesh/union_find.hpp"
 #include "model/brep.hpp"
 #include "model/cad.hpp"
 
@@ -165,29 +166,41 @@ void along_generators(const std::vector<Vec3>& normal, std::vector<Vec3>& ruling
   for (Vec3& r : ruling) r = axis * side;
 }
 
-/// Where a ruling leaves the solid: the point, and the facet it leaves through, as a key that
-/// is the same for every facet of one planar surface (its surface id) and different for each
-/// facet of a curved one (-2 - the polygon), so that between two rulings with one key the
-/// exit is one plane.
+/// Where a ruling leaves (or enters) the solid: the point, and the facet it crosses, as a key
+/// that is the same for every facet of one planar surface (its surface id) and different for
+/// each facet of a curved one (-2 - the polygon), so that between two rulings with one key
+/// the crossing is one plane.
 struct Exit {
   Vec3 at;
   int key = -1;
   int surface = -1;
 };
 
+/// Where a ruling is inside the solid, from its foot: its first exit, then (a ruling that
+/// leaves the solid and enters it again, past a notch) an entry and an exit per further piece.
+using Profile = std::vector<Exit>;
+
 /// A ruling of the extension: its foot p on the curve, direction r, the surface's outward
-/// normal n there, and its exit as seen from the rulings before it (left) and after it
+/// normal n there, and its profile as seen from the rulings before it (left) and after it
 /// (right); the two differ only where the exit jumps (the ruling grazes an edge of the exit,
-/// and the solid goes on along it: a slot's wall parallel to the rulings).
+/// and the solid goes on along it: a slot's wall parallel to the rulings), or where a piece
+/// past a notch begins or ends.
 struct Column {
   Vec3 p, r, n;
-  Exit left, right;
+  Profile left, right;
 };
 
-bool shoot(const BRep& b, const std::vector<Vec3>& at_plane, const Vec3& p, const Vec3& r, Index skip, Index skip2,
-           double tol, Exit& e) {
+std::vector<int> keys(const Profile& q) {
+  std::vector<int> k;
+  for (const Exit& e : q) k.push_back(e.key);
+  return k;
+}
+
+/// The crossing of the ray p + t r after t = smin with the model (first_hit), or false.
+bool cross_boundary(const BRep& b, const std::vector<Vec3>& at_plane, const Vec3& p, const Vec3& r, Index skip,
+                    Index skip2, double smin, double& t, Exit& e) {
   size_t hit = 0;
-  const double t = first_hit(b, p, r, skip, skip2, tol, e.surface, hit);
+  t = first_hit(b, p, r, skip, skip2, smin, e.surface, hit);
   if (t < 0) return false;
   e.at = p + r * t;
   e.key = b.surfaces[e.surface].planar ? e.surface : -2 - static_cast<int>(hit);
@@ -211,32 +224,107 @@ bool at_boundary(const Solid& solid, const Vec3& q, double d) {
   return false;
 }
 
+/// The ruling's profile, with at most `pieces` pieces inside the solid (1: its first exit
+/// only). With more, every crossing of the boundary along the ruling is found, and the parts
+/// between them are inside or outside by their midpoints: a ruling through an edge of the
+/// boundary (a graze: two crossings within tol) stays inside, and a part inside along a wall
+/// (within tol of the outside) is none.
+bool shoot(const BRep& b, const Solid& solid, const std::vector<Vec3>& at_plane, const Vec3& p, const Vec3& r,
+           Index skip, Index skip2, double tol, int pieces, Profile& out) {
+  out.clear();
+  double t = 0;
+  Exit e;
+  if (!cross_boundary(b, at_plane, p, r, skip, skip2, tol, t, e)) return false;
+  if (pieces == 1) {
+    out.push_back(e);
+    return true;
+  }
+  std::vector<std::pair<double, Exit>> xs{{t, e}};
+  for (int k = 0; k < 16 && cross_boundary(b, at_plane, p, r, skip, skip2, t + 1e-6 * tol, t, e); ++k)
+    if (t - xs.back().first > tol) xs.push_back({t, e});
+  // Whether the part before crossing i is inside (the first: the ruling starts into the solid).
+  std::vector<char> in(xs.size() + 1, 0);
+  in[0] = 1;
+  for (size_t i = 1; i < xs.size(); ++i) {
+    const Vec3 mid = p + r * (0.5 * (xs[i - 1].first + xs[i].first));
+    in[i] = inside(solid, mid) && !at_boundary(solid, mid, tol);
+  }
+  for (size_t i = 0; i < xs.size() && static_cast<int>(out.size()) < 2 * pieces - 1; ++i)
+    if (in[i] != in[i + 1]) out.push_back(xs[i].second);
+  if (out.size() % 2 == 0) out.pop_back();  // an entry without its exit (the pieces counted)
+  return !out.empty();
+}
+
+/// Whether the point at distance s from the foot along the ruling is inside by the profile.
+bool inside_by(const Column& c, const Profile& q, double s) {
+  double lo = 0;
+  for (size_t i = 0; i < q.size(); i += 2) {
+    const double hi = dot(q[i].at - c.p, c.r);
+    if (s > lo && s < hi) return true;
+    if (i + 1 < q.size()) lo = dot(q[i + 1].at - c.p, c.r);
+  }
+  return false;
+}
+
+/// At a change of the profile (x.left before it, x.right after it, on one ruling): the parts
+/// of the ruling inside by one profile and outside by the other must lie on the boundary (a
+/// wall along the ruling); points of the two within tol are made one. The problem, or "".
+std::string join_profiles(const Solid& solid, Column& x, double tol, double diag, int pieces) {
+  std::vector<double> at{0};
+  for (const Profile* q : {&x.left, &x.right})
+    for (const Exit& e : *q) at.push_back(dot(e.at - x.p, x.r));
+  std::sort(at.begin(), at.end());
+  for (size_t k = 0; k + 1 < at.size(); ++k) {
+    if (at[k + 1] - at[k] <= tol) continue;
+    const double mid = 0.5 * (at[k] + at[k + 1]);
+    if (inside_by(x, x.left, mid) == inside_by(x, x.right, mid)) continue;
+    for (double f : {0.25, 0.5, 0.75})
+      if (!at_boundary(solid, x.p + x.r * (at[k] + (at[k + 1] - at[k]) * f), 1e-6 * diag)) {
+        const int from = x.left.empty() ? -1 : x.left.back().surface, to = x.right.empty() ? -1 : x.right.back().surface;
+        return "its extension's rulings jump at (" + std::to_string(x.p.x) + ", " + std::to_string(x.p.y) + ", " +
+               std::to_string(x.p.z) + ") from surface " + std::to_string(from) + " to surface " + std::to_string(to) +
+               " across the solid";
+      }
+  }
+  // One point where the two meet within tol (on the edge between two facets); within a few
+  // tol for the pieces past a notch (an entry and an exit where it closes to a point,
+  // shoot's crossings within tol being one).
+  const double near = pieces > 1 ? 4 * tol : tol;
+  for (Exit& e : x.left)
+    for (const Exit& f : x.right)
+      if (norm(e.at - f.at) <= near) e.at = f.at;
+  for (Profile* q : {&x.left, &x.right})
+    for (size_t i = 1; i < q->size(); ++i)
+      if (norm((*q)[i].at - (*q)[i - 1].at) <= near) (*q)[i].at = (*q)[i - 1].at;
+  return "";
+}
+
 /// The rulings from column a to column c (both included; the feet of curve points a_point and
-/// c_point, whose polygons the rulings between them skip): where their exits leave through
+/// c_point, whose polygons the rulings between them skip): where their profiles cross
 /// different facets (keys), the ruling at the change, found by bisection along the curve
-/// segment (the foot and direction interpolated); at a jump, with its two exits. A problem
-/// (and no column) when a ruling misses the boundary, a jump runs inside the solid, or the
-/// changes do not end.
+/// segment (the foot and direction interpolated), with its two profiles (join_profiles). A
+/// problem (and no column) when a ruling misses the boundary, a jump runs inside the solid,
+/// or the changes do not end.
 std::vector<Column> exit_columns(const BRep& b, const Solid& solid, const std::vector<Vec3>& at_plane, const Column& a,
-                                 const Column& c, Index a_point, Index c_point, double tol, double diag,
+                                 const Column& c, Index a_point, Index c_point, double tol, double diag, int pieces,
                                  std::string& problem) {
   auto column_at = [&](double t, Column& out) {
     out.p = a.p + (c.p - a.p) * t;
     out.r = a.r == c.r ? a.r : normalized(a.r * (1 - t) + c.r * t);
     out.n = normalized(a.n * (1 - t) + c.n * t);
-    if (!shoot(b, at_plane, out.p, out.r, a_point, c_point, tol, out.left)) return false;
+    if (!shoot(b, solid, at_plane, out.p, out.r, a_point, c_point, tol, pieces, out.left)) return false;
     out.right = out.left;
     return true;
   };
   std::vector<Column> cols{a, c};
   std::vector<double> ts{0, 1};
   std::vector<char> checked{0, 0};  // whether the span after column k was sampled
-  for (size_t k = 0; k + 1 < cols.size();) {
-    if (cols.size() > 4096) {
+  for (size_t k = 0, rounds = 0; k + 1 < cols.size(); ++rounds) {
+    if (cols.size() > 4096 || rounds > 65536) {
       problem = "its extension's exit changes facet more than 4096 times between two curve points";
       return {};
     }
-    const int ka = cols[k].right.key, kc = cols[k + 1].left.key;
+    const std::vector<int> ka = keys(cols[k].right), kc = keys(cols[k + 1].left);
     if (ka == kc) {
       // One key at both ends: a facet in between (an island of another surface) shows at a
       // sample; then the span is split there and its changes found.
@@ -246,7 +334,7 @@ std::vector<Column> exit_columns(const BRep& b, const Solid& solid, const std::v
           Column x;
           const double t = ts[k] + (ts[k + 1] - ts[k]) * f;
           if (!column_at(t, x)) break;
-          if (x.left.key != ka) {
+          if (keys(x.left) != ka) {
             cols.insert(cols.begin() + k + 1, x);
             ts.insert(ts.begin() + k + 1, t);
             checked.insert(checked.begin() + k + 1, 0);
@@ -267,29 +355,20 @@ std::vector<Column> exit_columns(const BRep& b, const Solid& solid, const std::v
         problem = "a ruling of its extension does not meet the boundary";
         return {};
       }
-      if (x.left.key == ka) lo = mid, L = x;
+      if (keys(x.left) == ka) lo = mid, L = x;
       else hi = mid, H = x;
     }
     Column x = H;
-    x.left = L.right;  // the exit before the change
-    if (norm(x.left.at - x.right.at) > tol) {
-      // A jump: the segment between the two exits must lie on the boundary.
-      for (double f : {0.25, 0.5, 0.75})
-        if (!at_boundary(solid, x.left.at + (x.right.at - x.left.at) * f, 1e-6 * diag)) {
-          problem = "its extension's rulings jump at (" + std::to_string(x.p.x) + ", " + std::to_string(x.p.y) + ", " +
-                    std::to_string(x.p.z) + ") from surface " + std::to_string(x.left.surface) + " to surface " +
-                    std::to_string(x.right.surface) + " across the solid";
-          return {};
-        }
-    } else {
-      x.left.at = x.right.at;  // one point on the edge between the two facets
-    }
-    // A change at a column's foot (its exit on a facet's edge): that column takes the exit on
-    // the change's side, rather than a strip of no width beside it.
-    auto take = [&](Exit& e, const Exit& from) {
-      const Vec3 at = e.at;
+    x.left = L.right;  // the profile before the change
+    if (problem = join_profiles(solid, x, tol, diag, pieces); !problem.empty()) return {};
+    // A change at a column's foot (its exit on a facet's edge): that column takes the profile
+    // on the change's side, rather than a strip of no width beside it.
+    auto take = [&](Profile& e, const Profile& from) {
+      const Profile old = e;
       e = from;
-      if (norm(from.at - at) <= tol) e.at = at;  // the same point: no jump
+      for (Exit& x : e)
+        for (const Exit& o : old)
+          if (norm(o.at - x.at) <= tol) x.at = o.at;  // the same point: no jump
     };
     if (norm(x.p - cols[k].p) <= 1e-6 * diag) {
       take(cols[k].right, x.right);
@@ -306,48 +385,154 @@ std::vector<Column> exit_columns(const BRep& b, const Solid& solid, const std::v
   return cols;
 }
 
-/// An open curve's extension ends at its first and last rulings: each must run along the
-/// boundary (a surface at the end vertex holding it, as a side wall normal to the curve holds
-/// a cylinder's generator), the solid just past it (`along`: out past the curve's end) empty;
-/// else the level 2 sheet would end inside. `exit`: its exit on the extension's side. The
+/// An open curve's extension ends at its first and last rulings: each of their pieces (from
+/// `from` to `to`) must run along the boundary (a surface at the end vertex holding it, as a
+/// side wall normal to the curve holds a cylinder's generator), the solid just past it
+/// (`along`: out past the curve's end) empty; else the level 2 sheet would end inside. The
 /// problem, or "".
-std::string side_inside(const Solid& solid, const Column& end, const Vec3& exit, const Vec3& along, double diag) {
+std::string side_inside(const Solid& solid, const Column& end, const Vec3& from, const Vec3& to, const Vec3& along,
+                        double diag) {
   Vec3 away = along - end.r * dot(along, end.r);
   if (!(norm(away) > 0)) return "";
   away = normalized(away);
   for (double f : {0.25, 0.5, 0.75})
-    if (inside(solid, end.p + (exit - end.p) * f + away * (1e-6 * diag)))
+    if (inside(solid, from + (to - from) * f + away * (1e-6 * diag)))
       return "its extension's side at the curve's end (" + std::to_string(end.p.x) + ", " + std::to_string(end.p.y) +
              ", " + std::to_string(end.p.z) + ") runs inside the solid, on no surface";
   return "";
 }
 
-/// The strip between two columns as triangles: the feet, the exits facing each other, and at
-/// a jump the nearer exit too (it lies on the edge to the farther one, which would otherwise
-/// meet the next strip's edge in a T). A quad is split along the diagonal from a's foot, a
-/// longer polygon by clipping its fattest ears.
-std::vector<std::vector<Vec3>> strip_triangles(const Column& a, const Column& c) {
-  std::vector<Vec3> poly{a.p, c.p};
-  if (norm(c.left.at - c.p) > norm(c.right.at - c.p) && !(c.left.at == c.right.at)) poly.push_back(c.right.at);
-  poly.push_back(c.left.at);
-  poly.push_back(a.right.at);
-  if (norm(a.right.at - a.p) > norm(a.left.at - a.p) && !(a.left.at == a.right.at)) poly.push_back(a.left.at);
-  if (poly.size() == 4) return {{poly[0], poly[1], poly[2]}, {poly[0], poly[2], poly[3]}};  // the foot a.p's diagonal
-  std::vector<std::vector<Vec3>> out;
-  while (poly.size() > 3) {
-    size_t best = 0;
-    double quality = -1;
-    for (size_t k = 0; k < poly.size(); ++k) {
-      const Vec3 &u = poly[(k + poly.size() - 1) % poly.size()], &v = poly[k], &w = poly[(k + 1) % poly.size()];
-      const double per = norm(v - u) + norm(w - v) + norm(u - w);
-      const double q = per > 0 ? norm(cross(v - u, w - u)) / (per * per) : 0;
-      if (q > quality) quality = q, best = k;
+/// The strip between two columns as triangles, one polygon per piece of their profiles (a's
+/// right, c's left: the same number of pieces), from its start (the foot, or the piece's
+/// entry) to its exit on both; with the points of each column's other profile that lie inside
+/// the piece (at a jump the nearer exit, where a notch begins its entry and exit), which
+/// would otherwise meet the next strip's edge in a T. A quad is split along the diagonal from
+/// a's start, a longer polygon by clipping its fattest ears. Each triangle with its piece.
+std::vector<std::pair<std::vector<Vec3>, int>> strip_triangles(const Column& a, const Column& c) {
+  std::vector<std::pair<std::vector<Vec3>, int>> out;
+  const size_t pieces = std::min(a.right.size(), c.left.size()) / 2 + 1;
+  auto inner = [](const Column& k, const Profile& other, const Vec3& from, const Vec3& to) {
+    const double lo = dot(from - k.p, k.r), hi = dot(to - k.p, k.r);
+    std::vector<std::pair<double, Vec3>> pts;
+    for (const Exit& e : other) {
+      const double s = dot(e.at - k.p, k.r);
+      if (s > lo && s < hi && !(e.at == from) && !(e.at == to) &&
+          std::none_of(pts.begin(), pts.end(), [&](const auto& q) { return q.second == e.at; }))
+        pts.push_back({s, e.at});
     }
-    const size_t n = poly.size();
-    out.push_back({poly[(best + n - 1) % n], poly[best], poly[(best + 1) % n]});
-    poly.erase(poly.begin() + best);
+    std::sort(pts.begin(), pts.end(), [](const auto& u, const auto& v) { return u.first < v.first; });
+    std::vector<Vec3> v;
+    for (const auto& q : pts) v.push_back(q.second);
+    return v;
+  };
+  for (size_t i = 0; i < pieces; ++i) {
+    const Vec3 a0 = i == 0 ? a.p : a.right[2 * i - 1].at, a1 = a.right[2 * i].at;
+    const Vec3 c0 = i == 0 ? c.p : c.left[2 * i - 1].at, c1 = c.left[2 * i].at;
+    std::vector<Vec3> poly{a0, c0};
+    for (const Vec3& q : inner(c, c.right, c0, c1)) poly.push_back(q);
+    poly.push_back(c1);
+    poly.push_back(a1);
+    const std::vector<Vec3> back = inner(a, a.left, a0, a1);
+    poly.insert(poly.end(), back.rbegin(), back.rend());
+    if (poly.size() == 4) {  // the start a0's diagonal
+      out.push_back({{poly[0], poly[1], poly[2]}, static_cast<int>(i)});
+      out.push_back({{poly[0], poly[2], poly[3]}, static_cast<int>(i)});
+      continue;
+    }
+    while (poly.size() > 3) {
+      size_t best = 0;
+      double quality = -1;
+      for (size_t k = 0; k < poly.size(); ++k) {
+        const Vec3 &u = poly[(k + poly.size() - 1) % poly.size()], &v = poly[k], &w = poly[(k + 1) % poly.size()];
+        const double per = norm(v - u) + norm(w - v) + norm(u - w);
+        const double q = per > 0 ? norm(cross(v - u, w - u)) / (per * per) : 0;
+        if (q > quality) quality = q, best = k;
+      }
+      const size_t n = poly.size();
+      out.push_back({{poly[(best + n - 1) % n], poly[best], poly[(best + 1) % n]}, static_cast<int>(i)});
+      poly.erase(poly.begin() + best);
+    }
+    out.push_back({poly, static_cast<int>(i)});
   }
-  out.push_back(poly);
+  return out;
+}
+
+/// The triangles connected through shared edges to one of piece 0 (a piece past a notch
+/// that never meets the first pieces, e.g. across a gap of the part, is not the extension).
+void keep_joined(RuledExtension& out, const std::vector<int>& piece) {
+  const size_t T = out.polygons.size();
+  UnionFind u(T);
+  std::map<std::array<double, 6>, size_t> edge;
+  for (size_t t = 0; t < T; ++t)
+    for (size_t k = 0; k < 3; ++k) {
+      Vec3 p = out.polygons[t][k], q = out.polygons[t][(k + 1) % 3];
+      std::array<double, 6> key{p.x, p.y, p.z, q.x, q.y, q.z};
+      if (std::array<double, 3>{q.x, q.y, q.z} < std::array<double, 3>{p.x, p.y, p.z})
+        key = {q.x, q.y, q.z, p.x, p.y, p.z};
+      auto [it, fresh] = edge.emplace(key, t);
+      if (!fresh) u.join(it->second, t);
+    }
+  std::vector<char> rooted(T, 0);
+  for (size_t t = 0; t < T; ++t)
+    if (piece[t] == 0) rooted[u.find(t)] = 1;
+  RuledExtension kept;
+  for (size_t t = 0; t < T; ++t)
+    if (rooted[u.find(t)]) kept.polygons.push_back(out.polygons[t]), kept.normals.push_back(out.normals[t]);
+  out.polygons = std::move(kept.polygons);
+  out.normals = std::move(kept.normals);
+}
+
+/// The extension swept from the curve points pts along their rulings, each ruling taken in at
+/// most `pieces` pieces inside the solid: between two rulings leaving through different
+/// facets (exit_columns), the rulings where the exit changes; an open curve's end rulings
+/// must run along the boundary (side_inside); the strips as triangles facing the surface's
+/// outward normal (the cut's "+" side).
+RuledExtension sweep(const BRep& b, const Solid& solid, const std::vector<Vec3>& at_plane, const std::vector<Index>& pts,
+                     const std::vector<Vec3>& ruling, const std::vector<Vec3>& normal, bool open, double tol,
+                     double diag, int pieces) {
+  RuledExtension out;
+  const size_t n = pts.size(), strips = open ? n - 1 : n;
+  std::vector<Column> cols;
+  for (size_t i = 0; i < n; ++i) {
+    Column c{at_plane[pts[i]], ruling[i], normal[i], {}, {}};
+    if (!shoot(b, solid, at_plane, c.p, c.r, pts[i], pts[i], tol, pieces, c.left)) {
+      out.problem = "the ruling at curve point " + std::to_string(pts[i]) + " does not meet the boundary";
+      return out;
+    }
+    c.right = c.left;
+    cols.push_back(c);
+  }
+  std::vector<Column> all;
+  for (size_t i = 0; i < strips; ++i) {
+    std::vector<Column> strip = exit_columns(b, solid, at_plane, cols[i], cols[(i + 1) % n], pts[i], pts[(i + 1) % n],
+                                             tol, diag, pieces, out.problem);
+    if (!out.problem.empty()) return out;
+    all.insert(all.end(), strip.begin(), strip.end() - 1);
+  }
+  if (open) {
+    all.push_back(cols.back());
+    for (auto [end, q, along] : {std::tuple{&all.front(), &all.front().right, b.points[pts[0]] - b.points[pts[1]]},
+                                 std::tuple{&all.back(), &all.back().left, b.points[pts[n - 1]] - b.points[pts[n - 2]]}})
+      for (size_t i = 0; i < q->size() && out.problem.empty(); i += 2)
+        out.problem = side_inside(solid, *end, i == 0 ? end->p : (*q)[i - 1].at, (*q)[i].at, along, diag);
+    if (!out.problem.empty()) return out;
+  }
+  const size_t m = all.size();
+  std::vector<int> piece;
+  for (size_t k = 0; k < (open ? m - 1 : m); ++k) {
+    const Column &a = all[k], &c = all[(k + 1) % m];
+    const Vec3 side = a.n + c.n;
+    for (auto& [tri, i] : strip_triangles(a, c)) {
+      Vec3 tn = cross(tri[1] - tri[0], tri[2] - tri[0]);
+      if (!(norm(tn) > 0)) continue;
+      tn = normalized(tn);
+      if (dot(tn, side) < 0) tn = tn * -1.0;
+      out.polygons.push_back(std::move(tri));
+      out.normals.push_back(tn);
+      piece.push_back(i);
+    }
+  }
+  if (pieces > 1) keep_joined(out, piece);
   return out;
 }
 
@@ -410,49 +595,15 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
       std::fill(ruling.begin(), ruling.end(), mean);
     }
   }
-  // Each ruling to where it leaves the solid, and between two rulings leaving through
-  // different facets of the exit (exit_columns), the rulings where the exit changes facet.
-  const size_t strips = open ? n - 1 : n;
-  std::vector<Column> cols;
-  for (size_t i = 0; i < n; ++i) {
-    Column c{at_plane[pts[i]], ruling[i], normal[i], {}, {}};
-    if (!shoot(b, at_plane, c.p, c.r, pts[i], pts[i], tol, c.left)) {
-      out.problem = "the ruling at curve point " + std::to_string(pts[i]) + " does not meet the boundary";
-      return out;
-    }
-    c.right = c.left;
-    cols.push_back(c);
+  // A ruling that leaves the solid and enters it again (past a notch under the curve) makes
+  // the rulings jump across the solid where the notch begins: its pieces past the notch are
+  // then part of the extension too, where they join the first ones.
+  RuledExtension swept = sweep(b, solid, at_plane, pts, ruling, normal, open, tol, diag, 1);
+  if (swept.problem.find("across the solid") != std::string::npos) {
+    RuledExtension further = sweep(b, solid, at_plane, pts, ruling, normal, open, tol, diag, 2);
+    if (further.problem.empty()) return further;
   }
-  std::vector<Column> all;
-  for (size_t i = 0; i < strips; ++i) {
-    std::vector<Column> strip =
-        exit_columns(b, solid, at_plane, cols[i], cols[(i + 1) % n], pts[i], pts[(i + 1) % n], tol, diag, out.problem);
-    if (!out.problem.empty()) return out;
-    all.insert(all.end(), strip.begin(), strip.end() - 1);
-  }
-  if (open) all.push_back(cols.back());
-  if (open) {
-    const Column &first = all.front(), &last = all.back();
-    out.problem = side_inside(solid, first, first.right.at, b.points[pts[0]] - b.points[pts[1]], diag);
-    if (out.problem.empty())
-      out.problem = side_inside(solid, last, last.left.at, b.points[pts[n - 1]] - b.points[pts[n - 2]], diag);
-    if (!out.problem.empty()) return out;
-  }
-  // The strips, as triangles facing the surface's outward normal (the cut's "+" side).
-  const size_t m = all.size();
-  for (size_t k = 0; k < (open ? m - 1 : m); ++k) {
-    const Column &a = all[k], &c = all[(k + 1) % m];
-    const Vec3 side = a.n + c.n;
-    for (std::vector<Vec3> tri : strip_triangles(a, c)) {
-      Vec3 tn = cross(tri[1] - tri[0], tri[2] - tri[0]);
-      if (!(norm(tn) > 0)) continue;
-      tn = normalized(tn);
-      if (dot(tn, side) < 0) tn = tn * -1.0;
-      out.polygons.push_back(std::move(tri));
-      out.normals.push_back(tn);
-    }
-  }
-  return out;
+  return swept;
 }
 
 bool tangent_plane_along(const BRep& b, int s, int c, double tol, TangentPlane& out) {
