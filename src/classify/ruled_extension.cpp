@@ -224,14 +224,19 @@ bool at_boundary(const Solid& solid, const Vec3& q, double d) {
   return false;
 }
 
+/// The rulings the pieces past a notch may take in one extension (each searches every
+/// crossing along it): a fast refusal where they would take minutes.
+constexpr long kPastNotchRulings = 20000;
+
 /// The ruling's profile, with at most `pieces` pieces inside the solid (1: its first exit
 /// only). With more, every crossing of the boundary along the ruling is found, and the parts
 /// between them are inside or outside by their midpoints: a ruling through an edge of the
 /// boundary (a graze: two crossings within tol) stays inside, and a part inside along a wall
 /// (within tol of the outside) is none.
 bool shoot(const BRep& b, const Solid& solid, const std::vector<Vec3>& at_plane, const Vec3& p, const Vec3& r,
-           Index skip, Index skip2, double tol, int pieces, Profile& out) {
+           Index skip, Index skip2, double tol, int pieces, Profile& out, long& budget) {
   out.clear();
+  if (pieces > 1 && --budget < 0) return false;
   double t = 0;
   Exit e;
   if (!cross_boundary(b, at_plane, p, r, skip, skip2, tol, t, e)) return false;
@@ -240,7 +245,7 @@ bool shoot(const BRep& b, const Solid& solid, const std::vector<Vec3>& at_plane,
     return true;
   }
   std::vector<std::pair<double, Exit>> xs{{t, e}};
-  for (int k = 0; k < 16 && cross_boundary(b, at_plane, p, r, skip, skip2, t + 1e-6 * tol, t, e); ++k)
+  for (int k = 0; k < 4 * pieces && cross_boundary(b, at_plane, p, r, skip, skip2, t + 1e-6 * tol, t, e); ++k)
     if (t - xs.back().first > tol) xs.push_back({t, e});
   // Whether the part before crossing i is inside (the first: the ruling starts into the solid).
   std::vector<char> in(xs.size() + 1, 0);
@@ -307,12 +312,12 @@ std::string join_profiles(const Solid& solid, Column& x, double tol, double diag
 /// or the changes do not end.
 std::vector<Column> exit_columns(const BRep& b, const Solid& solid, const std::vector<Vec3>& at_plane, const Column& a,
                                  const Column& c, Index a_point, Index c_point, double tol, double diag, int pieces,
-                                 std::string& problem) {
+                                 long& budget, std::string& problem) {
   auto column_at = [&](double t, Column& out) {
     out.p = a.p + (c.p - a.p) * t;
     out.r = a.r == c.r ? a.r : normalized(a.r * (1 - t) + c.r * t);
     out.n = normalized(a.n * (1 - t) + c.n * t);
-    if (!shoot(b, solid, at_plane, out.p, out.r, a_point, c_point, tol, pieces, out.left)) return false;
+    if (!shoot(b, solid, at_plane, out.p, out.r, a_point, c_point, tol, pieces, out.left, budget)) return false;
     out.right = out.left;
     return true;
   };
@@ -320,8 +325,10 @@ std::vector<Column> exit_columns(const BRep& b, const Solid& solid, const std::v
   std::vector<double> ts{0, 1};
   std::vector<char> checked{0, 0};  // whether the span after column k was sampled
   for (size_t k = 0, rounds = 0; k + 1 < cols.size(); ++rounds) {
-    if (cols.size() > 4096 || rounds > 65536) {
-      problem = "its extension's exit changes facet more than 4096 times between two curve points";
+    // (the pieces past a notch: every crossing along each ruling is searched, so fewer)
+    if (cols.size() > (pieces > 1 ? 256u : 4096u) || rounds > 65536) {
+      problem = "its extension's exit changes facet more than " + std::to_string(pieces > 1 ? 256 : 4096) +
+                " times between two curve points";
       return {};
     }
     const std::vector<int> ka = keys(cols[k].right), kc = keys(cols[k + 1].left);
@@ -352,7 +359,8 @@ std::vector<Column> exit_columns(const BRep& b, const Solid& solid, const std::v
       const double mid = 0.5 * (lo + hi);
       Column x;
       if (!column_at(mid, x)) {
-        problem = "a ruling of its extension does not meet the boundary";
+        problem = budget < 0 ? "its extension past a notch needs more than " + std::to_string(kPastNotchRulings) + " rulings"
+                             : "a ruling of its extension does not meet the boundary";
         return {};
       }
       if (keys(x.left) == ka) lo = mid, L = x;
@@ -491,11 +499,12 @@ RuledExtension sweep(const BRep& b, const Solid& solid, const std::vector<Vec3>&
                      const std::vector<Vec3>& ruling, const std::vector<Vec3>& normal, bool open, double tol,
                      double diag, int pieces) {
   RuledExtension out;
+  long budget = kPastNotchRulings;  // (counted with pieces > 1 only)
   const size_t n = pts.size(), strips = open ? n - 1 : n;
   std::vector<Column> cols;
   for (size_t i = 0; i < n; ++i) {
     Column c{at_plane[pts[i]], ruling[i], normal[i], {}, {}};
-    if (!shoot(b, solid, at_plane, c.p, c.r, pts[i], pts[i], tol, pieces, c.left)) {
+    if (!shoot(b, solid, at_plane, c.p, c.r, pts[i], pts[i], tol, pieces, c.left, budget)) {
       out.problem = "the ruling at curve point " + std::to_string(pts[i]) + " does not meet the boundary";
       return out;
     }
@@ -505,7 +514,7 @@ RuledExtension sweep(const BRep& b, const Solid& solid, const std::vector<Vec3>&
   std::vector<Column> all;
   for (size_t i = 0; i < strips; ++i) {
     std::vector<Column> strip = exit_columns(b, solid, at_plane, cols[i], cols[(i + 1) % n], pts[i], pts[(i + 1) % n],
-                                             tol, diag, pieces, out.problem);
+                                             tol, diag, pieces, budget, out.problem);
     if (!out.problem.empty()) return out;
     all.insert(all.end(), strip.begin(), strip.end() - 1);
   }

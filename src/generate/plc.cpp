@@ -390,11 +390,16 @@ std::set<int> surfaces_near(const Vec3& p, const std::vector<Facet>& model, cons
 /// The surface's facets, each planar on its own in rounded coordinates, meet there at a
 /// bend of rounding; a straight border across them would be a chord that leaves the solid by
 /// the bend (a sliver of cut outside the model).
-std::vector<Index> along_model_edges(const std::vector<Index>& loop, Points& corners, const std::vector<Facet>& model,
-                                     const Points& pts, double tol, const std::optional<K::Plane_3>& own) {
+std::vector<Index> along_model_edges(const std::vector<Index>& loop, Points& corners, const BRep& brep,
+                                     const std::vector<Facet>& model, const Points& pts, double tol,
+                                     const std::optional<K::Plane_3>& own) {
+  // Model edges between two facets of one planar surface (on a curved one the chord is the
+  // facets' own approximation, and a corner at each of their edges would cost exact
+  // constructions by the thousand).
   std::map<Seg, std::set<int>> edge_surfaces;  // model edge -> the markers of its facets
   for (const Facet& f : model)
     for (size_t k = 0; k < f.loop.size(); ++k) edge_surfaces[seg(f.loop[k], f.loop[(k + 1) % f.loop.size()])].insert(f.marker);
+  auto planar = [&](int m) { return m >= 0 && m < static_cast<int>(brep.surfaces.size()) && brep.surfaces[m].planar; };
   std::vector<std::set<int>> near(loop.size());
   for (size_t i = 0; i < loop.size(); ++i) near[i] = surfaces_near(corners.approx[loop[i]], model, pts, tol);
   std::vector<Index> out;
@@ -414,7 +419,8 @@ std::vector<Index> along_model_edges(const std::vector<Index>& loop, Points& cor
     eb = CGAL::Bbox_3(eb.xmin() - tol, eb.ymin() - tol, eb.zmin() - tol, eb.xmax() + tol, eb.ymax() + tol, eb.zmax() + tol);
     std::vector<std::pair<double, P3>> found;  // parameter along a-b, the point
     for (const auto& [e, markers] : edge_surfaces) {
-      if (markers.size() != 1 || !along.count(*markers.begin())) continue;  // a curve, or another surface
+      if (markers.size() != 1 || !along.count(*markers.begin()) || !planar(*markers.begin()))
+        continue;  // a curve, another surface, or a curved one
       const auto [u, v] = e;
       if (!CGAL::do_overlap(pts.p[u].bbox() + pts.p[v].bbox(), eb)) continue;
       const Vec3 pu = pts.approx[u], ev = pts.approx[v] - pu;
@@ -874,7 +880,7 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
     // itself or touch itself once its corners are snapped onto the model: one loop per simple
     // part, without the spikes (a loop left with no part is reported by add_polygon).
     loop = without_spikes(dedup_loop(std::move(loop)), corners, tol);
-    loop = along_model_edges(loop, corners, model_facets, pts, tol, own);
+    loop = along_model_edges(loop, corners, model, model_facets, pts, tol, own);
     std::vector<std::vector<Index>> parts = simple_parts(loop);
     if (parts.empty()) parts.push_back(std::move(loop));
     for (const std::vector<Index>& part : parts) {
