@@ -390,16 +390,24 @@ std::set<int> surfaces_near(const Vec3& p, const std::vector<Facet>& model, cons
 /// The surface's facets, each planar on its own in rounded coordinates, meet there at a
 /// bend of rounding; a straight border across them would be a chord that leaves the solid by
 /// the bend (a sliver of cut outside the model).
-std::vector<Index> along_model_edges(const std::vector<Index>& loop, Points& corners, const BRep& brep,
-                                     const std::vector<Facet>& model, const Points& pts, double tol,
-                                     const std::optional<K::Plane_3>& own) {
-  // Model edges between two facets of one planar surface (on a curved one the chord is the
-  // facets' own approximation, and a corner at each of their edges would cost exact
-  // constructions by the thousand).
-  std::map<Seg, std::set<int>> edge_surfaces;  // model edge -> the markers of its facets
+/// The model edges between two facets of one planar surface, with that surface (on a curved
+/// one the chord is the facets' own approximation, and a corner at each of their edges would
+/// cost exact constructions by the thousand).
+std::map<Seg, int> edges_inside_planar_surfaces(const BRep& brep, const std::vector<Facet>& model) {
+  std::map<Seg, std::set<int>> markers;  // model edge -> the markers of its facets
   for (const Facet& f : model)
-    for (size_t k = 0; k < f.loop.size(); ++k) edge_surfaces[seg(f.loop[k], f.loop[(k + 1) % f.loop.size()])].insert(f.marker);
-  auto planar = [&](int m) { return m >= 0 && m < static_cast<int>(brep.surfaces.size()) && brep.surfaces[m].planar; };
+    for (size_t k = 0; k < f.loop.size(); ++k) markers[seg(f.loop[k], f.loop[(k + 1) % f.loop.size()])].insert(f.marker);
+  std::map<Seg, int> out;
+  for (const auto& [e, m] : markers) {
+    const int s = *m.begin();
+    if (m.size() == 1 && s >= 0 && s < static_cast<int>(brep.surfaces.size()) && brep.surfaces[s].planar) out[e] = s;
+  }
+  return out;
+}
+
+std::vector<Index> along_model_edges(const std::vector<Index>& loop, Points& corners,
+                                     const std::map<Seg, int>& inner_edges, const std::vector<Facet>& model,
+                                     const Points& pts, double tol, const std::optional<K::Plane_3>& own) {
   std::vector<std::set<int>> near(loop.size());
   for (size_t i = 0; i < loop.size(); ++i) near[i] = surfaces_near(corners.approx[loop[i]], model, pts, tol);
   std::vector<Index> out;
@@ -418,9 +426,8 @@ std::vector<Index> along_model_edges(const std::vector<Index>& loop, Points& cor
     CGAL::Bbox_3 eb = corners.p[ia].bbox() + corners.p[ib].bbox();
     eb = CGAL::Bbox_3(eb.xmin() - tol, eb.ymin() - tol, eb.zmin() - tol, eb.xmax() + tol, eb.ymax() + tol, eb.zmax() + tol);
     std::vector<std::pair<double, P3>> found;  // parameter along a-b, the point
-    for (const auto& [e, markers] : edge_surfaces) {
-      if (markers.size() != 1 || !along.count(*markers.begin()) || !planar(*markers.begin()))
-        continue;  // a curve, another surface, or a curved one
+    for (const auto& [e, surface] : inner_edges) {
+      if (!along.count(surface)) continue;
       const auto [u, v] = e;
       if (!CGAL::do_overlap(pts.p[u].bbox() + pts.p[v].bbox(), eb)) continue;
       const Vec3 pu = pts.approx[u], ev = pts.approx[v] - pu;
@@ -445,7 +452,7 @@ std::vector<Index> along_model_edges(const std::vector<Index>& loop, Points& cor
     std::sort(found.begin(), found.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
     for (const auto& [t, q] : found) {
       const Vec3 x = to_vec(q);
-      if (dist(x, corners.approx[out.back()]) <= tol || dist(x, b) <= tol) continue;  // at a vertex of the model: one
+      if (dist(x, corners.approx[out.back()]) <= tol || dist(x, b) <= tol) continue;  // several edges through one point
       const Index id = corners.add(q);
       if (id != out.back() && id != ib) out.push_back(id);
     }
@@ -827,6 +834,7 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
     const K::Plane_3 pl(exact(a.through[0]), exact(a.through[1]), exact(a.through[2]));
     if (!pl.is_degenerate()) axial.push_back({pl, {a.normal.x, a.normal.y, a.normal.z, dot(a.normal, a.through[0])}});
   }
+  const std::map<Seg, int> inner_edges = edges_inside_planar_surfaces(model, model_facets);
   std::vector<CutLoop> loops;
   for (const CutPolygon& c : cuts) {
     if (c.id < 0) throw Error(src + ": cut with negative id " + std::to_string(c.id));
@@ -880,7 +888,7 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
     // itself or touch itself once its corners are snapped onto the model: one loop per simple
     // part, without the spikes (a loop left with no part is reported by add_polygon).
     loop = without_spikes(dedup_loop(std::move(loop)), corners, tol);
-    loop = along_model_edges(loop, corners, model, model_facets, pts, tol, own);
+    loop = along_model_edges(loop, corners, inner_edges, model_facets, pts, tol, own);
     std::vector<std::vector<Index>> parts = simple_parts(loop);
     if (parts.empty()) parts.push_back(std::move(loop));
     for (const std::vector<Index>& part : parts) {
