@@ -43,10 +43,11 @@ bool hull_soup(const std::vector<std::array<int, 3>>& pts, std::vector<Vec3>& po
 }  // namespace
 
 FUNSHEET_PROP(ClassifyHullProps, DerivedExactIsValidOrNamesConflictsAndBeatsTheGreedy,
-              {.min_shares = {{{"valences in the derived table"}, 0.20}, {{"a valence above it"}, 0.01}},
+              {.min_shares = {{{"valences in the derived table"}, 0.20}},
                .default_cases = 300}) {
-  // (A valence above the derived table: about 7-14 % of the hulls; 300 cases, about 8 s,
-  // so that the stated 1 % holds with a margin.)
+  // (A valence above the derived table, 9 or more: none in 300 hulls since the table reaches
+  // valence 8, where 7-14 % were above valence 5. The conflict branch stays asserted; the
+  // nonagonal pyramid of GenerateChain.ClassifyUsesTheSameChain is such a model.)
   const int n = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(5, 12));
   // (resize: rapidcheck scales inRange by the test size, which is 0 at first)
   const auto pts = *rc::gen::resize(100, rc::gen::container<std::vector<std::array<int, 3>>>(

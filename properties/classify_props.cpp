@@ -180,13 +180,12 @@ FUNSHEET_PROP(ClassifyProps, ExactIsValidOrNamesAMinimalConflictPaperRules,
   check_solvers(s.brep(), Rules::paper);
 }
 
-// (No valid assignment: 10-17 % of the models; 300 cases so that the stated 3 % holds.)
+// Pyramids and bipyramids up to valence 7, in the derived table since it reaches valence 8:
+// 300 of 300 models had a valid assignment (valence 6 and 7 were conflicts before, 10-17 %).
+// The conflict branch is the paper table's property above.
 FUNSHEET_PROP(ClassifyProps, ExactIsValidOrNamesAMinimalConflictDerivedRules,
-              {.min_shares = every_kind() + std::vector<test::MinShare>{{{"satisfiable"}, 0.10},
-                                                                        {{"no valid assignment"}, 0.03}},
-               .default_cases = 300}) {
-  // Pyramids and bipyramids up to valence 7: valence 6 and 7 are outside the derived table
-  // (kMaxDerivedValence), so those models must report their apexes as the conflict.
+              {.min_shares = every_kind() + std::vector<test::MinShare>{{{"satisfiable"}, 0.10}},
+               .default_cases = 150}) {
   const tmod::Soup s = any_model(7);
   check_solvers(s.brep(), Rules::derived);
 }

@@ -119,6 +119,24 @@ TEST(DerivedTable, ExcludesOneHexPerCornerAtFourValentVertices) {
   EXPECT_EQ(match_vertex_type(Rules::derived, {1, 1, 2, 2}), nullptr);
 }
 
+TEST(DerivedTable, ReachesValenceEightWithTheFanAndWithoutOneHexPerCorner) {
+  // Valences 6 to 8 (the nightmare polycubes' 7- and 8-valent vertices) are derived too.
+  for (int n = 5; n <= kMaxDerivedValence; ++n) {
+    SCOPED_TRACE(n);
+    ASSERT_FALSE(derived_vertex_types(n).empty());
+    // (2,...,2): one interior link vertex (a mesh edge into the solid) and a fan of n
+    // triangles round it, one per side: each corner in 2, each side's one triangle its apex.
+    const VertexType* fan = match_vertex_type(Rules::derived, std::vector<int>(n, 2));
+    ASSERT_NE(fan, nullptr);
+    EXPECT_LE(fan->hexes, n);
+    // (1,...,1): as at 4-valent vertices, the apex of side i would lie on sides i-1 and i+1,
+    // which share no corner for n >= 4.
+    EXPECT_EQ(match_vertex_type(Rules::derived, std::vector<int>(n, 1)), nullptr);
+    for (const VertexType& t : derived_vertex_types(n)) EXPECT_EQ(t.pattern, canonical_cyclic(t.pattern));
+  }
+  EXPECT_TRUE(derived_vertex_types(kMaxDerivedValence + 1).empty());
+}
+
 // ---- Minimal models for the vertex types ------------------------------------------------
 
 TEST(VertexTypesOnModels, CubeIsAllV3AAndNeedsNoChange) {
@@ -513,8 +531,8 @@ TEST(Rules, ZProfileDerivedExtensionsFacingEachOtherShareTheirFaces) {
   int l[4] = {0, 0, 0, 0};
   for (const auto& s : dec.fun_sheets) {
     ++l[s.level];
-    if (s.level == 3)
-      for (int k : s.cuts) EXPECT_TRUE(k != on_y4[0] && k != on_y4[1]) << "a level 3 sheet on the y = 4 cut " << k;
+    if (s.level != 3) continue;
+    for (int k : s.cuts) EXPECT_TRUE(k != on_y4[0] && k != on_y4[1]) << "a level 3 sheet on the y = 4 cut " << k;
   }
   EXPECT_EQ(l[1], 6);
   EXPECT_EQ(l[2], 4);

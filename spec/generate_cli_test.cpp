@@ -275,14 +275,14 @@ TEST(GenerateChain, ClassifyUsesTheSameChain) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("classification: exact/derived (default chain; greedy/paper: ", 0), 0u) << r.out;
   // No link gives a plan: one failure, exit 1, the paper's classification shown. A pyramid
-  // over a hexagon: its 6-valent apex is in neither table (kMaxDerivedValence = 5).
-  fs::path hex = scratch("hexagonal_pyramid.off");
+  // over a nonagon: its 9-valent apex is in neither table (kMaxDerivedValence = 8).
+  fs::path hex = scratch("nonagonal_pyramid.off");
   {
     std::ofstream f(hex);
-    f << "OFF\n7 7 0\n";
-    for (int k = 0; k < 6; ++k) f << std::cos(k * M_PI / 3) << " " << std::sin(k * M_PI / 3) << " 0\n";
-    f << "0 0 1\n6 5 4 3 2 1 0\n";
-    for (int k = 0; k < 6; ++k) f << "3 " << k << " " << (k + 1) % 6 << " 6\n";
+    f << "OFF\n10 10 0\n";
+    for (int k = 0; k < 9; ++k) f << std::cos(k * M_PI * 2 / 9) << " " << std::sin(k * M_PI * 2 / 9) << " 0\n";
+    f << "0 0 1\n9 8 7 6 5 4 3 2 1 0\n";
+    for (int k = 0; k < 9; ++k) f << "3 " << k << " " << (k + 1) % 9 << " 9\n";
   }
   r = run_funsheet("classify " + hex.string() + " --json");
   EXPECT_EQ(r.code, 1) << r.err;
@@ -358,7 +358,10 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
                         Part{"blind_hole_curved_bottom", 58}, Part{"blind_hole_vee_bottom", 65},
                         Part{"blind_hole_over_groove", 176},
                         // the tube entering the solid again below a tunnel (179: measured)
-                        Part{"blind_hole_over_tunnel", 179}}) {
+                        Part{"blind_hole_over_tunnel", 179},
+                        // a half-cylindrical boss against a side, with the plane normal to its
+                        // foot at its middle (23: measured; inverted blocks before the plane)
+                        Part{"half_boss_against_wall", 23}}) {
     SCOPED_TRACE(p.name);
     const std::string step = corpus(std::string("cad/") + p.name + ".step");
     fs::path out = scratch(std::string("cad_") + p.name);

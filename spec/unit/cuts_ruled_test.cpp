@@ -304,8 +304,12 @@ TEST(CutsRuled, TubeOverAGrooveJumpsAlongItsWall) {
       if (std::abs(q.z - 1) < 1e-9) continue;
       const bool low = std::abs(q.z) < 1e-9, high = std::abs(q.z - 0.3) < 1e-9;
       EXPECT_TRUE(low || high) << q.z;
-      if (low) EXPECT_LE(q.x, 1.8 + 1e-9);
-      if (high) EXPECT_GE(q.x, 1.8 - 1e-9);
+      if (low) {
+        EXPECT_LE(q.x, 1.8 + 1e-9);
+      }
+      if (high) {
+        EXPECT_GE(q.x, 1.8 - 1e-9);
+      }
       low_at_wall += low && std::abs(q.x - 1.8) < 1e-9;
       high_at_wall += high && std::abs(q.x - 1.8) < 1e-9;
     }
@@ -338,7 +342,9 @@ TEST(CutsRuled, TubeOverATunnelEntersTheSolidAgainBelowIt) {
       if (std::abs(q.z - 1) < 1e-9) continue;
       const bool low = std::abs(q.z) < 1e-9, mid = std::abs(q.z - 0.3) < 1e-9, high = std::abs(q.z - 0.6) < 1e-9;
       EXPECT_TRUE(low || mid || high) << q.x << " " << q.z;
-      if (mid || high) EXPECT_GE(q.x, 1.8 - 1e-9);
+      if (mid || high) {
+        EXPECT_GE(q.x, 1.8 - 1e-9);
+      }
       bottom += low, floor += mid, ceiling += high;
     }
   }
@@ -369,4 +375,49 @@ TEST(CutsRuled, TubeLeavingThroughTwoBottomPlanesEndsOnTheRidgeBetweenThem) {
       if (std::abs(q.x - 1.3) < 1e-9) on_ridge.insert({std::lround(q.y * 1e6), std::lround(q.z * 1e6)});
     }
   EXPECT_EQ(on_ridge.size(), 2u);
+}
+
+// gmds' B45 (../shared/external/models/gmds_mambo_tets/B45.vtk, a tet mesh): a box
+// [-5, 5] x [-5, 5] x [-2.5, 2.5] with a half-elliptic boss (x = -5 + 5 sin t, y = 2.5 cos t,
+// 2 high) on its top against its side x = -5. Under the derived table the boss's wall is
+// continued at its concave foot (Type 3) down to the bottom z = -2.5. From its facets the
+// ruling at the foot's ends leaned 1.3e-4 out of the side face, and the extension was refused
+// ("the ruling at curve point 8 does not meet the boundary"). At an open curve's end the
+// ruling is the wall's other curve continued (along_side_curves): the strip's sides are the
+// lines x = -5, y = +-2.5 down to the bottom. Every point is on the foot (z = 2.5) or on the
+// bottom, none outside the side face, and the area is about 5 times the foot's length.
+TEST(CutsRuled, BossWallAgainstASideFaceContinuesAlongTheSideFace) {
+  std::filesystem::path f = std::filesystem::path(FUNSHEET_SHARED_DIR) / "external/models/gmds_mambo_tets/B45.vtk";
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << f << " absent";
+  const BRep b = read_model(f.string());
+  classify::ClassifyOptions co;
+  co.solver = classify::Solver::exact;
+  co.rules = classify::Rules::derived;
+  const classify::Classification c = classify::classify(b, co);
+  const classify::Decomposition& d = c.decomposition;
+  ASSERT_TRUE(d.problems.empty()) << d.problems.front();
+  const classify::Cut* strip = nullptr;
+  for (const classify::Cut& k : d.cuts)
+    if (!k.polygon_normals.empty()) strip = &k;
+  ASSERT_NE(strip, nullptr);
+  const BRep::Curve& foot = b.curves[strip->curve];
+  ASSERT_GE(foot.vertices[0], 0);  // open
+  double length = 0;
+  for (size_t i = 0; i + 1 < foot.points.size(); ++i) {
+    EXPECT_NEAR(b.points[foot.points[i]].z, 2.5, 1e-9);
+    length += norm(b.points[foot.points[i + 1]] - b.points[foot.points[i]]);
+  }
+  double area = 0;
+  int side_feet = 0;
+  for (const auto& p : strip->polygons) {
+    area += polygon_area(p);
+    for (const Vec3& q : p) {
+      EXPECT_TRUE(std::abs(q.z - 2.5) < 1e-9 || std::abs(q.z + 2.5) < 1e-9) << q.z;
+      EXPECT_GE(q.x, -5);
+      side_feet += q.x == -5 && std::abs(std::abs(q.y) - 2.5) < 1e-9 && std::abs(q.z + 2.5) < 1e-9;
+    }
+  }
+  EXPECT_GT(side_feet, 0);
+  // (Its inner rulings, from the facets' normals, lean off the vertical by a few thousandths.)
+  EXPECT_NEAR(area, 5 * length, 5e-3 * area);
 }

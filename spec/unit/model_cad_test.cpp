@@ -169,6 +169,34 @@ TEST(ModelCad, AnArcTurningOver190DegreesGetsOnePlaneThroughItsMiddle) {
   for (const BRep::AxialPlane& q : c.axial_planes) EXPECT_EQ(q.arc_deg, 0);
 }
 
+TEST(ModelCad, AConcaveSemicircleGetsOnePlaneNormalToItAtItsMiddle) {
+  // corpus/cad/half_boss_against_wall.geo: the boss's foot is the concave semicircle
+  // x = -5 + 2.5 sin t, y = 2.5 cos t, z = 2.5 (t in [0, 180] degrees), its ends on the side
+  // x = -5. Its chords turn 180 degrees less one chord's angle, half a chord's at each end
+  // counted back: 180 up to rounding. The plane normal to it at its middle (x = -2.5, y = 0)
+  // is y = 0. Its top rim (z = 4.5) is a convex semicircle and gets none.
+  BRep b = read_model(cad("half_boss_against_wall.step"));
+  EXPECT_EQ(b.imprint_problem, "");
+  ASSERT_EQ(b.axial_planes.size(), 1u);
+  const BRep::AxialPlane& a = b.axial_planes[0];
+  EXPECT_EQ(a.curves.size(), 1u);
+  EXPECT_NEAR(a.arc_deg, 180, 1e-6);
+  EXPECT_NEAR(std::abs(a.normal.y), 1, 1e-9);
+  EXPECT_NEAR(dot(a.normal, a.through[0]), 0, 1e-9);
+  EXPECT_GT(a.points.size(), 4u);
+  for (Index p : a.points) EXPECT_NEAR(b.points[p].y, 0, 1e-9) << p;
+  // gmds' B45, the half-elliptic boss as a tet mesh (x = -5 + 5 sin t, y = 2.5 cos t): its
+  // foot's facets are symmetric in y, so the chord where half the turning is reached is the
+  // one across y = 0, from (-0.033, 0.286) to (-0.033, -0.286): the plane y = 0 again.
+  const std::filesystem::path f = std::filesystem::path(FUNSHEET_SHARED_DIR) / "external/models/gmds_mambo_tets/B45.vtk";
+  if (!std::filesystem::exists(f)) GTEST_SKIP() << f << " absent";
+  const std::vector<BRep::AxialPlane> e = find_axial_planes(read_model(f.string()));
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NEAR(e[0].arc_deg, 180, 0.5);  // the tangent turns from +x to -x (chords: estimated)
+  EXPECT_NEAR(std::abs(e[0].normal.y), 1, 1e-12);
+  EXPECT_NEAR(dot(e[0].normal, e[0].through[0]), 0, 1e-12);
+}
+
 TEST(ModelCad, BadCadInputIsOneLineNamingTheFile) {
   const fs::path dir = fs::temp_directory_path() / ("funsheet_cad_" + std::to_string(::getpid()));
   fs::create_directories(dir);

@@ -165,8 +165,11 @@ TEST(ExternalCad, StepPartsReadAsOneSolidWithTheFilesSurfaceKinds) {
                                                             {"CYLINDRICAL_SURFACE", "Cylinder"},
                                                             {"TOROIDAL_SURFACE", "Torus"},
                                                             {"B_SPLINE_SURFACE", "BSpline surface"}};
-    for (const auto& [entity, kind] : entity_kind)
-      if (text.find(entity) != std::string::npos) EXPECT_TRUE(kinds.count(kind)) << rel << ": no " << kind;
+    for (const auto& [entity, kind] : entity_kind) {
+      if (text.find(entity) != std::string::npos) {
+        EXPECT_TRUE(kinds.count(kind)) << rel << ": no " << kind;
+      }
+    }
     // The genus from the Euler characteristic of its triangles, counted here.
     std::set<std::pair<Index, Index>> edges;
     std::set<Index> used;

@@ -174,7 +174,11 @@ void add_axial_cuts(const BRep& b, const detail::Solid& solid, Decomposition& d)
     cut.offset = dot(pl.normal, pl.through[0]);
     cut.curves = pl.curves;
     const std::string many = pl.curves.size() > 1 ? "s " : " ";
-    if (pl.arc_deg > 0)
+    if (pl.concave_half_turn)
+      cut.reason = "a plane normal to concave arc " + names + " at its middle: turning " +
+                   std::to_string(static_cast<int>(std::lround(pl.arc_deg))) +
+                   " degrees, its surface's extension would bound a region with two corners";
+    else if (pl.arc_deg > 0)
       cut.reason = "a plane through the axis and the middle of arc" + many + names + ": turning " +
                    std::to_string(static_cast<int>(std::lround(pl.arc_deg))) +
                    " degrees, a block face along it would span over 90";

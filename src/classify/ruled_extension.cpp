@@ -58,6 +58,30 @@ double first_hit(const BRep& b, const Vec3& o, const Vec3& d, Index skip, Index 
 }
 
 
+/// At an open curve's end vertex, the extension's side runs along the other curve of s there
+/// continued (paper Fig. 12: the extension meets the adjacent sheet along it). On facets the
+/// ruling computed from the facets' normals is tilted off that curve's surface by the
+/// facets' chords, and its first step would leave the solid (a half-cylinder boss standing
+/// against a side face, gmds' B45): it is replaced by that curve's first segment, reversed,
+/// where the two are within 10 degrees.
+void along_side_curves(const BRep& b, int s, int c, std::vector<Vec3>& ruling) {
+  const BRep::Curve& C = b.curves[c];
+  for (int end = 0; end < 2; ++end) {
+    const int v = C.vertices[end];
+    Vec3& r = end == 0 ? ruling.front() : ruling.back();
+    for (int o : b.vertices[v].curves) {
+      const BRep::Curve& D = b.curves[o];
+      if (o == c || (D.surfaces[0] != s && D.surfaces[1] != s) || D.points.size() < 2) continue;
+      const bool from_front = D.points.front() == b.vertices[v].point;
+      const Vec3 p = b.points[b.vertices[v].point];
+      const Vec3 q = b.points[from_front ? D.points[1] : D.points[D.points.size() - 2]];
+      if (!(norm(q - p) > 0)) continue;
+      const Vec3 along = normalized(p - q);
+      if (dot(along, r) > std::cos(10 * M_PI / 180)) r = along;
+    }
+  }
+}
+
 /// The surface's polygons at each of its points.
 std::map<Index, std::vector<Index>> polygons_at_points(const BRep& b, int s) {
   std::map<Index, std::vector<Index>> at;
@@ -586,6 +610,7 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
       ruling[i] = ruling[i] * -1.0;
   if (!open && converging(b, pts, ruling)) return surface_disc(b, solid, s, pts, normal);
   along_generators(normal, ruling);
+  if (open) along_side_curves(b, s, c, ruling);
   // Parallel rulings (a cylinder) are made one direction, exactly an axis where they are
   // one to rounding, so that the strips between them are planar and meet the model's
   // imprinted lines exactly.

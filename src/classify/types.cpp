@@ -3,8 +3,9 @@
 #include "classify/types.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <map>
 #include <mutex>
-#include <set>
 #include <utility>
 
 #include "mesh/hex_mesh.hpp"
@@ -64,6 +65,17 @@ std::string pattern_string(const std::vector<int>& p) {
 namespace {
 
 constexpr int kMaxType = 3;
+// Link vertices: n corners, at most 2n subdividing ones, fewer interior ones than triangles.
+constexpr int kMaxLinkVertices = 64;
+static_assert(3 * kMaxDerivedValence + 2 * kMaxDerivedValence + 4 <= kMaxLinkVertices);
+
+// The link's edges as one bit row per vertex.
+struct LinkEdges {
+  std::uint64_t row[kMaxLinkVertices] = {};
+  bool has(int a, int b) const { return (row[a] >> b) & 1u; }
+  void insert(int a, int b) { row[a] |= std::uint64_t{1} << b, row[b] |= std::uint64_t{1} << a; }
+  void erase(int a, int b) { row[a] &= ~(std::uint64_t{1} << b), row[b] &= ~(std::uint64_t{1} << a); }
+};
 
 struct LinkSearch {
   int n = 0;                      // corners 0..n-1
@@ -72,20 +84,13 @@ struct LinkSearch {
   std::vector<int> side_of;       // for boundary vertices: side of a boundary edge starting here
   std::vector<int> count;         // triangles per link vertex
   std::vector<int> side_apex;     // per side, the apex of its fan (-1 unset)
-  std::set<std::pair<int, int>> edges;
-  std::set<std::pair<int, int>> boundary_edges;  // edge -> side via map below
-  std::vector<std::pair<std::pair<int, int>, int>> bedge_side;
+  LinkEdges edges;
+  std::vector<int> bedge_side = std::vector<int>(kMaxLinkVertices * kMaxLinkVertices, -1);  // -> side
   int triangles = 0;
   std::map<std::vector<int>, int>* found = nullptr;  // pattern -> fewest triangles
 
-  static std::pair<int, int> key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
-  int boundary_side(int a, int b) const {
-    auto k = key(a, b);
-    for (const auto& [e, s] : bedge_side)
-      if (e == k) return s;
-    return -1;
-  }
+  int boundary_side(int a, int b) const { return bedge_side[a * kMaxLinkVertices + b]; }
 
   bool add_triangle(int u, int w, int x, std::vector<int>& undo_apex) {
     const int tri[3] = {u, w, x};
@@ -141,13 +146,13 @@ struct LinkSearch {
     for (int j = 2; j < len; ++j) {
       const int x = R[j];
       bool new_wx = j != 2, new_xu = j != len - 1;
-      if (new_wx && edges.count(key(w, x))) continue;
-      if (new_xu && edges.count(key(x, u))) continue;
+      if (new_wx && edges.has(w, x)) continue;
+      if (new_xu && edges.has(x, u)) continue;
       std::vector<int> undo;
       ++triangles;
       if (add_triangle(u, w, x, undo)) {
-        if (new_wx) edges.insert(key(w, x));
-        if (new_xu) edges.insert(key(x, u));
+        if (new_wx) edges.insert(w, x);
+        if (new_xu) edges.insert(x, u);
         std::size_t base = regions.size();
         if (j > 2) regions.emplace_back(R.begin() + 1, R.begin() + j + 1);  // w .. x
         if (j < len - 1) {
@@ -157,8 +162,8 @@ struct LinkSearch {
         }
         search(regions);
         regions.resize(base);
-        if (new_wx) edges.erase(key(w, x));
-        if (new_xu) edges.erase(key(x, u));
+        if (new_wx) edges.erase(w, x);
+        if (new_xu) edges.erase(x, u);
       }
       remove_triangle(u, w, x, undo);
       --triangles;
@@ -171,8 +176,8 @@ struct LinkSearch {
       std::vector<int> undo;
       ++triangles;
       if (add_triangle(u, w, x, undo)) {
-        edges.insert(key(w, x));
-        edges.insert(key(x, u));
+        edges.insert(w, x);
+        edges.insert(x, u);
         std::vector<int> r2;
         r2.push_back(u);
         r2.push_back(x);
@@ -180,8 +185,8 @@ struct LinkSearch {
         regions.push_back(std::move(r2));
         search(regions);
         regions.pop_back();
-        edges.erase(key(w, x));
-        edges.erase(key(x, u));
+        edges.erase(w, x);
+        edges.erase(x, u);
       }
       remove_triangle(u, w, x, undo);
       --triangles;
@@ -192,12 +197,40 @@ struct LinkSearch {
   }
 };
 
+// True when the subdivision vector k (per side) is the smallest of its images under the
+// polygon's rotations and reflections. A rotated or reflected polygon's triangulations are
+// the rotated or reflected ones, so its patterns are the same up to cyclic symmetry, which
+// the table forgets (canonical_cyclic): one representative per orbit is enough.
+bool smallest_of_its_orbit(const std::vector<int>& k) {
+  const std::size_t n = k.size();
+  std::vector<int> v(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    for (std::size_t c = 0; c < n; ++c) v[c] = k[(c + r) % n];
+    if (v < k) return false;
+    // Reflection: side c (corners c, c+1) goes to side n-1-c.
+    for (std::size_t c = 0; c < n; ++c) v[c] = k[(2 * n - 1 - c + r) % n];
+    if (v < k) return false;
+  }
+  return true;
+}
+
+// The next subdivision vector in base 3 (false after the last one).
+bool next_subdivision(std::vector<int>& k) {
+  std::size_t i = 0;
+  while (i < k.size() && k[i] == 2) k[i++] = 0;
+  if (i == k.size()) return false;
+  ++k[i];
+  return true;
+}
+
+// Patterns found, each up to cyclic symmetry (one orbit member per subdivision orbit).
 std::map<std::vector<int>, int> derive(int n) {
   std::map<std::vector<int>, int> found;
   // Subdivisions per side: 0, 1 or 2 (a fan from a corner apex adds k+1 <= 3 triangles at
   // it; from an interior apex k = 1 already gives every configuration k >= 2 gives).
   std::vector<int> k(n, 0);
-  for (;;) {
+  do {
+    if (!smallest_of_its_orbit(k)) continue;
     LinkSearch s;
     s.n = n;
     s.max_tri = derived_max_hexes(n);
@@ -223,17 +256,13 @@ std::map<std::vector<int>, int> derive(int n) {
       for (std::size_t i = 0; i < poly.size(); ++i) {
         int a = poly[i], b = poly[(i + 1) % poly.size()];
         if (s.kind[a] == 0) side = a;
-        s.edges.insert(LinkSearch::key(a, b));
-        s.bedge_side.push_back({LinkSearch::key(a, b), side});
+        s.edges.insert(a, b);
+        s.bedge_side[a * kMaxLinkVertices + b] = s.bedge_side[b * kMaxLinkVertices + a] = side;
       }
     }
     std::vector<std::vector<int>> regions{poly};
     s.search(regions);
-    int i = 0;
-    while (i < n && k[i] == 2) k[i++] = 0;
-    if (i == n) break;
-    ++k[i];
-  }
+  } while (next_subdivision(k));
   return found;
 }
 

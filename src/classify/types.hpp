@@ -44,7 +44,8 @@ const std::vector<VertexType>& paper_vertex_types();
 ///    hexes with a face on a surface all lie in the sheet of one mesh edge at the vertex.
 /// Found by exhaustive search over triangulations with at most max_hexes(n) triangles.
 const std::vector<VertexType>& derived_vertex_types(int valence);
-inline constexpr int kMaxDerivedValence = 5;  // valence 6 takes ~10 s to derive
+// Valence 7 takes about 1 s to derive, 8 about 9 s (one search per subdivision orbit).
+inline constexpr int kMaxDerivedValence = 8;
 /// The bound on the number of hexahedra (link triangles) used by the derivation.
 int derived_max_hexes(int valence);
 

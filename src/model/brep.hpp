@@ -65,6 +65,7 @@ struct BRep {
     std::vector<int> curves;      // the circles (or wide arcs) whose axis it holds
     std::vector<Index> points;    // the input points on it (exact_planar puts them on it exactly)
     double arc_deg = 0;           // through the middle of arcs turning this much (0: circles)
+    bool concave_half_turn = false;  // normal to a concave arc at its middle (not through an axis)
   };
   std::vector<Surface> surfaces;
   std::vector<Curve> curves;

@@ -460,6 +460,70 @@ static bool wide_arc(const BRep& b, const BRep::Curve& k, Vec3& centre, Vec3& ax
   return true;
 }
 
+/// Whether a plane through p with unit normal n is one of `planes` (within 1e-9 of scale).
+static bool on_plane(std::vector<BRep::AxialPlane>& planes, const Vec3& p, const Vec3& n, double scale) {
+  for (const BRep::AxialPlane& o : planes)
+    if (std::abs(std::abs(dot(o.normal, n)) - 1) < 1e-9 && std::abs(dot(o.normal, p - o.through[0])) < 1e-9 * scale)
+      return true;
+  return false;
+}
+
+/// Whether the open concave curve k is planar (within 1e-3 of its length) and its tangent
+/// turns one way about the plane's normal, over kHalfTurnDeg in all (a semicircle, a half
+/// ellipse): then that normal, the turning in degrees, and the midpoint and unit direction of
+/// the segment where half of it is reached.
+///
+/// Along such a curve the surface's extension (Type 3, Sect. 3.2) bounds a region whose
+/// section has two corners only, where the curve's ends meet the wall they stand on (gmds'
+/// B45: a half-elliptic boss against a side face). A hex block needs four: step 5 left
+/// interior edges in two blocks there (3 defects, 44 sheets kept). The plane normal to the
+/// curve at its middle gives each half the corners (docs/classification.md).
+static bool concave_half_turn(const BRep& b, const BRep::Curve& k, Vec3& axis, double& deg, Vec3& middle,
+                              Vec3& direction) {
+  constexpr double kHalfTurnDeg = 170;
+  if (k.convex || k.vertices[0] < 0) return false;
+  std::vector<Vec3> p;
+  for (Index i : k.points) p.push_back(b.points[i]);
+  Vec3 n{0, 0, 0};  // Newell's normal of the curve closed by its chord
+  double length = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    n += cross(p[i], p[(i + 1) % p.size()]);
+    if (i + 1 < p.size()) length += norm(p[i + 1] - p[i]);
+  }
+  if (!(norm(n) > 0) || !(length > 0)) return false;
+  axis = normalized(n);
+  for (const Vec3& q : p)
+    if (std::abs(dot(q - p[0], axis)) > 1e-3 * length) return false;
+  if (p.size() < 3) return false;
+  std::vector<double> turned{0};  // the turning up to each segment
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    const Vec3 d0 = p[i] - p[i - 1], d1 = p[i + 1] - p[i];
+    const double step = std::atan2(dot(cross(d0, d1), axis), dot(d0, d1));
+    if (!(step > 0)) return false;  // turning back, a straight part, or a repeated point
+    turned.push_back(turned.back() + step);
+  }
+  // The chords turn a segment's angle less than the curve's tangents: half a step at each end.
+  const double ends = 0.5 * (turned[1] + (turned.back() - turned[turned.size() - 2]));
+  deg = (turned.back() + ends) * 180 / std::numbers::pi;
+  if (deg <= kHalfTurnDeg) return false;
+  // Where the chords' direction has turned half of their turning: a chord's midpoint (an odd
+  // number of chords, symmetric), or the point between two chords, the direction turned there
+  // by what is left of the half.
+  const double half = turned.back() / 2, tiny = 1e-9 * turned.back();
+  std::size_t j = 0;
+  while (j + 1 < turned.size() && turned[j + 1] <= half + tiny) ++j;
+  const Vec3 d = normalized(p[j + 1] - p[j]);
+  if (half - turned[j] <= tiny) {
+    middle = (p[j] + p[j + 1]) * 0.5;
+    direction = d;
+  } else {
+    const double a = half - turned[j];
+    middle = p[j + 1];
+    direction = normalized(d * std::cos(a) + cross(axis, d) * std::sin(a));
+  }
+  return true;
+}
+
 std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
   std::vector<BRep::AxialPlane> out;
   if (b.points.empty()) return out;
@@ -478,7 +542,16 @@ std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
     if (k.points.size() < 4) continue;
     if (k.vertices[0] >= 0) {  // an open curve: a wide arc?
       Axis a;
-      if (!wide_arc(b, k, a.centre, a.dir, a.radius, a.arc_deg, a.middle)) continue;
+      if (!wide_arc(b, k, a.centre, a.dir, a.radius, a.arc_deg, a.middle)) {
+        Vec3 axis, middle, direction;
+        double deg = 0;
+        if (concave_half_turn(b, k, axis, deg, middle, direction) && !on_plane(out, middle, direction, scale)) {
+          const Vec3 inward = normalized(cross(axis, direction));
+          const double len = norm(b.points[k.points.back()] - b.points[k.points.front()]);
+          out.push_back({{middle, middle + axis * len, middle + inward * len}, direction, {static_cast<int>(c)}, {}, deg, true});
+        }
+        continue;
+      }
       bool joined = false;
       for (Axis& o : axes)
         if (o.arc_deg > 0 && norm(cross(o.dir, a.dir)) < 1e-6 &&

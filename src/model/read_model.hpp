@@ -44,7 +44,9 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
 /// first planar surface normal perpendicular to the axis, else the direction from the
 /// circle's centre to its first point. For every axis of open arcs turning over 190 degrees
 /// (within the same 1e-3), one plane through it and the first arc's middle (`arc_deg` set).
-/// Their `points` are left empty.
+/// For every concave open curve that is planar and turns one way over 170 degrees (a boss's
+/// semicircular or half-elliptic foot against a wall), the plane normal to it where it has
+/// turned half (`concave_half_turn`). Their `points` are left empty.
 std::vector<BRep::AxialPlane> find_axial_planes(const BRep& brep);
 
 namespace detail {
