@@ -507,9 +507,11 @@ TEST(GenerateChain, Step6RefinesOnceTheLinkWhoseBlocksAreOk) {
 
 // The slot (corpus/cad/slot.geo, its 58 blocks derived there by hand: the blind hole's, its
 // rims not circles). Its rims had no axial planes, and step 5 kept 349 secondary sheets. With
-// the two planes through the axis of its rims: ok, 58 blocks, the refined mesh fundamental on
-// the STEP file. (blocks.vtk itself is not: a block face across a round end is too far from the
-// wall for the association, Def. 8; the refined mesh, placed on the CAD, is.)
+// the two planes through the axis of its rims: ok, 58 blocks, the blocks and the refined mesh
+// fundamental on the STEP file. (The blocks were not, while the block smoothing slid the
+// corners along a round end until one block face spanned it, too far from the wall for the
+// association, Def. 8: it now keeps each face within 0.2 of its diagonal of its surface,
+// SmoothOptions::face_fit.)
 TEST(GenerateCad, SlotWithRoundEndsGivesTheBlindHolesBlocks) {
   const std::string step = corpus("cad/slot.step");
   fs::path out = scratch("cad_slot");
@@ -520,7 +522,7 @@ TEST(GenerateCad, SlotWithRoundEndsGivesTheBlindHolesBlocks) {
   EXPECT_EQ(j["fun_sheets"]["planned"], 2);
   EXPECT_EQ(j["blocks"], 58);
   EXPECT_EQ(j["refined"]["inverted"], 0);
-  expect_fundamental_on(out / "mesh.vtk", step);
+  for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
   fs::remove_all(out);
 }
 

@@ -8,11 +8,13 @@ Gmsh's OpenCASCADE kernel: no code shared with funsheet's projection, which plac
    model cube [0, 1.1]^3: mesh->model 0.1 (the hex's faces x, y, z = 1 lie 0.1 inside), and
    model->mesh 0.1 sqrt(3) (the model's corner (1.1, 1.1, 1.1) to the hex's corner (1, 1, 1)).
 2. The arch (corpus/cad/arch.step, Gmsh OCC) and the arch as Gmsh's tet mesh
-   (corpus/cad/arch_tets.vtk), and gmds' quarter crown (a tet mesh written by others; skipped
-   without SHARED_DIR): generate, then the distance both ways, against the model the
-   generator read (the CAD part's exact faces; the tet mesh's boundary facets). Each must be
-   within the bound measured for it (docs/generator.md, "Distance to the model"), and agree
-   with report.json's sampled Hausdorff distance within 35 % (the two sample differently).
+   (corpus/cad/arch_tets.vtk), and gmds' quarter crown and B45 (a half-elliptic boss against
+   a side; tet meshes written by others, skipped without SHARED_DIR): generate, then the
+   distance both ways, against the model the generator read (the CAD part's exact faces; the
+   tet mesh's boundary facets). Each must be within the bound measured for it
+   (docs/generator.md, "Distance to the model"), and agree with report.json's sampled
+   Hausdorff distance within 35 % (the two sample differently). The blocks and the refined
+   mesh must be fundamental on the model (`funsheet check --model`).
 
 Exit 77 (CTest: skipped) only when numpy, scipy, meshio or gmsh cannot be imported.
 """
@@ -74,11 +76,12 @@ with tempfile.TemporaryDirectory() as tmp:
     # 2. Curved parts: (model, status, bound on both distances as a fraction of the diagonal).
     cases = [(os.path.join(SOURCE, "corpus/cad/arch.step"), "ok", 1e-3),
              (os.path.join(SOURCE, "corpus/cad/arch_tets.vtk"), "ok", 1.5e-3)]
-    crown = os.path.join(SHARED, "external/models/gmds_mambo_tets/quarter_crown.vtk")
-    if os.path.isfile(crown):
-        cases.append((crown, "ok", 1.5e-3))
-    else:
-        print(f"skipped: {crown} (../shared absent)")
+    for name in ("quarter_crown.vtk", "B45.vtk"):
+        tets = os.path.join(SHARED, "external/models/gmds_mambo_tets", name)
+        if os.path.isfile(tets):
+            cases.append((tets, "ok", 1.5e-3))
+        else:
+            print(f"skipped: {tets} (../shared absent)")
     for model, status, bound in cases:
         name = os.path.basename(model)
         out = os.path.join(tmp, name + ".out")
@@ -93,6 +96,11 @@ with tempfile.TemporaryDirectory() as tmp:
         worst = max(d["mesh_to_model_fraction"], d["model_to_mesh_fraction"])
         check(worst <= bound, f"{name}: both distances within {bound} of the diagonal "
               f"(mesh->model {d['mesh_to_model_fraction']:.3g}, model->mesh {d['model_to_mesh_fraction']:.3g})")
+        for mesh in ("blocks.vtk", "mesh.vtk"):
+            c = subprocess.run([FUNSHEET, "check", os.path.join(out, mesh), "--model", model, "--json"],
+                               capture_output=True, text=True)
+            fundamental = c.returncode == 0 and json.loads(c.stdout)["fundamental"]
+            check(fundamental, f"{name}: {mesh} fundamental on the model")
         h = rep["refined"]["hausdorff"]
         indep = max(d["mesh_to_model"], d["model_to_mesh"])
         check(abs(h - indep) <= 0.35 * indep, f"{name}: report.json's Hausdorff {h:.4g} agrees with {indep:.4g}")

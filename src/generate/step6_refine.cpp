@@ -216,6 +216,10 @@ std::string refined_summary(const RefinedStage& R) {
 
 }  // namespace
 
+/// How far off its surface a block face's centroid may be moved by the block smoothing, over
+/// its longer diagonal: below the association's 0.3 (Def. 8 on the blocks), with a margin.
+constexpr double kBlockFaceFit = 0.2;
+
 BlockStage smooth_blocks_step(Extracted x, const Projector& targets, const GenerateOptions& opt, Stages stages) {
   BlockStage b;
   b.blocks = std::move(x.quotient);
@@ -223,6 +227,7 @@ BlockStage smooth_blocks_step(Extracted x, const Projector& targets, const Gener
   if (x.stage.kept.empty() || b.blocks.num_hexes() <= kKeptSmoothMaxHexes) {
     SmoothOptions so;
     so.iterations = opt.smooth_iterations;
+    so.face_fit = kBlockFaceFit;
     b.smooth_sweeps_blocks = smooth(b.blocks, b.block_labels, targets, so).sweeps;
     b.blocks_quality = summarize_quality(b.blocks);
     say(opt, "step 6: block mesh smoothed on the model: min scaled Jacobian " +

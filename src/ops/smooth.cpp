@@ -81,9 +81,18 @@ struct Incidence {
 class Smoother {
  public:
   Smoother(HexMesh& m, const FaceLabels& labels, const Projector& proj,
-           const std::function<bool(const std::vector<int>&)>& keep)
-      : m_(m), proj_(proj) {
+           const std::function<bool(const std::vector<int>&)>& keep, double face_fit)
+      : m_(m), proj_(proj), face_fit_(face_fit) {
     Topology topo = build_topology(m);
+    if (face_fit_ > 0) {
+      faces_at_.resize(m.nodes.size());
+      for (Index f : topo.boundary_faces) {
+        const HexFace& q = topo.face_hexes[f][0];
+        const int s = labels[q.hex][q.local];
+        if (!proj.has_surface(s)) continue;
+        for (Index v : topo.faces[f]) faces_at_[v].push_back({q.hex, q.local, s});
+      }
+    }
     surfaces_ = node_surface_labels(m, topo, labels);
     kind_.assign(m.nodes.size(), 3);
     inc_.resize(m.nodes.size());
@@ -119,6 +128,56 @@ class Smoother {
     return c;
   }
   Index fixed() const { return static_cast<Index>(std::count(kind_.begin(), kind_.end(), 0)); }
+
+  // The largest distance of a boundary face's centroid at v from its surface, over the
+  // face's longer diagonal (0 without face_fit).
+  double face_misfit(Index v) const {
+    double worst = 0;
+    if (faces_at_.empty()) return worst;
+    for (const FaceAt& fa : faces_at_[v]) {
+      const auto& fc = ref::kFaces[fa.local];
+      const Hex& x = m_.hexes[fa.hex];
+      const Vec3 a = m_.nodes[x[fc[0]]], b = m_.nodes[x[fc[1]]], c = m_.nodes[x[fc[2]]], d = m_.nodes[x[fc[3]]];
+      const double diag = std::max(norm(c - a), norm(d - b));
+      if (!(diag > 0)) continue;
+      const Vec3 g = (a + b + c + d) / 4.0;
+      worst = std::max(worst, norm(g - proj_.project_to_surface(fa.surface, g)) / diag);
+    }
+    return worst;
+  }
+  // One sweep of descent on the misfit of the boundary nodes whose faces are off their
+  // surfaces by more than face_fit: steps along the node's entity of a fifth of its local
+  // edge length, halved down to 1/80, kept where the misfit drops and no frame at the node
+  // inverts. Returns how many nodes moved.
+  Index fit_sweep() {
+    Index moved = 0;
+    for (Index v = 0; v < m_.num_nodes(); ++v) {
+      if (kind_[v] != 1 && kind_[v] != 2) continue;
+      double misfit = face_misfit(v);
+      if (!(misfit > face_fit_)) continue;
+      const Local L = local(v);
+      Vec3 B[3];
+      const int k = basis(v, B);
+      bool any = false;
+      for (double h = 0.2 * L.length; h > L.length / 80 && misfit > face_fit_; h *= 0.5)
+        for (int a = 0; a < k; ++a)
+          for (double sign : {1.0, -1.0}) {
+            const Vec3 x0 = m_.nodes[v];
+            m_.nodes[v] = constrain(v, x0 + B[a] * (sign * h));
+            const double now = face_misfit(v);
+            if (now < misfit - 1e-9 && local(v).min_det > 0) {
+              misfit = now, any = true;
+            } else {
+              m_.nodes[v] = x0;
+            }
+          }
+      moved += any;
+    }
+    return moved;
+  }
+
+  // Whether a move that left v's faces at misfit `now` (before: `before`) is allowed.
+  bool fits(double now, double before) const { return now <= std::max(before, face_fit_) + 1e-12; }
 
   Vec3 constrain(Index v, const Vec3& x, Vec3* dir = nullptr) const {
     const auto& s = surfaces_[v];
@@ -258,6 +317,7 @@ class Smoother {
     double E0 = energy(v, delta, &g);
     if (!std::isfinite(E0)) return false;
     const Local before = monotone ? local(v) : Local{};
+    const double misfit = face_misfit(v);
     Vec3 B[3];
     int k = basis(v, B);
     Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
@@ -295,7 +355,7 @@ class Smoother {
     for (double t = 1; t > 1e-3; t *= 0.5) {
       m_.nodes[v] = constrain(v, x0 + D * t);
       double E = energy(v, delta, nullptr);
-      if (E < E0 && (!monotone || local(v).at_least(before))) return true;
+      if (E < E0 && (!monotone || local(v).at_least(before)) && fits(face_misfit(v), misfit)) return true;
     }
     m_.nodes[v] = x0;
     return false;
@@ -306,6 +366,7 @@ class Smoother {
   bool max_min_step(Index v, double length) {
     const Vec3 x0 = m_.nodes[v];
     const Local before = local(v);
+    const double misfit = face_misfit(v);
     Vec3 g;
     soft_min_sj(v, 40.0, &g);
     Vec3 B[3];
@@ -318,7 +379,7 @@ class Smoother {
     for (int it = 0; it < 5; ++it, D *= 0.5) {
       m_.nodes[v] = constrain(v, x0 + D);
       Local now = local(v);
-      if (now.min_sj > before.min_sj + 1e-12 && now.at_least(before)) return true;
+      if (now.min_sj > before.min_sj + 1e-12 && now.at_least(before) && fits(face_misfit(v), misfit)) return true;
     }
     m_.nodes[v] = x0;
     return false;
@@ -389,6 +450,12 @@ class Smoother {
   mutable std::vector<double> sj_;
   mutable std::vector<Vec3> sjg_;
   std::vector<char> active_;
+  double face_fit_ = 0;
+  struct FaceAt {
+    Index hex;
+    int local, surface;
+  };
+  std::vector<std::vector<FaceAt>> faces_at_;  // per node, its boundary faces (with face_fit)
 };
 
 }  // namespace
@@ -400,10 +467,13 @@ SmoothReport smooth(HexMesh& mesh, const FaceLabels& labels, const Projector& ta
                 ")");
   SmoothReport rep;
   rep.before = summarize_quality(mesh);
-  Smoother s(mesh, labels, targets, options.keep);
+  Smoother s(mesh, labels, targets, options.keep, options.face_fit);
   rep.nodes_by_dimension = s.by_dimension();
   rep.fixed_nodes = s.fixed();
   s.project_boundary();
+  if (options.face_fit > 0)
+    for (int it = 0; it < 20 && s.fit_sweep() > 0; ++it) {
+    }
   QualitySummary q = summarize_quality(mesh);
   // The best valid state seen (by the mesh's minimum scaled Jacobian, as
   // summarize_quality computes it): the per-node acceptance test computes the same
