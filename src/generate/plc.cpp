@@ -678,10 +678,15 @@ void intersect_facets(const Facet& A, const Facet& B, Points& pts, std::set<Seg>
   crossings(A, B.plane);
   crossings(B, A.plane);
   if (cand.empty()) return;
-  K::Vector_3 d = line->to_vector();
-  P3 o = line->point();
+  // Ordered along the line by the coordinate on which its direction is largest (exact, and
+  // on the input points' own coordinates: a parameter (p - o) d would be a construction
+  // whose equality at a shared corner GMP must evaluate in full).
+  const K::Vector_3 d = line->to_vector();
+  const double dx = std::abs(CGAL::to_double(d.x())), dy = std::abs(CGAL::to_double(d.y())),
+               dz = std::abs(CGAL::to_double(d.z()));
+  const int axis = dx >= dy && dx >= dz ? 0 : dy >= dz ? 1 : 2;
   std::vector<std::pair<FT, P3>> along;
-  for (const P3& p : cand) along.emplace_back((p - o) * d, p);
+  for (const P3& p : cand) along.emplace_back(p[axis], p);
   std::sort(along.begin(), along.end(), [](auto& x, auto& y) { return x.first < y.first; });
   along.erase(std::unique(along.begin(), along.end(),
                           [](auto& x, auto& y) { return x.first == y.first; }),
@@ -906,15 +911,37 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
 }
 
 /// Facet borders and the pairwise intersections of facets (a cut's with any other: the
-/// model's facets are closed already), split wherever they meet.
+/// model's facets are closed already), split wherever they meet. Two facets of one cut (the
+/// triangles of a ruled strip, of a non-planar polygon's triangulation, or a polygon's
+/// simple parts) meet along their shared borders only: they are not intersected (a ruled
+/// extension has thousands of neighbouring triangles, whose shared corners the exact
+/// comparisons along their common lines evaluate in full: trimesh's angle block spent
+/// minutes there). Should two of them cross, validate_plc says so.
 std::vector<Seg> facet_segments(const std::vector<Facet>& facets, Points& pts) {
   std::set<Seg> segments;
   std::vector<Index> loose;
-  for (const Facet& f : facets)
-    for (size_t i = 0; i < f.loop.size(); ++i) segments.insert(seg(f.loop[i], f.loop[(i + 1) % f.loop.size()]));
+  std::vector<std::vector<Index>> corners(facets.size());  // each facet's, sorted
+  for (size_t i = 0; i < facets.size(); ++i) {
+    const Facet& f = facets[i];
+    for (size_t k = 0; k < f.loop.size(); ++k) segments.insert(seg(f.loop[k], f.loop[(k + 1) % f.loop.size()]));
+    corners[i] = f.loop;
+    std::sort(corners[i].begin(), corners[i].end());
+  }
   for (size_t i = 0; i < facets.size(); ++i)
     for (size_t j = i + 1; j < facets.size(); ++j) {
       if (!is_cut_label(facets[i].marker) && !is_cut_label(facets[j].marker)) continue;
+      if (facets[i].marker == facets[j].marker) continue;
+      if (!boxes_meet(facets[i].box, facets[j].box)) continue;
+      // A triangle sharing an edge with another facet meets it within that edge (the line
+      // of their planes' crossing holds the edge, and the triangle meets the line there
+      // only), a border segment already: a ruled strip's triangles along the model's facets
+      // at its curve. The exact crossing of such a pair is all degenerate cases.
+      if (facets[i].loop.size() == 3 || facets[j].loop.size() == 3) {
+        std::vector<Index> shared;
+        std::set_intersection(corners[i].begin(), corners[i].end(), corners[j].begin(), corners[j].end(),
+                              std::back_inserter(shared));
+        if (shared.size() >= 2) continue;
+      }
       intersect_facets(facets[i], facets[j], pts, segments, loose);
     }
   return split_segments(segments, pts);
