@@ -23,6 +23,16 @@
 using namespace funsheet;
 using test::polygon_area;
 
+namespace {
+/// The classification by the exact solver under the derived table (the curved walls' Type 3).
+classify::Classification exact_derived(const BRep& b) {
+  classify::ClassifyOptions co;
+  co.solver = classify::Solver::exact;
+  co.rules = classify::Rules::derived;
+  return classify::classify(b, co);
+}
+}  // namespace
+
 TEST(CutsRuled, BlindHoleWallContinuesAsATubeToTheBottom) {
   const BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/cad/blind_hole.step");
   const classify::Classification c = classify::classify(b, {});
@@ -144,10 +154,7 @@ TEST(CutsRuled, BossBaseOnACurvedTopContinuesAsTheDiscOnTheTopsCylinder) {
 // the arc and the back: 2 sqrt(6.24) + 10.24 asin(0.625) - 8 = 3.909 (a little less).
 TEST(CutsRuled, CurvedWallAtAnOpenArcContinuesAsAStripDownToTheBottom) {
   const BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/cad/curved_wall.step");
-  classify::ClassifyOptions co;
-  co.solver = classify::Solver::exact;
-  co.rules = classify::Rules::derived;
-  const classify::Classification c = classify::classify(b, co);
+  const classify::Classification c = exact_derived(b);
   const classify::Decomposition& d = c.decomposition;
   ASSERT_TRUE(d.problems.empty()) << d.problems.front();
   const classify::Cut* strip = nullptr;
@@ -208,10 +215,7 @@ TEST(CutsRuled, CurvedWallAtAnOpenArcContinuesAsAStripDownToTheBottom) {
 // surface. Refused in one line naming the wall's surface, its curve and the end.
 TEST(CutsRuled, AnOpenArcWhoseEndRulingsRunInsideTheSolidIsRefusedInOneLine) {
   const BRep b = read_model(std::string(FUNSHEET_SOURCE_DIR) + "/corpus/cad/curved_wall_on_wider_floor.step");
-  classify::ClassifyOptions co;
-  co.solver = classify::Solver::exact;
-  co.rules = classify::Rules::derived;
-  const classify::Decomposition d = classify::classify(b, co).decomposition;
+  const classify::Decomposition d = exact_derived(b).decomposition;
   ASSERT_EQ(d.problems.size(), 1u);
   const std::string& p = d.problems.front();
   EXPECT_NE(p.find(" is not planar and its extension's side at the curve's end ("), std::string::npos) << p;
@@ -390,10 +394,7 @@ TEST(CutsRuled, BossWallAgainstASideFaceContinuesAlongTheSideFace) {
   std::filesystem::path f = std::filesystem::path(FUNSHEET_SHARED_DIR) / "external/models/gmds_mambo_tets/B45.vtk";
   if (!std::filesystem::exists(f)) GTEST_SKIP() << f << " absent";
   const BRep b = read_model(f.string());
-  classify::ClassifyOptions co;
-  co.solver = classify::Solver::exact;
-  co.rules = classify::Rules::derived;
-  const classify::Classification c = classify::classify(b, co);
+  const classify::Classification c = exact_derived(b);
   const classify::Decomposition& d = c.decomposition;
   ASSERT_TRUE(d.problems.empty()) << d.problems.front();
   const classify::Cut* strip = nullptr;

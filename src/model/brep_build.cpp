@@ -461,7 +461,7 @@ static bool wide_arc(const BRep& b, const BRep::Curve& k, Vec3& centre, Vec3& ax
 }
 
 /// Whether a plane through p with unit normal n is one of `planes` (within 1e-9 of scale).
-static bool on_plane(std::vector<BRep::AxialPlane>& planes, const Vec3& p, const Vec3& n, double scale) {
+static bool on_plane(const std::vector<BRep::AxialPlane>& planes, const Vec3& p, const Vec3& n, double scale) {
   for (const BRep::AxialPlane& o : planes)
     if (std::abs(std::abs(dot(o.normal, n)) - 1) < 1e-9 && std::abs(dot(o.normal, p - o.through[0])) < 1e-9 * scale)
       return true;
@@ -470,8 +470,8 @@ static bool on_plane(std::vector<BRep::AxialPlane>& planes, const Vec3& p, const
 
 /// Whether the open concave curve k is planar (within 1e-3 of its length) and its tangent
 /// turns one way about the plane's normal, over kHalfTurnDeg in all (a semicircle, a half
-/// ellipse): then that normal, the turning in degrees, and the midpoint and unit direction of
-/// the segment where half of it is reached.
+/// ellipse): then that normal, the turning in degrees, and the point where half of it is
+/// reached with the curve's unit direction there.
 ///
 /// Along such a curve the surface's extension (Type 3, Sect. 3.2) bounds a region whose
 /// section has two corners only, where the curve's ends meet the wall they stand on (gmds'
@@ -481,7 +481,7 @@ static bool on_plane(std::vector<BRep::AxialPlane>& planes, const Vec3& p, const
 static bool concave_half_turn(const BRep& b, const BRep::Curve& k, Vec3& axis, double& deg, Vec3& middle,
                               Vec3& direction) {
   constexpr double kHalfTurnDeg = 170;
-  if (k.convex || k.vertices[0] < 0) return false;
+  if (k.convex || k.vertices[0] < 0 || k.points.size() < 3) return false;
   std::vector<Vec3> p;
   for (Index i : k.points) p.push_back(b.points[i]);
   Vec3 n{0, 0, 0};  // Newell's normal of the curve closed by its chord
@@ -494,7 +494,6 @@ static bool concave_half_turn(const BRep& b, const BRep::Curve& k, Vec3& axis, d
   axis = normalized(n);
   for (const Vec3& q : p)
     if (std::abs(dot(q - p[0], axis)) > 1e-3 * length) return false;
-  if (p.size() < 3) return false;
   std::vector<double> turned{0};  // the turning up to each segment
   for (std::size_t i = 1; i + 1 < p.size(); ++i) {
     const Vec3 d0 = p[i] - p[i - 1], d1 = p[i + 1] - p[i];
