@@ -471,9 +471,9 @@ SmoothReport smooth(HexMesh& mesh, const FaceLabels& labels, const Projector& ta
   rep.nodes_by_dimension = s.by_dimension();
   rep.fixed_nodes = s.fixed();
   s.project_boundary();
-  if (options.face_fit > 0)
-    for (int it = 0; it < 20 && s.fit_sweep() > 0; ++it) {
-    }
+  if (options.face_fit > 0)  // at most 20 sweeps of the misfit descent, before any quality move
+    for (int it = 0; it < 20; ++it)
+      if (s.fit_sweep() == 0) break;
   QualitySummary q = summarize_quality(mesh);
   // The best valid state seen (by the mesh's minimum scaled Jacobian, as
   // summarize_quality computes it): the per-node acceptance test computes the same
