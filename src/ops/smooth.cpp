@@ -90,7 +90,7 @@ class Smoother {
         const HexFace& q = topo.face_hexes[f][0];
         const int s = labels[q.hex][q.local];
         if (!proj.has_surface(s)) continue;
-        for (Index v : topo.faces[f]) faces_at_[v].push_back({q.hex, q.local, s});
+        for (Index v : topo.faces[f]) faces_at_[v].push_back({q.hex, q.local, s, 0});
       }
     }
     surfaces_ = node_surface_labels(m, topo, labels);
@@ -130,15 +130,16 @@ class Smoother {
   Index fixed() const { return static_cast<Index>(std::count(kind_.begin(), kind_.end(), 0)); }
 
   // The largest distance of a boundary face's centroid at v from its surface, over the
-  // face's longer diagonal (0 without face_fit).
-  double face_misfit(Index v) const {
+  // face's longer diagonal (0 without face_fit); with `fixed`, over the diagonal it had when
+  // the descent began, so that a move cannot lower it by stretching the face.
+  double face_misfit(Index v, bool fixed = false) const {
     double worst = 0;
     if (faces_at_.empty()) return worst;
     for (const FaceAt& fa : faces_at_[v]) {
       const auto& fc = ref::kFaces[fa.local];
       const Hex& x = m_.hexes[fa.hex];
       const Vec3 a = m_.nodes[x[fc[0]]], b = m_.nodes[x[fc[1]]], c = m_.nodes[x[fc[2]]], d = m_.nodes[x[fc[3]]];
-      const double diag = std::max(norm(c - a), norm(d - b));
+      const double diag = fixed ? fa.diag0 : std::max(norm(c - a), norm(d - b));
       if (!(diag > 0)) continue;
       const Vec3 g = (a + b + c + d) / 4.0;
       worst = std::max(worst, norm(g - proj_.project_to_surface(fa.surface, g)) / diag);
@@ -148,12 +149,24 @@ class Smoother {
   // One sweep of descent on the misfit of the boundary nodes whose faces are off their
   // surfaces by more than face_fit: steps along the node's entity of a fifth of its local
   // edge length, halved down to 1/80, kept where the misfit drops and no frame at the node
-  // inverts. Returns how many nodes moved.
+  // inverts. Returns how many nodes moved. The misfit is taken over each face's diagonal as
+  // the descent found it: over its current one, a move could lower it by stretching the face
+  // along the wall (a shallow blind hole's 90-degree faces, off by 0.21: its refined mesh
+  // fell from min SJ 0.86 to 0.28), not by spreading the corners along the bend.
   Index fit_sweep() {
+    if (!diag0_set_) {
+      for (auto& at : faces_at_)
+        for (FaceAt& fa : at) {
+          const auto& fc = ref::kFaces[fa.local];
+          const Hex& x = m_.hexes[fa.hex];
+          fa.diag0 = std::max(norm(m_.nodes[x[fc[2]]] - m_.nodes[x[fc[0]]]), norm(m_.nodes[x[fc[3]]] - m_.nodes[x[fc[1]]]));
+        }
+      diag0_set_ = true;
+    }
     Index moved = 0;
     for (Index v = 0; v < m_.num_nodes(); ++v) {
       if (kind_[v] != 1 && kind_[v] != 2) continue;
-      double misfit = face_misfit(v);
+      double misfit = face_misfit(v, true);
       if (!(misfit > face_fit_)) continue;
       const Local L = local(v);
       Vec3 B[3];
@@ -164,7 +177,7 @@ class Smoother {
           for (double sign : {1.0, -1.0}) {
             const Vec3 x0 = m_.nodes[v];
             m_.nodes[v] = constrain(v, x0 + B[a] * (sign * h));
-            const double now = face_misfit(v);
+            const double now = face_misfit(v, true);
             if (now < misfit - 1e-9 && local(v).min_det > 0) {
               misfit = now, any = true;
             } else {
@@ -454,7 +467,9 @@ class Smoother {
   struct FaceAt {
     Index hex;
     int local, surface;
+    double diag0 = 0;  // the face's longer diagonal when the descent began
   };
+  bool diag0_set_ = false;
   std::vector<std::vector<FaceAt>> faces_at_;  // per node, its boundary faces (with face_fit)
 };
 

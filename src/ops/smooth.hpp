@@ -40,9 +40,10 @@ struct SmoothOptions {
   /// says yes to stay where they are, as the vertices do (e.g. the nodes on curved surfaces
   /// and curves of a refined mesh, already placed on them). Empty: none.
   std::function<bool(const std::vector<int>& entity)> keep;
-  /// When > 0: a move of a boundary node is kept only if every boundary face at it has its
-  /// centroid within face_fit x its longer diagonal of the face's surface, or no farther
-  /// off than before. A coarse block face is a chord of a curved surface; the association
+  /// When > 0: boundary nodes are first moved along their entity until every boundary face
+  /// at them has its centroid within face_fit x its longer diagonal (as it was before those
+  /// moves) of the face's surface; then a move of a boundary node is kept only if every face
+  /// at it stays within face_fit of its surface, or no farther off than before. A coarse block face is a chord of a curved surface; the association
   /// admits it up to 0.3 (fundamental/association.cpp, kChord), and quality alone may slide
   /// its corners along a curve until it spans the curve's whole bend.
   double face_fit = 0;
