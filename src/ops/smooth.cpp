@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -129,6 +130,18 @@ class Smoother {
   }
   Index fixed() const { return static_cast<Index>(std::count(kind_.begin(), kind_.end(), 0)); }
 
+  struct FaceAt {  // a boundary face at a node (with face_fit)
+    Index hex;
+    int local, surface;
+    double diag0 = 0;  // the face's longer diagonal when the descent began
+  };
+  std::array<Vec3, 4> corners(const FaceAt& fa) const {
+    const auto& fc = ref::kFaces[fa.local];
+    const Hex& x = m_.hexes[fa.hex];
+    return {m_.nodes[x[fc[0]]], m_.nodes[x[fc[1]]], m_.nodes[x[fc[2]]], m_.nodes[x[fc[3]]]};
+  }
+  static double longer_diagonal(const std::array<Vec3, 4>& q) { return std::max(norm(q[2] - q[0]), norm(q[3] - q[1])); }
+
   // The largest distance of a boundary face's centroid at v from its surface, over the
   // face's longer diagonal (0 without face_fit); with `fixed`, over the diagonal it had when
   // the descent began, so that a move cannot lower it by stretching the face.
@@ -136,12 +149,10 @@ class Smoother {
     double worst = 0;
     if (faces_at_.empty()) return worst;
     for (const FaceAt& fa : faces_at_[v]) {
-      const auto& fc = ref::kFaces[fa.local];
-      const Hex& x = m_.hexes[fa.hex];
-      const Vec3 a = m_.nodes[x[fc[0]]], b = m_.nodes[x[fc[1]]], c = m_.nodes[x[fc[2]]], d = m_.nodes[x[fc[3]]];
-      const double diag = fixed ? fa.diag0 : std::max(norm(c - a), norm(d - b));
+      const std::array<Vec3, 4> q = corners(fa);
+      const double diag = fixed ? fa.diag0 : longer_diagonal(q);
       if (!(diag > 0)) continue;
-      const Vec3 g = (a + b + c + d) / 4.0;
+      const Vec3 g = (q[0] + q[1] + q[2] + q[3]) / 4.0;
       worst = std::max(worst, norm(g - proj_.project_to_surface(fa.surface, g)) / diag);
     }
     return worst;
@@ -156,11 +167,7 @@ class Smoother {
   Index fit_sweep() {
     if (!diag0_set_) {
       for (auto& at : faces_at_)
-        for (FaceAt& fa : at) {
-          const auto& fc = ref::kFaces[fa.local];
-          const Hex& x = m_.hexes[fa.hex];
-          fa.diag0 = std::max(norm(m_.nodes[x[fc[2]]] - m_.nodes[x[fc[0]]]), norm(m_.nodes[x[fc[3]]] - m_.nodes[x[fc[1]]]));
-        }
+        for (FaceAt& fa : at) fa.diag0 = longer_diagonal(corners(fa));
       diag0_set_ = true;
     }
     Index moved = 0;
@@ -464,11 +471,6 @@ class Smoother {
   mutable std::vector<Vec3> sjg_;
   std::vector<char> active_;
   double face_fit_ = 0;
-  struct FaceAt {
-    Index hex;
-    int local, surface;
-    double diag0 = 0;  // the face's longer diagonal when the descent began
-  };
   bool diag0_set_ = false;
   std::vector<std::vector<FaceAt>> faces_at_;  // per node, its boundary faces (with face_fit)
 };
