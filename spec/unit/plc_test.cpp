@@ -286,3 +286,48 @@ TEST(PlcExternal, ScrewThreadCutsOnFacingFlanksAndAlongBentFacetsMakeAValidPlc) 
       EXPECT_GT(count_marker(plc, cut_label(p.faces_of)), 0);
     }
 }
+
+TEST(Plc, AFlatTriangleIsRemovedAndItsNeighboursAreSplitAtItsMiddleCorner) {
+  // The square [0,1]^2 at z = 0 as triangles (0,1,2), (0,2,3), and the flat triangle
+  // (0,4,2) with point 4 = (1/2, 1/2, 0) on the diagonal 0-2, as rounding leaves one. The flat
+  // one goes; each triangle on the edge 0-2 is split at 4 in its orientation: (0,1,2) into
+  // (2,4,1) and (4,0,1), (0,2,3) into (0,4,3) and (4,2,3).
+  Plc plc;
+  plc.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0}};
+  plc.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 4, 2}};
+  plc.markers = {7, 7, 9};
+  split_flat_triangles(plc);
+  ASSERT_EQ(plc.triangles.size(), 4u);
+  EXPECT_EQ(count_marker(plc, 9), 0);
+  EXPECT_EQ(count_marker(plc, 7), 4);
+  // The area, 1, and the orientation (+z) are kept; every triangle uses point 4 and none
+  // has the edge 0-2.
+  double area = 0;
+  for (const auto& t : plc.triangles) {
+    const Vec3 n = cross(plc.points[t[1]] - plc.points[t[0]], plc.points[t[2]] - plc.points[t[0]]);
+    EXPECT_GT(n.z, 0);
+    area += 0.5 * n.z;
+    EXPECT_NE(std::find(t.begin(), t.end(), 4), t.end());
+    const bool has0 = std::find(t.begin(), t.end(), 0) != t.end(), has2 = std::find(t.begin(), t.end(), 2) != t.end();
+    EXPECT_FALSE(has0 && has2);
+  }
+  EXPECT_NEAR(area, 1.0, 1e-15);
+  // A triangle that is not flat is left alone.
+  Plc solid = plc;
+  split_flat_triangles(solid);
+  EXPECT_EQ(solid.triangles, plc.triangles);
+}
+
+TEST(Plc, ValidatorFindsPointsCloserThanTetgenWouldKeepApart) {
+  // A tetrahedron's four faces, and a fifth point 1e-12 from corner 0 (the diagonal is
+  // sqrt(3)): below 1e-9 of the diagonal, TetGen would merge the two.
+  Plc plc;
+  plc.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1e-12, 0, 0}};
+  plc.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  plc.markers = {0, 1, 2, 3};
+  const std::vector<std::string> p = validate_plc(plc);
+  ASSERT_FALSE(p.empty());
+  EXPECT_NE(p.front().find("points 0 and 4 are"), std::string::npos) << p.front();
+  plc.points[4] = {1e-6, 0, 0};  // 5.8e-7 of the diagonal: apart
+  EXPECT_TRUE(validate_plc(plc).empty());
+}

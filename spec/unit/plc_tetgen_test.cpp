@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <array>
+#include <filesystem>
 #include <set>
 
 #include "classify/classify.hpp"
 #include "generate/generate.hpp"
 #include "generate/plc.hpp"
+#include "mesh/bbox.hpp"
 #include "model/read_model.hpp"
 #include "ops/tetgen.hpp"
 
@@ -190,4 +192,49 @@ TEST(PlcTetgen, ALoopOfTetgenIsStoppedAndRetriedOnARotatedPlc) {
   const generate::GenerateResult r = generate::generate_from_plan(b, plan, go);
   EXPECT_EQ(generate::result_status(r), "ok") << r.failure;
   EXPECT_EQ(r.blocks.num_hexes(), 48);  // the unmoved model's, paper's table
+}
+
+TEST(PlcTetgen, TorusAndTrayWithAStepGiveAPlcWithoutSliversThatTetgenMeshes) {
+  // nightmare_of_polycubes' cuboid torus and tray with a step (STEP), derived table. Their
+  // sections y = 900 and y = 1000 run along the face x = 1000 past a model vertex that
+  // exact_planar put 9e-13 off their border, and an extension's corner lies on another
+  // cut's border up to 7e-11: the PLC had points 1e-12 apart and triangles 1e-11 high, TetGen
+  // merged the points and crashed (signal 11, also on rotated PLCs). Now every such point is
+  // on the border it is near, exactly: no two PLC points are within 1e-9 of the diagonal (the
+  // validator), no triangle is lower than that, and TetGen meshes the PLC without a flat tet.
+  for (const char* name : {"cuboid_torus_with_step.step", "cuboid_tray_with_step.step"}) {
+    SCOPED_TRACE(name);
+    const std::filesystem::path f =
+        std::filesystem::path(FUNSHEET_SHARED_DIR) / "external/models/nightmare_of_polycubes" / name;
+    if (!std::filesystem::exists(f)) GTEST_SKIP() << f << " absent";
+    const BRep b = read_model(f.string());
+    classify::ClassifyOptions co;
+    co.solver = classify::Solver::exact;
+    co.rules = classify::Rules::derived;
+    const classify::Classification c = classify::classify(b, co);
+    ASSERT_TRUE(c.valid);
+    const generate::Plan plan = generate::plan_from_classification(b, c);
+    generate::Plc plc;
+    ASSERT_NO_THROW(plc = generate::build_plc(b, plan.cuts));
+    EXPECT_TRUE(generate::validate_plc(plc, 1).empty());
+    const double diag = bbox_diagonal(plc.points);
+    for (const auto& t : plc.triangles) {
+      const Vec3 &p = plc.points[t[0]], &q = plc.points[t[1]], &r = plc.points[t[2]];
+      const double longest = std::max({norm(q - p), norm(r - q), norm(p - r)});
+      ASSERT_GT(norm(cross(q - p, r - p)) / longest, 1e-9 * diag);  // twice the area / base: the height
+    }
+    TetgenOptions o;
+    o.switches = "Y";
+    o.retry_rotated = false;  // the PLC itself must go through
+    TetMesh m;
+    ASSERT_NO_THROW(m = tetrahedralize_plc(tetgen_input(plc), o));
+    size_t flat = 0;
+    for (const auto& t : m.tets) {
+      const Vec3 &a = m.nodes[t[0]], &bb = m.nodes[t[1]], &cc = m.nodes[t[2]], &d = m.nodes[t[3]];
+      double L = 0;
+      for (const Vec3& e : {bb - a, cc - a, d - a, cc - bb, d - bb, d - cc}) L = std::max(L, norm(e));
+      flat += std::abs(dot(bb - a, cross(cc - a, d - a))) <= 1e-12 * L * L * L;  // as step 2 counts them
+    }
+    EXPECT_EQ(flat, 0u);
+  }
 }

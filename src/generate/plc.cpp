@@ -324,31 +324,42 @@ P3 onto_planes(const P3& q, const std::vector<K::Plane_3>& planes) {
   return q;
 }
 
-/// Snaps p onto an existing point, a model edge or a model facet within tol (exactly), and
-/// onto the planes `on` (those of the planar cut polygons it must lie in).
+/// Snaps p onto an existing point, a model edge, an earlier cut's edge (`cut_edges`) or a model
+/// facet within tol (exactly), and onto the planes `on` (those of the planar cut polygons it
+/// must lie in). A corner of one cut on another's edge (two extensions meeting on a face) off
+/// that edge by rounding would leave a sliver triangle in the face, which TetGen's tolerance
+/// collapses (its own points closer than 1e-8 of the box merged: a crash in 1.5.0).
 P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, double tol,
-        const std::vector<K::Plane_3>& on = {}) {
+        const std::vector<K::Plane_3>& on = {}, const std::vector<Seg>& cut_edges = {}) {
   for (size_t i = 0; i < pts.approx.size(); ++i)
     if (dist(pts.approx[i], p) <= tol) return pts.p[i];
   P3 q = exact(p);
+  std::optional<P3> onto;
+  auto onto_edge = [&](Index ia, Index ib) {
+    const Vec3& a = pts.approx[ia];
+    const Vec3& b = pts.approx[ib];
+    const Vec3 d = b - a;
+    const double L2 = dot(d, d);
+    if (L2 == 0) return false;
+    const double t = dot(p - a, d) / L2;
+    if (t <= 0 || t >= 1 || dist(a + d * t, p) > tol) return false;
+    const K::Line_3 edge(pts.p[ia], pts.p[ib]);
+    // On the edge and on the planes it must stay on, where the edge crosses one near p (a
+    // plane the edge does not meet near p is one p is not on: a cut p is not in).
+    for (const K::Plane_3& pl : on)
+      if (auto r = CGAL::intersection(edge, pl))
+        if (const P3* x = boost::get<P3>(&*r); x && dist(to_vec(*x), p) <= tol) {
+          onto = *x;
+          return true;
+        }
+    onto = edge.projection(q);
+    return true;
+  };
   for (const Facet& f : model)
-    for (size_t i = 0; i < f.loop.size(); ++i) {
-      const Vec3& a = pts.approx[f.loop[i]];
-      const Vec3& b = pts.approx[f.loop[(i + 1) % f.loop.size()]];
-      Vec3 d = b - a;
-      double L2 = dot(d, d);
-      if (L2 == 0) continue;
-      double t = dot(p - a, d) / L2;
-      if (t <= 0 || t >= 1) continue;
-      if (dist(a + d * t, p) > tol) continue;
-      const K::Line_3 edge(pts.p[f.loop[i]], pts.p[f.loop[(i + 1) % f.loop.size()]]);
-      // On the edge and on the planes it must stay on, where the edge crosses one near p (a
-      // plane the edge does not meet near p is one p is not on: a cut p is not in).
-      for (const K::Plane_3& pl : on)
-        if (auto r = CGAL::intersection(edge, pl))
-          if (const P3* x = boost::get<P3>(&*r); x && dist(to_vec(*x), p) <= tol) return *x;
-      return edge.projection(q);
-    }
+    for (size_t i = 0; i < f.loop.size(); ++i)
+      if (onto_edge(f.loop[i], f.loop[(i + 1) % f.loop.size()])) return *onto;
+  for (const Seg& e : cut_edges)
+    if (onto_edge(e.first, e.second)) return *onto;
   for (const Facet& f : model) {
     K::Vector_3 n = f.plane.orthogonal_vector();
     Vec3 na{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
@@ -362,6 +373,31 @@ P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, doubl
     if (in_closed(f, onp) && dist(to_vec(onp), p) <= tol) return onp;
   }
   return onto_planes(q, on);
+}
+
+/// The loop with a corner at every PLC point (a model vertex, an earlier cut's corner) that
+/// lies within tol of one of its edges, exactly there: a section whose edge runs through a
+/// model vertex, each rounded on its own, would pass it by an ulp and leave a sliver triangle
+/// between the two in the model's face (TetGen merges points that close, and 1.5.0 crashes).
+std::vector<Index> through_nearby_points(const std::vector<Index>& loop, Points& corners, const Points& pts, double tol) {
+  std::vector<Index> out;
+  for (size_t k = 0; k < loop.size(); ++k) {
+    const Vec3 a = corners.approx[loop[k]], b = corners.approx[loop[(k + 1) % loop.size()]];
+    const Vec3 d = b - a;
+    const double L2 = dot(d, d);
+    out.push_back(loop[k]);
+    if (L2 == 0) continue;
+    std::vector<std::pair<double, Index>> on;
+    for (size_t i = 0; i < pts.approx.size(); ++i) {
+      const double t = dot(pts.approx[i] - a, d) / L2;
+      if (t <= 0 || t >= 1 || dist(a + d * t, pts.approx[i]) > tol) continue;
+      if (dist(pts.approx[i], a) <= tol || dist(pts.approx[i], b) <= tol) continue;
+      on.emplace_back(t, corners.add(pts.p[i]));
+    }
+    std::sort(on.begin(), on.end());
+    for (const auto& [t, v] : on) out.push_back(v);
+  }
+  return dedup_loop(std::move(out));
 }
 
 /// The model surfaces (facet markers) within tol of p: a facet's plane within tol, and p's
@@ -567,6 +603,11 @@ void add_crossings(std::vector<CutLoop>& cuts, Points& pts, const std::vector<Fa
       if (planar[c]) out.push_back(plane[c]);
     return out;
   };
+  // A crossing that ends on a polygon's edge ends exactly on it (off it by rounding, the
+  // edge split there would bend, and a corner of another cut on it would be a sliver's tip).
+  std::vector<Seg> edges;
+  for (const CutLoop& c : cuts)
+    for (size_t k = 0; k < c.loop.size(); ++k) edges.push_back(seg(c.loop[k], c.loop[(k + 1) % c.loop.size()]));
   for (size_t i = 0; i < cuts.size(); ++i)
     for (size_t j = i + 1; j < cuts.size(); ++j) {
       if (cuts[i].marker == cuts[j].marker || (planar[i] && planar[j])) continue;
@@ -580,8 +621,8 @@ void add_crossings(std::vector<CutLoop>& cuts, Points& pts, const std::vector<Fa
         for (auto [b0, b1] : on_line(pts, cuts[j].loop, F[j], o, d, tol)) {
           const double t0 = std::max(a0, b0), t1 = std::min(a1, b1);
           if (t1 - t0 <= tol) continue;
-          const Index a = pts.add(snap(o + d * t0, pts, model, tol, planes_of({i, j})));
-          const Index b = pts.add(snap(o + d * t1, pts, model, tol, planes_of({i, j})));
+          const Index a = pts.add(snap(o + d * t0, pts, model, tol, planes_of({i, j}), edges));
+          const Index b = pts.add(snap(o + d * t1, pts, model, tol, planes_of({i, j}), edges));
           if (a != b) xs.push_back({a, b, i, j});
         }
     }
@@ -601,7 +642,7 @@ void add_crossings(std::vector<CutLoop>& cuts, Points& pts, const std::vector<Fa
       s = std::clamp((t * uv - w0u) / uu, 0.0, 1.0);
       const Vec3 x = p + u * s, y = q + v * t;
       if (norm(x - y) > tol) continue;
-      const Index m = pts.add(snap((x + y) * 0.5, pts, model, tol, planes_of({xs[i].p, xs[i].q, xs[j].p, xs[j].q})));
+      const Index m = pts.add(snap((x + y) * 0.5, pts, model, tol, planes_of({xs[i].p, xs[i].q, xs[j].p, xs[j].q}), edges));
       on[i].push_back(m);
       on[j].push_back(m);
     }
@@ -841,6 +882,7 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
   }
   const std::map<Seg, int> inner_edges = edges_inside_planar_surfaces(model, model_facets);
   std::vector<CutLoop> loops;
+  std::vector<Seg> cut_edges;  // the loops' so far, for the next cuts' corners
   for (const CutPolygon& c : cuts) {
     if (c.id < 0) throw Error(src + ": cut with negative id " + std::to_string(c.id));
     if (c.faces_of >= 0) {  // on another cut's faces: that cut's triangles carry it
@@ -887,12 +929,13 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
       if (own) on.push_back(*own);
       for (const auto& [pl, n] : axial)
         if (std::abs(n[0] * p.x + n[1] * p.y + n[2] * p.z - n[3]) <= tol) on.push_back(pl);
-      loop.push_back(corners.add(snap(p, pts, model_facets, tol, on)));
+      loop.push_back(corners.add(snap(p, pts, model_facets, tol, on, cut_edges)));
     }
     // A thin polygon (a section between two planes a few degrees apart) may turn back on
     // itself or touch itself once its corners are snapped onto the model: one loop per simple
     // part, without the spikes (a loop left with no part is reported by add_polygon).
-    loop = without_spikes(dedup_loop(std::move(loop)), corners, tol);
+    loop = through_nearby_points(dedup_loop(std::move(loop)), corners, pts, tol);
+    loop = without_spikes(std::move(loop), corners, tol);
     loop = along_model_edges(loop, corners, inner_edges, model_facets, pts, tol, own);
     std::vector<std::vector<Index>> parts = simple_parts(loop);
     if (parts.empty()) parts.push_back(std::move(loop));
@@ -903,6 +946,7 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
         pl.loop.push_back(id);
         input_points.insert(id);
       }
+      for (size_t k = 0; k < pl.loop.size(); ++k) cut_edges.push_back(seg(pl.loop[k], pl.loop[(k + 1) % pl.loop.size()]));
       loops.push_back(std::move(pl));
     }
   }
@@ -996,6 +1040,43 @@ Plc triangulate_facets(const std::vector<Facet>& facets, const std::vector<Seg>&
 
 }  // namespace
 
+// ---- flat triangles -----------------------------------------------------------------
+
+void split_flat_triangles(Plc& plc) {
+  using E = CGAL::Exact_predicates_inexact_constructions_kernel;
+  auto P = [&](Index i) { return E::Point_3(plc.points[i].x, plc.points[i].y, plc.points[i].z); };
+  for (size_t round = 0; round < plc.triangles.size(); ++round) {
+    size_t flat = plc.triangles.size();
+    int mid = -1;
+    for (size_t t = 0; t < plc.triangles.size() && flat == plc.triangles.size(); ++t) {
+      const auto& v = plc.triangles[t];
+      if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2] || !CGAL::collinear(P(v[0]), P(v[1]), P(v[2]))) continue;
+      for (int k = 0; k < 3; ++k)
+        if (CGAL::collinear_are_strictly_ordered_along_line(P(v[(k + 1) % 3]), P(v[k]), P(v[(k + 2) % 3]))) {
+          flat = t;
+          mid = k;
+        }
+    }
+    if (flat == plc.triangles.size()) return;
+    const auto v = plc.triangles[flat];
+    const Index m = v[mid], a = v[(mid + 1) % 3], b = v[(mid + 2) % 3];
+    plc.triangles.erase(plc.triangles.begin() + static_cast<long>(flat));
+    plc.markers.erase(plc.markers.begin() + static_cast<long>(flat));
+    const size_t n = plc.triangles.size();
+    for (size_t t = 0; t < n; ++t) {
+      auto& w = plc.triangles[t];
+      for (int k = 0; k < 3; ++k) {
+        const Index x = w[k], y = w[(k + 1) % 3], z = w[(k + 2) % 3];
+        if (!((x == a && y == b) || (x == b && y == a))) continue;
+        w = {x, m, z};  // (x, y, z) becomes (x, m, z) and (m, y, z), in the same orientation
+        plc.triangles.push_back({m, y, z});
+        plc.markers.push_back(plc.markers[t]);
+        break;
+      }
+    }
+  }
+}
+
 // ---- the builder -----------------------------------------------------------------------
 
 Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double snap_tolerance) {
@@ -1014,6 +1095,7 @@ Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double sna
   // triangulated with everything lying in it.
   const std::vector<Seg> subs = facet_segments(facets, pts);
   Plc plc = triangulate_facets(facets, subs, pts, input_points);
+  split_flat_triangles(plc);
   // (5) TetGen must never see a bad PLC.
   std::vector<std::string> problems = validate_plc(plc, 1);
   if (!problems.empty()) throw Error(src + ": the PLC for TetGen is invalid: " + problems.front());
@@ -1039,6 +1121,25 @@ std::vector<std::string> validate_plc(const Plc& plc, size_t max_problems) {
       if (!ok) report("points " + std::to_string(it->second) + " and " + std::to_string(i) + " coincide");
     }
   }
+  if (out.empty()) {
+    // Distinct points closer than 1e-9 of the box diagonal (the snapping tolerance): TetGen
+    // merges them (its own tolerance is 1e-8) and leaves facets with a repeated corner, on
+    // which 1.5.0 may crash. Sorted by x, each point is compared with those within d in x.
+    const double d = 1e-9 * bbox_diagonal(plc.points);
+    std::vector<Index> order(static_cast<size_t>(n));
+    for (Index i = 0; i < n; ++i) order[static_cast<size_t>(i)] = i;
+    std::sort(order.begin(), order.end(), [&](Index a, Index b) { return plc.points[a].x < plc.points[b].x; });
+    for (size_t k = 0; k < order.size() && out.empty(); ++k)
+      for (size_t j = k + 1; j < order.size() && plc.points[order[j]].x - plc.points[order[k]].x <= d; ++j)
+        if (const double e = norm(plc.points[order[j]] - plc.points[order[k]]); e <= d) {
+          std::ostringstream s;
+          s << "points " << std::min(order[k], order[j]) << " and " << std::max(order[k], order[j]) << " are " << e
+            << " apart, below 1e-9 of the box diagonal (TetGen would merge them), near (" << plc.points[order[k]].x
+            << ", " << plc.points[order[k]].y << ", " << plc.points[order[k]].z << ")";
+          report(s.str());
+          break;
+        }
+  }
   const size_t T = plc.triangles.size();
   std::vector<E::Triangle_3> tri;
   std::vector<CGAL::Bbox_3> box;
@@ -1052,8 +1153,14 @@ std::vector<std::string> validate_plc(const Plc& plc, size_t max_problems) {
       }
     tri.emplace_back(p[v[0]], p[v[1]], p[v[2]]);
     box.push_back(tri.back().bbox());
-    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2] || CGAL::collinear(p[v[0]], p[v[1]], p[v[2]]))
-      report("triangle " + std::to_string(t) + " is degenerate");
+    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2] || CGAL::collinear(p[v[0]], p[v[1]], p[v[2]])) {
+      std::ostringstream s;
+      s.precision(17);
+      s << "triangle " << t << " (marker " << (t < plc.markers.size() ? plc.markers[t] : -1) << ") is degenerate: its corners";
+      for (Index x : v) s << " (" << plc.points[x].x << ", " << plc.points[x].y << ", " << plc.points[x].z << ")";
+      s << " are on one line";
+      report(s.str());
+    }
     std::array<Index, 3> s = v;
     std::sort(s.begin(), s.end());
     auto [it, ok] = sorted_tris.emplace(s, t);

@@ -56,9 +56,16 @@ struct Plc {
 /// degenerate (zero area) or self-intersecting polygon, or a PLC that validate_plc rejects.
 Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double snap_tolerance = 0);
 
+/// Removes the triangles that rounding to doubles made flat: a corner m strictly between the
+/// other two, a and b, on their line (an exact intersection point off it by less than an
+/// ulp). Every other triangle on the edge ab is split at m, in its own orientation, so the
+/// triangles stay conforming and each facet keeps its shape (m is on ab in doubles).
+/// build_plc calls it before validate_plc.
+void split_flat_triangles(Plc& plc);
+
 /// Everything TetGen needs to hold before it runs (it may abort or crash otherwise), checked
-/// on the final double coordinates with exact predicates: no degenerate or repeated
-/// triangle; the model triangles (marker < kCutLabelBase) form a closed, consistently
+/// on the final double coordinates with exact predicates: no two points closer than 1e-9 of
+/// the box diagonal (TetGen would merge them); no degenerate or repeated triangle; the model triangles (marker < kCutLabelBase) form a closed, consistently
 /// oriented 2-manifold; no two triangles meet except in a shared vertex or a shared edge
 /// (no crossing or overlapping facets). Returns the problems, one line each (empty = valid).
 std::vector<std::string> validate_plc(const Plc& plc, size_t max_problems = 20);

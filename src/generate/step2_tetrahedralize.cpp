@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 #include <sstream>
+#include <cstdio>
+#include <cstdlib>
 
 #include "generate/steps.hpp"
 #include "ops/tetgen.hpp"
@@ -46,12 +48,23 @@ TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::s
   TetMesh tm = run_tetgen(plc, switches, src, used, time_limit_s);
   // Without a quality bound (Y) TetGen 1.5 can return tets flat to rounding where many PLC
   // points lie on one plane (an axial cut through a blind hole's floor ring and tube); a
-  // radius-edge bound splits them (their circumradius is unbounded).
+  // radius-edge bound splits them (their circumradius is unbounded). Where the bound's
+  // boundary recovery fails (TetGen 1.5.0 throws or crashes in its constrained Delaunay step
+  // on some nearly degenerate facets: the nightmare torus with a step), the bound with the
+  // boundary kept (Yq2) splits the flat tets inside only.
   if (const size_t flat = flat_tets(tm); flat > 0 && switches == "Y") {
-    tm = run_tetgen(plc, "q2", src, used, time_limit_s);
-    if (const size_t again = flat_tets(tm); again > 0)
-      throw Error(src + ": TetGen returned " + std::to_string(again) + " flat tets (zero volume), with switches pQY (" +
-                  std::to_string(flat) + ") and pQq2");
+    std::string tried = "pQY (" + std::to_string(flat) + ")";
+    for (const char* again : {"q2", "Yq2"}) {
+      try {
+        tm = run_tetgen(plc, again, src, used, time_limit_s);
+      } catch (const Error& e) {
+        tried += std::string(", pQ") + again + " (" + e.what() + ")";
+        continue;
+      }
+      if (flat_tets(tm) == 0) return tm;
+      tried += std::string(", pQ") + again + " (" + std::to_string(flat_tets(tm)) + ")";
+    }
+    throw Error(src + ": TetGen returned flat tets (zero volume) or failed, with switches " + tried);
   }
   return tm;
 }
@@ -62,6 +75,15 @@ TetMesh run_tetgen(const Plc& plc, const std::string& switches, const std::strin
                    double time_limit_s) {
   funsheet::Plc in;
   in.points = plc.points;
+  if (const char* d = std::getenv("FS_DUMP_PLC")) {
+    std::FILE* f = std::fopen(d, "w");
+    std::fprintf(f, "%zu 3 0 0\n", plc.points.size());
+    for (size_t i = 0; i < plc.points.size(); ++i) std::fprintf(f, "%zu %.17g %.17g %.17g\n", i, plc.points[i].x, plc.points[i].y, plc.points[i].z);
+    std::fprintf(f, "%zu 1\n", plc.triangles.size());
+    for (size_t t = 0; t < plc.triangles.size(); ++t) std::fprintf(f, "1 0 %d\n3 %d %d %d\n", plc.markers[t] + 1, (int)plc.triangles[t][0], (int)plc.triangles[t][1], (int)plc.triangles[t][2]);
+    std::fprintf(f, "0\n0\n");
+    std::fclose(f);
+  }
   for (size_t t = 0; t < plc.triangles.size(); ++t) {
     in.facets.push_back({plc.triangles[t][0], plc.triangles[t][1], plc.triangles[t][2]});
     in.facet_markers.push_back(plc.markers[t] + 1);  // TetGen's 0 means "no marker"
