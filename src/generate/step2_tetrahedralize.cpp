@@ -4,8 +4,6 @@
 #include <cmath>
 #include <set>
 #include <sstream>
-#include <cstdio>
-#include <cstdlib>
 
 #include "generate/steps.hpp"
 #include "ops/tetgen.hpp"
@@ -75,15 +73,6 @@ TetMesh run_tetgen(const Plc& plc, const std::string& switches, const std::strin
                    double time_limit_s) {
   funsheet::Plc in;
   in.points = plc.points;
-  if (const char* d = std::getenv("FS_DUMP_PLC")) {
-    std::FILE* f = std::fopen(d, "w");
-    std::fprintf(f, "%zu 3 0 0\n", plc.points.size());
-    for (size_t i = 0; i < plc.points.size(); ++i) std::fprintf(f, "%zu %.17g %.17g %.17g\n", i, plc.points[i].x, plc.points[i].y, plc.points[i].z);
-    std::fprintf(f, "%zu 1\n", plc.triangles.size());
-    for (size_t t = 0; t < plc.triangles.size(); ++t) std::fprintf(f, "1 0 %d\n3 %d %d %d\n", plc.markers[t] + 1, (int)plc.triangles[t][0], (int)plc.triangles[t][1], (int)plc.triangles[t][2]);
-    std::fprintf(f, "0\n0\n");
-    std::fclose(f);
-  }
   for (size_t t = 0; t < plc.triangles.size(); ++t) {
     in.facets.push_back({plc.triangles[t][0], plc.triangles[t][1], plc.triangles[t][2]});
     in.facet_markers.push_back(plc.markers[t] + 1);  // TetGen's 0 means "no marker"
