@@ -188,6 +188,8 @@ TEST(GenerateCli, BadInputIsOneLineAndNoOutput) {
         "generate " + corpus("cube.off") + " -o " + out.string() + " --refine 0",
         "generate " + corpus("cube.off") + " -o " + out.string() + " --solver magic",
         "generate " + corpus("cube.off") + " -o " + out.string() + " --max-volume -3",
+        "generate " + corpus("cube.off") + " -o " + out.string() + " --objective angles",  // the greedy has none
+        "generate " + corpus("cube.off") + " -o " + out.string() + " --solver exact --objective magic",
         // the apex (valence 5) is outside the paper table: no assignment under it
         "generate " + corpus("pentagonal_pyramid.off") + " -o " + out.string() + " --rules paper --quiet"}) {
     CmdResult r = run_funsheet(args);
@@ -262,6 +264,14 @@ TEST(GenerateChain, ExplicitOptionsKeepTheirMeaning) {
   EXPECT_EQ(j["classification_choice"], "explicit");
   EXPECT_EQ(chain_of(j), (std::vector<std::string>{"greedy/derived:used"}));
   EXPECT_EQ(j["solver_used"], "greedy");
+  fs::remove_all(out);
+  // --objective reaches the exact solver: the report's classification says which it minimized.
+  r = run_funsheet("generate " + corpus("notch.off") + " -o " + out.string() +
+                   " --solver exact --rules derived --objective angles --refine 1 --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["classification"]["objective"], "angles");
   fs::remove_all(out);
 }
 

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 /// The command's arguments; the generator's options (and their defaults) are
 /// GenerateOptions' own, parsed into it directly.
 struct Args {
-  std::string model, outdir, solver, rules, format = "vtk";  // solver, rules: "" = default chain
+  std::string model, outdir, solver, rules, objective, format = "vtk";  // solver, rules: "" = default chain
   generate::GenerateOptions go;
   bool quiet = false;
 };
@@ -54,6 +54,10 @@ void run(const Args& a) {
   classify::ClassifyOptions co;
   co.solver = classify::parse_solver(a.solver.empty() ? "greedy" : a.solver);
   co.rules = classify::parse_rules(a.rules.empty() ? "paper" : a.rules);
+  if (!a.objective.empty()) {
+    if (co.solver != classify::Solver::exact) throw Error("--objective needs --solver exact (the greedy has none)");
+    co.objective = classify::parse_objective(a.objective);
+  }
   generate::GenerateOptions go = a.go;
   if (go.refine < 1 || go.refine > generate::kMaxDivisions)
     throw Error("--refine must be between 1 and " + std::to_string(generate::kMaxDivisions) + " (got " +
@@ -149,6 +153,7 @@ cli::Command reg{"generate", "Generate a block-structured hex mesh (paper Sect. 
                    app.add_option("--max-refined-hexes", go.max_refined_hexes, "the further divisions for --hausdorff-tolerance stop at this many refined hexes")->capture_default_str();
                    app.add_option("--solver", a->solver, "classification: greedy (the paper's) or exact (Z3); with neither --solver nor --rules: the default chain greedy/paper, exact/paper, exact/derived, greedy/derived (docs/classification-default.md)");
                    app.add_option("--rules", a->rules, "vertex table: paper or derived (alone: with --solver greedy)");
+                   app.add_option("--objective", a->objective, "with --solver exact: what the assignment minimizes: changes (curves whose type differs from the paper's initial one; the default), angles (how far each curve's dihedral angle is from type x 90 degrees) or none");
                    app.add_flag("--steps", go.keep_stages, "write one VTK per stage into OUTDIR/steps");
                    app.add_option("--format", a->format, "blocks/mesh format: vtk, msh, mesh or exo (Exodus II); docs/formats.md")->capture_default_str();
                    app.add_flag("--quiet", a->quiet, "no progress lines on stderr");

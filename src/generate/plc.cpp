@@ -330,12 +330,12 @@ P3 onto_planes(const P3& q, const std::vector<K::Plane_3>& planes) {
 /// that edge by rounding would leave a sliver triangle in the face, which TetGen's tolerance
 /// collapses (its own points closer than 1e-8 of the box merged: a crash in 1.5.0).
 P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, double tol,
-        const std::vector<K::Plane_3>& on = {}, const std::vector<Seg>& cut_edges = {}) {
+        const std::vector<K::Plane_3>& on = {}, const std::vector<Seg>& cut_edges = {}, double cut_edge_tol = 0) {
   for (size_t i = 0; i < pts.approx.size(); ++i)
     if (dist(pts.approx[i], p) <= tol) return pts.p[i];
   P3 q = exact(p);
   std::optional<P3> onto;
-  auto onto_edge = [&](Index ia, Index ib) {
+  auto onto_edge = [&](Index ia, Index ib, double tol) {
     const Vec3& a = pts.approx[ia];
     const Vec3& b = pts.approx[ib];
     const Vec3 d = b - a;
@@ -357,9 +357,9 @@ P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, doubl
   };
   for (const Facet& f : model)
     for (size_t i = 0; i < f.loop.size(); ++i)
-      if (onto_edge(f.loop[i], f.loop[(i + 1) % f.loop.size()])) return *onto;
+      if (onto_edge(f.loop[i], f.loop[(i + 1) % f.loop.size()], tol)) return *onto;
   for (const Seg& e : cut_edges)
-    if (onto_edge(e.first, e.second)) return *onto;
+    if (onto_edge(e.first, e.second, cut_edge_tol)) return *onto;
   for (const Facet& f : model) {
     K::Vector_3 n = f.plane.orthogonal_vector();
     Vec3 na{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
@@ -375,29 +375,57 @@ P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, doubl
   return onto_planes(q, on);
 }
 
+/// Whether the loop is a simple polygon in the projection add_polygon uses (the plane of its
+/// Newell normal's dominant axis).
+bool simple_in_projection(const std::vector<Index>& loop, const Points& pts) {
+  if (loop.size() < 3) return true;  // add_polygon reports it
+  Vec3 nw{0, 0, 0};
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Vec3& a = pts.approx[loop[i]];
+    const Vec3& b = pts.approx[loop[(i + 1) % loop.size()]];
+    nw += Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+  }
+  const int drop = dominant_axis(K::Vector_3(nw.x, nw.y, nw.z));
+  std::vector<P2> poly;
+  for (Index v : loop) poly.push_back(project(pts.p[v], drop));
+  return CGAL::is_simple_2(poly.begin(), poly.end(), K());
+}
+
 /// The loop with a corner at every PLC point (a model vertex, an earlier cut's corner) that
 /// lies within tol of one of its edges, exactly there: a section whose edge runs through a
 /// model vertex, each rounded on its own, would pass it by an ulp and leave a sliver triangle
 /// between the two in the model's face (TetGen merges points that close, and 1.5.0 crashes).
 std::vector<Index> through_nearby_points(const std::vector<Index>& loop, Points& corners, const Points& pts, double tol) {
-  std::vector<Index> out;
+  // The edge each point is near; a point near two (a sliver of a polygon, both of whose long
+  // edges pass it) goes into neither: the loop would pass it twice.
+  std::map<size_t, std::pair<size_t, double>> at;  // point -> (edge, parameter)
+  std::set<size_t> ambiguous;
   for (size_t k = 0; k < loop.size(); ++k) {
     const Vec3 a = corners.approx[loop[k]], b = corners.approx[loop[(k + 1) % loop.size()]];
     const Vec3 d = b - a;
     const double L2 = dot(d, d);
-    out.push_back(loop[k]);
     if (L2 == 0) continue;
-    std::vector<std::pair<double, Index>> on;
     for (size_t i = 0; i < pts.approx.size(); ++i) {
       const double t = dot(pts.approx[i] - a, d) / L2;
       if (t <= 0 || t >= 1 || dist(a + d * t, pts.approx[i]) > tol) continue;
       if (dist(pts.approx[i], a) <= tol || dist(pts.approx[i], b) <= tol) continue;
-      on.emplace_back(t, corners.add(pts.p[i]));
+      if (!at.emplace(i, std::pair{k, t}).second) ambiguous.insert(i);
     }
-    std::sort(on.begin(), on.end());
-    for (const auto& [t, v] : on) out.push_back(v);
   }
-  return dedup_loop(std::move(out));
+  std::vector<std::vector<std::pair<double, Index>>> on(loop.size());
+  for (const auto& [i, e] : at)
+    if (!ambiguous.count(i)) on[e.first].emplace_back(e.second, corners.add(pts.p[i]));
+  std::vector<Index> out;
+  for (size_t k = 0; k < loop.size(); ++k) {
+    out.push_back(loop[k]);
+    std::sort(on[k].begin(), on[k].end());
+    for (const auto& [t, v] : on[k]) out.push_back(v);
+  }
+  out = dedup_loop(std::move(out));
+  // Where that folds the loop (a sliver of a ruled strip, whose other edge passes the point
+  // too, in the projection), the loop stays as it was.
+  if (out.size() != loop.size() && !simple_in_projection(out, corners)) return loop;
+  return out;
 }
 
 /// The model surfaces (facet markers) within tol of p: a facet's plane within tol, and p's
@@ -582,7 +610,7 @@ struct CutLoop {
 
 /// Puts into the cut polygons the segments where those that are not exactly planar cross
 /// the others (see above).
-void add_crossings(std::vector<CutLoop>& cuts, Points& pts, const std::vector<Facet>& model, double tol) {
+void add_crossings(std::vector<CutLoop>& cuts, Points& pts, const std::vector<Facet>& model, double tol, double near) {
   struct Crossing {
     Index a, b;
     size_t p, q;  // the two polygons
@@ -605,9 +633,12 @@ void add_crossings(std::vector<CutLoop>& cuts, Points& pts, const std::vector<Fa
   };
   // A crossing that ends on a polygon's edge ends exactly on it (off it by rounding, the
   // edge split there would bend, and a corner of another cut on it would be a sliver's tip).
-  std::vector<Seg> edges;
-  for (const CutLoop& c : cuts)
-    for (size_t k = 0; k < c.loop.size(); ++k) edges.push_back(seg(c.loop[k], c.loop[(k + 1) % c.loop.size()]));
+  auto edges_of = [&](std::initializer_list<size_t> polys) {
+    std::vector<Seg> out;
+    for (size_t c : polys)
+      for (size_t k = 0; k < cuts[c].loop.size(); ++k) out.push_back(seg(cuts[c].loop[k], cuts[c].loop[(k + 1) % cuts[c].loop.size()]));
+    return out;
+  };
   for (size_t i = 0; i < cuts.size(); ++i)
     for (size_t j = i + 1; j < cuts.size(); ++j) {
       if (cuts[i].marker == cuts[j].marker || (planar[i] && planar[j])) continue;
@@ -621,8 +652,8 @@ void add_crossings(std::vector<CutLoop>& cuts, Points& pts, const std::vector<Fa
         for (auto [b0, b1] : on_line(pts, cuts[j].loop, F[j], o, d, tol)) {
           const double t0 = std::max(a0, b0), t1 = std::min(a1, b1);
           if (t1 - t0 <= tol) continue;
-          const Index a = pts.add(snap(o + d * t0, pts, model, tol, planes_of({i, j}), edges));
-          const Index b = pts.add(snap(o + d * t1, pts, model, tol, planes_of({i, j}), edges));
+          const Index a = pts.add(snap(o + d * t0, pts, model, tol, planes_of({i, j}), edges_of({i, j}), near));
+          const Index b = pts.add(snap(o + d * t1, pts, model, tol, planes_of({i, j}), edges_of({i, j}), near));
           if (a != b) xs.push_back({a, b, i, j});
         }
     }
@@ -642,7 +673,8 @@ void add_crossings(std::vector<CutLoop>& cuts, Points& pts, const std::vector<Fa
       s = std::clamp((t * uv - w0u) / uu, 0.0, 1.0);
       const Vec3 x = p + u * s, y = q + v * t;
       if (norm(x - y) > tol) continue;
-      const Index m = pts.add(snap((x + y) * 0.5, pts, model, tol, planes_of({xs[i].p, xs[i].q, xs[j].p, xs[j].q}), edges));
+      const Index m = pts.add(snap((x + y) * 0.5, pts, model, tol, planes_of({xs[i].p, xs[i].q, xs[j].p, xs[j].q}),
+                                   edges_of({xs[i].p, xs[i].q, xs[j].p, xs[j].q}), near));
       on[i].push_back(m);
       on[j].push_back(m);
     }
@@ -883,6 +915,10 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
   const std::map<Seg, int> inner_edges = edges_inside_planar_surfaces(model, model_facets);
   std::vector<CutLoop> loops;
   std::vector<Seg> cut_edges;  // the loops' so far, for the next cuts' corners
+  // A point is put into a loop's edge within rounding only, not within the tolerance widened
+  // for a float32 STL (plc_tolerance): there, model vertices off a section's edge by the
+  // file's noise are not on it, and going through them would fold the polygon.
+  const double near = std::min(tol, 1e-9 * bbox_diagonal(model.points));
   for (const CutPolygon& c : cuts) {
     if (c.id < 0) throw Error(src + ": cut with negative id " + std::to_string(c.id));
     if (c.faces_of >= 0) {  // on another cut's faces: that cut's triangles carry it
@@ -929,12 +965,12 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
       if (own) on.push_back(*own);
       for (const auto& [pl, n] : axial)
         if (std::abs(n[0] * p.x + n[1] * p.y + n[2] * p.z - n[3]) <= tol) on.push_back(pl);
-      loop.push_back(corners.add(snap(p, pts, model_facets, tol, on, cut_edges)));
+      loop.push_back(corners.add(snap(p, pts, model_facets, tol, on, cut_edges, near)));
     }
     // A thin polygon (a section between two planes a few degrees apart) may turn back on
     // itself or touch itself once its corners are snapped onto the model: one loop per simple
     // part, without the spikes (a loop left with no part is reported by add_polygon).
-    loop = through_nearby_points(dedup_loop(std::move(loop)), corners, pts, tol);
+    loop = through_nearby_points(dedup_loop(std::move(loop)), corners, pts, near);
     loop = without_spikes(std::move(loop), corners, tol);
     loop = along_model_edges(loop, corners, inner_edges, model_facets, pts, tol, own);
     std::vector<std::vector<Index>> parts = simple_parts(loop);
@@ -950,7 +986,19 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
       loops.push_back(std::move(pl));
     }
   }
-  add_crossings(loops, pts, model_facets, tol);
+  // The crossings' ends snapped onto the polygons' edges; where that folds a polygon (a
+  // sliver triangle of a ruled strip, whose edges an ulp moves across each other), as before.
+  {
+    std::vector<CutLoop> snapped = loops;
+    Points with = pts;
+    add_crossings(snapped, with, model_facets, tol, near);
+    if (std::all_of(snapped.begin(), snapped.end(), [&](const CutLoop& c) { return simple_in_projection(c.loop, with); })) {
+      loops = std::move(snapped);
+      pts = std::move(with);
+    } else {
+      add_crossings(loops, pts, model_facets, tol, 0);
+    }
+  }
   return loops;
 }
 
@@ -1235,8 +1283,9 @@ std::vector<std::string> validate_plc(const Plc& plc, size_t max_problems) {
       }
       if (bad) {
         std::ostringstream s;
+        const Vec3 c = (plc.points[A[0]] + plc.points[A[1]] + plc.points[A[2]]) / 3.0;
         s << "triangles " << a << " (marker " << plc.markers[a] << ") and " << b << " (marker "
-          << plc.markers[b] << ") cross or overlap";
+          << plc.markers[b] << ") cross or overlap, the first about (" << c.x << ", " << c.y << ", " << c.z << ")";
         report(s.str());
         if (out.size() >= max_problems) break;
       }
