@@ -229,8 +229,15 @@ void add_polygon(std::vector<Facet>& facets, const Points& pts, std::vector<Inde
   int drop = dominant_axis(K::Vector_3(nw.x, nw.y, nw.z));
   std::vector<P2> poly;
   for (Index v : loop) poly.push_back(project(pts.p[v], drop));
-  if (!CGAL::is_simple_2(poly.begin(), poly.end(), K()))
-    throw Error(name + ": polygon is self-intersecting (or degenerate) in its plane");
+  if (!CGAL::is_simple_2(poly.begin(), poly.end(), K())) {
+    std::ostringstream s;
+    s.precision(9);
+    s << name << ": polygon is self-intersecting (or degenerate) in its plane: its " << loop.size() << " corners";
+    for (size_t i = 0; i < loop.size() && i < 4; ++i)
+      s << " (" << pts.approx[loop[i]].x << ", " << pts.approx[loop[i]].y << ", " << pts.approx[loop[i]].z << ")";
+    s << (loop.size() > 4 ? " ..." : "");
+    throw Error(s.str());
+  }
   if (CGAL::polygon_area_2(poly.begin(), poly.end(), K()) == 0)
     throw Error(name + ": polygon has zero area");
   // Exact plane through the corners (and what must lie inside), if there is one.
