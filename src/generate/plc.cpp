@@ -209,6 +209,17 @@ std::string first_crossing(const Points& pts, const std::vector<Index>& loop, co
   return "";
 }
 
+/// The axis dropped to project a loop: the dominant one of its best-fit (Newell) normal.
+int newell_drop(const std::vector<Index>& loop, const Points& pts) {
+  Vec3 nw{0, 0, 0};
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Vec3& a = pts.approx[loop[i]];
+    const Vec3& b = pts.approx[loop[(i + 1) % loop.size()]];
+    nw += Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+  }
+  return dominant_axis(K::Vector_3(nw.x, nw.y, nw.z));
+}
+
 /// Makes facets from one input polygon: itself when exactly planar, else the triangles of
 /// its constrained triangulation in its best-fit projection (each one exactly planar).
 void add_polygon(std::vector<Facet>& facets, const Points& pts, std::vector<Index> loop,
@@ -220,13 +231,7 @@ void add_polygon(std::vector<Facet>& facets, const Points& pts, std::vector<Inde
       throw Error(name + ": fewer than 3 distinct corners or a repeated corner");
   }
   // Best-fit normal (Newell) picks the projection; exact planarity decides the route.
-  Vec3 nw{0, 0, 0};
-  for (size_t i = 0; i < loop.size(); ++i) {
-    const Vec3& a = pts.approx[loop[i]];
-    const Vec3& b = pts.approx[loop[(i + 1) % loop.size()]];
-    nw += Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
-  }
-  int drop = dominant_axis(K::Vector_3(nw.x, nw.y, nw.z));
+  const int drop = newell_drop(loop, pts);
   std::vector<P2> poly;
   for (Index v : loop) poly.push_back(project(pts.p[v], drop));
   if (!CGAL::is_simple_2(poly.begin(), poly.end(), K())) {
@@ -342,20 +347,20 @@ P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, doubl
     if (dist(pts.approx[i], p) <= tol) return pts.p[i];
   P3 q = exact(p);
   std::optional<P3> onto;
-  auto onto_edge = [&](Index ia, Index ib, double tol) {
+  auto onto_edge = [&](Index ia, Index ib, double within) {
     const Vec3& a = pts.approx[ia];
     const Vec3& b = pts.approx[ib];
     const Vec3 d = b - a;
     const double L2 = dot(d, d);
     if (L2 == 0) return false;
     const double t = dot(p - a, d) / L2;
-    if (t <= 0 || t >= 1 || dist(a + d * t, p) > tol) return false;
+    if (t <= 0 || t >= 1 || dist(a + d * t, p) > within) return false;
     const K::Line_3 edge(pts.p[ia], pts.p[ib]);
     // On the edge and on the planes it must stay on, where the edge crosses one near p (a
     // plane the edge does not meet near p is one p is not on: a cut p is not in).
     for (const K::Plane_3& pl : on)
       if (auto r = CGAL::intersection(edge, pl))
-        if (const P3* x = boost::get<P3>(&*r); x && dist(to_vec(*x), p) <= tol) {
+        if (const P3* x = boost::get<P3>(&*r); x && dist(to_vec(*x), p) <= within) {
           onto = *x;
           return true;
         }
@@ -386,13 +391,7 @@ P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, doubl
 /// Newell normal's dominant axis).
 bool simple_in_projection(const std::vector<Index>& loop, const Points& pts) {
   if (loop.size() < 3) return true;  // add_polygon reports it
-  Vec3 nw{0, 0, 0};
-  for (size_t i = 0; i < loop.size(); ++i) {
-    const Vec3& a = pts.approx[loop[i]];
-    const Vec3& b = pts.approx[loop[(i + 1) % loop.size()]];
-    nw += Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
-  }
-  const int drop = dominant_axis(K::Vector_3(nw.x, nw.y, nw.z));
+  const int drop = newell_drop(loop, pts);
   std::vector<P2> poly;
   for (Index v : loop) poly.push_back(project(pts.p[v], drop));
   return CGAL::is_simple_2(poly.begin(), poly.end(), K());
