@@ -46,23 +46,12 @@ TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::s
   TetMesh tm = run_tetgen(plc, switches, src, used, time_limit_s);
   // Without a quality bound (Y) TetGen 1.5 can return tets flat to rounding where many PLC
   // points lie on one plane (an axial cut through a blind hole's floor ring and tube); a
-  // radius-edge bound splits them (their circumradius is unbounded). Where the bound's
-  // boundary recovery fails (TetGen 1.5.0 throws or crashes in its constrained Delaunay step
-  // on some nearly degenerate facets: the nightmare torus with a step), the bound with the
-  // boundary kept (Yq2) splits the flat tets inside only.
+  // radius-edge bound splits them (their circumradius is unbounded).
   if (const size_t flat = flat_tets(tm); flat > 0 && switches == "Y") {
-    std::string tried = "pQY (" + std::to_string(flat) + ")";
-    for (const char* again : {"q2", "Yq2"}) {
-      try {
-        tm = run_tetgen(plc, again, src, used, time_limit_s);
-      } catch (const Error& e) {
-        tried += std::string(", pQ") + again + " (" + e.what() + ")";
-        continue;
-      }
-      if (flat_tets(tm) == 0) return tm;
-      tried += std::string(", pQ") + again + " (" + std::to_string(flat_tets(tm)) + ")";
-    }
-    throw Error(src + ": TetGen returned flat tets (zero volume) or failed, with switches " + tried);
+    tm = run_tetgen(plc, "q2", src, used, time_limit_s);
+    if (const size_t again = flat_tets(tm); again > 0)
+      throw Error(src + ": TetGen returned " + std::to_string(again) + " flat tets (zero volume), with switches pQY (" +
+                  std::to_string(flat) + ") and pQq2");
   }
   return tm;
 }
