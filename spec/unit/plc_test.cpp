@@ -331,3 +331,36 @@ TEST(Plc, ValidatorFindsPointsCloserThanTetgenWouldKeepApart) {
   plc.points[4] = {1e-6, 0, 0};  // 5.8e-7 of the diagonal: apart
   EXPECT_TRUE(validate_plc(plc).empty());
 }
+
+TEST(Plc, ACutEdgeThatPassesAnEarlierCornerByRoundingGoesThroughIt) {
+  // The unit cube. Cut 0: the half section z = 1/2 for x >= 0.3, its corner (0.3, 0, 0.5) on
+  // the face y = 0. Cut 1: the plane through (0.3, 0, 0) and (0.3 + 2e-13, 0, 1), tilted by
+  // 2e-13 about y, so that its edge along the face y = 0 passes cut 0's corner 1e-13 away
+  // (far below the snapping tolerance, 1.7e-9). Without the corner on that edge, the face
+  // y = 0 would hold the corner and the edge 1e-13 apart (a sliver), and the two cuts' crossing
+  // would end at a second point 1e-13 from the corner; TetGen merges such points. Derived by
+  // hand: the corner becomes a corner of cut 1 too, every PLC point is at least 1e-9 of the
+  // diagonal from every other, and no triangle is lower than that.
+  const double e = 2e-13;
+  std::vector<CutPolygon> cuts{{{{0.3, 0, 0.5}, {1, 0, 0.5}, {1, 1, 0.5}, {0.3, 1, 0.5}}, 0},
+                               {{{0.3, 0, 0}, {0.3, 1, 0}, {0.3 + e, 1, 1}, {0.3 + e, 0, 1}}, 1}};
+  Plc plc;
+  ASSERT_NO_THROW(plc = build_plc(box_brep(), cuts));
+  EXPECT_TRUE(validate_plc(plc).empty());
+  const double diag = std::sqrt(3.0);
+  for (size_t i = 0; i < plc.points.size(); ++i)
+    for (size_t j = i + 1; j < plc.points.size(); ++j)
+      EXPECT_GT(norm(plc.points[i] - plc.points[j]), 1e-9 * diag) << "points " << i << " and " << j;
+  for (const auto& t : plc.triangles) {
+    const Vec3 &p = plc.points[t[0]], &q = plc.points[t[1]], &r = plc.points[t[2]];
+    const double longest = std::max({norm(q - p), norm(r - q), norm(p - r)});
+    EXPECT_GT(norm(cross(q - p, r - p)) / longest, 1e-9 * diag);
+  }
+  const Index corner = find_point(plc, {0.3, 0, 0.5});
+  ASSERT_NE(corner, kNone);
+  bool on_cut1 = false;
+  for (size_t t = 0; t < plc.triangles.size(); ++t)
+    if (plc.markers[t] == cut_label(1))
+      on_cut1 = on_cut1 || std::find(plc.triangles[t].begin(), plc.triangles[t].end(), corner) != plc.triangles[t].end();
+  EXPECT_TRUE(on_cut1);
+}
