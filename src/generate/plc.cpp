@@ -346,32 +346,28 @@ P3 snap(const Vec3& p, const Points& pts, const std::vector<Facet>& model, doubl
   for (size_t i = 0; i < pts.approx.size(); ++i)
     if (dist(pts.approx[i], p) <= tol) return pts.p[i];
   P3 q = exact(p);
-  std::optional<P3> onto;
-  auto onto_edge = [&](Index ia, Index ib, double within) {
+  // p onto the edge ab, when within `within` of it (and off its ends).
+  auto onto_edge = [&](Index ia, Index ib, double within) -> std::optional<P3> {
     const Vec3& a = pts.approx[ia];
     const Vec3& b = pts.approx[ib];
     const Vec3 d = b - a;
     const double L2 = dot(d, d);
-    if (L2 == 0) return false;
+    if (L2 == 0) return std::nullopt;
     const double t = dot(p - a, d) / L2;
-    if (t <= 0 || t >= 1 || dist(a + d * t, p) > within) return false;
+    if (t <= 0 || t >= 1 || dist(a + d * t, p) > within) return std::nullopt;
     const K::Line_3 edge(pts.p[ia], pts.p[ib]);
     // On the edge and on the planes it must stay on, where the edge crosses one near p (a
     // plane the edge does not meet near p is one p is not on: a cut p is not in).
     for (const K::Plane_3& pl : on)
       if (auto r = CGAL::intersection(edge, pl))
-        if (const P3* x = boost::get<P3>(&*r); x && dist(to_vec(*x), p) <= within) {
-          onto = *x;
-          return true;
-        }
-    onto = edge.projection(q);
-    return true;
+        if (const P3* x = boost::get<P3>(&*r); x && dist(to_vec(*x), p) <= within) return *x;
+    return edge.projection(q);
   };
   for (const Facet& f : model)
     for (size_t i = 0; i < f.loop.size(); ++i)
-      if (onto_edge(f.loop[i], f.loop[(i + 1) % f.loop.size()], tol)) return *onto;
+      if (auto x = onto_edge(f.loop[i], f.loop[(i + 1) % f.loop.size()], tol)) return *x;
   for (const Seg& e : cut_edges)
-    if (onto_edge(e.first, e.second, cut_edge_tol)) return *onto;
+    if (auto x = onto_edge(e.first, e.second, cut_edge_tol)) return *x;
   for (const Facet& f : model) {
     K::Vector_3 n = f.plane.orthogonal_vector();
     Vec3 na{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
@@ -654,12 +650,14 @@ void add_crossings(std::vector<CutLoop>& cuts, Points& pts, const std::vector<Fa
       const double hi = dot(F[i].n, F[i].c), hj = dot(F[j].n, F[j].c);
       const Vec3 o = (cross(F[j].n, d) * hi + cross(d, F[i].n) * hj) / dot(d, d);
       d = normalized(d);
+      const std::vector<K::Plane_3> planes = planes_of({i, j});
+      const std::vector<Seg> edges = edges_of({i, j});
       for (auto [a0, a1] : on_line(pts, cuts[i].loop, F[i], o, d, tol))
         for (auto [b0, b1] : on_line(pts, cuts[j].loop, F[j], o, d, tol)) {
           const double t0 = std::max(a0, b0), t1 = std::min(a1, b1);
           if (t1 - t0 <= tol) continue;
-          const Index a = pts.add(snap(o + d * t0, pts, model, tol, planes_of({i, j}), edges_of({i, j}), near));
-          const Index b = pts.add(snap(o + d * t1, pts, model, tol, planes_of({i, j}), edges_of({i, j}), near));
+          const Index a = pts.add(snap(o + d * t0, pts, model, tol, planes, edges, near));
+          const Index b = pts.add(snap(o + d * t1, pts, model, tol, planes, edges, near));
           if (a != b) xs.push_back({a, b, i, j});
         }
     }

@@ -43,9 +43,10 @@ struct SmoothOptions {
   /// When > 0: boundary nodes are first moved along their entity until every boundary face
   /// at them has its centroid within face_fit x its longer diagonal (as it was before those
   /// moves) of the face's surface; then a move of a boundary node is kept only if every face
-  /// at it stays within face_fit of its surface, or no farther off than before. A coarse block face is a chord of a curved surface; the association
-  /// admits it up to 0.3 (fundamental/association.cpp, kChord), and quality alone may slide
-  /// its corners along a curve until it spans the curve's whole bend.
+  /// at it stays within face_fit of its surface, or no farther off than before. A coarse
+  /// block face is a chord of a curved surface; the association admits it up to 0.3
+  /// (fundamental/association.cpp, kChord), and quality alone may slide its corners along a
+  /// curve until it spans the curve's whole bend.
   double face_fit = 0;
 };
 
