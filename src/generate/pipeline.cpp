@@ -86,7 +86,7 @@ GenerateResult generate_blocks(const BRep& model, const Plan& plan, const Genera
   Extracted blocks = timed(R, "extract", [&] { return extract_step(R, fun.inserted, targets, opt, stages); });
   static_cast<ExtractStage&>(R) = blocks.stage;
   static_cast<BlockStage&>(R) =
-      timed(R, "smooth_blocks", [&] { return smooth_blocks_step(std::move(blocks), targets, opt, stages); });
+      timed(R, "smooth_blocks", [&] { return smooth_blocks_step(model, std::move(blocks), targets, opt, stages); });
   return R;
 }
 

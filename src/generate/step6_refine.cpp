@@ -16,6 +16,7 @@
 #include "mesh/topology.hpp"
 #include "model/brep.hpp"
 #include "model/cad.hpp"
+#include "ops/bends.hpp"
 #include "ops/projection.hpp"
 #include "ops/refine.hpp"
 #include "ops/smooth.hpp"
@@ -220,11 +221,15 @@ std::string refined_summary(const RefinedStage& R) {
 /// its longer diagonal: below the association's 0.3 (Def. 8 on the blocks), with a margin.
 constexpr double kBlockFaceFit = 0.2;
 
-BlockStage smooth_blocks_step(Extracted x, const Projector& targets, const GenerateOptions& opt, Stages stages) {
+BlockStage smooth_blocks_step(const BRep& model, Extracted x, const Projector& targets, const GenerateOptions& opt,
+                              Stages stages) {
   BlockStage b;
   b.blocks = std::move(x.quotient);
   b.block_labels = std::move(x.labels);
   if (x.stage.kept.empty() || b.blocks.num_hexes() <= kKeptSmoothMaxHexes) {
+    const std::vector<BendMove> bends = move_nodes_into_bends(b.blocks, b.block_labels, model, targets);
+    if (!bends.empty())
+      say(opt, "step 6: " + std::to_string(bends.size()) + " block nodes moved into the bends of their curves");
     SmoothOptions so;
     so.iterations = opt.smooth_iterations;
     so.face_fit = kBlockFaceFit;

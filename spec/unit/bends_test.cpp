@@ -1,0 +1,121 @@
+// Block nodes moved into the bends of their curves (ops/bends.hpp), on a hand-made case.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "model/brep.hpp"
+#include "model/read_model.hpp"
+#include "ops/bends.hpp"
+#include "ops/projection.hpp"
+
+using namespace funsheet;
+
+namespace {
+
+// A prism over the square [0, 10]^2 with rounded corners of radius 1 (each arc 4 facets of
+// 22.5 degrees), z in [0, 2], as triangles. The feature angle (30) merges the walls into one
+// curved surface, so top and wall meet along one closed curve without vertices.
+BRep rounded_square_prism() {
+  std::vector<Vec3> ring;
+  const Vec3 centres[4] = {{9, 1, 0}, {9, 9, 0}, {1, 9, 0}, {1, 1, 0}};
+  for (int c = 0; c < 4; ++c)
+    for (int k = 0; k <= 4; ++k) {
+      const double a = (-90.0 + 90.0 * c + 22.5 * k) * std::numbers::pi / 180;
+      ring.push_back(centres[c] + Vec3{std::cos(a), std::sin(a), 0});
+    }
+  const Index n = static_cast<Index>(ring.size());
+  std::vector<Vec3> pts;
+  for (const Vec3& p : ring) pts.push_back(p);                 // bottom ring 0..n-1
+  for (const Vec3& p : ring) pts.push_back(p + Vec3{0, 0, 2});  // top ring n..2n-1
+  pts.push_back({5, 5, 0});
+  pts.push_back({5, 5, 2});
+  const Index cb = 2 * n, ct = 2 * n + 1;
+  std::vector<std::vector<Index>> tris;
+  for (Index i = 0; i < n; ++i) {
+    const Index j = (i + 1) % n;
+    tris.push_back({ct, n + i, n + j});  // top, counter-clockwise from +z
+    tris.push_back({cb, j, i});          // bottom
+    tris.push_back({i, j, n + j});       // wall, outward
+    tris.push_back({i, n + j, n + i});
+  }
+  return build_brep(pts, tris, "rounded square prism", {}, true);
+}
+
+int surface_with_normal_z(const BRep& b, double z) {
+  for (size_t s = 0; s < b.surfaces.size(); ++s)
+    if (b.surfaces[s].planar && std::abs(b.surfaces[s].normal[2] - z) < 1e-9) return static_cast<int>(s);
+  return -1;
+}
+
+}  // namespace
+
+// Two blocks through the prism's height: A along the bottom side from r = (5, 0) to p = (8, 0),
+// B from p across the corner to q = (10, 6) on the right side. The top curve runs straight from r
+// to p (no turning), and from p on 1 straight, turns 90 degrees within the arc (at the
+// polyline's points at 0, 22.5, ..., 90 degrees: 11.25 + 22.5 + 22.5 + 22.5 + 11.25), then runs
+// 5 straight to q. Half of it (45 degrees) is reached at the arc's middle point
+// (9 + cos 45, 1 - sin 45) = (9.70711, 0.29289), at 1 + 2 chords of 2 sin(11.25) = 1.780 of the
+// edge's 1 + 4 * 0.3902 + 5 = 7.561: within its first quarter. So p moves there, and both of
+// its edges then turn 11.25 + 22.5 = 33.75 degrees. The same holds for p's twin on the bottom
+// curve.
+TEST(Bends, ANodeBesideARoundedCornerMovesToTheCornersMiddle) {
+  const BRep b = rounded_square_prism();
+  const int top = surface_with_normal_z(b, 1), bottom = surface_with_normal_z(b, -1);
+  ASSERT_GE(top, 0);
+  ASSERT_GE(bottom, 0);
+  ASSERT_EQ(b.surfaces.size(), 3u) << "top, bottom and one curved wall";
+  const int wall = 3 - top - bottom;
+  ASSERT_FALSE(b.surfaces[wall].planar);
+  const Projector targets = Projector::from_brep(b);
+  ASSERT_TRUE(targets.has_curve(top, wall));
+
+  HexMesh m;
+  auto node = [&](double x, double y, double z) { return m.add_node({x, y, z}); };
+  const Index rb = node(5, 0, 0), pb = node(8, 0, 0), p2b = node(8, 1.5, 0), r2b = node(5, 1.5, 0);
+  const Index r = node(5, 0, 2), p = node(8, 0, 2), p2 = node(8, 1.5, 2), r2 = node(5, 1.5, 2);
+  const Index qb = node(10, 6, 0), q2b = node(8.5, 6, 0), q = node(10, 6, 2), q2 = node(8.5, 6, 2);
+  m.hexes.push_back({rb, pb, p2b, r2b, r, p, p2, r2});   // A
+  m.hexes.push_back({pb, qb, q2b, p2b, p, q, q2, p2});   // B: its x = 0 face is A's x = 1 face
+  // Local faces (mesh/reference_hex.hpp): 0 x=0, 1 x=1, 2 y=0 (the wall), 3 y=1, 4 z=0
+  // (bottom), 5 z=1 (top); the faces inside the prism are labelled as bottom: any surface
+  // label makes r and q (and their twins) vertices of the block mesh, which stay.
+  FaceLabels labels = {{bottom, kNoLabel, wall, bottom, bottom, top}, {kNoLabel, bottom, wall, bottom, bottom, top}};
+
+  const std::vector<BendMove> moves = move_nodes_into_bends(m, labels, b, targets);
+  ASSERT_EQ(moves.size(), 2u);
+  const double h = std::sqrt(0.5);
+  for (const BendMove& mv : moves) {
+    EXPECT_TRUE(mv.node == p || mv.node == pb) << mv.node;
+    EXPECT_NEAR(mv.turning_deg, 90, 1e-6);
+    EXPECT_NEAR(m.nodes[mv.node][0], 9 + h, 1e-9);
+    EXPECT_NEAR(m.nodes[mv.node][1], 1 - h, 1e-9);
+    EXPECT_NEAR(m.nodes[mv.node][2], mv.node == p ? 2 : 0, 1e-9);
+  }
+  EXPECT_EQ(m.nodes[r], (Vec3{5, 0, 2})) << "a vertex of the block mesh stays";
+  EXPECT_EQ(m.nodes[q], (Vec3{10, 6, 2}));
+  EXPECT_EQ(m.nodes[p2], (Vec3{8, 1.5, 2})) << "a surface node is not on a curve";
+
+  // In the bend now: both edges turn 33.75 degrees, below the 60 that moves a node.
+  EXPECT_TRUE(move_nodes_into_bends(m, labels, b, targets).empty());
+}
+
+// The same blocks with p in the middle of the bottom side (3 from the corner's start): the
+// half turning is reached at 3 + 0.780 of 3 + 1.561 + 5 = 9.561, past the first quarter
+// (0.395), so nothing moves: the bend is not next to p.
+TEST(Bends, ANodeFarFromTheBendStays) {
+  const BRep b = rounded_square_prism();
+  const int top = surface_with_normal_z(b, 1), bottom = surface_with_normal_z(b, -1), wall = 3 - top - bottom;
+  const Projector targets = Projector::from_brep(b);
+  HexMesh m;
+  auto node = [&](double x, double y, double z) { return m.add_node({x, y, z}); };
+  const Index rb = node(3, 0, 0), pb = node(6, 0, 0), p2b = node(6, 1.5, 0), r2b = node(3, 1.5, 0);
+  const Index r = node(3, 0, 2), p = node(6, 0, 2), p2 = node(6, 1.5, 2), r2 = node(3, 1.5, 2);
+  const Index qb = node(10, 6, 0), q2b = node(8.5, 6, 0), q = node(10, 6, 2), q2 = node(8.5, 6, 2);
+  m.hexes.push_back({rb, pb, p2b, r2b, r, p, p2, r2});
+  m.hexes.push_back({pb, qb, q2b, p2b, p, q, q2, p2});
+  FaceLabels labels = {{bottom, kNoLabel, wall, bottom, bottom, top}, {kNoLabel, bottom, wall, bottom, bottom, top}};
+  EXPECT_TRUE(move_nodes_into_bends(m, labels, b, targets).empty());
+  EXPECT_EQ(m.nodes[p], (Vec3{6, 0, 2}));
+  EXPECT_EQ(m.nodes[pb], (Vec3{6, 0, 0}));
+}

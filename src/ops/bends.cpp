@@ -1,0 +1,181 @@
+#include "ops/bends.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+
+#include "mesh/topology.hpp"
+#include "model/brep.hpp"
+#include "ops/node_entities.hpp"
+#include "ops/projection.hpp"
+
+namespace funsheet {
+namespace {
+
+/// A model curve's polyline with its arc length and its turning (radians) at each point.
+struct Polyline {
+  std::vector<Vec3> p;  // closed: p.front() == p.back()
+  std::vector<double> s, turn;
+  bool closed = false;
+  double length() const { return s.back(); }
+};
+
+Polyline polyline(const BRep& model, const BRep::Curve& c) {
+  Polyline L;
+  for (Index i : c.points) L.p.push_back(model.points[i]);
+  L.closed = c.vertices[0] < 0;
+  L.s.assign(L.p.size(), 0);
+  for (size_t i = 1; i < L.p.size(); ++i) L.s[i] = L.s[i - 1] + norm(L.p[i] - L.p[i - 1]);
+  L.turn.assign(L.p.size(), 0);
+  const size_t n = L.p.size();
+  for (size_t i = 0; i < n; ++i) {
+    if (!L.closed && (i == 0 || i + 1 == n)) continue;
+    if (L.closed && i + 1 == n) continue;  // the repeated first point
+    const Vec3 a = L.p[i == 0 ? n - 2 : i - 1], b = L.p[i], c2 = L.p[i + 1];
+    const Vec3 d0 = b - a, d1 = c2 - b;
+    const double l = norm(d0) * norm(d1);
+    if (l > 0) L.turn[i] = std::acos(std::clamp(dot(d0, d1) / l, -1.0, 1.0));
+  }
+  if (L.closed) L.turn[n - 1] = L.turn[0];
+  return L;
+}
+
+/// Arc length of the point of L nearest to x, and its distance.
+std::pair<double, double> locate(const Polyline& L, const Vec3& x) {
+  double best = std::numeric_limits<double>::infinity(), at = 0;
+  for (size_t i = 0; i + 1 < L.p.size(); ++i) {
+    const Vec3 e = L.p[i + 1] - L.p[i];
+    const double e2 = dot(e, e);
+    const double t = e2 > 0 ? std::clamp(dot(x - L.p[i], e) / e2, 0.0, 1.0) : 0;
+    const double d = norm(L.p[i] + e * t - x);
+    if (d < best) best = d, at = L.s[i] + t * (L.s[i + 1] - L.s[i]);
+  }
+  return {at, best};
+}
+
+/// The part of L between arc lengths s0 and s1 (on a closed curve the shorter way round):
+/// its length, its turning at the points strictly inside it, and the point (with its
+/// distance from s0) where half of that turning is reached.
+struct Span {
+  double length = 0, turning = 0, half_at = 0;
+  Vec3 half_point{};
+};
+
+Span span(const Polyline& L, double s0, double s1) {
+  const double total = L.length();
+  bool forward = s1 >= s0;
+  double len = std::abs(s1 - s0);
+  if (L.closed && len > total / 2) forward = !forward, len = total - len;
+  std::vector<std::pair<double, size_t>> inside;  // (distance from s0, point)
+  const size_t n = L.closed ? L.p.size() - 1 : L.p.size();
+  for (size_t i = 0; i < n; ++i) {
+    double d = forward ? L.s[i] - s0 : s0 - L.s[i];
+    if (L.closed && d < 0) d += total;
+    if (d > 1e-12 * total && d < len - 1e-12 * total) inside.push_back({d, i});
+  }
+  std::sort(inside.begin(), inside.end());
+  Span S;
+  S.length = len;
+  for (auto [d, i] : inside) S.turning += L.turn[i];
+  double acc = 0;
+  for (auto [d, i] : inside) {
+    acc += L.turn[i];
+    if (acc >= S.turning / 2) {
+      S.half_at = d, S.half_point = L.p[i];
+      break;
+    }
+  }
+  return S;
+}
+
+constexpr double kDeg = 180 / std::numbers::pi;
+
+}  // namespace
+
+std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh, const FaceLabels& labels, const BRep& model,
+                                            const Projector& targets, const BendOptions& options) {
+  std::vector<BendMove> moves;
+  if (labels.empty() || model.curves.empty()) return moves;
+  const Topology topo = build_topology(mesh, false);
+  const std::vector<std::vector<int>> ent = node_surface_labels(mesh, topo, labels);
+  // The model's curves by their (sorted) surface pair.
+  std::map<std::array<int, 2>, std::vector<Polyline>> curves;
+  for (const BRep::Curve& c : model.curves)
+    if (c.points.size() >= 2)
+      curves[{std::min(c.surfaces[0], c.surfaces[1]), std::max(c.surfaces[0], c.surfaces[1])}].push_back(
+          polyline(model, c));
+  // The block edges along curves: boundary edges between faces of two surfaces.
+  std::vector<std::array<int, 2>> edge_surfaces(topo.num_edges(), {kNoLabel, kNoLabel});
+  std::vector<char> mixed(topo.num_edges(), 0);
+  for (Index f : topo.boundary_faces) {
+    const HexFace& q = topo.face_hexes[f][0];
+    const int l = labels[q.hex][q.local];
+    if (l < 0 || l >= kCutLabelBase) continue;
+    const auto& fn = topo.faces[f];
+    for (int i = 0; i < 4; ++i) {
+      const Index e = find_edge(mesh, topo, fn[i], fn[(i + 1) % 4]);
+      auto& es = edge_surfaces[e];
+      if (es[0] == kNoLabel || es[0] == l) es[0] = l;
+      else if (es[1] == kNoLabel || es[1] == l) es[1] = l;
+      else mixed[e] = 1;
+    }
+  }
+  struct CurveEdge {
+    Index a, b;
+    std::array<int, 2> key;
+  };
+  std::vector<CurveEdge> cedges;
+  std::vector<std::vector<int>> at(mesh.nodes.size());  // curve edges at each node
+  for (Index e = 0; e < topo.num_edges(); ++e) {
+    auto es = edge_surfaces[e];
+    if (mixed[e] || es[1] == kNoLabel) continue;
+    const std::array<int, 2> key{std::min(es[0], es[1]), std::max(es[0], es[1])};
+    if (!curves.count(key) || !targets.has_curve(key[0], key[1])) continue;
+    at[topo.edges[e][0]].push_back(static_cast<int>(cedges.size()));
+    at[topo.edges[e][1]].push_back(static_cast<int>(cedges.size()));
+    cedges.push_back({topo.edges[e][0], topo.edges[e][1], key});
+  }
+  // The polyline of a key nearest to both points, and the span between them on it.
+  auto span_of = [&](const std::array<int, 2>& key, const Vec3& x, const Vec3& y) {
+    const auto& cand = curves.at(key);
+    const Polyline* best = nullptr;
+    double bd = std::numeric_limits<double>::infinity(), sx = 0, sy = 0;
+    for (const Polyline& L : cand) {
+      auto [ax, dx] = locate(L, x);
+      auto [ay, dy] = locate(L, y);
+      if (dx + dy < bd) bd = dx + dy, best = &L, sx = ax, sy = ay;
+    }
+    return span(*best, sx, sy);
+  };
+  for (int round = 0; round < 4; ++round) {
+    bool any = false;
+    for (Index p = 0; p < mesh.num_nodes(); ++p) {
+      if (entity_dimension(ent[p]) != 1 || at[p].size() != 2) continue;
+      const CurveEdge &e0 = cedges[at[p][0]], &e1 = cedges[at[p][1]];
+      if (e0.key != e1.key || std::array<int, 2>{ent[p][0], ent[p][1]} != e0.key) continue;
+      const std::array<int, 2> key = e0.key;
+      for (int side = 0; side < 2; ++side) {
+        const CurveEdge& to = side == 0 ? e0 : e1;  // the edge whose bend p may move into
+        const CurveEdge& other = side == 0 ? e1 : e0;
+        const Index q = to.a == p ? to.b : to.a, r = other.a == p ? other.b : other.a;
+        const Vec3 xp = mesh.nodes[p];
+        const Span S = span_of(key, xp, mesh.nodes[q]), O = span_of(key, mesh.nodes[r], xp);
+        if (S.turning * kDeg < options.min_turning_deg || O.turning * kDeg >= options.straight_deg) continue;
+        if (!(S.length > 0) || S.half_at > options.near_end * S.length) continue;
+        const Vec3 x = targets.project_to_curve(key[0], key[1], S.half_point);
+        const Span S1 = span_of(key, x, mesh.nodes[q]), O1 = span_of(key, mesh.nodes[r], x);
+        if (std::max(S1.turning, O1.turning) >= std::max(S.turning, O.turning) - 1e-9) continue;
+        mesh.nodes[p] = x;
+        moves.push_back({p, xp, x, S.turning * kDeg});
+        any = true;
+        break;
+      }
+    }
+    if (!any) break;
+  }
+  return moves;
+}
+
+}  // namespace funsheet

@@ -1,0 +1,47 @@
+#pragma once
+// Block nodes moved into the bends of their curves (paper step 6: smooth the blocks on the
+// model; docs/generator.md, "Step 6").
+//
+// After step 5 a block node on a curve sits where the sheets that survive cross the curve,
+// which need not be where the curve bends. A curve that turns sharply but smoothly (a pocket's
+// rounded rectangle, merged into one closed curve because its lines and arcs meet tangentially)
+// can then have a block edge whose chord cuts a whole corner: the curve runs straight from the
+// edge's end p, turns 90 degrees within a short arc, and runs on to q. The block faces at p
+// then cover the corner, and no smoothing along the curve untangles them, since moving p
+// towards the corner only makes its faces longer. A node in the bend splits the turning
+// between its two edges (pythonocc's sample part: one inverted block without it, none with).
+//
+// The rule: a block edge (p, q) along a curve whose polyline turns at least `min_turning_deg`
+// between p and q, with half of that turning reached within the first `near_end` of its arc
+// length from p, while p's other edge along the curve turns less than `straight_deg`, has
+// p moved to where half of the turning is reached, if that lowers the larger turning of p's
+// two edges. Vertices stay. Circles whose nodes are spread evenly (the axial cuts'), and
+// nodes already in their bends, do not move.
+#include <vector>
+
+#include "mesh/hex_mesh.hpp"
+#include "mesh/labels.hpp"
+
+namespace funsheet {
+
+struct BRep;
+class Projector;
+
+struct BendOptions {
+  double min_turning_deg = 60;
+  double near_end = 0.25;
+  double straight_deg = 30;
+};
+
+struct BendMove {
+  Index node = kNone;
+  Vec3 from, to;
+  double turning_deg = 0;  // of the edge whose bend the node moved into, before the move
+};
+
+/// Moves curve nodes of `mesh` (entities from `labels`, ops/node_entities.hpp) into the
+/// bends of `model`'s curves, projected onto `targets`' curves; returns the moves.
+std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh, const FaceLabels& labels, const BRep& model,
+                                            const Projector& targets, const BendOptions& options = {});
+
+}  // namespace funsheet
