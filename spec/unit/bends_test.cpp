@@ -56,7 +56,7 @@ int surface_with_normal_z(const BRep& b, double z) {
 // polyline's points at 0, 22.5, ..., 90 degrees: 11.25 + 22.5 + 22.5 + 22.5 + 11.25), then runs
 // 5 straight to q. Half of it (45 degrees) is reached at the arc's middle point
 // (9 + cos 45, 1 - sin 45) = (9.70711, 0.29289), at 1 + 2 chords of 2 sin(11.25) = 1.780 of the
-// edge's 1 + 4 * 0.3902 + 5 = 7.561: within its first quarter. So p moves there, and both of
+// edge's 1 + 4 * 0.3902 + 5 = 7.561 (0.235): within its first third. So p moves there, and both of
 // its edges then turn 11.25 + 22.5 = 33.75 degrees. The same holds for p's twin on the bottom
 // curve.
 TEST(Bends, ANodeBesideARoundedCornerMovesToTheCornersMiddle) {
@@ -98,10 +98,19 @@ TEST(Bends, ANodeBesideARoundedCornerMovesToTheCornersMiddle) {
 
   // In the bend now: both edges turn 33.75 degrees, below the 60 that moves a node.
   EXPECT_TRUE(move_nodes_into_bends(m, labels, b, targets).empty());
+
+  // The smoothing's guard: p's edges carrying a bend next to an end, with p at a position.
+  // At the bend's middle none; back at (8, 0, 2) one (p -> q, as above); at (6, 0, 2) none
+  // (the half turning at 0.395 of p -> q: not within a third of either end).
+  const BendGuard guard(m, labels, b, targets);
+  EXPECT_EQ(guard.bent_edges(m, p, m.nodes[p]), 0);
+  EXPECT_EQ(guard.bent_edges(m, p, Vec3{8, 0, 2}), 1);
+  EXPECT_EQ(guard.bent_edges(m, p, Vec3{6, 0, 2}), 0);
+  EXPECT_EQ(guard.bent_edges(m, p2, m.nodes[p2]), 0) << "not a curve node";
 }
 
 // The same blocks with p in the middle of the bottom side (3 from the corner's start): the
-// half turning is reached at 3 + 0.780 of 3 + 1.561 + 5 = 9.561, past the first quarter
+// half turning is reached at 3 + 0.780 of 3 + 1.561 + 5 = 9.561, past the first third
 // (0.395), so nothing moves: the bend is not next to p.
 TEST(Bends, ANodeFarFromTheBendStays) {
   const BRep b = rounded_square_prism();

@@ -233,6 +233,10 @@ BlockStage smooth_blocks_step(const BRep& model, Extracted x, const Projector& t
     SmoothOptions so;
     so.iterations = opt.smooth_iterations;
     so.face_fit = kBlockFaceFit;
+    const BendGuard guard(b.blocks, b.block_labels, model, targets);
+    so.allow = [&](Index v, const Vec3& from) {
+      return guard.bent_edges(b.blocks, v, b.blocks.nodes[v]) <= guard.bent_edges(b.blocks, v, from);
+    };
     b.smooth_sweeps_blocks = smooth(b.blocks, b.block_labels, targets, so).sweeps;
     b.blocks_quality = summarize_quality(b.blocks);
     say(opt, "step 6: block mesh smoothed on the model: min scaled Jacobian " +

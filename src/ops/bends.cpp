@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numbers>
 
 #include "mesh/topology.hpp"
@@ -92,80 +93,110 @@ Span span(const Polyline& L, double s0, double s1) {
 
 constexpr double kDeg = 180 / std::numbers::pi;
 
+/// Whether a block edge's span carries a bend next to one of its ends (the rule's pattern).
+bool bent_at_end(const Span& S, const BendOptions& o) {
+  return S.turning * kDeg >= o.min_turning_deg && S.length > 0 &&
+         (S.half_at <= o.near_end * S.length || S.half_at >= (1 - o.near_end) * S.length);
+}
+
 }  // namespace
 
-std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh, const FaceLabels& labels, const BRep& model,
-                                            const Projector& targets, const BendOptions& options) {
-  std::vector<BendMove> moves;
-  if (labels.empty() || model.curves.empty()) return moves;
-  const Topology topo = build_topology(mesh, false);
-  const std::vector<std::vector<int>> ent = node_surface_labels(mesh, topo, labels);
-  // The model's curves by their (sorted) surface pair.
+/// The block edges along the model's curves: boundary edges between faces of two surfaces
+/// whose curve the model and the targets have, with the polylines of those curves.
+struct BendGuard::CurveEdges {
+  struct Edge {
+    Index a, b;
+    std::array<int, 2> key;  // sorted surface pair
+  };
   std::map<std::array<int, 2>, std::vector<Polyline>> curves;
-  for (const BRep::Curve& c : model.curves)
-    if (c.points.size() >= 2)
-      curves[{std::min(c.surfaces[0], c.surfaces[1]), std::max(c.surfaces[0], c.surfaces[1])}].push_back(
-          polyline(model, c));
-  // The block edges along curves: boundary edges between faces of two surfaces.
-  std::vector<std::array<int, 2>> edge_surfaces(topo.num_edges(), {kNoLabel, kNoLabel});
-  std::vector<char> mixed(topo.num_edges(), 0);
-  for (Index f : topo.boundary_faces) {
-    const HexFace& q = topo.face_hexes[f][0];
-    const int l = labels[q.hex][q.local];
-    if (l < 0 || l >= kCutLabelBase) continue;
-    const auto& fn = topo.faces[f];
-    for (int i = 0; i < 4; ++i) {
-      const Index e = find_edge(mesh, topo, fn[i], fn[(i + 1) % 4]);
-      auto& es = edge_surfaces[e];
-      if (es[0] == kNoLabel || es[0] == l) es[0] = l;
-      else if (es[1] == kNoLabel || es[1] == l) es[1] = l;
-      else mixed[e] = 1;
+  std::vector<Edge> edges;
+  std::vector<std::vector<int>> at;  // per node, its edges along curves
+  std::vector<std::vector<int>> entity;
+
+  CurveEdges(const HexMesh& mesh, const FaceLabels& labels, const BRep& model, const Projector& targets) {
+    at.resize(mesh.nodes.size());
+    if (labels.empty() || model.curves.empty()) return;
+    const Topology topo = build_topology(mesh, false);
+    entity = node_surface_labels(mesh, topo, labels);
+    for (const BRep::Curve& c : model.curves)
+      if (c.points.size() >= 2)
+        curves[{std::min(c.surfaces[0], c.surfaces[1]), std::max(c.surfaces[0], c.surfaces[1])}].push_back(
+            polyline(model, c));
+    std::vector<std::array<int, 2>> edge_surfaces(topo.num_edges(), {kNoLabel, kNoLabel});
+    std::vector<char> mixed(topo.num_edges(), 0);
+    for (Index f : topo.boundary_faces) {
+      const HexFace& q = topo.face_hexes[f][0];
+      const int l = labels[q.hex][q.local];
+      if (l < 0 || l >= kCutLabelBase) continue;
+      const auto& fn = topo.faces[f];
+      for (int i = 0; i < 4; ++i) {
+        auto& es = edge_surfaces[find_edge(mesh, topo, fn[i], fn[(i + 1) % 4])];
+        if (es[0] == kNoLabel || es[0] == l) es[0] = l;
+        else if (es[1] == kNoLabel || es[1] == l) es[1] = l;
+        else mixed[&es - edge_surfaces.data()] = 1;
+      }
+    }
+    for (Index e = 0; e < topo.num_edges(); ++e) {
+      const auto es = edge_surfaces[e];
+      if (mixed[e] || es[1] == kNoLabel) continue;
+      const std::array<int, 2> key{std::min(es[0], es[1]), std::max(es[0], es[1])};
+      if (!curves.count(key) || !targets.has_curve(key[0], key[1])) continue;
+      at[topo.edges[e][0]].push_back(static_cast<int>(edges.size()));
+      at[topo.edges[e][1]].push_back(static_cast<int>(edges.size()));
+      edges.push_back({topo.edges[e][0], topo.edges[e][1], key});
     }
   }
-  struct CurveEdge {
-    Index a, b;
-    std::array<int, 2> key;
-  };
-  std::vector<CurveEdge> cedges;
-  std::vector<std::vector<int>> at(mesh.nodes.size());  // curve edges at each node
-  for (Index e = 0; e < topo.num_edges(); ++e) {
-    auto es = edge_surfaces[e];
-    if (mixed[e] || es[1] == kNoLabel) continue;
-    const std::array<int, 2> key{std::min(es[0], es[1]), std::max(es[0], es[1])};
-    if (!curves.count(key) || !targets.has_curve(key[0], key[1])) continue;
-    at[topo.edges[e][0]].push_back(static_cast<int>(cedges.size()));
-    at[topo.edges[e][1]].push_back(static_cast<int>(cedges.size()));
-    cedges.push_back({topo.edges[e][0], topo.edges[e][1], key});
+
+  /// Whether node p lies on one curve with two edges along it: that curve's key.
+  bool on_curve(Index p, std::array<int, 2>& key) const {
+    if (entity.empty() || entity_dimension(entity[p]) != 1 || at[p].size() != 2) return false;
+    key = edges[at[p][0]].key;
+    return edges[at[p][1]].key == key && std::array<int, 2>{entity[p][0], entity[p][1]} == key;
   }
-  // The polyline of a key nearest to both points, and the span between them on it.
-  auto span_of = [&](const std::array<int, 2>& key, const Vec3& x, const Vec3& y) {
-    const auto& cand = curves.at(key);
+  /// The span between x and y on the polyline of `key` nearest to both.
+  Span span_of(const std::array<int, 2>& key, const Vec3& x, const Vec3& y) const {
     const Polyline* best = nullptr;
     double bd = std::numeric_limits<double>::infinity(), sx = 0, sy = 0;
-    for (const Polyline& L : cand) {
+    for (const Polyline& L : curves.at(key)) {
       auto [ax, dx] = locate(L, x);
       auto [ay, dy] = locate(L, y);
       if (dx + dy < bd) bd = dx + dy, best = &L, sx = ax, sy = ay;
     }
     return span(*best, sx, sy);
-  };
+  }
+  Index far_end(int e, Index p) const { return edges[e].a == p ? edges[e].b : edges[e].a; }
+};
+
+BendGuard::BendGuard(const HexMesh& mesh, const FaceLabels& labels, const BRep& model, const Projector& targets,
+                     const BendOptions& options)
+    : edges_(std::make_shared<const CurveEdges>(mesh, labels, model, targets)), options_(options) {}
+
+int BendGuard::bent_edges(const HexMesh& mesh, Index v, const Vec3& at) const {
+  std::array<int, 2> key;
+  if (!edges_->on_curve(v, key)) return 0;
+  int n = 0;
+  for (int e : edges_->at[v]) n += bent_at_end(edges_->span_of(key, at, mesh.nodes[edges_->far_end(e, v)]), options_);
+  return n;
+}
+
+std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh, const FaceLabels& labels, const BRep& model,
+                                            const Projector& targets, const BendOptions& options) {
+  std::vector<BendMove> moves;
+  const BendGuard::CurveEdges C(mesh, labels, model, targets);
   for (int round = 0; round < 4; ++round) {
     bool any = false;
     for (Index p = 0; p < mesh.num_nodes(); ++p) {
-      if (entity_dimension(ent[p]) != 1 || at[p].size() != 2) continue;
-      const CurveEdge &e0 = cedges[at[p][0]], &e1 = cedges[at[p][1]];
-      if (e0.key != e1.key || std::array<int, 2>{ent[p][0], ent[p][1]} != e0.key) continue;
-      const std::array<int, 2> key = e0.key;
+      std::array<int, 2> key;
+      if (!C.on_curve(p, key)) continue;
       for (int side = 0; side < 2; ++side) {
-        const CurveEdge& to = side == 0 ? e0 : e1;  // the edge whose bend p may move into
-        const CurveEdge& other = side == 0 ? e1 : e0;
-        const Index q = to.a == p ? to.b : to.a, r = other.a == p ? other.b : other.a;
+        // `to`: the edge whose bend p may move into; `other`: p's other edge along the curve.
+        const Index q = C.far_end(C.at[p][side], p), r = C.far_end(C.at[p][1 - side], p);
         const Vec3 xp = mesh.nodes[p];
-        const Span S = span_of(key, xp, mesh.nodes[q]), O = span_of(key, mesh.nodes[r], xp);
+        const Span S = C.span_of(key, xp, mesh.nodes[q]), O = C.span_of(key, mesh.nodes[r], xp);
         if (S.turning * kDeg < options.min_turning_deg || O.turning * kDeg >= options.straight_deg) continue;
         if (!(S.length > 0) || S.half_at > options.near_end * S.length) continue;
         const Vec3 x = targets.project_to_curve(key[0], key[1], S.half_point);
-        const Span S1 = span_of(key, x, mesh.nodes[q]), O1 = span_of(key, mesh.nodes[r], x);
+        const Span S1 = C.span_of(key, x, mesh.nodes[q]), O1 = C.span_of(key, mesh.nodes[r], x);
         if (std::max(S1.turning, O1.turning) >= std::max(S.turning, O.turning) - 1e-9) continue;
         mesh.nodes[p] = x;
         moves.push_back({p, xp, x, S.turning * kDeg});

@@ -17,6 +17,7 @@
 // p moved to where half of the turning is reached, if that lowers the larger turning of p's
 // two edges. Vertices stay. Circles whose nodes are spread evenly (the axial cuts'), and
 // nodes already in their bends, do not move.
+#include <memory>
 #include <vector>
 
 #include "mesh/hex_mesh.hpp"
@@ -29,7 +30,7 @@ class Projector;
 
 struct BendOptions {
   double min_turning_deg = 60;
-  double near_end = 0.25;
+  double near_end = 1.0 / 3;
   double straight_deg = 30;
 };
 
@@ -37,6 +38,22 @@ struct BendMove {
   Index node = kNone;
   Vec3 from, to;
   double turning_deg = 0;  // of the edge whose bend the node moved into, before the move
+};
+
+/// Keeps the smoothing from sliding block nodes out of the bends again: the number of a
+/// curve node's two edges along its curve that carry a bend next to one of their ends (the
+/// rule's pattern: turning >= min_turning_deg, half of it within near_end of an end), with
+/// the node at `at`. A move that raises it is refused (SmoothOptions::allow).
+class BendGuard {
+ public:
+  BendGuard(const HexMesh& mesh, const FaceLabels& labels, const BRep& model, const Projector& targets,
+            const BendOptions& options = {});
+  int bent_edges(const HexMesh& mesh, Index v, const Vec3& at) const;
+  struct CurveEdges;
+
+ private:
+  std::shared_ptr<const CurveEdges> edges_;
+  BendOptions options_;
 };
 
 /// Moves curve nodes of `mesh` (entities from `labels`, ops/node_entities.hpp) into the

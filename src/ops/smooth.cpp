@@ -185,7 +185,7 @@ class Smoother {
             const Vec3 x0 = m_.nodes[v];
             m_.nodes[v] = constrain(v, x0 + B[a] * (sign * h));
             const double now = face_misfit(v, true);
-            if (now < misfit - 1e-9 && local(v).min_det > 0) {
+            if (now < misfit - 1e-9 && local(v).min_det > 0 && allowed(v, x0)) {
               misfit = now, any = true;
             } else {
               m_.nodes[v] = x0;
@@ -198,6 +198,9 @@ class Smoother {
 
   // Whether a move that left v's faces at misfit `now` (before: `before`) is allowed.
   bool fits(double now, double before) const { return now <= std::max(before, face_fit_) + 1e-12; }
+  // Whether SmoothOptions::allow keeps v's move from x0 (to where it is now).
+  bool allowed(Index v, const Vec3& x0) const { return !allow || allow(v, x0); }
+  std::function<bool(Index, const Vec3&)> allow;
 
   Vec3 constrain(Index v, const Vec3& x, Vec3* dir = nullptr) const {
     const auto& s = surfaces_[v];
@@ -375,7 +378,8 @@ class Smoother {
     for (double t = 1; t > 1e-3; t *= 0.5) {
       m_.nodes[v] = constrain(v, x0 + D * t);
       double E = energy(v, delta, nullptr);
-      if (E < E0 && (!monotone || local(v).at_least(before)) && fits(face_misfit(v), misfit)) return true;
+      if (E < E0 && (!monotone || local(v).at_least(before)) && fits(face_misfit(v), misfit) && allowed(v, x0))
+        return true;
     }
     m_.nodes[v] = x0;
     return false;
@@ -399,7 +403,9 @@ class Smoother {
     for (int it = 0; it < 5; ++it, D *= 0.5) {
       m_.nodes[v] = constrain(v, x0 + D);
       Local now = local(v);
-      if (now.min_sj > before.min_sj + 1e-12 && now.at_least(before) && fits(face_misfit(v), misfit)) return true;
+      if (now.min_sj > before.min_sj + 1e-12 && now.at_least(before) && fits(face_misfit(v), misfit) &&
+          allowed(v, x0))
+        return true;
     }
     m_.nodes[v] = x0;
     return false;
@@ -485,6 +491,7 @@ SmoothReport smooth(HexMesh& mesh, const FaceLabels& labels, const Projector& ta
   SmoothReport rep;
   rep.before = summarize_quality(mesh);
   Smoother s(mesh, labels, targets, options.keep, options.face_fit);
+  s.allow = options.allow;
   rep.nodes_by_dimension = s.by_dimension();
   rep.fixed_nodes = s.fixed();
   s.project_boundary();

@@ -40,6 +40,10 @@ struct SmoothOptions {
   /// says yes to stay where they are, as the vertices do (e.g. the nodes on curved surfaces
   /// and curves of a refined mesh, already placed on them). Empty: none.
   std::function<bool(const std::vector<int>& entity)> keep;
+  /// When set: a move of node v (now at its new position in the mesh) from `from` is kept
+  /// only if this says yes (e.g. ops/bends.hpp's BendGuard: no block edge along a curve
+  /// slides into carrying a bend next to its end).
+  std::function<bool(Index v, const Vec3& from)> allow;
   /// When > 0: boundary nodes are first moved along their entity until every boundary face
   /// at them has its centroid within face_fit x its longer diagonal (as it was before those
   /// moves) of the face's surface; then a move of a boundary node is kept only if every face
