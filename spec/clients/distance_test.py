@@ -8,8 +8,10 @@ Gmsh's OpenCASCADE kernel: no code shared with funsheet's projection, which plac
    model cube [0, 1.1]^3: mesh->model 0.1 (the hex's faces x, y, z = 1 lie 0.1 inside), and
    model->mesh 0.1 sqrt(3) (the model's corner (1.1, 1.1, 1.1) to the hex's corner (1, 1, 1)).
 2. The arch (corpus/cad/arch.step, Gmsh OCC) and the arch as Gmsh's tet mesh
-   (corpus/cad/arch_tets.vtk), and gmds' quarter crown and B45 (a half-elliptic boss against
-   a side; tet meshes written by others, skipped without SHARED_DIR): generate, then the
+   (corpus/cad/arch_tets.vtk), gmds' quarter crown and B45 (a half-elliptic boss against
+   a side; tet meshes written by others) and pythonocc's sample part (a STEP part whose
+   pocket is a rounded rectangle; refined min scaled Jacobian >= 0.2 too), the last three
+   skipped without SHARED_DIR: generate, then the
    distance both ways, against the model the generator read (the CAD part's exact faces; the
    tet mesh's boundary facets). Each must be within the bound measured for it
    (docs/generator.md, "Distance to the model"), and agree with report.json's sampled
@@ -76,12 +78,13 @@ with tempfile.TemporaryDirectory() as tmp:
     # 2. Curved parts: (model, status, bound on both distances as a fraction of the diagonal).
     cases = [(os.path.join(SOURCE, "corpus/cad/arch.step"), "ok", 1e-3),
              (os.path.join(SOURCE, "corpus/cad/arch_tets.vtk"), "ok", 1.5e-3)]
-    for name in ("quarter_crown.vtk", "B45.vtk"):
-        tets = os.path.join(SHARED, "external/models/gmds_mambo_tets", name)
-        if os.path.isfile(tets):
-            cases.append((tets, "ok", 1.5e-3))
+    for name, bound in (("gmds_mambo_tets/quarter_crown.vtk", 1.5e-3), ("gmds_mambo_tets/B45.vtk", 1.5e-3),
+                        ("pythonocc/face_recognition_sample_part.stp", 1e-3)):
+        path = os.path.join(SHARED, "external/models", name)
+        if os.path.isfile(path):
+            cases.append((path, "ok", bound))
         else:
-            print(f"skipped: {tets} (../shared absent)")
+            print(f"skipped: {path} (../shared absent)")
     for model, status, bound in cases:
         name = os.path.basename(model)
         out = os.path.join(tmp, name + ".out")
@@ -101,6 +104,9 @@ with tempfile.TemporaryDirectory() as tmp:
                                capture_output=True, text=True)
             fundamental = c.returncode == 0 and json.loads(c.stdout)["fundamental"]
             check(fundamental, f"{name}: {mesh} fundamental on the model")
+        if name.endswith(".stp"):  # a pocket's rounded corners: its block nodes in their bends (ops/bends.hpp)
+            sj = rep["refined"]["min_scaled_jacobian"]
+            check(sj >= 0.2, f"{name}: refined min scaled Jacobian {sj:.3g} >= 0.2")
         h = rep["refined"]["hausdorff"]
         indep = max(d["mesh_to_model"], d["model_to_mesh"])
         check(abs(h - indep) <= 0.35 * indep, f"{name}: report.json's Hausdorff {h:.4g} agrees with {indep:.4g}")
