@@ -228,3 +228,28 @@ TEST(GenerateExternalClassify, OverlappingCoplanarExtensionsShareOneSheetAndCut)
   EXPECT_TRUE(covers(0, 0)) << "the cut misses the strip between the two faces, inside the solid";
   EXPECT_TRUE(covers(6, 0)) << "the cut misses the solid beside the faces";
 }
+
+// A cut refused with its geometric reason (issue: "empty section" alone named none). The STL
+// tray with a step under the paper's table (greedy) makes the chain 7-12 Type 2: curve C11
+// from (1, 1.2, 3) to (1, 1.1, 1), between the curved top S2 and the face S5 on the plane x = 1
+// (outward normal +x: the solid lies at x < 1 there). The cycle's points lie on S5's plane,
+// which bounds the solid, so the plane has no part of the solid inside the polygon the cycle
+// bounds: the problem says so, with the plane.
+TEST(GenerateExternalClassify, ACycleCutWithNothingOfTheSolidOnItsPlaneSaysWhy) {
+  fs::path model = fs::path(FUNSHEET_SHARED_DIR) / "external/models/nightmare_of_polycubes/cuboid_tray_with_step.stl";
+  if (!fs::exists(model)) GTEST_SKIP() << model << " absent";
+  const fs::path out = fs::temp_directory_path() / ("funsheet_tray_" + std::to_string(::getpid()) + ".json");
+  const std::string cmd = std::string(FUNSHEET_BIN) + " classify " + model.string() +
+                          " --rules paper --solver greedy --json > " + out.string();
+  std::system(cmd.c_str());
+  const nlohmann::json j = nlohmann::json::parse(slurp(out));
+  fs::remove(out);
+  bool found = false;
+  for (const auto& p : j["problems"]) {
+    const std::string s = p.get<std::string>();
+    if (s.find("cut of cycle 7-12: empty section: the cycle's plane (normal (1, 0, 0) through (1, ") != std::string::npos &&
+        s.find("meets the solid nowhere inside the polygon the cycle bounds") != std::string::npos)
+      found = true;
+  }
+  EXPECT_TRUE(found) << j["problems"].dump();
+}

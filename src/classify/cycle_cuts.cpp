@@ -2,7 +2,9 @@
 // splits the solid locally in two (two level 3 fun sheets along its cut).
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <set>
+#include <sstream>
 
 #include "classify/decompose.hpp"
 
@@ -209,7 +211,16 @@ void cut_cycle(const Context& x, int ci, Decomposition& d) {
   if (!pl.straight && by_plane_section) add_closure_curves(x, sec.polygons, pl.n, d);
   cut.polygons = std::move(sec.polygons);
   cut.problem = sec.problem;
-  if (cut.polygons.empty() && cut.problem.empty()) cut.problem = "empty section";
+  if (cut.polygons.empty() && cut.problem.empty()) {
+    // Nothing of the solid on the cut's plane where the cut would be: the solid lies on one
+    // side of that plane there, so no planar cut separates the cycle's sides.
+    std::ostringstream why;
+    why << std::setprecision(4) << "empty section: the cycle's plane (normal (" << pl.n.x << ", " << pl.n.y << ", "
+        << pl.n.z << ") through (" << pl.plane[0].x << ", " << pl.plane[0].y << ", " << pl.plane[0].z
+        << ")) meets the solid nowhere "
+        << (!pl.straight && !by_plane_section ? "inside the polygon the cycle bounds" : "beside the cycle's curves");
+    cut.problem = why.str();
+  }
   add_cut(x, cy, cp, std::move(cut), d);
 }
 
