@@ -99,14 +99,17 @@ TEST(Bends, ANodeBesideARoundedCornerMovesToTheCornersMiddle) {
   // In the bend now: both edges turn 33.75 degrees, below the 60 that moves a node.
   EXPECT_TRUE(move_nodes_into_bends(m, labels, b, targets).empty());
 
-  // The smoothing's guard: p's edges carrying a bend next to an end, with p at a position.
-  // At the bend's middle none; back at (8, 0, 2) one (p -> q, as above); at (6, 0, 2) none
-  // (the half turning at 0.395 of p -> q: not within a third of either end).
+  // The smoothing's guard: whether p at a position is beside a bend. At the bend's middle
+  // not (both edges 33.75 degrees); back at (8, 0, 2) it is (as above); at (6, 0, 2) not (the
+  // half turning at 0.395 of p -> q: past a third). At (10, 2, 2), on the right side 1 past
+  // the arc, it is, from the other side: its edge to q is straight, and the one to r turns 90
+  // degrees with half of it at 1 + 0.780 of 1 + 1.561 + 4 = 6.561 (0.271).
   const BendGuard guard(m, labels, b, targets);
-  EXPECT_EQ(guard.bent_edges(m, p, m.nodes[p]), 0);
-  EXPECT_EQ(guard.bent_edges(m, p, Vec3{8, 0, 2}), 1);
-  EXPECT_EQ(guard.bent_edges(m, p, Vec3{6, 0, 2}), 0);
-  EXPECT_EQ(guard.bent_edges(m, p2, m.nodes[p2]), 0) << "not a curve node";
+  EXPECT_FALSE(guard.beside_bend(m, p, m.nodes[p]));
+  EXPECT_TRUE(guard.beside_bend(m, p, Vec3{8, 0, 2}));
+  EXPECT_FALSE(guard.beside_bend(m, p, Vec3{6, 0, 2}));
+  EXPECT_TRUE(guard.beside_bend(m, p, Vec3{10, 2, 2}));
+  EXPECT_FALSE(guard.beside_bend(m, p2, m.nodes[p2])) << "not a curve node";
 }
 
 // The same blocks with p in the middle of the bottom side (3 from the corner's start): the

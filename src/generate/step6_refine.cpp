@@ -235,7 +235,7 @@ BlockStage smooth_blocks_step(const BRep& model, Extracted x, const Projector& t
     so.face_fit = kBlockFaceFit;
     const BendGuard guard(b.blocks, b.block_labels, model, targets);
     so.allow = [&](Index v, const Vec3& from) {
-      return guard.bent_edges(b.blocks, v, b.blocks.nodes[v]) <= guard.bent_edges(b.blocks, v, from);
+      return !guard.beside_bend(b.blocks, v, b.blocks.nodes[v]) || guard.beside_bend(b.blocks, v, from);
     };
     b.smooth_sweeps_blocks = smooth(b.blocks, b.block_labels, targets, so).sweeps;
     b.blocks_quality = summarize_quality(b.blocks);

@@ -93,10 +93,12 @@ Span span(const Polyline& L, double s0, double s1) {
 
 constexpr double kDeg = 180 / std::numbers::pi;
 
-/// Whether a block edge's span carries a bend next to one of its ends (the rule's pattern).
-bool bent_at_end(const Span& S, const BendOptions& o) {
-  return S.turning * kDeg >= o.min_turning_deg && S.length > 0 &&
-         (S.half_at <= o.near_end * S.length || S.half_at >= (1 - o.near_end) * S.length);
+/// Whether a node is beside a bend (the rule's pattern): S, the span from it along one of its
+/// edges, turns at least min_turning_deg with half of it within near_end of the node, while O,
+/// the span of its other edge, turns less than straight_deg.
+bool beside_bend(const Span& S, const Span& O, const BendOptions& o) {
+  return S.turning * kDeg >= o.min_turning_deg && S.length > 0 && S.half_at <= o.near_end * S.length &&
+         O.turning * kDeg < o.straight_deg;
 }
 
 }  // namespace
@@ -171,12 +173,12 @@ BendGuard::BendGuard(const HexMesh& mesh, const FaceLabels& labels, const BRep& 
                      const BendOptions& options)
     : edges_(std::make_shared<const CurveEdges>(mesh, labels, model, targets)), options_(options) {}
 
-int BendGuard::bent_edges(const HexMesh& mesh, Index v, const Vec3& at) const {
+bool BendGuard::beside_bend(const HexMesh& mesh, Index v, const Vec3& at) const {
   std::array<int, 2> key;
-  if (!edges_->on_curve(v, key)) return 0;
-  int n = 0;
-  for (int e : edges_->at[v]) n += bent_at_end(edges_->span_of(key, at, mesh.nodes[edges_->far_end(e, v)]), options_);
-  return n;
+  if (!edges_->on_curve(v, key)) return false;
+  const Span S0 = edges_->span_of(key, at, mesh.nodes[edges_->far_end(edges_->at[v][0], v)]);
+  const Span S1 = edges_->span_of(key, at, mesh.nodes[edges_->far_end(edges_->at[v][1], v)]);
+  return funsheet::beside_bend(S0, S1, options_) || funsheet::beside_bend(S1, S0, options_);
 }
 
 std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh, const FaceLabels& labels, const BRep& model,
@@ -192,11 +194,10 @@ std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh, const FaceLabels& lab
         // `to`: the edge whose bend p may move into; `other`: p's other edge along the curve.
         const Index q = C.far_end(C.at[p][side], p), r = C.far_end(C.at[p][1 - side], p);
         const Vec3 xp = mesh.nodes[p];
-        const Span S = C.span_of(key, xp, mesh.nodes[q]), O = C.span_of(key, mesh.nodes[r], xp);
-        if (S.turning * kDeg < options.min_turning_deg || O.turning * kDeg >= options.straight_deg) continue;
-        if (!(S.length > 0) || S.half_at > options.near_end * S.length) continue;
+        const Span S = C.span_of(key, xp, mesh.nodes[q]), O = C.span_of(key, xp, mesh.nodes[r]);
+        if (!beside_bend(S, O, options)) continue;
         const Vec3 x = targets.project_to_curve(key[0], key[1], S.half_point);
-        const Span S1 = C.span_of(key, x, mesh.nodes[q]), O1 = C.span_of(key, mesh.nodes[r], x);
+        const Span S1 = C.span_of(key, x, mesh.nodes[q]), O1 = C.span_of(key, x, mesh.nodes[r]);
         if (std::max(S1.turning, O1.turning) >= std::max(S.turning, O.turning) - 1e-9) continue;
         mesh.nodes[p] = x;
         moves.push_back({p, xp, x, S.turning * kDeg});

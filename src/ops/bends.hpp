@@ -40,15 +40,15 @@ struct BendMove {
   double turning_deg = 0;  // of the edge whose bend the node moved into, before the move
 };
 
-/// Keeps the smoothing from sliding block nodes out of the bends again: the number of a
-/// curve node's two edges along its curve that carry a bend next to one of their ends (the
-/// rule's pattern: turning >= min_turning_deg, half of it within near_end of an end), with
-/// the node at `at`. A move that raises it is refused (SmoothOptions::allow).
+/// Keeps the smoothing from sliding block nodes out of the bends again: whether a curve node
+/// at `at` would be beside a bend (the rule's pattern: one of its edges along the curve turns
+/// >= min_turning_deg with half of it within near_end of the node, its other edge < straight_deg).
+/// A move that puts a node beside a bend is refused (SmoothOptions::allow).
 class BendGuard {
  public:
   BendGuard(const HexMesh& mesh, const FaceLabels& labels, const BRep& model, const Projector& targets,
             const BendOptions& options = {});
-  int bent_edges(const HexMesh& mesh, Index v, const Vec3& at) const;
+  bool beside_bend(const HexMesh& mesh, Index v, const Vec3& at) const;
   struct CurveEdges;
 
  private:
