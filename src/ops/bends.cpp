@@ -132,10 +132,11 @@ struct BendGuard::CurveEdges {
       if (l < 0 || l >= kCutLabelBase) continue;
       const auto& fn = topo.faces[f];
       for (int i = 0; i < 4; ++i) {
-        auto& es = edge_surfaces[find_edge(mesh, topo, fn[i], fn[(i + 1) % 4])];
+        const Index e = find_edge(mesh, topo, fn[i], fn[(i + 1) % 4]);
+        auto& es = edge_surfaces[e];
         if (es[0] == kNoLabel || es[0] == l) es[0] = l;
         else if (es[1] == kNoLabel || es[1] == l) es[1] = l;
-        else mixed[&es - edge_surfaces.data()] = 1;
+        else mixed[e] = 1;  // faces of three surfaces at one edge: no curve's
       }
     }
     for (Index e = 0; e < topo.num_edges(); ++e) {
@@ -191,7 +192,7 @@ std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh, const FaceLabels& lab
       std::array<int, 2> key;
       if (!C.on_curve(p, key)) continue;
       for (int side = 0; side < 2; ++side) {
-        // `to`: the edge whose bend p may move into; `other`: p's other edge along the curve.
+        // q: the far end of the edge whose bend p may move into; r: that of p's other edge.
         const Index q = C.far_end(C.at[p][side], p), r = C.far_end(C.at[p][1 - side], p);
         const Vec3 xp = mesh.nodes[p];
         const Span S = C.span_of(key, xp, mesh.nodes[q]), O = C.span_of(key, xp, mesh.nodes[r]);
