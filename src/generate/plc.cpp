@@ -784,18 +784,54 @@ void intersect_facets(const Facet& A, const Facet& B, Points& pts, std::set<Seg>
 
 // ---- splitting all segments where they meet ---------------------------------------------
 
+/// Distance between segments pq and rs in doubles (closest points of two segments, clamped
+/// to both): a filter before the exact test, since segments of one cut polygon are coplanar
+/// and every exact test on them falls through the interval filter to GMP.
+double segment_distance(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) {
+  const Vec3 d1 = q - p, d2 = s - r, w = p - r;
+  const double a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, w);
+  double t1 = 0, t2 = 0;
+  if (a <= 0 && e <= 0) return norm(w);
+  if (a <= 0) {
+    t2 = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = dot(d1, w);
+    if (e <= 0) {
+      t1 = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = dot(d1, d2), den = a * e - b * b;
+      t1 = den > 0 ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
+      t2 = (b * t1 + f) / e;
+      if (t2 < 0) t2 = 0, t1 = std::clamp(-c / a, 0.0, 1.0);
+      else if (t2 > 1) t2 = 1, t1 = std::clamp((b - c) / a, 0.0, 1.0);
+    }
+  }
+  return norm(w + d1 * t1 - d2 * t2);
+}
+
 std::vector<Seg> split_segments(const std::set<Seg>& input, Points& pts) {
   std::vector<Seg> segs(input.begin(), input.end());
   std::vector<std::vector<Index>> splits(segs.size());
   std::vector<CGAL::Bbox_3> box(segs.size());
   for (size_t i = 0; i < segs.size(); ++i)
     box[i] = pts.p[segs[i].first].bbox() + pts.p[segs[i].second].bbox();
+  std::vector<Vec3> approx(pts.p.size());
+  CGAL::Bbox_3 all;
+  for (size_t q = 0; q < pts.p.size(); ++q) {
+    approx[q] = to_vec(pts.p[q]);
+    all += pts.p[q].bbox();
+  }
+  // Apart by more than rounding could make (1e-9 of the extent; doubles err by ~1e-16 of it):
+  // then the exact segments do not meet either.
+  const double apart = 1e-9 * std::sqrt(CGAL::square(all.xmax() - all.xmin()) + CGAL::square(all.ymax() - all.ymin()) +
+                                        CGAL::square(all.zmax() - all.zmin()));
   for (size_t i = 0; i < segs.size(); ++i)
     for (size_t j = i + 1; j < segs.size(); ++j) {
       auto [a, b] = segs[i];
       auto [c, d] = segs[j];
       if (a == c || a == d || b == c || b == d) continue;  // meet at the shared end (or overlap: below)
       if (!boxes_meet(box[i], box[j])) continue;
+      if (segment_distance(approx[a], approx[b], approx[c], approx[d]) > apart) continue;
       K::Segment_3 s(pts.p[a], pts.p[b]), t(pts.p[c], pts.p[d]);
       if (!CGAL::do_intersect(s, t)) continue;
       auto x = CGAL::intersection(s, t);
@@ -806,12 +842,15 @@ std::vector<Seg> split_segments(const std::set<Seg>& input, Points& pts) {
         splits[j].push_back(q);
       }  // collinear overlaps: their ends are points, split below
     }
+  for (size_t q = approx.size(); q < pts.p.size(); ++q) approx.push_back(to_vec(pts.p[q]));  // the crossings
   for (size_t i = 0; i < segs.size(); ++i) {
     K::Segment_3 s(pts.p[segs[i].first], pts.p[segs[i].second]);
     for (size_t q = 0; q < pts.p.size(); ++q) {
       Index qi = static_cast<Index>(q);
       if (qi == segs[i].first || qi == segs[i].second) continue;
       if (!boxes_meet(box[i], pts.p[q].bbox())) continue;
+      const Vec3& x = approx[q];
+      if (segment_distance(approx[segs[i].first], approx[segs[i].second], x, x) > apart) continue;
       if (s.has_on(pts.p[q])) splits[i].push_back(qi);
     }
   }
@@ -1013,6 +1052,47 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
 /// extension has thousands of neighbouring triangles, whose shared corners the exact
 /// comparisons along their common lines evaluate in full: trimesh's angle block spent
 /// minutes there). Should two of them cross, validate_plc says so.
+/// A facet's plane in doubles, when its loop is far from degenerate: Newell's normal (unit)
+/// and offset, with `sound` false for a sliver (area below 1e-6 of its perimeter squared),
+/// whose normal rounding could tilt.
+struct ApproxPlane {
+  Vec3 n{0, 0, 0};
+  double d = 0;
+  bool sound = false;
+};
+
+ApproxPlane approx_plane(const Facet& f, const Points& pts) {
+  ApproxPlane a;
+  Vec3 c{0, 0, 0};
+  double perimeter = 0;
+  for (size_t k = 0; k < f.loop.size(); ++k) {
+    const Vec3 p = to_vec(pts.p[f.loop[k]]), q = to_vec(pts.p[f.loop[(k + 1) % f.loop.size()]]);
+    a.n += cross(p, q);
+    c += p;
+    perimeter += norm(q - p);
+  }
+  const double twice_area = norm(a.n);
+  if (!(twice_area > 2e-6 * perimeter * perimeter)) return a;
+  a.n = a.n / twice_area;
+  a.d = dot(a.n, c / static_cast<double>(f.loop.size()));
+  a.sound = true;
+  return a;
+}
+
+/// Whether facet F lies strictly on one side of plane P by more than `apart` (doubles; the
+/// exact test would find no crossing).
+bool clearly_one_side(const Facet& F, const ApproxPlane& P, const std::vector<Vec3>& approx, double apart) {
+  if (!P.sound) return false;
+  int side = 0;
+  for (Index q : F.loop) {
+    const double h = dot(P.n, approx[q]) - P.d;
+    const int s = h > apart ? 1 : h < -apart ? -1 : 0;
+    if (s == 0 || (side != 0 && s != side)) return false;
+    side = s;
+  }
+  return true;
+}
+
 std::vector<Seg> facet_segments(const std::vector<Facet>& facets, Points& pts) {
   std::set<Seg> segments;
   std::vector<Index> loose;
@@ -1023,6 +1103,16 @@ std::vector<Seg> facet_segments(const std::vector<Facet>& facets, Points& pts) {
     corners[i] = f.loop;
     std::sort(corners[i].begin(), corners[i].end());
   }
+  // A filter in doubles before the exact plane crossings (whose predicates on points snapped
+  // onto planes fall through to GMP): a pair where one facet is clearly on one side of the
+  // other's plane does not cross.
+  std::vector<Vec3> approx(pts.p.size());
+  CGAL::Bbox_3 all;
+  for (size_t q = 0; q < pts.p.size(); ++q) approx[q] = to_vec(pts.p[q]), all += pts.p[q].bbox();
+  const double apart = 1e-9 * std::sqrt(CGAL::square(all.xmax() - all.xmin()) + CGAL::square(all.ymax() - all.ymin()) +
+                                        CGAL::square(all.zmax() - all.zmin()));
+  std::vector<ApproxPlane> planes;
+  for (const Facet& f : facets) planes.push_back(approx_plane(f, pts));
   for (size_t i = 0; i < facets.size(); ++i)
     for (size_t j = i + 1; j < facets.size(); ++j) {
       if (!is_cut_label(facets[i].marker) && !is_cut_label(facets[j].marker)) continue;
@@ -1038,6 +1128,8 @@ std::vector<Seg> facet_segments(const std::vector<Facet>& facets, Points& pts) {
                               std::back_inserter(shared));
         if (shared.size() >= 2) continue;
       }
+      if (clearly_one_side(facets[i], planes[j], approx, apart) || clearly_one_side(facets[j], planes[i], approx, apart))
+        continue;
       intersect_facets(facets[i], facets[j], pts, segments, loose);
     }
   return split_segments(segments, pts);
