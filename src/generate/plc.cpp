@@ -815,23 +815,16 @@ std::vector<Seg> split_segments(const std::set<Seg>& input, Points& pts) {
   std::vector<CGAL::Bbox_3> box(segs.size());
   for (size_t i = 0; i < segs.size(); ++i)
     box[i] = pts.p[segs[i].first].bbox() + pts.p[segs[i].second].bbox();
-  std::vector<Vec3> approx(pts.p.size());
-  CGAL::Bbox_3 all;
-  for (size_t q = 0; q < pts.p.size(); ++q) {
-    approx[q] = to_vec(pts.p[q]);
-    all += pts.p[q].bbox();
-  }
   // Apart by more than rounding could make (1e-9 of the extent; doubles err by ~1e-16 of it):
   // then the exact segments do not meet either.
-  const double apart = 1e-9 * std::sqrt(CGAL::square(all.xmax() - all.xmin()) + CGAL::square(all.ymax() - all.ymin()) +
-                                        CGAL::square(all.zmax() - all.zmin()));
+  const double apart = 1e-9 * bbox_diagonal(pts.approx);
   for (size_t i = 0; i < segs.size(); ++i)
     for (size_t j = i + 1; j < segs.size(); ++j) {
       auto [a, b] = segs[i];
       auto [c, d] = segs[j];
       if (a == c || a == d || b == c || b == d) continue;  // meet at the shared end (or overlap: below)
       if (!boxes_meet(box[i], box[j])) continue;
-      if (segment_distance(approx[a], approx[b], approx[c], approx[d]) > apart) continue;
+      if (segment_distance(pts.approx[a], pts.approx[b], pts.approx[c], pts.approx[d]) > apart) continue;
       K::Segment_3 s(pts.p[a], pts.p[b]), t(pts.p[c], pts.p[d]);
       if (!CGAL::do_intersect(s, t)) continue;
       auto x = CGAL::intersection(s, t);
@@ -842,15 +835,14 @@ std::vector<Seg> split_segments(const std::set<Seg>& input, Points& pts) {
         splits[j].push_back(q);
       }  // collinear overlaps: their ends are points, split below
     }
-  for (size_t q = approx.size(); q < pts.p.size(); ++q) approx.push_back(to_vec(pts.p[q]));  // the crossings
   for (size_t i = 0; i < segs.size(); ++i) {
     K::Segment_3 s(pts.p[segs[i].first], pts.p[segs[i].second]);
     for (size_t q = 0; q < pts.p.size(); ++q) {
       Index qi = static_cast<Index>(q);
       if (qi == segs[i].first || qi == segs[i].second) continue;
       if (!boxes_meet(box[i], pts.p[q].bbox())) continue;
-      const Vec3& x = approx[q];
-      if (segment_distance(approx[segs[i].first], approx[segs[i].second], x, x) > apart) continue;
+      const Vec3& x = pts.approx[q];
+      if (segment_distance(pts.approx[segs[i].first], pts.approx[segs[i].second], x, x) > apart) continue;
       if (s.has_on(pts.p[q])) splits[i].push_back(qi);
     }
   }
@@ -1045,13 +1037,6 @@ std::vector<CutLoop> cut_loops(const BRep& model, const std::vector<CutPolygon>&
   return loops;
 }
 
-/// Facet borders and the pairwise intersections of facets (a cut's with any other: the
-/// model's facets are closed already), split wherever they meet. Two facets of one cut (the
-/// triangles of a ruled strip, of a non-planar polygon's triangulation, or a polygon's
-/// simple parts) meet along their shared borders only: they are not intersected (a ruled
-/// extension has thousands of neighbouring triangles, whose shared corners the exact
-/// comparisons along their common lines evaluate in full: trimesh's angle block spent
-/// minutes there). Should two of them cross, validate_plc says so.
 /// A facet's plane in doubles, when its loop is far from degenerate: Newell's normal (unit)
 /// and offset, with `sound` false for a sliver (area below 1e-6 of its perimeter squared),
 /// whose normal rounding could tilt.
@@ -1066,7 +1051,7 @@ ApproxPlane approx_plane(const Facet& f, const Points& pts) {
   Vec3 c{0, 0, 0};
   double perimeter = 0;
   for (size_t k = 0; k < f.loop.size(); ++k) {
-    const Vec3 p = to_vec(pts.p[f.loop[k]]), q = to_vec(pts.p[f.loop[(k + 1) % f.loop.size()]]);
+    const Vec3 &p = pts.approx[f.loop[k]], &q = pts.approx[f.loop[(k + 1) % f.loop.size()]];
     a.n += cross(p, q);
     c += p;
     perimeter += norm(q - p);
@@ -1081,11 +1066,11 @@ ApproxPlane approx_plane(const Facet& f, const Points& pts) {
 
 /// Whether facet F lies strictly on one side of plane P by more than `apart` (doubles; the
 /// exact test would find no crossing).
-bool clearly_one_side(const Facet& F, const ApproxPlane& P, const std::vector<Vec3>& approx, double apart) {
+bool clearly_one_side(const Facet& F, const ApproxPlane& P, const Points& pts, double apart) {
   if (!P.sound) return false;
   int side = 0;
   for (Index q : F.loop) {
-    const double h = dot(P.n, approx[q]) - P.d;
+    const double h = dot(P.n, pts.approx[q]) - P.d;
     const int s = h > apart ? 1 : h < -apart ? -1 : 0;
     if (s == 0 || (side != 0 && s != side)) return false;
     side = s;
@@ -1093,6 +1078,13 @@ bool clearly_one_side(const Facet& F, const ApproxPlane& P, const std::vector<Ve
   return true;
 }
 
+/// Facet borders and the pairwise intersections of facets (a cut's with any other: the
+/// model's facets are closed already), split wherever they meet. Two facets of one cut (the
+/// triangles of a ruled strip, of a non-planar polygon's triangulation, or a polygon's
+/// simple parts) meet along their shared borders only: they are not intersected (a ruled
+/// extension has thousands of neighbouring triangles, whose shared corners the exact
+/// comparisons along their common lines evaluate in full: trimesh's angle block spent
+/// minutes there). Should two of them cross, validate_plc says so.
 std::vector<Seg> facet_segments(const std::vector<Facet>& facets, Points& pts) {
   std::set<Seg> segments;
   std::vector<Index> loose;
@@ -1106,11 +1098,7 @@ std::vector<Seg> facet_segments(const std::vector<Facet>& facets, Points& pts) {
   // A filter in doubles before the exact plane crossings (whose predicates on points snapped
   // onto planes fall through to GMP): a pair where one facet is clearly on one side of the
   // other's plane does not cross.
-  std::vector<Vec3> approx(pts.p.size());
-  CGAL::Bbox_3 all;
-  for (size_t q = 0; q < pts.p.size(); ++q) approx[q] = to_vec(pts.p[q]), all += pts.p[q].bbox();
-  const double apart = 1e-9 * std::sqrt(CGAL::square(all.xmax() - all.xmin()) + CGAL::square(all.ymax() - all.ymin()) +
-                                        CGAL::square(all.zmax() - all.zmin()));
+  const double apart = 1e-9 * bbox_diagonal(pts.approx);
   std::vector<ApproxPlane> planes;
   for (const Facet& f : facets) planes.push_back(approx_plane(f, pts));
   for (size_t i = 0; i < facets.size(); ++i)
@@ -1128,7 +1116,7 @@ std::vector<Seg> facet_segments(const std::vector<Facet>& facets, Points& pts) {
                               std::back_inserter(shared));
         if (shared.size() >= 2) continue;
       }
-      if (clearly_one_side(facets[i], planes[j], approx, apart) || clearly_one_side(facets[j], planes[i], approx, apart))
+      if (clearly_one_side(facets[i], planes[j], pts, apart) || clearly_one_side(facets[j], planes[i], pts, apart))
         continue;
       intersect_facets(facets[i], facets[j], pts, segments, loose);
     }

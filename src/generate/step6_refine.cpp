@@ -227,14 +227,14 @@ BlockStage smooth_blocks_step(const BRep& model, Extracted x, const Projector& t
   b.blocks = std::move(x.quotient);
   b.block_labels = std::move(x.labels);
   if (x.stage.kept.empty() || b.blocks.num_hexes() <= kKeptSmoothMaxHexes) {
-    const std::vector<BendMove> bends = move_nodes_into_bends(b.blocks, b.block_labels, model, targets);
+    const BendGuard guard(b.blocks, b.block_labels, model, targets);
+    const std::vector<BendMove> bends = guard.move_nodes_into_bends(b.blocks);
     if (!bends.empty())
       say(opt, "step 6: " + std::to_string(bends.size()) + " block nodes moved into the bends of their curves");
     SmoothOptions so;
     so.iterations = opt.smooth_iterations;
     so.face_fit = kBlockFaceFit;
-    const BendGuard guard(b.blocks, b.block_labels, model, targets);
-    so.allow = [&](Index v, const Vec3& from) {
+    so.allow = [&](Index v, const Vec3& from) {  // none slides out of its bend again
       return !guard.beside_bend(b.blocks, v, b.blocks.nodes[v]) || guard.beside_bend(b.blocks, v, from);
     };
     b.smooth_sweeps_blocks = smooth(b.blocks, b.block_labels, targets, so).sweeps;

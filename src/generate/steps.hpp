@@ -161,7 +161,8 @@ Extracted extract_step(const FundamentalStage& f, const std::vector<Inserted>& i
 /// Step 6, first part: the quotient's curve nodes moved into their curves' bends
 /// (ops/bends.hpp), then smoothed with its nodes on the model (not when secondary sheets stay
 /// and it has too many hexes to smooth quickly).
-BlockStage smooth_blocks_step(const BRep& model, Extracted x, const Projector& targets, const GenerateOptions& opt, Stages stages);
+BlockStage smooth_blocks_step(const BRep& model, Extracted x, const Projector& targets, const GenerateOptions& opt,
+                              Stages stages);
 
 /// Step 6, second part: each block refined (at k = 1 only when secondary sheets stay),
 /// smoothed again, measured.

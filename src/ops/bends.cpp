@@ -172,7 +172,7 @@ struct BendGuard::CurveEdges {
 
 BendGuard::BendGuard(const HexMesh& mesh, const FaceLabels& labels, const BRep& model, const Projector& targets,
                      const BendOptions& options)
-    : edges_(std::make_shared<const CurveEdges>(mesh, labels, model, targets)), options_(options) {}
+    : edges_(std::make_shared<const CurveEdges>(mesh, labels, model, targets)), targets_(&targets), options_(options) {}
 
 bool BendGuard::beside_bend(const HexMesh& mesh, Index v, const Vec3& at) const {
   std::array<int, 2> key;
@@ -182,10 +182,10 @@ bool BendGuard::beside_bend(const HexMesh& mesh, Index v, const Vec3& at) const 
   return funsheet::beside_bend(S0, S1, options_) || funsheet::beside_bend(S1, S0, options_);
 }
 
-std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh, const FaceLabels& labels, const BRep& model,
-                                            const Projector& targets, const BendOptions& options) {
+std::vector<BendMove> BendGuard::move_nodes_into_bends(HexMesh& mesh) const {
   std::vector<BendMove> moves;
-  const BendGuard::CurveEdges C(mesh, labels, model, targets);
+  const CurveEdges& C = *edges_;
+  const BendOptions& options = options_;
   for (int round = 0; round < 4; ++round) {
     bool any = false;
     for (Index p = 0; p < mesh.num_nodes(); ++p) {
@@ -196,8 +196,8 @@ std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh, const FaceLabels& lab
         const Index q = C.far_end(C.at[p][side], p), r = C.far_end(C.at[p][1 - side], p);
         const Vec3 xp = mesh.nodes[p];
         const Span S = C.span_of(key, xp, mesh.nodes[q]), O = C.span_of(key, xp, mesh.nodes[r]);
-        if (!beside_bend(S, O, options)) continue;
-        const Vec3 x = targets.project_to_curve(key[0], key[1], S.half_point);
+        if (!funsheet::beside_bend(S, O, options)) continue;
+        const Vec3 x = targets_->project_to_curve(key[0], key[1], S.half_point);
         const Span S1 = C.span_of(key, x, mesh.nodes[q]), O1 = C.span_of(key, x, mesh.nodes[r]);
         if (std::max(S1.turning, O1.turning) >= std::max(S.turning, O.turning) - 1e-9) continue;
         mesh.nodes[p] = x;
@@ -209,6 +209,11 @@ std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh, const FaceLabels& lab
     if (!any) break;
   }
   return moves;
+}
+
+std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh, const FaceLabels& labels, const BRep& model,
+                                            const Projector& targets, const BendOptions& options) {
+  return BendGuard(mesh, labels, model, targets, options).move_nodes_into_bends(mesh);
 }
 
 }  // namespace funsheet

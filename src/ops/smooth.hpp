@@ -41,8 +41,8 @@ struct SmoothOptions {
   /// and curves of a refined mesh, already placed on them). Empty: none.
   std::function<bool(const std::vector<int>& entity)> keep;
   /// When set: a move of node v (now at its new position in the mesh) from `from` is kept
-  /// only if this says yes (e.g. ops/bends.hpp's BendGuard: no block edge along a curve
-  /// slides into carrying a bend next to its end).
+  /// only if this says yes (e.g. ops/bends.hpp's BendGuard: no curve node slides to beside a
+  /// bend of its curve).
   std::function<bool(Index v, const Vec3& from)> allow;
   /// When > 0: boundary nodes are first moved along their entity until every boundary face
   /// at them has its centroid within face_fit x its longer diagonal (as it was before those
