@@ -178,6 +178,32 @@ TEST(GenerateExternalMatch, SevenEighthsCubeIsTheCorpusNotch) {
   EXPECT_EQ(a["status"], "ok");
 }
 
+namespace {
+
+/// `funsheet classify external/models/FILE ARGS --json`: its exit code and JSON (present:
+/// false when ../shared/external is not here).
+struct ClassifyRun {
+  bool present = false;
+  int exit_code = -1;
+  nlohmann::json json;
+};
+
+ClassifyRun classify_external(const std::string& file, const std::string& args) {
+  ClassifyRun r;
+  const fs::path model = fs::path(FUNSHEET_SHARED_DIR) / "external/models" / file;
+  if (!fs::exists(model)) return r;
+  r.present = true;
+  const fs::path out = fs::temp_directory_path() /
+                       ("funsheet_classify_" + std::to_string(::getpid()) + "_" + model.stem().string() + ".json");
+  const std::string cmd = std::string(FUNSHEET_BIN) + " classify " + model.string() + " " + args + " --json > " + out.string();
+  r.exit_code = WEXITSTATUS(std::system(cmd.c_str()));
+  r.json = nlohmann::json::parse(slurp(out));
+  fs::remove(out);
+  return r;
+}
+
+}  // namespace
+
 // gmds' B36 under the derived table: pairs of surfaces whose extensions lie on one plane,
 // facing the same way, over part of one region (e.g. z = -1: surfaces 7 and 16, whose
 // sections differ only by a notch one of them is blocked at). Two level 2 sheets along one
@@ -191,14 +217,10 @@ TEST(GenerateExternalMatch, SevenEighthsCubeIsTheCorpusNotch) {
 // solid beside the curves, so it must not cover the faces themselves (the solid is on one side
 // of them only): S13's centre (-5, 0, -4) and S2's (-5, 0, 8) lie in no polygon of it.
 TEST(GenerateExternalClassify, OverlappingCoplanarExtensionsShareOneSheetAndCut) {
-  fs::path model = fs::path(FUNSHEET_SHARED_DIR) / "external/models/gmds_mambo_tets/B36.vtk";
-  if (!fs::exists(model)) GTEST_SKIP() << model << " absent";
-  const fs::path out = fs::temp_directory_path() / ("funsheet_b36_" + std::to_string(::getpid()) + ".json");
-  const std::string cmd = std::string(FUNSHEET_BIN) + " classify " + model.string() +
-                          " --rules derived --solver exact --json > " + out.string();
-  ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0);
-  const nlohmann::json j = nlohmann::json::parse(slurp(out));
-  fs::remove(out);
+  const ClassifyRun run = classify_external("gmds_mambo_tets/B36.vtk", "--rules derived --solver exact");
+  if (!run.present) GTEST_SKIP() << "gmds_mambo_tets/B36.vtk absent";
+  ASSERT_EQ(run.exit_code, 0);
+  const nlohmann::json& j = run.json;
   EXPECT_TRUE(j["valid"].get<bool>());
   for (const auto& p : j["problems"]) ADD_FAILURE() << p;
   const nlohmann::json* both = nullptr;
@@ -236,14 +258,9 @@ TEST(GenerateExternalClassify, OverlappingCoplanarExtensionsShareOneSheetAndCut)
 // which bounds the solid, so the plane has no part of the solid inside the polygon the cycle
 // bounds: the problem says so, with the plane.
 TEST(GenerateExternalClassify, ACycleCutWithNothingOfTheSolidOnItsPlaneSaysWhy) {
-  fs::path model = fs::path(FUNSHEET_SHARED_DIR) / "external/models/nightmare_of_polycubes/cuboid_tray_with_step.stl";
-  if (!fs::exists(model)) GTEST_SKIP() << model << " absent";
-  const fs::path out = fs::temp_directory_path() / ("funsheet_tray_" + std::to_string(::getpid()) + ".json");
-  const std::string cmd = std::string(FUNSHEET_BIN) + " classify " + model.string() +
-                          " --rules paper --solver greedy --json > " + out.string();
-  std::system(cmd.c_str());
-  const nlohmann::json j = nlohmann::json::parse(slurp(out));
-  fs::remove(out);
+  const ClassifyRun run = classify_external("nightmare_of_polycubes/cuboid_tray_with_step.stl", "--rules paper --solver greedy");
+  if (!run.present) GTEST_SKIP() << "cuboid_tray_with_step.stl absent";
+  const nlohmann::json& j = run.json;
   bool found = false;
   for (const auto& p : j["problems"]) {
     const std::string s = p.get<std::string>();
