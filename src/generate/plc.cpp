@@ -209,14 +209,20 @@ std::string first_crossing(const Points& pts, const std::vector<Index>& loop, co
   return "";
 }
 
-/// The axis dropped to project a loop: the dominant one of its best-fit (Newell) normal.
-int newell_drop(const std::vector<Index>& loop, const Points& pts) {
+/// A loop's best-fit (Newell) normal in doubles: twice its area vector.
+Vec3 newell_normal(const std::vector<Index>& loop, const Points& pts) {
   Vec3 nw{0, 0, 0};
   for (size_t i = 0; i < loop.size(); ++i) {
     const Vec3& a = pts.approx[loop[i]];
     const Vec3& b = pts.approx[loop[(i + 1) % loop.size()]];
     nw += Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
   }
+  return nw;
+}
+
+/// The axis dropped to project a loop: the dominant one of its Newell normal.
+int newell_drop(const std::vector<Index>& loop, const Points& pts) {
+  const Vec3 nw = newell_normal(loop, pts);
   return dominant_axis(K::Vector_3(nw.x, nw.y, nw.z));
 }
 
@@ -1051,11 +1057,10 @@ ApproxPlane approx_plane(const Facet& f, const Points& pts) {
   Vec3 c{0, 0, 0};
   double perimeter = 0;
   for (size_t k = 0; k < f.loop.size(); ++k) {
-    const Vec3 &p = pts.approx[f.loop[k]], &q = pts.approx[f.loop[(k + 1) % f.loop.size()]];
-    a.n += cross(p, q);
-    c += p;
-    perimeter += norm(q - p);
+    c += pts.approx[f.loop[k]];
+    perimeter += norm(pts.approx[f.loop[(k + 1) % f.loop.size()]] - pts.approx[f.loop[k]]);
   }
+  a.n = newell_normal(f.loop, pts);
   const double twice_area = norm(a.n);
   if (!(twice_area > 2e-6 * perimeter * perimeter)) return a;
   a.n = a.n / twice_area;

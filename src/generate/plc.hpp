@@ -66,8 +66,9 @@ void split_flat_triangles(Plc& plc);
 /// Everything TetGen needs to hold before it runs (it may abort or crash otherwise), checked
 /// on the final double coordinates with exact predicates: no two points closer than 1e-9 of
 /// the box diagonal (TetGen would merge them); no degenerate or repeated triangle; the model
-/// triangles (marker < kCutLabelBase) form a closed, consistently oriented 2-manifold; no two triangles meet except in a shared vertex or a shared edge
-/// (no crossing or overlapping facets). Returns the problems, one line each (empty = valid).
+/// triangles (marker < kCutLabelBase) form a closed, consistently oriented 2-manifold; no two
+/// triangles meet except in a shared vertex or a shared edge (no crossing or overlapping
+/// facets). Returns the problems, one line each (empty = valid).
 std::vector<std::string> validate_plc(const Plc& plc, size_t max_problems = 20);
 
 }  // namespace funsheet::generate

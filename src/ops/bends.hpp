@@ -44,6 +44,7 @@ struct BendMove {
 /// at `at` would be beside a bend (the rule's pattern: one of its edges along the curve turns
 /// >= min_turning_deg with half of it within near_end of the node, its other edge < straight_deg).
 /// A move that puts a node beside a bend is refused (SmoothOptions::allow).
+///
 /// Built once per mesh (its block edges along curves, the curves' polylines); `targets` must
 /// outlive it.
 class BendGuard {
@@ -53,9 +54,9 @@ class BendGuard {
   bool beside_bend(const HexMesh& mesh, Index v, const Vec3& at) const;
   /// The rule above on `mesh` (the mesh it was built for), projected onto the targets' curves.
   std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh) const;
-  struct CurveEdges;
 
  private:
+  struct CurveEdges;
   std::shared_ptr<const CurveEdges> edges_;
   const Projector* targets_;
   BendOptions options_;
