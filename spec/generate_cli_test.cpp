@@ -536,6 +536,49 @@ TEST(GenerateCad, SlotWithRoundEndsGivesTheBlindHolesBlocks) {
   fs::remove_all(out);
 }
 
+// The rounded pocket (corpus/cad/rounded_pocket.geo: the blind hole's 58 blocks, derived
+// there). Step 5 merges the rim's nodes between two axial planes into one block node; their
+// mean lay on a long side, beside a corner, so one block edge rounded two corners (180
+// degrees) and its wall faces were skewed (refined min scaled Jacobian 0.05, 68,768 hexes,
+// 97 s). Placed where half of the run's turning is reached (ops/bends.hpp, BendPlacement),
+// each rim's 4 block nodes sit at the corners' middles, derived in the .geo, and stay there
+// through the block smoothing (BendGuard::allows).
+TEST(GenerateCad, RoundedPocketHasItsRimNodesInTheCornersMiddles) {
+  const std::string step = corpus("cad/rounded_pocket.step");
+  fs::path out = scratch("cad_rounded_pocket");
+  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["blocks"], 58);
+  EXPECT_EQ(j["refined"]["inverted"], 0);
+  EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), 0.3);
+  const funsheet::HexMesh b = funsheet::io::read_hex_mesh((out / "blocks.vtk").string());
+  std::set<funsheet::Index> used;
+  for (const funsheet::Hex& h : b.hexes) used.insert(h.begin(), h.end());
+  const double m = 0.5 * std::sqrt(0.5);  // the corner's middle, from its centre
+  for (double z : {2.0, 4.0}) {
+    std::vector<funsheet::Vec3> rim;  // the block nodes on this rim
+    for (funsheet::Index n : used) {
+      const funsheet::Vec3& p = b.nodes[n];
+      // Distance to the rounded rectangle x in [2, 8], y in [2, 6], corner radius 0.5.
+      const double qx = std::abs(p[0] - 5) - 2.5, qy = std::abs(p[1] - 4) - 1.5;
+      const double d = std::hypot(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0) - 0.5;
+      if (std::abs(p[2] - z) < 1e-6 && std::abs(d) < 1e-4) rim.push_back(p);
+    }
+    EXPECT_EQ(rim.size(), 4u) << "the rim at z = " << z;
+    for (double cx : {2.5 - m, 7.5 + m})
+      for (double cy : {2.5 - m, 5.5 + m}) {
+        const auto near = std::count_if(rim.begin(), rim.end(), [&](const funsheet::Vec3& p) {
+          return std::hypot(p[0] - cx, p[1] - cy) < 1e-3;
+        });
+        EXPECT_EQ(near, 1) << "the corner's middle (" << cx << ", " << cy << ") at z = " << z;
+      }
+  }
+  for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
+  fs::remove_all(out);
+}
+
 // The off-centre hole (corpus/cad/off_centre_hole.geo): its axial cut crossed the triangles of
 // the hole's wall in a zigzag and two PLC points coincided ("the PLC for TetGen is invalid"),
 // whatever the classification; with the axial planes imprinted on the faces the cut runs along

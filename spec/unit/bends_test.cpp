@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <vector>
 
 #include "model/brep.hpp"
 #include "model/read_model.hpp"
@@ -130,4 +132,62 @@ TEST(Bends, ANodeFarFromTheBendStays) {
   EXPECT_TRUE(move_nodes_into_bends(m, labels, b, targets).empty());
   EXPECT_EQ(m.nodes[p], (Vec3{6, 0, 2}));
   EXPECT_EQ(m.nodes[pb], (Vec3{6, 0, 0}));
+}
+
+// Step 5's placement of a node that stands for a run of nodes along the top curve. The
+// polyline starts at (9, 0), where the first corner's arc begins, and runs counter-clockwise.
+// - A run from (5, 0) round the corner to (10, 5) goes through that start: its extent is the
+//   way round that its points cover (the largest gap, from (10, 5) on round to (5, 0), is not).
+//   It turns 90 degrees (11.25 + 22.5 + 22.5 + 22.5 + 11.25 at the arc's 5 points), and half of
+//   that is reached at the arc's middle point (9 + sqrt 1/2, 1 - sqrt 1/2), where the node goes.
+// - A run along the bottom side, (3, 0) to (7, 0), turns 0 degrees: no bend, the mean is used.
+// - A run from (8, 0) to the arc's second point (9 + sin 22.5, 1 - cos 22.5) turns 11.25
+//   degrees (the arc's first point only): below the 60 of a bend.
+TEST(Bends, ARunRoundACornerIsPlacedAtTheCornersMiddle) {
+  const BRep b = rounded_square_prism();
+  const int top = surface_with_normal_z(b, 1), bottom = surface_with_normal_z(b, -1), wall = 3 - top - bottom;
+  const BendPlacement place(b);
+  const double h = std::sqrt(0.5);
+  const std::vector<Vec3> round_corner = {{5, 0, 2}, {6, 0, 2}, {8, 0, 2}, {9, 0, 2}, {10, 1, 2}, {10, 3, 2}, {10, 5, 2}};
+  const std::optional<Vec3> at = place.bend_of_run(top, wall, round_corner);
+  ASSERT_TRUE(at.has_value());
+  EXPECT_NEAR((*at)[0], 9 + h, 1e-9);
+  EXPECT_NEAR((*at)[1], 1 - h, 1e-9);
+  EXPECT_NEAR((*at)[2], 2, 1e-9);
+  EXPECT_TRUE(place.bend_of_run(wall, top, round_corner).has_value()) << "either order of the surfaces";
+  EXPECT_FALSE(place.bend_of_run(top, wall, std::vector<Vec3>{{3, 0, 2}, {5, 0, 2}, {7, 0, 2}}).has_value());
+  const double s = std::sin(std::numbers::pi / 8), c = std::cos(std::numbers::pi / 8);
+  EXPECT_FALSE(place.bend_of_run(top, wall, std::vector<Vec3>{{8, 0, 2}, {9 + s, 1 - c, 2}}).has_value());
+  EXPECT_FALSE(place.bend_of_run(top, bottom, round_corner).has_value()) << "no curve between top and bottom";
+}
+
+// The block smoothing's guard keeps a node in its bend: the blocks of the first test with p
+// at the corner's middle (both edges turn 33.75 degrees). Moved to (6, 0, 2), p is not beside
+// the bend (the half turning at 3 + 0.780 of 9.561, past a third), but its edge to q would turn
+// the whole 90 degrees: the move raises the larger turning past 60, and is refused. From
+// (6, 0, 2) on to (6.5, 0, 2) the larger turning stays 90 and p is still not beside the bend
+// (2.5 + 0.780 of 9.061: 0.362): allowed.
+TEST(Bends, TheGuardKeepsANodeInItsBend) {
+  const BRep b = rounded_square_prism();
+  const int top = surface_with_normal_z(b, 1), bottom = surface_with_normal_z(b, -1), wall = 3 - top - bottom;
+  const Projector targets = Projector::from_brep(b);
+  const double h = std::sqrt(0.5);
+  HexMesh m;
+  auto node = [&](double x, double y, double z) { return m.add_node({x, y, z}); };
+  const Index rb = node(5, 0, 0), pb = node(9 + h, 1 - h, 0), p2b = node(8, 1.5, 0), r2b = node(5, 1.5, 0);
+  const Index r = node(5, 0, 2), p = node(9 + h, 1 - h, 2), p2 = node(8, 1.5, 2), r2 = node(5, 1.5, 2);
+  const Index qb = node(10, 6, 0), q2b = node(8.5, 6, 0), q = node(10, 6, 2), q2 = node(8.5, 6, 2);
+  m.hexes.push_back({rb, pb, p2b, r2b, r, p, p2, r2});
+  m.hexes.push_back({pb, qb, q2b, p2b, p, q, q2, p2});
+  FaceLabels labels = {{bottom, kNoLabel, wall, bottom, bottom, top}, {kNoLabel, bottom, wall, bottom, bottom, top}};
+  const BendGuard guard(m, labels, b, targets);
+  const Vec3 middle = m.nodes[p];
+  EXPECT_NEAR(guard.larger_turning(m, p, middle), 33.75, 1e-6);
+  m.nodes[p] = {6, 0, 2};
+  EXPECT_FALSE(guard.beside_bend(m, p, m.nodes[p]));
+  EXPECT_NEAR(guard.larger_turning(m, p, m.nodes[p]), 90, 1e-6);
+  EXPECT_FALSE(guard.allows(m, p, middle));
+  m.nodes[p] = {6.5, 0, 2};
+  EXPECT_TRUE(guard.allows(m, p, Vec3{6, 0, 2}));
+  EXPECT_TRUE(guard.allows(m, p2, m.nodes[p2])) << "not a curve node";
 }

@@ -83,7 +83,7 @@ GenerateResult generate_blocks(const BRep& model, const Plan& plan, const Genera
   if (R.stop != Stop::none) return R;
 
   const Projector targets = timed(R, "targets", [&] { return Projector::from_brep(model); });
-  Extracted blocks = timed(R, "extract", [&] { return extract_step(R, fun.inserted, targets, opt, stages); });
+  Extracted blocks = timed(R, "extract", [&] { return extract_step(model, R, fun.inserted, targets, opt, stages); });
   static_cast<ExtractStage&>(R) = blocks.stage;
   static_cast<BlockStage&>(R) =
       timed(R, "smooth_blocks", [&] { return smooth_blocks_step(model, std::move(blocks), targets, opt, stages); });

@@ -18,6 +18,7 @@
 #include "dual/sheets.hpp"
 #include "generate/steps.hpp"
 #include "mesh/topology.hpp"
+#include "ops/bends.hpp"
 #include "ops/extract_sheets.hpp"
 #include "ops/projection.hpp"
 #include "ops/quality.hpp"
@@ -55,9 +56,15 @@ std::vector<Index> sheets_at(const QuotientDefect& d, const HexMesh& m, const Sh
   return {out.begin(), out.end()};
 }
 
-/// Where a merged node goes: projected onto its curve or surface of the model.
-ContractOptions placement(const Projector& targets) {
+/// Where a merged node goes: projected onto its curve or surface of the model; a node that
+/// stands for a run of nodes round a bend of its curve, into the bend (ops/bends.hpp).
+ContractOptions placement(const Projector& targets, const BendPlacement& bends) {
   ContractOptions o;
+  o.place_run = [&targets, &bends](const std::vector<int>& e, std::span<const Vec3> run) -> std::optional<Vec3> {
+    if (e.size() != 2 || !targets.has_curve(e[0], e[1])) return std::nullopt;
+    if (std::optional<Vec3> p = bends.bend_of_run(e[0], e[1], run)) return targets.project_to_curve(e[0], e[1], *p);
+    return std::nullopt;
+  };
   o.place = [&targets](const std::vector<int>& e, const Vec3& p) {
     if (e.size() == 1 && targets.has_surface(e[0])) return targets.project_to_surface(e[0], p);
     if (e.size() == 2 && targets.has_curve(e[0], e[1])) return targets.project_to_curve(e[0], e[1], p);
@@ -80,8 +87,8 @@ std::string defect_line(const QuotientDefect& d) { return std::string(to_string(
 
 }  // namespace
 
-Extracted extract_step(const FundamentalStage& f, const std::vector<Inserted>& inserted, const Projector& targets,
-                       const GenerateOptions& opt, Stages stages) {
+Extracted extract_step(const BRep& model, const FundamentalStage& f, const std::vector<Inserted>& inserted,
+                       const Projector& targets, const GenerateOptions& opt, Stages stages) {
   Extracted out;
   ExtractStage& R = out.stage;
   const HexMesh& m = f.fundamental;
@@ -95,7 +102,8 @@ Extracted extract_step(const FundamentalStage& f, const std::vector<Inserted>& i
     in_set[fun_ids.back()] = 0;
   }
   R.secondary = static_cast<int>(std::count(in_set.begin(), in_set.end(), 1));
-  const ContractOptions co = placement(targets);
+  const BendPlacement bends(model);
+  const ContractOptions co = placement(targets, bends);
   std::vector<std::string> kept_reason(S.count());
   Quotient q;
   for (int round = 1;; ++round) {

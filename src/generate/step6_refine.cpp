@@ -234,9 +234,7 @@ BlockStage smooth_blocks_step(const BRep& model, Extracted x, const Projector& t
     SmoothOptions so;
     so.iterations = opt.smooth_iterations;
     so.face_fit = kBlockFaceFit;
-    so.allow = [&](Index v, const Vec3& from) {  // none slides out of its bend again
-      return !guard.beside_bend(b.blocks, v, b.blocks.nodes[v]) || guard.beside_bend(b.blocks, v, from);
-    };
+    so.allow = [&](Index v, const Vec3& from) { return guard.allows(b.blocks, v, from); };  // none leaves its bend
     b.smooth_sweeps_blocks = smooth(b.blocks, b.block_labels, targets, so).sweeps;
     b.blocks_quality = summarize_quality(b.blocks);
     say(opt, "step 6: block mesh smoothed on the model: min scaled Jacobian " +

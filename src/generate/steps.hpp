@@ -154,8 +154,10 @@ struct Extracted {
 /// Extracts every sheet of the fundamental mesh that is not an inserted fun sheet, at once;
 /// where the quotient has defects, keeps the secondary sheets at them (the rule is in
 /// step5_extract.cpp) and contracts the rest.
-Extracted extract_step(const FundamentalStage& f, const std::vector<Inserted>& inserted, const Projector& targets,
-                       const GenerateOptions& opt, Stages stages);
+/// A merged node on a curve goes onto it (into its bend where its nodes round one: ops/bends.hpp),
+/// one on a surface onto that surface.
+Extracted extract_step(const BRep& model, const FundamentalStage& f, const std::vector<Inserted>& inserted,
+                       const Projector& targets, const GenerateOptions& opt, Stages stages);
 
 // ---- step 6 ----
 /// Step 6, first part: the quotient's curve nodes moved into their curves' bends

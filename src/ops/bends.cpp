@@ -6,6 +6,8 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
+#include <span>
 
 #include "mesh/topology.hpp"
 #include "model/brep.hpp"
@@ -56,19 +58,17 @@ std::pair<double, double> locate(const Polyline& L, const Vec3& x) {
   return {at, best};
 }
 
-/// The part of L between arc lengths s0 and s1 (on a closed curve the shorter way round):
-/// its length, its turning at the points strictly inside it, and the point (with its
-/// distance from s0) where half of that turning is reached.
+/// A part of a polyline: its length, its turning at the points strictly inside it, and the
+/// point (with its distance from the part's start) where half of that turning is reached.
 struct Span {
   double length = 0, turning = 0, half_at = 0;
   Vec3 half_point{};
 };
 
-Span span(const Polyline& L, double s0, double s1) {
+/// The part of L that runs len from arc length s0, forward or backward (round a closed curve).
+
+Span span_along(const Polyline& L, double s0, double len, bool forward) {
   const double total = L.length();
-  bool forward = s1 >= s0;
-  double len = std::abs(s1 - s0);
-  if (L.closed && len > total / 2) forward = !forward, len = total - len;
   std::vector<std::pair<double, size_t>> inside;  // (distance from s0, point)
   const size_t n = L.closed ? L.p.size() - 1 : L.p.size();
   for (size_t i = 0; i < n; ++i) {
@@ -91,6 +91,25 @@ Span span(const Polyline& L, double s0, double s1) {
   return S;
 }
 
+/// The part of L between arc lengths s0 and s1 (on a closed curve the shorter way round).
+Span span(const Polyline& L, double s0, double s1) {
+  bool forward = s1 >= s0;
+  double len = std::abs(s1 - s0);
+  if (L.closed && len > L.length() / 2) forward = !forward, len = L.length() - len;
+  return span_along(L, s0, len, forward);
+}
+
+using CurvePolylines = std::map<std::array<int, 2>, std::vector<Polyline>>;
+
+/// The model's curves' polylines, by their sorted surface pair.
+CurvePolylines curve_polylines(const BRep& model) {
+  CurvePolylines out;
+  for (const BRep::Curve& c : model.curves)
+    if (c.points.size() >= 2)
+      out[{std::min(c.surfaces[0], c.surfaces[1]), std::max(c.surfaces[0], c.surfaces[1])}].push_back(polyline(model, c));
+  return out;
+}
+
 constexpr double kDeg = 180 / std::numbers::pi;
 
 /// Whether a node is beside a bend (the rule's pattern): S, the span from it along one of its
@@ -110,7 +129,7 @@ struct BendGuard::CurveEdges {
     Index a, b;
     std::array<int, 2> key;  // sorted surface pair
   };
-  std::map<std::array<int, 2>, std::vector<Polyline>> curves;
+  CurvePolylines curves;
   std::vector<Edge> edges;
   std::vector<std::vector<int>> at;  // per node, its edges along curves
   std::vector<std::vector<int>> entity;
@@ -120,10 +139,7 @@ struct BendGuard::CurveEdges {
     if (labels.empty() || model.curves.empty()) return;
     const Topology topo = build_topology(mesh, false);
     entity = node_surface_labels(mesh, topo, labels);
-    for (const BRep::Curve& c : model.curves)
-      if (c.points.size() >= 2)
-        curves[{std::min(c.surfaces[0], c.surfaces[1]), std::max(c.surfaces[0], c.surfaces[1])}].push_back(
-            polyline(model, c));
+    curves = curve_polylines(model);
     std::vector<std::array<int, 2>> edge_surfaces(topo.num_edges(), {kNoLabel, kNoLabel});
     std::vector<char> mixed(topo.num_edges(), 0);
     for (Index f : topo.boundary_faces) {
@@ -182,6 +198,21 @@ bool BendGuard::beside_bend(const HexMesh& mesh, Index v, const Vec3& at) const 
   return funsheet::beside_bend(S0, S1, options_) || funsheet::beside_bend(S1, S0, options_);
 }
 
+double BendGuard::larger_turning(const HexMesh& mesh, Index v, const Vec3& at) const {
+  std::array<int, 2> key;
+  if (!edges_->on_curve(v, key)) return 0;
+  const Span S0 = edges_->span_of(key, at, mesh.nodes[edges_->far_end(edges_->at[v][0], v)]);
+  const Span S1 = edges_->span_of(key, at, mesh.nodes[edges_->far_end(edges_->at[v][1], v)]);
+  return std::max(S0.turning, S1.turning) * kDeg;
+}
+
+bool BendGuard::allows(const HexMesh& mesh, Index v, const Vec3& from) const {
+  const Vec3& to = mesh.nodes[v];
+  if (beside_bend(mesh, v, to) && !beside_bend(mesh, v, from)) return false;
+  const double after = larger_turning(mesh, v, to);
+  return after < options_.min_turning_deg || after <= larger_turning(mesh, v, from) + 1e-6;
+}
+
 std::vector<BendMove> BendGuard::move_nodes_into_bends(HexMesh& mesh) const {
   std::vector<BendMove> moves;
   const CurveEdges& C = *edges_;
@@ -209,6 +240,44 @@ std::vector<BendMove> BendGuard::move_nodes_into_bends(HexMesh& mesh) const {
     if (!any) break;
   }
   return moves;
+}
+
+struct BendPlacement::Curves {
+  CurvePolylines by_key;
+};
+
+BendPlacement::BendPlacement(const BRep& model, const BendOptions& options)
+    : curves_(std::make_shared<const Curves>(Curves{curve_polylines(model)})), options_(options) {}
+
+std::optional<Vec3> BendPlacement::bend_of_run(int s0, int s1, std::span<const Vec3> run) const {
+  auto it = curves_->by_key.find({std::min(s0, s1), std::max(s0, s1)});
+  if (it == curves_->by_key.end() || run.size() < 2) return std::nullopt;
+  // The curve of the pair nearest to the run, and the run's arc lengths on it.
+  const Polyline* L = nullptr;
+  std::vector<double> at;
+  double best = std::numeric_limits<double>::infinity();
+  for (const Polyline& P : it->second) {
+    std::vector<double> a;
+    double d = 0;
+    for (const Vec3& x : run) {
+      auto [s, dist] = locate(P, x);
+      a.push_back(s);
+      d += dist;
+    }
+    if (d < best) best = d, L = &P, at = std::move(a);
+  }
+  std::sort(at.begin(), at.end());
+  // The run's extent: from its first to its last point; on a closed curve, the complement of
+  // the largest gap between consecutive points (the way round that the run does not cover).
+  double from = at.front(), len = at.back() - at.front();
+  if (L->closed) {
+    double gap = L->length() - len;  // from the last point round to the first
+    for (size_t i = 0; i + 1 < at.size(); ++i)
+      if (at[i + 1] - at[i] > gap) gap = at[i + 1] - at[i], from = at[i + 1], len = L->length() - gap;
+  }
+  const Span S = span_along(*L, from, len, true);
+  if (S.turning * kDeg < options_.min_turning_deg) return std::nullopt;
+  return S.half_point;
 }
 
 std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh, const FaceLabels& labels, const BRep& model,

@@ -18,6 +18,8 @@
 // two edges. Vertices stay. Circles whose nodes are spread evenly (the axial cuts'), and
 // nodes already in their bends, do not move.
 #include <memory>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "mesh/hex_mesh.hpp"
@@ -52,6 +54,14 @@ class BendGuard {
   BendGuard(const HexMesh& mesh, const FaceLabels& labels, const BRep& model, const Projector& targets,
             const BendOptions& options = {});
   bool beside_bend(const HexMesh& mesh, Index v, const Vec3& at) const;
+  /// The larger turning (degrees) of curve node v's two block edges along its curve were it
+  /// at `at`; 0 for a node that is not on one curve with two edges along it.
+  double larger_turning(const HexMesh& mesh, Index v, const Vec3& at) const;
+  /// Whether the smoothing may keep v's move (v now at its new place) from `from`: it does
+  /// not put v beside a bend that it was not beside, and it does not raise the larger turning
+  /// of v's two edges past both min_turning_deg and what it was (a node that step 5 put in a
+  /// bend, ops/bends.hpp BendPlacement, stays in it).
+  bool allows(const HexMesh& mesh, Index v, const Vec3& from) const;
   /// The rule above on `mesh` (the mesh it was built for), projected onto the targets' curves.
   std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh) const;
 
@@ -59,6 +69,25 @@ class BendGuard {
   struct CurveEdges;
   std::shared_ptr<const CurveEdges> edges_;
   const Projector* targets_;
+  BendOptions options_;
+};
+
+/// Where step 5 puts a block node that stands for a run of mesh nodes along a curve (the
+/// nodes between two sheets that survive, merged by the contraction: ops/extract_sheets.hpp,
+/// ContractOptions::place_run). Their mean lies beside the bend when the run rounds a corner
+/// (a pocket's rounded rectangle between two axial cuts), and one of the node's block edges
+/// then carries the whole corner. Where the curve turns at least min_turning_deg over the
+/// run, the node goes where half of that turning is reached: its two edges share the corner.
+class BendPlacement {
+ public:
+  explicit BendPlacement(const BRep& model, const BendOptions& options = {});
+  /// The point where half the turning over `run` (points on the curve between surfaces s0
+  /// and s1) is reached, or nothing when the run turns less than min_turning_deg.
+  std::optional<Vec3> bend_of_run(int s0, int s1, std::span<const Vec3> run) const;
+
+ private:
+  struct Curves;
+  std::shared_ptr<const Curves> curves_;
   BendOptions options_;
 };
 

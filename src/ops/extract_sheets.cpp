@@ -87,14 +87,16 @@ std::vector<Vec3> class_positions(const HexMesh& mesh, const FaceLabels& labels,
     }
     if (std::string why = incompatible_class(members[c], E, top); !why.empty())
       q.defects.push_back({ExtractRefusal::IncompatibleEntities, "the contraction " + why, {c}, {}});
-    Vec3 mean{0, 0, 0};
-    int k = 0;
+    std::vector<Vec3> on_top;
     for (size_t i = 0; i < E.size(); ++i)
-      if (E[i] == E[top]) {
-        mean += mesh.nodes[members[c][i]];
-        ++k;
-      }
-    mean = mean / static_cast<double>(k);
+      if (E[i] == E[top]) on_top.push_back(mesh.nodes[members[c][i]]);
+    if (std::optional<Vec3> p = opt.place_run ? opt.place_run(E[top], on_top) : std::nullopt) {
+      pos[c] = *p;
+      continue;
+    }
+    Vec3 mean{0, 0, 0};
+    for (const Vec3& p : on_top) mean += p;
+    mean = mean / static_cast<double>(on_top.size());
     pos[c] = opt.place ? opt.place(E[top], mean) : mean;
   }
   return pos;

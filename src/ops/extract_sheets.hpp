@@ -23,6 +23,7 @@
 // every defect it finds with where it is, so that a caller can decide what to keep.
 // Cost: O(mesh log mesh) (one topology and one primal_sheets of the result).
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -40,6 +41,10 @@ struct ContractOptions {
   /// volume, one = surface, two = curve, three or more = vertex) and the mean position of
   /// its nodes on that entity, the point to use. Unset: the mean.
   std::function<Vec3(const std::vector<int>& entity, const Vec3& mean)> place;
+  /// Asked first, with the positions of the class's nodes on its entity: a point for the
+  /// merged node, or nothing (then `place`, or the mean). Step 5 puts a node that stands for
+  /// a run of nodes round a curve's bend in the bend (ops/bends.hpp).
+  std::function<std::optional<Vec3>(const std::vector<int>& entity, std::span<const Vec3> on_entity)> place_run;
 };
 
 /// One problem of a quotient, and where it is: the classes (node ids of the quotient's
