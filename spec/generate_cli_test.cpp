@@ -541,9 +541,11 @@ TEST(GenerateCad, SlotWithRoundEndsGivesTheBlindHolesBlocks) {
 // mean lay on a long side, beside a corner, so one block edge rounded two corners (180
 // degrees) and its wall faces were skewed (refined min scaled Jacobian 0.05, 68,768 hexes,
 // 97 s). Placed where half of the run's turning is reached (ops/bends.hpp, BendPlacement),
-// each rim's 4 block nodes sit at the corners' middles, derived in the .geo, and stay there
-// through the block smoothing (BendGuard::allows).
-TEST(GenerateCad, RoundedPocketHasItsRimNodesInTheCornersMiddles) {
+// each rim's 4 block nodes sit at the corners' middles, derived in the .geo, and the block
+// smoothing keeps each on its corner's arc (BendGuard::allows): within 1e-3 of the circle of
+// radius 0.5 round the corner's centre, and more than 0.05 past the centre along both axes
+// (off the straight sides, where the arc's ends are).
+TEST(GenerateCad, RoundedPocketHasItsRimNodesInItsCorners) {
   const std::string step = corpus("cad/rounded_pocket.step");
   fs::path out = scratch("cad_rounded_pocket");
   CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --quiet");
@@ -556,7 +558,6 @@ TEST(GenerateCad, RoundedPocketHasItsRimNodesInTheCornersMiddles) {
   const funsheet::HexMesh b = funsheet::io::read_hex_mesh((out / "blocks.vtk").string());
   std::set<funsheet::Index> used;
   for (const funsheet::Hex& h : b.hexes) used.insert(h.begin(), h.end());
-  const double m = 0.5 * std::sqrt(0.5);  // the corner's middle, from its centre
   for (double z : {2.0, 4.0}) {
     std::vector<funsheet::Vec3> rim;  // the block nodes on this rim
     for (funsheet::Index n : used) {
@@ -564,15 +565,16 @@ TEST(GenerateCad, RoundedPocketHasItsRimNodesInTheCornersMiddles) {
       // Distance to the rounded rectangle x in [2, 8], y in [2, 6], corner radius 0.5.
       const double qx = std::abs(p[0] - 5) - 2.5, qy = std::abs(p[1] - 4) - 1.5;
       const double d = std::hypot(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0) - 0.5;
-      if (std::abs(p[2] - z) < 1e-6 && std::abs(d) < 1e-4) rim.push_back(p);
+      if (std::abs(p[2] - z) < 1e-6 && std::abs(d) < 1e-3) rim.push_back(p);
     }
     EXPECT_EQ(rim.size(), 4u) << "the rim at z = " << z;
-    for (double cx : {2.5 - m, 7.5 + m})
-      for (double cy : {2.5 - m, 5.5 + m}) {
-        const auto near = std::count_if(rim.begin(), rim.end(), [&](const funsheet::Vec3& p) {
-          return std::hypot(p[0] - cx, p[1] - cy) < 1e-3;
+    for (double sx : {-1.0, 1.0})
+      for (double sy : {-1.0, 1.0}) {
+        const double cx = 5 + 2.5 * sx, cy = 4 + 1.5 * sy;  // the corner's centre
+        const auto on_arc = std::count_if(rim.begin(), rim.end(), [&](const funsheet::Vec3& p) {
+          return (p[0] - cx) * sx > 0.05 && (p[1] - cy) * sy > 0.05;
         });
-        EXPECT_EQ(near, 1) << "the corner's middle (" << cx << ", " << cy << ") at z = " << z;
+        EXPECT_EQ(on_arc, 1) << "the corner at (" << cx << ", " << cy << "), z = " << z;
       }
   }
   for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);

@@ -5,9 +5,10 @@
 // ring and the wall as a tube down to the bottom, and the planes x = 5 and y = 4 (through the
 // centroid of the region the rim bounds) are planned: the blind hole's 58 blocks. Each rim is
 // crossed by those two planes at 4 points, one on each side, so it carries 4 block nodes, one
-// per corner: at the corner's middle, (2.5, 2.5) + 0.5 (-sqrt 1/2, -sqrt 1/2) = (2.146, 2.146)
-// and its mirror images (ops/bends.hpp, BendPlacement). Each block edge along a rim then runs
-// from the middle of one corner to the middle of the next, turning 45 degrees at each end.
+// per corner: step 5 puts it at the corner's middle, (2.5, 2.5) + 0.5 (-sqrt 1/2, -sqrt 1/2)
+// = (2.146, 2.146) and its mirror images (ops/bends.hpp, BendPlacement), and the block
+// smoothing keeps it on the corner's arc. Each block edge along a rim then runs from one
+// corner to the next, turning about 45 degrees at each end.
 SetFactory("OpenCASCADE");
 Box(1) = {0, 0, 0, 10, 8, 4};
 Rectangle(10) = {2, 2, 2, 6, 4, 0.5};

@@ -44,6 +44,29 @@ BRep rounded_square_prism() {
   return build_brep(pts, tris, "rounded square prism", {}, true);
 }
 
+// A prism over a regular 16-gon of radius 1 (a faceted circle: 22.5 degrees at each point),
+// z in [0, 2]: as for the rounded square, top and wall meet along one closed curve.
+BRep circle_prism() {
+  std::vector<Vec3> pts;
+  const Index n = 16;
+  for (Index i = 0; i < n; ++i) {
+    const double a = 2 * std::numbers::pi * i / n;
+    pts.push_back({std::cos(a), std::sin(a), 0});
+  }
+  for (Index i = 0; i < n; ++i) pts.push_back(pts[i] + Vec3{0, 0, 2});
+  pts.push_back({0, 0, 0});
+  pts.push_back({0, 0, 2});
+  std::vector<std::vector<Index>> tris;
+  for (Index i = 0; i < n; ++i) {
+    const Index j = (i + 1) % n;
+    tris.push_back({2 * n + 1, n + i, n + j});
+    tris.push_back({2 * n, j, i});
+    tris.push_back({i, j, n + j});
+    tris.push_back({i, n + j, n + i});
+  }
+  return build_brep(pts, tris, "16-gon prism", {}, true);
+}
+
 int surface_with_normal_z(const BRep& b, double z) {
   for (size_t s = 0; s < b.surfaces.size(); ++s)
     if (b.surfaces[s].planar && std::abs(b.surfaces[s].normal[2] - z) < 1e-9) return static_cast<int>(s);
@@ -161,33 +184,85 @@ TEST(Bends, ARunRoundACornerIsPlacedAtTheCornersMiddle) {
   EXPECT_FALSE(place.bend_of_run(top, bottom, round_corner).has_value()) << "no curve between top and bottom";
 }
 
-// The block smoothing's guard keeps a node in its bend: the blocks of the first test with p
-// at the corner's middle (both edges turn 33.75 degrees). Moved to (6, 0, 2), p is not beside
-// the bend (the half turning at 3 + 0.780 of 9.561, past a third), but its edge to q would turn
-// the whole 90 degrees: the move raises the larger turning past 60, and is refused. From
-// (6, 0, 2) on to (6.5, 0, 2) the larger turning stays 90 and p is still not beside the bend
-// (2.5 + 0.780 of 9.061: 0.362): allowed.
+// On a circle (the 16-gon, no straight stretch) a run over a quarter of it, turning 90
+// degrees (the points at 22.5, 45, 67.5 and the end's share), keeps the mean: no placement.
+TEST(Bends, ARunOnACircleKeepsItsMean) {
+  const BRep b = circle_prism();
+  const int top = surface_with_normal_z(b, 1), bottom = surface_with_normal_z(b, -1), wall = 3 - top - bottom;
+  const BendPlacement place(b);
+  std::vector<Vec3> quarter;
+  for (int k = 0; k <= 9; ++k) {
+    const double a = std::numbers::pi / 2 * (k + 0.5) / 10;
+    quarter.push_back({std::cos(a), std::sin(a), 2});
+  }
+  EXPECT_FALSE(place.bend_of_run(top, wall, quarter).has_value());
+}
+
+// The block smoothing's guard keeps a node in its bend. Block A runs along the curve from r,
+// on the arc of the corner at (1, 1) between its points at 247.5 and 225 degrees (angle
+// 236.25), to p at the middle of the corner at (9, 1), block B on from p to q, on the arc of
+// the corner at (9, 9) between its points at 0 and 22.5 degrees (angle 11.25). From p's
+// place the edges turn: to r, 22.5 + 11.25 (p's corner) + 11.25 + 22.5 (r's) = 67.5 degrees,
+// half of it at (9, 0), 0.78 of about 9.4 from p: within a third; to q, 22.5 + 11.25 + 11.25 =
+// 45, not less than half of 67.5: p is not off a bend. Moved to (8, 0, 2) on the side before
+// its corner, its edge to q turns 90 + 11.25 = 101.25 with half of it (50.6, reached at the
+// corner's middle) 1 + 0.780 of about 10.6 from p (0.17), and its edge to r 33.75, less than
+// half of 101.25: off the bend, so the move is refused (the straight-edge rule alone, < 30,
+// would let it through). Moved instead along its own arc, to the 22.5-degree point
+// (9 + sin 22.5, 1 - cos 22.5), its edges turn 11.25 + 33.75 = 45 (to r) and 22.5 + 22.5 +
+// 11.25 + 11.25 = 67.5 (to q), 45 not less than half of 67.5: allowed.
 TEST(Bends, TheGuardKeepsANodeInItsBend) {
   const BRep b = rounded_square_prism();
   const int top = surface_with_normal_z(b, 1), bottom = surface_with_normal_z(b, -1), wall = 3 - top - bottom;
   const Projector targets = Projector::from_brep(b);
-  const double h = std::sqrt(0.5);
+  const double h = std::sqrt(0.5), deg = std::numbers::pi / 180;
+  const Vec3 at_r{1 + std::cos(236.25 * deg), 1 + std::sin(236.25 * deg), 0};
+  const Vec3 at_q{9 + std::cos(11.25 * deg), 9 + std::sin(11.25 * deg), 0};
   HexMesh m;
   auto node = [&](double x, double y, double z) { return m.add_node({x, y, z}); };
-  const Index rb = node(5, 0, 0), pb = node(9 + h, 1 - h, 0), p2b = node(8, 1.5, 0), r2b = node(5, 1.5, 0);
-  const Index r = node(5, 0, 2), p = node(9 + h, 1 - h, 2), p2 = node(8, 1.5, 2), r2 = node(5, 1.5, 2);
-  const Index qb = node(10, 6, 0), q2b = node(8.5, 6, 0), q = node(10, 6, 2), q2 = node(8.5, 6, 2);
+  const Index rb = node(at_r[0], at_r[1], 0), pb = node(9 + h, 1 - h, 0), p2b = node(8, 1.5, 0), r2b = node(1, 1.5, 0);
+  const Index r = node(at_r[0], at_r[1], 2), p = node(9 + h, 1 - h, 2), p2 = node(8, 1.5, 2), r2 = node(1, 1.5, 2);
+  const Index qb = node(at_q[0], at_q[1], 0), q2b = node(8.5, 8.5, 0), q = node(at_q[0], at_q[1], 2), q2 = node(8.5, 8.5, 2);
   m.hexes.push_back({rb, pb, p2b, r2b, r, p, p2, r2});
   m.hexes.push_back({pb, qb, q2b, p2b, p, q, q2, p2});
   FaceLabels labels = {{bottom, kNoLabel, wall, bottom, bottom, top}, {kNoLabel, bottom, wall, bottom, bottom, top}};
   const BendGuard guard(m, labels, b, targets);
   const Vec3 middle = m.nodes[p];
-  EXPECT_NEAR(guard.larger_turning(m, p, middle), 33.75, 1e-6);
-  m.nodes[p] = {6, 0, 2};
-  EXPECT_FALSE(guard.beside_bend(m, p, m.nodes[p]));
-  EXPECT_NEAR(guard.larger_turning(m, p, m.nodes[p]), 90, 1e-6);
+  EXPECT_FALSE(guard.off_bend(m, p, middle));
+  EXPECT_TRUE(guard.off_bend(m, p, Vec3{8, 0, 2}));
+  EXPECT_FALSE(guard.beside_bend(m, p, Vec3{8, 0, 2})) << "its other edge is not straight";
+  m.nodes[p] = {8, 0, 2};
   EXPECT_FALSE(guard.allows(m, p, middle));
-  m.nodes[p] = {6.5, 0, 2};
-  EXPECT_TRUE(guard.allows(m, p, Vec3{6, 0, 2}));
+  m.nodes[p] = {9 + std::sin(22.5 * deg), 1 - std::cos(22.5 * deg), 2};
+  EXPECT_FALSE(guard.off_bend(m, p, m.nodes[p]));
+  EXPECT_TRUE(guard.allows(m, p, middle));
   EXPECT_TRUE(guard.allows(m, p2, m.nodes[p2])) << "not a curve node";
+}
+
+// On a curve with no straight stretch (the 16-gon: every point turns 22.5 degrees) the guard
+// lets nodes move: p at 20 degrees, its edge to q at 110 degrees turns 90 (the points at 22.5,
+// 45, 67.5, 90) with half of it at the 45-degree point, 25 of the edge's 90 degrees of arc from
+// p (within a third), and its edge to r at -20 degrees turns 22.5 (the point at 0), less than
+// half of 90: the rounded square's corner pattern, which on a circle is not a bend that p has
+// left (nodes spread evenly on circles stay free).
+TEST(Bends, TheGuardLetsNodesMoveOnACircle) {
+  const BRep b = circle_prism();
+  const int top = surface_with_normal_z(b, 1), bottom = surface_with_normal_z(b, -1);
+  ASSERT_EQ(b.surfaces.size(), 3u) << "top, bottom and one curved wall";
+  const int wall = 3 - top - bottom;
+  const Projector targets = Projector::from_brep(b);
+  const double deg = std::numbers::pi / 180;
+  auto on = [&](double a, double z) { return Vec3{std::cos(a * deg), std::sin(a * deg), z}; };
+  HexMesh m;
+  const Index rb = m.add_node(on(-20, 0)), pb = m.add_node(on(10, 0)), p2b = m.add_node({0.5, 0.1, 0}), r2b = m.add_node({0.5, -0.2, 0});
+  const Index r = m.add_node(on(-20, 2)), p = m.add_node(on(10, 2)), p2 = m.add_node({0.5, 0.1, 2}), r2 = m.add_node({0.5, -0.2, 2});
+  const Index qb = m.add_node(on(110, 0)), q2b = m.add_node({-0.1, 0.5, 0}), q = m.add_node(on(110, 2)), q2 = m.add_node({-0.1, 0.5, 2});
+  m.hexes.push_back({rb, pb, p2b, r2b, r, p, p2, r2});
+  m.hexes.push_back({pb, qb, q2b, p2b, p, q, q2, p2});
+  FaceLabels labels = {{bottom, kNoLabel, wall, bottom, bottom, top}, {kNoLabel, bottom, wall, bottom, bottom, top}};
+  const BendGuard guard(m, labels, b, targets);
+  const Vec3 from = m.nodes[p];
+  m.nodes[p] = on(20, 2);
+  EXPECT_FALSE(guard.off_bend(m, p, m.nodes[p]));
+  EXPECT_TRUE(guard.allows(m, p, from));
 }

@@ -22,6 +22,7 @@ struct Polyline {
   std::vector<Vec3> p;  // closed: p.front() == p.back()
   std::vector<double> s, turn;
   bool closed = false;
+  bool cornered = false;  // it has a straight stretch (see polyline())
   double length() const { return s.back(); }
 };
 
@@ -42,6 +43,15 @@ Polyline polyline(const BRep& model, const BRep::Curve& c) {
     if (l > 0) L.turn[i] = std::acos(std::clamp(dot(d0, d1) / l, -1.0, 1.0));
   }
   if (L.closed) L.turn[n - 1] = L.turn[0];
+  // Cornered: a stretch of segments joined at points that turn less than a degree is longer
+  // than a sixth of the curve (a rounded rectangle's sides, a slot's; not a faceted circle's
+  // chords, which turn 360 / n degrees at each point).
+  double stretch = 0;
+  for (size_t i = 1; i < n; ++i) {
+    stretch += L.s[i] - L.s[i - 1];
+    L.cornered |= stretch > L.length() / 6;
+    if (L.turn[i] * 180 / std::numbers::pi >= 1) stretch = 0;
+  }
   return L;
 }
 
@@ -172,6 +182,11 @@ struct BendGuard::CurveEdges {
     key = edges[at[p][0]].key;
     return edges[at[p][1]].key == key && std::array<int, 2>{entity[p][0], entity[p][1]} == key;
   }
+  /// Whether a curve of `key` has a straight stretch (Polyline::cornered).
+  bool cornered(const std::array<int, 2>& key) const {
+    const auto& ls = curves.at(key);
+    return std::any_of(ls.begin(), ls.end(), [](const Polyline& L) { return L.cornered; });
+  }
   /// The span between x and y on the polyline of `key` nearest to both.
   Span span_of(const std::array<int, 2>& key, const Vec3& x, const Vec3& y) const {
     const Polyline* best = nullptr;
@@ -198,19 +213,20 @@ bool BendGuard::beside_bend(const HexMesh& mesh, Index v, const Vec3& at) const 
   return funsheet::beside_bend(S0, S1, options_) || funsheet::beside_bend(S1, S0, options_);
 }
 
-double BendGuard::larger_turning(const HexMesh& mesh, Index v, const Vec3& at) const {
+bool BendGuard::off_bend(const HexMesh& mesh, Index v, const Vec3& at) const {
   std::array<int, 2> key;
-  if (!edges_->on_curve(v, key)) return 0;
+  if (!edges_->on_curve(v, key) || !edges_->cornered(key)) return false;
   const Span S0 = edges_->span_of(key, at, mesh.nodes[edges_->far_end(edges_->at[v][0], v)]);
   const Span S1 = edges_->span_of(key, at, mesh.nodes[edges_->far_end(edges_->at[v][1], v)]);
-  return std::max(S0.turning, S1.turning) * kDeg;
+  auto one = [&](const Span& S, const Span& O) {
+    return S.turning * kDeg >= options_.min_turning_deg && S.length > 0 && S.half_at <= options_.near_end * S.length &&
+           O.turning < S.turning / 2;
+  };
+  return one(S0, S1) || one(S1, S0);
 }
 
 bool BendGuard::allows(const HexMesh& mesh, Index v, const Vec3& from) const {
-  const Vec3& to = mesh.nodes[v];
-  if (beside_bend(mesh, v, to) && !beside_bend(mesh, v, from)) return false;
-  const double after = larger_turning(mesh, v, to);
-  return after < options_.min_turning_deg || after <= larger_turning(mesh, v, from) + 1e-6;
+  return !off_bend(mesh, v, mesh.nodes[v]) || off_bend(mesh, v, from);
 }
 
 std::vector<BendMove> BendGuard::move_nodes_into_bends(HexMesh& mesh) const {
@@ -276,7 +292,7 @@ std::optional<Vec3> BendPlacement::bend_of_run(int s0, int s1, std::span<const V
       if (at[i + 1] - at[i] > gap) gap = at[i + 1] - at[i], from = at[i + 1], len = L->length() - gap;
   }
   const Span S = span_along(*L, from, len, true);
-  if (S.turning * kDeg < options_.min_turning_deg) return std::nullopt;
+  if (!L->cornered || S.turning * kDeg < options_.min_turning_deg) return std::nullopt;
   return S.half_point;
 }
 

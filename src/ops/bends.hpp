@@ -42,10 +42,11 @@ struct BendMove {
   double turning_deg = 0;  // of the edge whose bend the node moved into, before the move
 };
 
-/// Keeps the smoothing from sliding block nodes out of the bends again: whether a curve node
-/// at `at` would be beside a bend (the rule's pattern: one of its edges along the curve turns
-/// >= min_turning_deg with half of it within near_end of the node, its other edge < straight_deg).
-/// A move that puts a node beside a bend is refused (SmoothOptions::allow).
+/// Keeps the smoothing from sliding block nodes out of the bends again (quality, measured on
+/// straight blocks, slides them out): whether a curve node at `at` would be beside a bend
+/// (the rule's pattern: one of its edges along the curve turns >= min_turning_deg with half of
+/// it within near_end of the node, its other edge < straight_deg), or off one (`off_bend`).
+/// A move that puts a node off a bend is refused (SmoothOptions::allow, `allows`).
 ///
 /// Built once per mesh (its block edges along curves, the curves' polylines); `targets` must
 /// outlive it.
@@ -54,13 +55,16 @@ class BendGuard {
   BendGuard(const HexMesh& mesh, const FaceLabels& labels, const BRep& model, const Projector& targets,
             const BendOptions& options = {});
   bool beside_bend(const HexMesh& mesh, Index v, const Vec3& at) const;
-  /// The larger turning (degrees) of curve node v's two block edges along its curve were it
-  /// at `at`; 0 for a node that is not on one curve with two edges along it.
-  double larger_turning(const HexMesh& mesh, Index v, const Vec3& at) const;
+  /// Whether curve node v at `at` is off a bend it should be in: on a curve with straight
+  /// stretches (longer than a sixth of it: a rounded rectangle, not a faceted circle), one of
+  /// its edges along the curve turns >= min_turning_deg with half of it within near_end of the
+  /// node, and its other edge turns less than half as much (beside_bend's pattern, the other
+  /// edge not straight but short of its share: a node slid from a rounded corner's middle
+  /// onto the side next to it, with the next corner's half on its other edge).
+  bool off_bend(const HexMesh& mesh, Index v, const Vec3& at) const;
   /// Whether the smoothing may keep v's move (v now at its new place) from `from`: it does
-  /// not put v beside a bend that it was not beside, and it does not raise the larger turning
-  /// of v's two edges past both min_turning_deg and what it was (a node that step 5 put in a
-  /// bend, ops/bends.hpp BendPlacement, stays in it).
+  /// not put v off a bend when it was not (a node that step 5 put in a bend, BendPlacement,
+  /// stays there; evenly spread nodes on circles move freely).
   bool allows(const HexMesh& mesh, Index v, const Vec3& from) const;
   /// The rule above on `mesh` (the mesh it was built for), projected onto the targets' curves.
   std::vector<BendMove> move_nodes_into_bends(HexMesh& mesh) const;
@@ -76,13 +80,17 @@ class BendGuard {
 /// nodes between two sheets that survive, merged by the contraction: ops/extract_sheets.hpp,
 /// ContractOptions::place_run). Their mean lies beside the bend when the run rounds a corner
 /// (a pocket's rounded rectangle between two axial cuts), and one of the node's block edges
-/// then carries the whole corner. Where the curve turns at least min_turning_deg over the
-/// run, the node goes where half of that turning is reached: its two edges share the corner.
+/// then carries the whole corner. Where the curve has straight stretches (BendGuard::off_bend)
+/// and turns at least min_turning_deg over the run, the node goes where half of that turning
+/// is reached: its two edges share the corner. On a circle the mean is kept (the holes of
+/// scripts/measure-holes: placed at the quarter's middle, a blind hole's rim nodes smoothed
+/// to min scaled Jacobian 0.24).
 class BendPlacement {
  public:
   explicit BendPlacement(const BRep& model, const BendOptions& options = {});
   /// The point where half the turning over `run` (points on the curve between surfaces s0
-  /// and s1) is reached, or nothing when the run turns less than min_turning_deg.
+  /// and s1) is reached, or nothing when the run turns less than min_turning_deg or the
+  /// curve has no straight stretch.
   std::optional<Vec3> bend_of_run(int s0, int s1, std::span<const Vec3> run) const;
 
  private:
