@@ -581,6 +581,23 @@ TEST(GenerateCad, RoundedPocketHasItsRimNodesInItsCorners) {
   fs::remove_all(out);
 }
 
+// The boss near a half cylinder's end (corpus/cad/boss_near_end.geo, found by the boss
+// property): its 38 blocks are fundamental at step 5, and the block smoothing squeezed a
+// block face of the curved top to 0.003 wide along the end's semicircle, so that the check
+// associated it with the end face (Def. 8) and the blocks were not fundamental on the STEP.
+// The smoothing now keeps surface nodes off their surface's curves.
+TEST(GenerateCad, BossNearAHalfCylindersEndKeepsItsBlocksOnTheModel) {
+  const std::string step = corpus("cad/boss_near_end.step");
+  fs::path out = scratch("cad_boss_near_end");
+  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --refine 1 --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["blocks"], 38);
+  expect_fundamental_on(out / "blocks.vtk", step);
+  fs::remove_all(out);
+}
+
 // The off-centre hole (corpus/cad/off_centre_hole.geo): its axial cut crossed the triangles of
 // the hole's wall in a zigzag and two PLC points coincided ("the PLC for TetGen is invalid"),
 // whatever the classification; with the axial planes imprinted on the faces the cut runs along

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
 
 #include "dual/sheets.hpp"
@@ -17,6 +18,7 @@
 #include "model/brep.hpp"
 #include "model/cad.hpp"
 #include "ops/bends.hpp"
+#include "ops/node_entities.hpp"
 #include "ops/projection.hpp"
 #include "ops/refine.hpp"
 #include "ops/smooth.hpp"
@@ -215,6 +217,44 @@ std::string refined_summary(const RefinedStage& R) {
                 : "");
 }
 
+/// Keeps the block smoothing from sliding a surface node onto the border of its surface. A
+/// block face whose four nodes all come within the association's tolerance of another surface
+/// is associated with that one (Def. 8; fundamental/association.hpp: 10^-3 of the model's
+/// diagonal), and the blocks are no longer fundamental on the model: a boss near the end of a
+/// half cylinder had a face on the curved top squeezed to 0.003 wide along the end's
+/// semicircle. A move may not bring a surface node within twice that tolerance of a curve of
+/// its surface, unless it was that near already.
+class AwayFromCurves {
+ public:
+  AwayFromCurves(const HexMesh& blocks, const FaceLabels& labels, const BRep& model, const Projector& targets)
+      : targets_(targets), near_(2e-3 * bbox_diagonal(model.points)) {
+    if (labels.empty()) return;
+    entity_ = node_surface_labels(blocks, build_topology(blocks, false), labels);
+    for (const BRep::Curve& c : model.curves)
+      for (int k = 0; k < 2; ++k)
+        if (c.surfaces[k] >= 0 && targets.has_curve(c.surfaces[0], c.surfaces[1]))
+          curves_[c.surfaces[k]].push_back(c.surfaces[1 - k]);
+  }
+  bool allows(Index v, const Vec3& to, const Vec3& from) const {
+    if (entity_.empty() || entity_[v].size() != 1) return true;
+    auto it = curves_.find(entity_[v][0]);
+    if (it == curves_.end()) return true;
+    for (int other : it->second) {
+      const int s = entity_[v][0];
+      if (norm(targets_.project_to_curve(s, other, to) - to) < near_ &&
+          norm(targets_.project_to_curve(s, other, from) - from) >= near_)
+        return false;
+    }
+    return true;
+  }
+
+ private:
+  const Projector& targets_;
+  double near_;
+  std::vector<std::vector<int>> entity_;
+  std::map<int, std::vector<int>> curves_;  // per surface, the other surface of each of its curves
+};
+
 }  // namespace
 
 /// How far off its surface a block face's centroid may be moved by the block smoothing, over
@@ -234,7 +274,10 @@ BlockStage smooth_blocks_step(const BRep& model, Extracted x, const Projector& t
     SmoothOptions so;
     so.iterations = opt.smooth_iterations;
     so.face_fit = kBlockFaceFit;
-    so.allow = [&](Index v, const Vec3& from) { return guard.allows(b.blocks, v, from); };  // none leaves its bend
+    const AwayFromCurves away(b.blocks, b.block_labels, model, targets);
+    so.allow = [&](Index v, const Vec3& from) {  // none leaves its bend, none slides onto a curve
+      return guard.allows(b.blocks, v, from) && away.allows(v, b.blocks.nodes[v], from);
+    };
     b.smooth_sweeps_blocks = smooth(b.blocks, b.block_labels, targets, so).sweeps;
     b.blocks_quality = summarize_quality(b.blocks);
     say(opt, "step 6: block mesh smoothed on the model: min scaled Jacobian " +
