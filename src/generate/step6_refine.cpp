@@ -237,10 +237,10 @@ class AwayFromCurves {
   }
   bool allows(Index v, const Vec3& to, const Vec3& from) const {
     if (entity_.empty() || entity_[v].size() != 1) return true;
-    auto it = curves_.find(entity_[v][0]);
+    const int s = entity_[v][0];
+    auto it = curves_.find(s);
     if (it == curves_.end()) return true;
     for (int other : it->second) {
-      const int s = entity_[v][0];
       if (norm(targets_.project_to_curve(s, other, to) - to) < near_ &&
           norm(targets_.project_to_curve(s, other, from) - from) >= near_)
         return false;

@@ -45,9 +45,12 @@ Polyline polyline(const BRep& model, const BRep::Curve& c) {
   if (L.closed) L.turn[n - 1] = L.turn[0];
   // Cornered: a stretch of segments joined at points that turn less than a degree is longer
   // than a sixth of the curve (a rounded rectangle's sides, a slot's; not a faceted circle's
-  // chords, which turn 360 / n degrees at each point).
+  // chords, which turn 360 / n degrees at each point). Round a closed curve twice, so that a
+  // stretch through its first point counts whole.
   double stretch = 0;
-  for (size_t i = 1; i < n; ++i) {
+  const size_t segments = n - 1, laps = L.closed ? 2 : 1;
+  for (size_t k = 0; k < laps * segments; ++k) {
+    const size_t i = k % segments + 1;  // segment (i - 1, i), ended by point i
     stretch += L.s[i] - L.s[i - 1];
     L.cornered |= stretch > L.length() / 6;
     if (L.turn[i] * 180 / std::numbers::pi >= 1) stretch = 0;
