@@ -162,7 +162,8 @@ Extracted extract_step(const BRep& model, const FundamentalStage& f, const std::
 // ---- step 6 ----
 /// Step 6, first part: the quotient's curve nodes moved into their curves' bends
 /// (ops/bends.hpp), then smoothed with its nodes on the model (not when secondary sheets stay
-/// and it has too many hexes to smooth quickly).
+/// and it has too many hexes to smooth quickly), no curve node leaving its bend and no
+/// surface node sliding onto a curve of its surface.
 BlockStage smooth_blocks_step(const BRep& model, Extracted x, const Projector& targets, const GenerateOptions& opt,
                               Stages stages);
 

@@ -202,6 +202,10 @@ struct BendGuard::CurveEdges {
     return span(*best, sx, sy);
   }
   Index far_end(int e, Index p) const { return edges[e].a == p ? edges[e].b : edges[e].a; }
+  /// The spans of curve node v's two edges along the curve of `key`, with v at `at`.
+  std::array<Span, 2> spans_at(const HexMesh& mesh, Index v, const std::array<int, 2>& key, const Vec3& at) const {
+    return {span_of(key, at, mesh.nodes[far_end(this->at[v][0], v)]), span_of(key, at, mesh.nodes[far_end(this->at[v][1], v)])};
+  }
 };
 
 BendGuard::BendGuard(const HexMesh& mesh, const FaceLabels& labels, const BRep& model, const Projector& targets,
@@ -211,16 +215,14 @@ BendGuard::BendGuard(const HexMesh& mesh, const FaceLabels& labels, const BRep& 
 bool BendGuard::beside_bend(const HexMesh& mesh, Index v, const Vec3& at) const {
   std::array<int, 2> key;
   if (!edges_->on_curve(v, key)) return false;
-  const Span S0 = edges_->span_of(key, at, mesh.nodes[edges_->far_end(edges_->at[v][0], v)]);
-  const Span S1 = edges_->span_of(key, at, mesh.nodes[edges_->far_end(edges_->at[v][1], v)]);
+  const auto [S0, S1] = edges_->spans_at(mesh, v, key, at);
   return funsheet::beside_bend(S0, S1, options_) || funsheet::beside_bend(S1, S0, options_);
 }
 
 bool BendGuard::off_bend(const HexMesh& mesh, Index v, const Vec3& at) const {
   std::array<int, 2> key;
   if (!edges_->on_curve(v, key) || !edges_->cornered(key)) return false;
-  const Span S0 = edges_->span_of(key, at, mesh.nodes[edges_->far_end(edges_->at[v][0], v)]);
-  const Span S1 = edges_->span_of(key, at, mesh.nodes[edges_->far_end(edges_->at[v][1], v)]);
+  const auto [S0, S1] = edges_->spans_at(mesh, v, key, at);
   auto one = [&](const Span& S, const Span& O) {
     return S.turning * kDeg >= options_.min_turning_deg && S.length > 0 && S.half_at <= options_.near_end * S.length &&
            O.turning < S.turning / 2;
@@ -285,6 +287,7 @@ std::optional<Vec3> BendPlacement::bend_of_run(int s0, int s1, std::span<const V
     }
     if (d < best) best = d, L = &P, at = std::move(a);
   }
+  if (!L->cornered) return std::nullopt;  // a circle: the mean
   std::sort(at.begin(), at.end());
   // The run's extent: from its first to its last point; on a closed curve, the complement of
   // the largest gap between consecutive points (the way round that the run does not cover).
@@ -295,7 +298,7 @@ std::optional<Vec3> BendPlacement::bend_of_run(int s0, int s1, std::span<const V
       if (at[i + 1] - at[i] > gap) gap = at[i + 1] - at[i], from = at[i + 1], len = L->length() - gap;
   }
   const Span S = span_along(*L, from, len, true);
-  if (!L->cornered || S.turning * kDeg < options_.min_turning_deg) return std::nullopt;
+  if (S.turning * kDeg < options_.min_turning_deg) return std::nullopt;
   return S.half_point;
 }
 
