@@ -270,3 +270,49 @@ TEST(GenerateExternalClassify, ACycleCutWithNothingOfTheSolidOnItsPlaneSaysWhy) 
   }
   EXPECT_TRUE(found) << j["problems"].dump();
 }
+
+// Cuts that end on one curve and make one sheet together (issue 19). nightmare_of_polycubes'
+// 7-connected polycube (`funsheet model`) has a knife-edge notch: C15 from (5, 0, 5) to
+// (5, 5, 5), concave at 337 degrees between S7 and S11. The exact solver with the derived
+// table makes four cuts meet it: cuts 6 and 7 (S11's and S7's planes continued across C15),
+// and cuts 4 (S3's plane z = 5, continued across C1) and 8 (S8's plane x = 5, across C18),
+// which both end on C15 and make the level 2 sheet L2#3 {S3, S8, cut 4, cut 8}. Cuts 6 and
+// 9 (S12's plane across C18) meet inside the solid, along (4.8, 0, 4)-(5, 5, 5), and make one
+// bent sheet. Step 4 used to stop:
+//  - L2#2 {S2, S7, cut 5, cut 7} puts a layer round C15 whose side face there continues both
+//    cut 4 and cut 8 (each may still need to reach C15 alone); L2#3 listed that face twice
+//    ("duplicate_face"). A sheet is now the sum of its parts modulo 2: the two cuts meet at
+//    the layer's inner edge, and the face is not on it.
+//  - a layer across the fold of cuts 6 and 9 gave its side face the bit of a cut with two
+//    faces at the twin edge, and the sides of the hexes there disagreed ("both hexes at a
+//    quad of cut 7 lie on one side of it"). A side face now continues a cut only when the cut
+//    has an odd number of faces at the twin edge, and a quad's side is read from the cut of
+//    the sheet whose plane separates its hexes.
+// Asserted: step 4 pillows all 22 fun sheets of the plan (7 of level 1, 3 of level 2, 12 of
+// level 3), one progress line each. The mesh is then not fundamental at the valence 7 vertex
+// (5, 5, 5), where cut 0's border passes from C13 (on S2) onto S8, two surfaces that meet
+// only at that vertex (docs/generator.md, "On models written by others").
+TEST(GenerateExternalPillow, CutsEndingOnOneNotchArePillowedAsOneSheet) {
+  const fs::path stl = fs::path(FUNSHEET_SHARED_DIR) / "external/models/nightmare_of_polycubes/7-connected.stl";
+  if (!fs::exists(stl)) GTEST_SKIP() << stl << " absent";
+  const fs::path out = fs::temp_directory_path() / ("funsheet_generate_7connected_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const fs::path err = out.string() + ".err";
+  const std::string cmd = std::string(FUNSHEET_BIN) + " generate " + stl.string() + " -o " + out.string() +
+                          " --solver exact --rules derived --refine 1 2> " + err.string();
+  std::system(cmd.c_str());
+  const std::string e = slurp(err);
+  fs::remove(err);
+  ASSERT_TRUE(fs::exists(out / "report.json")) << e;
+  const nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  fs::remove_all(out);
+  EXPECT_EQ(j["fun_sheets"]["level1"], 7);
+  EXPECT_EQ(j["fun_sheets"]["level2"], 3);
+  EXPECT_EQ(j["fun_sheets"]["level3"], 12);
+  EXPECT_NE(j["status"], "pillow_refused") << j["failure"];
+  int pillowed = 0;
+  for (size_t at = e.find("step 4: pillowed"); at != std::string::npos; at = e.find("step 4: pillowed", at + 1))
+    ++pillowed;
+  EXPECT_EQ(pillowed, 22) << e;
+  EXPECT_TRUE(j.contains("fundamental_mesh")) << e;
+}

@@ -22,9 +22,10 @@ namespace {
 
 /// After pillowing F (r: its result; m: the new mesh): the quads of F move to the outer
 /// faces of the new hexes (their side hexes lose them); a new side face at an interior edge
-/// (a, b) of F lies on every cut of the faces at its twin edge (a', b') in the side hexes
-/// (the cuts that crossed F there now continue through it); side faces on the boundary and
-/// the new inner faces lie on none.
+/// (a, b) of F lies on every cut that has an odd number of faces at its twin edge (a', b') in
+/// the side hexes: the cuts that ended on F there now continue through it, while a cut that
+/// passes through (a', b') (two faces, a fold) needs no face across the layer. Side faces on
+/// the boundary and the new inner faces lie on none.
 void update_cut_faces(CutFaces& cf, const HexMesh& m, std::span<const HexFace> F, const PillowResult& r) {
   const Index first = r.first_new_hex;
   cf.resize(m.hexes.size(), std::array<CutMask, 6>{0, 0, 0, 0, 0, 0});
@@ -49,13 +50,18 @@ void update_cut_faces(CutFaces& cf, const HexMesh& m, std::span<const HexFace> F
       if (!t.is_boundary_face[t.hex_faces[g][sf]]) {
         const Index u = m.hexes[g][ref::kCornerNeighbours[c0][a]], v = m.hexes[g][ref::kCornerNeighbours[c1][a]];
         const Index e = find_edge(m, t, u, v);
+        std::vector<Index> seen;  // the faces at (u, v), each once
         if (e != kNone)
           for (Index h : t.edge_hexes[e]) {
             if (h >= first) continue;  // a new hex: its faces are being decided
             for (int lf2 = 0; lf2 < 6; ++lf2) {
               int hits = 0;
               for (int c : ref::kFaces[lf2]) hits += m.hexes[h][c] == u || m.hexes[h][c] == v;
-              if (hits == 2) mask |= cf[h][lf2];
+              const Index f = t.hex_faces[h][lf2];
+              if (hits == 2 && std::find(seen.begin(), seen.end(), f) == seen.end()) {
+                seen.push_back(f);
+                mask ^= cf[h][lf2];
+              }
             }
           }
       }
@@ -76,6 +82,12 @@ struct SheetPillowed {
 /// Pillows one fun sheet along its surfaces' boundary quads and its cuts' quads (from the
 /// spec's side of each cut). A spec that names no quad of the mesh is an Error (the plan is
 /// wrong, not the pillow).
+///
+/// The sheet is the sum modulo 2 of its parts: a quad that two of its cuts share is not on
+/// it. Two cuts end on one curve (a notch's concave curve, where one plane's extension meets
+/// another's): an earlier layer at that curve gives its side face to both, so that either can
+/// still reach the curve alone (update_cut_faces); in a sheet made of both, the two meet at
+/// the layer's inner edge and the shared face is not needed.
 SheetPillowed pillow_fun_sheet(Working& w, const FunSheetSpec& spec, int index, const std::string& src) {
   HexMesh& m = w.mesh;
   FaceLabels& labels = w.labels;
@@ -83,26 +95,50 @@ SheetPillowed pillow_fun_sheet(Working& w, const FunSheetSpec& spec, int index, 
   std::vector<HexFace> F = surface_quads(m, t, labels, spec.surfaces);
   if (!spec.surfaces.empty() && F.empty())
     throw Error(src + ": fun sheet " + spec.name + ": its surfaces have no boundary quad");
+  struct Holder {
+    int cut, index, side;  // the plan's cut id, its bit, the spec's side of it
+  };
+  std::vector<Index> cut_faces;                        // in the cuts' order, each once
+  std::map<Index, std::vector<Holder>> holders;        // face -> the sheet's cuts that hold it
   for (const FunSheetSpec::CutSide& cs : spec.cuts) {
     auto it = w.cut_index.find(cs.cut);
     if (it == w.cut_index.end()) throw Error(src + ": fun sheet " + spec.name + " refers to unknown cut " + std::to_string(cs.cut));
     const int ci = it->second;
-    std::vector<Index> faces;
+    bool any = false;
     for (Index f = 0; f < t.num_faces(); ++f) {
       const HexFace& q = t.face_hexes[f][0];
-      if (w.cut_faces[q.hex][q.local] >> ci & 1) faces.push_back(f);
-    }
-    if (faces.empty()) throw Error(src + ": fun sheet " + spec.name + ": cut " + std::to_string(cs.cut) + " has no quad in the mesh");
-    for (Index f : faces) {
-      const auto& fh = t.face_hexes[f];
-      if (fh[1].hex == kNone)
+      if (!(w.cut_faces[q.hex][q.local] >> ci & 1)) continue;
+      if (t.face_hexes[f][1].hex == kNone)
         throw Error(src + ": fun sheet " + spec.name + ": cut " + std::to_string(cs.cut) + " has a quad on the boundary");
-      int s0 = w.side[fh[0].hex][ci], s1 = w.side[fh[1].hex][ci];
-      if (s0 == s1)
-        throw Error(src + ": fun sheet " + spec.name + ": both hexes at a quad of cut " +
-                    std::to_string(cs.cut) + " lie on one side of it");
-      F.push_back(s0 == cs.side ? fh[0] : fh[1]);
+      auto& h = holders[f];
+      if (h.empty()) cut_faces.push_back(f);
+      h.push_back({cs.cut, ci, cs.side});
+      any = true;
     }
+    if (!any) throw Error(src + ": fun sheet " + spec.name + ": cut " + std::to_string(cs.cut) + " has no quad in the mesh");
+  }
+  for (Index f : cut_faces) {
+    const std::vector<Holder>& h = holders[f];
+    if (h.size() % 2 == 0) continue;
+    // The side from a holder that separates the face's two hexes. Where two cuts of the sheet
+    // meet inside the solid (a bent sheet's fold), a hex beyond one cut's end has no
+    // meaningful side of its plane; the other cut's tells.
+    const auto& fh = t.face_hexes[f];
+    const Holder* by = nullptr;
+    for (const Holder& x : h)
+      if (w.side[fh[0].hex][x.index] != w.side[fh[1].hex][x.index]) {
+        by = &x;
+        break;
+      }
+    if (!by) {
+      Vec3 c{0, 0, 0};
+      for (int k : ref::kFaces[fh[0].local]) c = c + m.nodes[m.hexes[fh[0].hex][k]] * 0.25;
+      char at[96];
+      std::snprintf(at, sizeof at, " (the quad at (%g, %g, %g))", c[0], c[1], c[2]);
+      throw Error(src + ": fun sheet " + spec.name + ": both hexes at a quad of cut " + std::to_string(h[0].cut) +
+                  " lie on one side of it" + at);
+    }
+    F.push_back(w.side[fh[0].hex][by->index] == by->side ? fh[0] : fh[1]);
   }
   if (F.empty()) throw Error(src + ": fun sheet " + spec.name + " has no quad to pillow along");
   PillowResult r = pillow(m, labels, F);
