@@ -167,6 +167,9 @@ struct RefinedStage {
   FaceLabels refined_labels;
   std::vector<Index> refined_block;  // per refined hex: the block (hex of `blocks`) it came from
   QualitySummary refined_quality;
+  /// The refined mesh as placed on the model (ops/refine.hpp place_on_model), before its
+  /// smoothing: valid here means valid by construction (issue 20), not untangled afterwards.
+  QualitySummary placed_quality;
   double hausdorff = 0;  // two-sided, sampled: refined boundary vs the model's surfaces (NaN: not measured)
   std::vector<int> sheet_divisions;  // per primal sheet of `blocks`: its divisions in `refined`
   int refine_rounds = 0;             // refinements made to meet the Hausdorff tolerance

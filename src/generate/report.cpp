@@ -55,6 +55,7 @@ nlohmann::json refined_json(const GenerateResult& r, const GenerateOptions& opt)
                       {"hausdorff_within_tolerance",
                        measured ? nlohmann::json(r.hausdorff_bound <= 0 || r.hausdorff <= r.hausdorff_bound)
                                 : nlohmann::json()},
+                      {"placed", quality_json(r.placed_quality)},
                       {"rounds", r.refine_rounds},
                       {"sheet_divisions", r.sheet_divisions}};
   if (!measured) j["skipped_reason"] = r.refine_skipped;

@@ -135,17 +135,22 @@ RefinedStage refine_at_k1(const BlockStage& b, const std::string& why) {
   R.refined_block.resize(b.blocks.hexes.size());
   for (size_t h = 0; h < R.refined_block.size(); ++h) R.refined_block[h] = static_cast<Index>(h);
   R.hausdorff = std::numeric_limits<double>::quiet_NaN();  // not measured
-  R.refined_quality = b.blocks_quality;
+  R.refined_quality = R.placed_quality = b.blocks_quality;
   return R;
 }
 
 /// One refinement of the blocks with `count` divisions per sheet: nodes placed on the model,
 /// smoothed (on a CAD part the nodes on curved entities kept where placed), Hausdorff measured.
 void refine_once(const BRep& model, const Projector& targets, const GenerateOptions& opt, const BlockStage& b,
-                 const Sheets& sheets, const std::vector<int>& count, RefinedStage& R) {
+                 const Sheets& sheets, const std::vector<int>& count, RefinedStage& R, Stages stages) {
   const Divisions d = divisions_from_sheets(sheets, count);
   Refined rf = refine(b.blocks, b.block_labels, d);
   place_on_model(rf, b.blocks, d, targets);
+  R.placed_quality = summarize_quality(rf.mesh);
+  if (stages) {  // the last round's, as placed: replaces an earlier round's
+    std::erase_if(*stages, [](const StageMesh& s) { return s.name == "06_placed"; });
+    stages->push_back(hex_stage("06_placed", rf.mesh, rf.labels));
+  }
   R.refined = std::move(rf.mesh);
   R.refined_labels = std::move(rf.labels);
   R.refined_block = std::move(rf.parent);  // a refined hex's block is the block it splits
@@ -175,7 +180,7 @@ std::string round_line(int round, const std::vector<int>& count, const RefinedSt
 /// the Hausdorff tolerance asks where the blocks' edges follow curved curves or surfaces;
 /// up to 3 rounds, each printed (docs/generator.md, "Step 6").
 RefinedStage refine_to_tolerance(const BRep& model, const Projector& targets, const GenerateOptions& opt,
-                                 const BlockStage& b) {
+                                 const BlockStage& b, Stages stages) {
   RefinedStage R;
   R.refine_k = opt.refine;
   const Topology bt = build_topology(b.blocks);
@@ -187,7 +192,7 @@ RefinedStage refine_to_tolerance(const BRep& model, const Projector& targets, co
       sheet_divisions(b.blocks, bt, sheets, b.block_labels, targets, opt.refine, tolerance, sagitta);
   count = within_budget(sheets, count, std::vector<int>(count.size(), opt.refine), opt.max_refined_hexes);
   for (int round = 1;; ++round) {
-    refine_once(model, targets, opt, b, sheets, count, R);
+    refine_once(model, targets, opt, b, sheets, count, R, stages);
     R.refine_rounds = round;
     say(opt, round_line(round, count, R, tolerance));
     if (tolerance <= 0 || R.hausdorff <= tolerance || round == 3) break;
@@ -299,7 +304,7 @@ RefinedStage refine_step(const BRep& model, const BlockStage& b, const ExtractSt
       : b.blocks_quality.inverted > 0
           ? refine_at_k1(b, std::to_string(b.blocks_quality.inverted) + " of " + std::to_string(b.blocks.num_hexes()) +
                                 " blocks inverted after smoothing (status inverted)")
-          : refine_to_tolerance(model, targets, opt, b);
+          : refine_to_tolerance(model, targets, opt, b, stages);
   R.refined_run = true;
   say(opt, "step 6: " + (R.refine_skipped.empty() ? refined_summary(R) : R.refine_skipped));
   if (stages) stages->push_back(hex_stage("06_refined", R.refined, R.refined_labels));
