@@ -619,28 +619,35 @@ TEST(GenerateCad, OffCentreHoleIsCutAlongTheFacetsOfItsWall) {
 
 // Issue 20: "the refined mesh is then valid by construction, not untangled afterwards". The
 // report says how the refined mesh was as step 6 placed it on the model, before its smoothing
-// (refined.placed), and --steps writes it (06_placed.vtk). Read back by `funsheet quality`, the
-// file has the reported quality; the smoothing after it never lowers the minimum. The
-// off-centre hole (r 0.66, 0.27 from the side x = 0) is placed with 3 inverted hexes, in the
-// first layer at the two faces it passes through, above the hole (x 0.6, z 2.2), which the
-// smoothing untangles: both are reported, so that the gap stays visible (docs/models.md).
-TEST(GenerateCad, TheRefinedMeshAsPlacedIsReportedAndWritten) {
-  const std::string step = corpus("cad/off_centre_hole.step");
-  fs::path out = scratch("cad_off_centre_hole_placed");
-  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --steps --quiet");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
-  const nlohmann::json& placed = j["refined"]["placed"];
-  ASSERT_TRUE(placed.contains("min_scaled_jacobian")) << j["refined"].dump();
-  r = run_funsheet("quality " + (out / "steps" / "06_placed.vtk").string() + " --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const nlohmann::json q = nlohmann::json::parse(r.out);
-  EXPECT_EQ(q["hexes"], j["refined"]["hexes"]);
-  EXPECT_NEAR(q["min_scaled_jacobian"].get<double>(), placed["min_scaled_jacobian"].get<double>(), 1e-9);
-  EXPECT_EQ(q["inverted"], placed["inverted"]);
-  EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), placed["min_scaled_jacobian"].get<double>());
-  EXPECT_EQ(j["refined"]["inverted"], 0);
-  fs::remove_all(out);
+// (refined.placed), and --steps writes it (06_placed.vtk): read back by `funsheet quality`, the
+// file has the reported quality, and the smoothing after it never lowers the minimum. Placed
+// with every block edge beside a curved wall bent along it, the off-centre hole (r 0.66, 0.27
+// from the side x = 0) had 3 inverted hexes, in the block above the layer over the hole, whose
+// corner the bent edge left at 37 degrees; the slot had 167, under its floor at the corners of
+// its bounding rectangle. Step 6 now keeps straight the bent edges of the blocks that fold and
+// places them again: both are valid as placed.
+TEST(GenerateCad, TheRefinedMeshAsPlacedIsValidReportedAndWritten) {
+  for (const char* part : {"off_centre_hole", "slot"}) {
+    SCOPED_TRACE(part);
+    const std::string step = corpus(std::string("cad/") + part + ".step");
+    fs::path out = scratch(std::string("cad_placed_") + part);
+    CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --steps --quiet");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+    const nlohmann::json& placed = j["refined"]["placed"];
+    ASSERT_TRUE(placed.contains("min_scaled_jacobian")) << j["refined"].dump();
+    r = run_funsheet("quality " + (out / "steps" / "06_placed.vtk").string() + " --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json q = nlohmann::json::parse(r.out);
+    EXPECT_EQ(q["hexes"], j["refined"]["hexes"]);
+    EXPECT_NEAR(q["min_scaled_jacobian"].get<double>(), placed["min_scaled_jacobian"].get<double>(), 1e-9);
+    EXPECT_EQ(q["inverted"], placed["inverted"]);
+    EXPECT_EQ(placed["inverted"], 0);
+    EXPECT_GT(placed["min_scaled_jacobian"].get<double>(), 0);
+    EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), placed["min_scaled_jacobian"].get<double>());
+    EXPECT_EQ(j["status"], "ok");
+    fs::remove_all(out);
+  }
 }
 
 // Blind holes the blind-hole property found refused, whatever the classification (kept in

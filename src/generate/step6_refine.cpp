@@ -15,6 +15,7 @@
 #include "mesh/bbox.hpp"
 #include "mesh/reference_hex.hpp"
 #include "mesh/topology.hpp"
+#include "mesh/validity.hpp"
 #include "model/brep.hpp"
 #include "model/cad.hpp"
 #include "ops/bends.hpp"
@@ -139,13 +140,50 @@ RefinedStage refine_at_k1(const BlockStage& b, const std::string& why) {
   return R;
 }
 
+/// The blocks refined with divisions d and placed on the model (ops/refine.hpp). A block edge
+/// that runs beside a curved surface bends with it (a layer's far side along a hole's wall);
+/// where a block is thin beside the bend, its refined hexes fold (the off-centre hole: the
+/// edge between the layer over the hole and the block above it, bent up, left that block's
+/// corner at 37 degrees, and 3 hexes inverted). So the block edges that bent, of every block
+/// with an inverted refined hex, are kept straight, and the blocks placed again, up to 4
+/// times, as long as that lowers the count of inverted hexes; the placement with the fewest
+/// (then the highest minimum scaled Jacobian) is kept.
+Refined placed_without_folds(const BlockStage& b, const Divisions& d, const Projector& targets) {
+  std::set<std::array<Index, 2>> straight;
+  Refined best;
+  QualitySummary best_q;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    Refined rf = refine(b.blocks, b.block_labels, d);
+    const std::vector<std::array<Index, 2>> bent = place_on_model(rf, b.blocks, d, targets, straight);
+    const QualitySummary q = summarize_quality(rf.mesh);
+    const bool better = attempt == 0 || q.inverted < best_q.inverted ||
+                        (q.inverted == best_q.inverted && q.min_scaled_jacobian > best_q.min_scaled_jacobian);
+    if (!better) break;
+    best = std::move(rf);
+    best_q = q;
+    if (q.inverted == 0) break;
+    // The bent edges of the blocks with an inverted hex.
+    std::set<Index> folded;
+    for (Index h = 0; h < best.mesh.num_hexes(); ++h)
+      if (scaled_jacobian(best.mesh, h) <= 0) folded.insert(best.parent[h]);
+    const size_t before = straight.size();
+    for (Index k : folded)
+      for (int e = 0; e < 12; ++e) {
+        std::array<Index, 2> c{b.blocks.hexes[k][ref::kEdges[e][0]], b.blocks.hexes[k][ref::kEdges[e][1]]};
+        if (c[0] > c[1]) std::swap(c[0], c[1]);
+        if (std::binary_search(bent.begin(), bent.end(), c)) straight.insert(c);
+      }
+    if (straight.size() == before) break;  // nothing left to straighten
+  }
+  return best;
+}
+
 /// One refinement of the blocks with `count` divisions per sheet: nodes placed on the model,
 /// smoothed (on a CAD part the nodes on curved entities kept where placed), Hausdorff measured.
 void refine_once(const BRep& model, const Projector& targets, const GenerateOptions& opt, const BlockStage& b,
                  const Sheets& sheets, const std::vector<int>& count, RefinedStage& R, Stages stages) {
   const Divisions d = divisions_from_sheets(sheets, count);
-  Refined rf = refine(b.blocks, b.block_labels, d);
-  place_on_model(rf, b.blocks, d, targets);
+  Refined rf = placed_without_folds(b, d, targets);
   R.placed_quality = summarize_quality(rf.mesh);
   if (stages) {  // the last round's, as placed: replaces an earlier round's
     std::erase_if(*stages, [](const StageMesh& s) { return s.name == "06_placed"; });

@@ -276,8 +276,11 @@ std::vector<Vec3> equal_measure_points(const std::vector<Vec3>& s, int n) {
 
 }  // namespace
 
-void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const Projector& targets) {
-  if (r.labels.empty()) return;  // no surfaces: the trilinear placement stands
+std::vector<std::array<Index, 2>> place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d,
+                                                 const Projector& targets,
+                                                 const std::set<std::array<Index, 2>>& straight) {
+  std::vector<std::array<Index, 2>> bent;
+  if (r.labels.empty()) return bent;  // no surfaces: the trilinear placement stands
   HexMesh& m = r.mesh;
   const Topology topo = build_topology(m);
   const std::vector<std::vector<int>> ent = node_surface_labels(m, topo, r.labels);
@@ -321,8 +324,12 @@ void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const
       if (placed[node(1)]) continue;  // shared with a block done before
       const Index mid = node(n / 2);
       const Vec3 a = m.nodes[node(0)], b = m.nodes[node(n)];
+      std::array<Index, 2> corners{node(0), node(n)};
+      if (corners[0] > corners[1]) std::swap(corners[0], corners[1]);
+      const bool may_bend = !straight.count(corners);
       if (ent[mid].empty()) {  // in the volume: straight, or along the surface it runs beside
-        const AlongSurface w = surface_along(a, b, surfaces, targets, {});
+        const AlongSurface w = may_bend ? surface_along(a, b, surfaces, targets, {}) : AlongSurface{};
+        if (w.surface >= 0) bent.push_back(corners);
         for (int t = 1; t < n; ++t) {
           if (w.surface >= 0) m.nodes[node(t)] = along(w, a, b, double(t) / n, targets);
           placed[node(t)] = 1;
@@ -337,11 +344,12 @@ void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const
       // smoothing of the nodes on a plane does better: a hole 0.47 from a side, min SJ 0.84
       // against 0.21 when bent from a quarter of the offset.)
       AlongSurface w;
-      if (ent[mid].size() == 1) {
+      if (ent[mid].size() == 1 && may_bend) {
         std::vector<int> others;
         for (int l : surfaces)
           if (l != ent[mid][0]) others.push_back(l);
         w = surface_along(a, b, others, targets, ent[mid]);
+        if (w.surface >= 0) bent.push_back(corners);
       }
       auto chord = [&](double t) { return w.surface >= 0 ? along(w, a, b, t, targets) : a + (b - a) * t; };
       for (int k = 0; k <= M; ++k) s[k] = k == 0 ? a : k == M ? b : project(mid, chord(double(k) / M));
@@ -406,6 +414,8 @@ void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const
           m.nodes[L.node(i, j, l)] = p;
         }
   }
+  std::sort(bent.begin(), bent.end());
+  return bent;
 }
 
 }  // namespace funsheet

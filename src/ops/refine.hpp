@@ -11,6 +11,7 @@
 // refine() places the new nodes by each hex's trilinear map; place_on_model() then moves them
 // onto the model's curved curves and surfaces by transfinite interpolation, block by block.
 #include <array>
+#include <set>
 #include <vector>
 
 #include "mesh/hex_mesh.hpp"
@@ -55,6 +56,11 @@ Divisions divisions_from_sheets(const Sheets& sheets, const std::vector<int>& sh
 /// projected onto that); other edges in the volume stay straight. Block corners do not move. A
 /// node's entity is that of its boundary faces' surface labels (node_entities.hpp); entities
 /// the targets do not have are left as interpolated.
-void place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d, const Projector& targets);
+/// `straight`: block edges (their two corner nodes, ascending) kept on their chord (or its
+/// projection) even where they run beside a surface. Returns the block edges it bent along
+/// a surface they run beside, ascending.
+std::vector<std::array<Index, 2>> place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d,
+                                                 const Projector& targets,
+                                                 const std::set<std::array<Index, 2>>& straight = {});
 
 }  // namespace funsheet
