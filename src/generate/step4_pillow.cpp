@@ -79,20 +79,18 @@ struct SheetPillowed {
   std::string refused;
 };
 
-/// Pillows one fun sheet along its surfaces' boundary quads and its cuts' quads (from the
-/// spec's side of each cut). A spec that names no quad of the mesh is an Error (the plan is
-/// wrong, not the pillow).
+/// A fun sheet's quads, each from its side hex: its surfaces' boundary quads and its cuts'
+/// quads (from the spec's side of each cut). A spec that names no quad of the mesh is an Error
+/// (the plan is wrong, not the pillow).
 ///
 /// The sheet is the sum modulo 2 of its parts: a quad that two of its cuts share is not on
 /// it. Two cuts end on one curve (a notch's concave curve, where one plane's extension meets
 /// another's): an earlier layer at that curve gives its side face to both, so that either can
 /// still reach the curve alone (update_cut_faces); in a sheet made of both, the two meet at
 /// the layer's inner edge and the shared face is not needed.
-SheetPillowed pillow_fun_sheet(Working& w, const FunSheetSpec& spec, int index, const std::string& src) {
-  HexMesh& m = w.mesh;
-  FaceLabels& labels = w.labels;
-  Topology t = build_topology(m);
-  std::vector<HexFace> F = surface_quads(m, t, labels, spec.surfaces);
+std::vector<HexFace> sheet_quads(const Working& w, const Topology& t, const FunSheetSpec& spec, const std::string& src) {
+  const HexMesh& m = w.mesh;
+  std::vector<HexFace> F = surface_quads(m, t, w.labels, spec.surfaces);
   if (!spec.surfaces.empty() && F.empty())
     throw Error(src + ": fun sheet " + spec.name + ": its surfaces have no boundary quad");
   struct Holder {
@@ -141,7 +139,14 @@ SheetPillowed pillow_fun_sheet(Working& w, const FunSheetSpec& spec, int index, 
     F.push_back(w.side[fh[0].hex][by->index] == by->side ? fh[0] : fh[1]);
   }
   if (F.empty()) throw Error(src + ": fun sheet " + spec.name + " has no quad to pillow along");
-  PillowResult r = pillow(m, labels, F);
+  return F;
+}
+
+/// Pillows one fun sheet along its quads (sheet_quads).
+SheetPillowed pillow_fun_sheet(Working& w, const FunSheetSpec& spec, int index, const std::string& src) {
+  HexMesh& m = w.mesh;
+  const std::vector<HexFace> F = sheet_quads(w, build_topology(m), spec, src);
+  PillowResult r = pillow(m, w.labels, F);
   if (!r.ok())
     return {{}, src + ": pillowing fun sheet " + spec.name + " was refused (" + to_string(r.refusal) + "): " + r.message};
   for (size_t k = 0; k < F.size(); ++k) w.side.push_back(w.side[F[k].hex]);
