@@ -105,10 +105,11 @@ TEST(GenerateCli, HouseWritesBlocksMeshReportAndSteps) {
   EXPECT_EQ(j["extraction"]["extracted"], j["extraction"]["secondary"]);
   EXPECT_TRUE(j["extraction"]["rounds"][0]["defects"].empty());
   // One VTK per stage: tets, THex, 7 pillows, 2 quotients of growing subsets of the
-  // secondary set (Fig. 9e-h), after extraction, blocks, refined.
+  // secondary set (Fig. 9e-h), after extraction, blocks, refined as placed, refined.
   int stages = 0;
   for (auto& e : fs::directory_iterator(out / "steps")) stages += e.path().extension() == ".vtk";
-  EXPECT_EQ(stages, 1 + 1 + 7 + 2 + 1 + 1 + 1);
+  EXPECT_EQ(stages, 1 + 1 + 7 + 2 + 1 + 1 + 1 + 1);
+  EXPECT_TRUE(fs::exists(out / "steps" / "06_placed.vtk"));
   ASSERT_EQ(j["extraction"]["subsets"].size(), 2u);
   for (const auto& s : j["extraction"]["subsets"]) {
     EXPECT_TRUE(fs::exists(out / "steps" / (s["stage"].get<std::string>() + ".vtk"))) << s.dump();
