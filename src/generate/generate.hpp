@@ -168,7 +168,8 @@ struct RefinedStage {
   std::vector<Index> refined_block;  // per refined hex: the block (hex of `blocks`) it came from
   QualitySummary refined_quality;
   /// The refined mesh as placed on the model (ops/refine.hpp place_on_model), before its
-  /// smoothing: valid here means valid by construction (issue 20), not untangled afterwards.
+  /// smoothing: valid here means valid by construction, not untangled afterwards
+  /// (docs/models.md, "CAD parts").
   QualitySummary placed_quality;
   double hausdorff = 0;  // two-sided, sampled: refined boundary vs the model's surfaces (NaN: not measured)
   std::vector<int> sheet_divisions;  // per primal sheet of `blocks`: its divisions in `refined`

@@ -146,11 +146,12 @@ RefinedStage refine_at_k1(const BlockStage& b, const std::string& why) {
 /// edge between the layer over the hole and the block above it, bent up, left that block's
 /// corner at 37 degrees, and 3 hexes inverted). So the block edges that bent, of every block
 /// with an inverted refined hex, are kept straight, and the blocks placed again, up to 4
-/// times, as long as that lowers the count of inverted hexes; the placement with the fewest
-/// (then the highest minimum scaled Jacobian) is kept.
-Refined placed_without_folds(const BlockStage& b, const Divisions& d, const Projector& targets) {
+/// times, as long as that lowers the count of inverted hexes. Returns the first placement,
+/// then the one with the fewest inverted hexes (then the highest minimum scaled Jacobian)
+/// when that is another.
+std::vector<Refined> placements(const BlockStage& b, const Divisions& d, const Projector& targets) {
   std::set<std::array<Index, 2>> straight;
-  Refined best;
+  std::vector<Refined> out;
   QualitySummary best_q;
   for (int attempt = 0; attempt < 4; ++attempt) {
     Refined rf = refine(b.blocks, b.block_labels, d);
@@ -159,13 +160,15 @@ Refined placed_without_folds(const BlockStage& b, const Divisions& d, const Proj
     const bool better = attempt == 0 || q.inverted < best_q.inverted ||
                         (q.inverted == best_q.inverted && q.min_scaled_jacobian > best_q.min_scaled_jacobian);
     if (!better) break;
-    best = std::move(rf);
+    if (out.size() == 2) out.pop_back();
+    out.push_back(std::move(rf));
     best_q = q;
     if (q.inverted == 0) break;
     // The bent edges of the blocks with an inverted hex.
+    const Refined& last = out.back();
     std::set<Index> folded;
-    for (Index h = 0; h < best.mesh.num_hexes(); ++h)
-      if (scaled_jacobian(best.mesh, h) <= 0) folded.insert(best.parent[h]);
+    for (Index h = 0; h < last.mesh.num_hexes(); ++h)
+      if (scaled_jacobian(last.mesh, h) <= 0) folded.insert(last.parent[h]);
     const size_t before = straight.size();
     for (Index k : folded)
       for (int e = 0; e < 12; ++e) {
@@ -175,7 +178,7 @@ Refined placed_without_folds(const BlockStage& b, const Divisions& d, const Proj
       }
     if (straight.size() == before) break;  // nothing left to straighten
   }
-  return best;
+  return out;
 }
 
 /// One refinement of the blocks with `count` divisions per sheet: nodes placed on the model,
@@ -183,15 +186,7 @@ Refined placed_without_folds(const BlockStage& b, const Divisions& d, const Proj
 void refine_once(const BRep& model, const Projector& targets, const GenerateOptions& opt, const BlockStage& b,
                  const Sheets& sheets, const std::vector<int>& count, RefinedStage& R, Stages stages) {
   const Divisions d = divisions_from_sheets(sheets, count);
-  Refined rf = placed_without_folds(b, d, targets);
-  R.placed_quality = summarize_quality(rf.mesh);
-  if (stages) {  // the last round's, as placed: replaces an earlier round's
-    std::erase_if(*stages, [](const StageMesh& s) { return s.name == "06_placed"; });
-    stages->push_back(hex_stage("06_placed", rf.mesh, rf.labels));
-  }
-  R.refined = std::move(rf.mesh);
-  R.refined_labels = std::move(rf.labels);
-  R.refined_block = std::move(rf.parent);  // a refined hex's block is the block it splits
+  std::vector<Refined> placed = placements(b, d, targets);
   // The nodes are on the model already (place_on_model): a few sweeps even them out.
   SmoothOptions so;
   so.iterations = std::min(opt.smooth_iterations, opt.smooth_iterations_refined);
@@ -201,7 +196,40 @@ void refine_once(const BRep& model, const Projector& targets, const GenerateOpti
   // untangle and smooth. On a faceted model they were placed on the facets, and smoothing
   // them along the facets is what evens them out (gmds' quarter crown: min SJ 0.04 kept).
   if (model.cad) so.keep = [&](const std::vector<int>& e) { return curved_entity(model, e); };
-  R.smooth_sweeps_refined = smooth(R.refined, R.refined_labels, targets, so).sweeps;
+  // A placement valid by construction is kept. One that still folds after the straightening
+  // is smoothed beside the first placement, and the better smoothed mesh is kept (by its
+  // inverted hexes, then its minimum): straightening part of the bent edges can leave the
+  // rest to fold worse (a blind hole 1.18 across, 0.90 deep: 0.48 from the first, 0.32 so).
+  size_t chosen = placed.size() - 1;
+  std::vector<HexMesh> smoothed;
+  std::vector<int> sweeps;
+  if (summarize_quality(placed.back().mesh).inverted > 0 && placed.size() == 2) {
+    std::vector<QualitySummary> q;
+    for (Refined& p : placed) {
+      smoothed.push_back(p.mesh);
+      sweeps.push_back(smooth(smoothed.back(), p.labels, targets, so).sweeps);
+      q.push_back(summarize_quality(smoothed.back()));
+    }
+    chosen = q[0].inverted < q[1].inverted ||
+                     (q[0].inverted == q[1].inverted && q[0].min_scaled_jacobian > q[1].min_scaled_jacobian)
+                 ? 0
+                 : 1;
+  }
+  Refined& rf = placed[chosen];
+  R.placed_quality = summarize_quality(rf.mesh);
+  if (stages) {  // the last round's, as placed: replaces an earlier round's
+    std::erase_if(*stages, [](const StageMesh& s) { return s.name == "06_placed"; });
+    stages->push_back(hex_stage("06_placed", rf.mesh, rf.labels));
+  }
+  R.refined_labels = std::move(rf.labels);
+  R.refined_block = std::move(rf.parent);  // a refined hex's block is the block it splits
+  if (smoothed.empty()) {
+    R.refined = std::move(rf.mesh);
+    R.smooth_sweeps_refined = smooth(R.refined, R.refined_labels, targets, so).sweeps;
+  } else {
+    R.refined = std::move(smoothed[chosen]);
+    R.smooth_sweeps_refined = sweeps[chosen];
+  }
   R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);
 }
 
