@@ -148,10 +148,14 @@ RefinedStage refine_at_k1(const BlockStage& b, const std::string& why) {
 /// with an inverted refined hex, are kept straight, and the blocks placed again, up to 4
 /// times, as long as that lowers the count of inverted hexes. Returns the first placement,
 /// then the one with the fewest inverted hexes (then the highest minimum scaled Jacobian)
-/// when that is another.
-std::vector<Refined> placements(const BlockStage& b, const Divisions& d, const Projector& targets) {
+/// when that is another, each with its quality.
+struct Placement {
+  Refined refined;
+  QualitySummary quality;
+};
+std::vector<Placement> placements(const BlockStage& b, const Divisions& d, const Projector& targets) {
   std::set<std::array<Index, 2>> straight;
-  std::vector<Refined> out;
+  std::vector<Placement> out;
   QualitySummary best_q;
   for (int attempt = 0; attempt < 4; ++attempt) {
     Refined rf = refine(b.blocks, b.block_labels, d);
@@ -161,11 +165,11 @@ std::vector<Refined> placements(const BlockStage& b, const Divisions& d, const P
                         (q.inverted == best_q.inverted && q.min_scaled_jacobian > best_q.min_scaled_jacobian);
     if (!better) break;
     if (out.size() == 2) out.pop_back();
-    out.push_back(std::move(rf));
+    out.push_back({std::move(rf), q});
     best_q = q;
     if (q.inverted == 0) break;
     // The bent edges of the blocks with an inverted hex.
-    const Refined& last = out.back();
+    const Refined& last = out.back().refined;
     std::set<Index> folded;
     for (Index h = 0; h < last.mesh.num_hexes(); ++h)
       if (scaled_jacobian(last.mesh, h) <= 0) folded.insert(last.parent[h]);
@@ -186,7 +190,7 @@ std::vector<Refined> placements(const BlockStage& b, const Divisions& d, const P
 void refine_once(const BRep& model, const Projector& targets, const GenerateOptions& opt, const BlockStage& b,
                  const Sheets& sheets, const std::vector<int>& count, RefinedStage& R, Stages stages) {
   const Divisions d = divisions_from_sheets(sheets, count);
-  std::vector<Refined> placed = placements(b, d, targets);
+  std::vector<Placement> placed = placements(b, d, targets);
   // The nodes are on the model already (place_on_model): a few sweeps even them out.
   SmoothOptions so;
   so.iterations = std::min(opt.smooth_iterations, opt.smooth_iterations_refined);
@@ -203,11 +207,11 @@ void refine_once(const BRep& model, const Projector& targets, const GenerateOpti
   size_t chosen = placed.size() - 1;
   std::vector<HexMesh> smoothed;
   std::vector<int> sweeps;
-  if (summarize_quality(placed.back().mesh).inverted > 0 && placed.size() == 2) {
+  if (placed.back().quality.inverted > 0 && placed.size() == 2) {
     std::vector<QualitySummary> q;
-    for (Refined& p : placed) {
-      smoothed.push_back(p.mesh);
-      sweeps.push_back(smooth(smoothed.back(), p.labels, targets, so).sweeps);
+    for (const Placement& p : placed) {
+      smoothed.push_back(p.refined.mesh);
+      sweeps.push_back(smooth(smoothed.back(), p.refined.labels, targets, so).sweeps);
       q.push_back(summarize_quality(smoothed.back()));
     }
     chosen = q[0].inverted < q[1].inverted ||
@@ -215,8 +219,8 @@ void refine_once(const BRep& model, const Projector& targets, const GenerateOpti
                  ? 0
                  : 1;
   }
-  Refined& rf = placed[chosen];
-  R.placed_quality = summarize_quality(rf.mesh);
+  Refined& rf = placed[chosen].refined;
+  R.placed_quality = placed[chosen].quality;
   if (stages) {  // the last round's, as placed: replaces an earlier round's
     std::erase_if(*stages, [](const StageMesh& s) { return s.name == "06_placed"; });
     stages->push_back(hex_stage("06_placed", rf.mesh, rf.labels));
