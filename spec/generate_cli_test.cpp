@@ -340,6 +340,14 @@ TEST(GenerateTags, EveryFormatCarriesTheBoundaryQuadsAndBlocks) {
 }
 
 // `funsheet check MESH --model STEP` finds the mesh fundamental on the CAD.
+// `funsheet generate STEP -o OUT ARGS --quiet`: its report; empty (and a failure) when the
+// run does not exit 0.
+static nlohmann::json generate_report(const std::string& step, const fs::path& out, const std::string& args) {
+  const CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " " + args + " --quiet");
+  EXPECT_EQ(r.code, 0) << r.err;
+  return r.code == 0 ? nlohmann::json::parse(slurp(out / "report.json")) : nlohmann::json{};
+}
+
 static void expect_fundamental_on(const fs::path& mesh, const std::string& step) {
   SCOPED_TRACE(mesh.filename().string());
   const CmdResult r = run_funsheet("check " + mesh.string() + " --model " + step + " --json");
@@ -549,9 +557,8 @@ TEST(GenerateCad, SlotWithRoundEndsGivesTheBlindHolesBlocks) {
 TEST(GenerateCad, RoundedPocketHasItsRimNodesInItsCorners) {
   const std::string step = corpus("cad/rounded_pocket.step");
   fs::path out = scratch("cad_rounded_pocket");
-  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --quiet");
-  ASSERT_EQ(r.code, 0) << r.err;
-  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  const nlohmann::json j = generate_report(step, out, "");
+  ASSERT_FALSE(j.empty());
   EXPECT_EQ(j["status"], "ok");
   EXPECT_EQ(j["blocks"], 58);
   EXPECT_EQ(j["refined"]["inverted"], 0);
@@ -590,9 +597,8 @@ TEST(GenerateCad, RoundedPocketHasItsRimNodesInItsCorners) {
 TEST(GenerateCad, BossNearAHalfCylindersEndKeepsItsBlocksOnTheModel) {
   const std::string step = corpus("cad/boss_near_end.step");
   fs::path out = scratch("cad_boss_near_end");
-  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --refine 1 --quiet");
-  ASSERT_EQ(r.code, 0) << r.err;
-  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  const nlohmann::json j = generate_report(step, out, "--refine 1");
+  ASSERT_FALSE(j.empty());
   EXPECT_EQ(j["status"], "ok");
   EXPECT_EQ(j["blocks"], 38);
   expect_fundamental_on(out / "blocks.vtk", step);
@@ -632,12 +638,11 @@ TEST(GenerateCad, TheRefinedMeshAsPlacedIsValidReportedAndWritten) {
     SCOPED_TRACE(part);
     const std::string step = corpus(std::string("cad/") + part + ".step");
     fs::path out = scratch(std::string("cad_placed_") + part);
-    CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --steps --quiet");
-    ASSERT_EQ(r.code, 0) << r.err;
-    const nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+    const nlohmann::json j = generate_report(step, out, "--steps");
+    ASSERT_FALSE(j.empty());
     const nlohmann::json& placed = j["refined"]["placed"];
     ASSERT_TRUE(placed.contains("min_scaled_jacobian")) << j["refined"].dump();
-    r = run_funsheet("quality " + (out / "steps" / "06_placed.vtk").string() + " --json");
+    const CmdResult r = run_funsheet("quality " + (out / "steps" / "06_placed.vtk").string() + " --json");
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json q = nlohmann::json::parse(r.out);
     EXPECT_EQ(q["hexes"], j["refined"]["hexes"]);

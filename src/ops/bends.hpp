@@ -54,6 +54,7 @@ class BendGuard {
  public:
   BendGuard(const HexMesh& mesh, const FaceLabels& labels, const BRep& model, const Projector& targets,
             const BendOptions& options = {});
+  /// Whether curve node v at `at` is beside a bend: the pattern move_nodes_into_bends acts on.
   bool beside_bend(const HexMesh& mesh, Index v, const Vec3& at) const;
   /// Whether curve node v at `at` is off a bend it should be in: on a curve with straight
   /// stretches (longer than a sixth of it: a rounded rectangle, not a faceted circle), one of
