@@ -231,3 +231,59 @@ TEST(Refine, PlaceOnModelKeepsBothLayersOfANarrowingGap) {
   EXPECT_GE(column.back() - interface, 0.4 * gap);
   EXPECT_EQ(summarize_quality(r.mesh).inverted, 0);
 }
+
+// place_on_model spreads opposite block edges alike. One block [0, 1] x [0, 1] x [0, 1] whose
+// side y = 0 is a wall that stays flat to x = 1/2 and then rises to y = 0.3 at x = 1 along
+// y = 0.15 (1 - cos 2 pi (x - 1/2)) (the targets: a fine grid of the same box, bent so). The
+// block's edge along the wall on z = 0 lies on a curve and turns 2 atan(0.3 pi) = 86.6
+// degrees, so its nodes are gathered where it bends (its measure is arc length plus as much
+// again for that turning). The edge opposite it on the face z = 0, y = 1 from (0, 1) to (1, 1),
+// is straight: spread by its length, its nodes would be at x = t / 8, and the face's rows
+// would slant. Matched, its node t is at the wall node t's fraction of the wall's arc length
+// (computed here from the wall's formula, by the trapezoidal rule on 4,000 steps).
+TEST(Refine, PlaceOnModelSpreadsOppositeBlockEdgesAlike) {
+  const double kPi = 3.14159265358979323846;
+  auto wall = [&](double x) { return x <= 0.5 ? 0.0 : 0.15 * (1 - std::cos(2 * kPi * (x - 0.5))); };
+  HexMesh fine = box_grid(64, 8, 2);
+  const FaceLabels fine_labels = funsheet::testing::box_side_labels(fine);
+  for (auto& p : fine.nodes) p.y = p.y + (1 - p.y) * wall(p.x);
+  Topology ft = build_topology(fine);
+  Projector targets = Projector::from_mesh(fine, ft, fine_labels);
+
+  HexMesh block = box_grid(1, 1, 1);
+  const FaceLabels labels = funsheet::testing::box_side_labels(block);
+  for (auto& p : block.nodes) p.y = p.y + (1 - p.y) * wall(p.x);
+  const Divisions d(1, {8, 4, 4});
+  Refined r = refine(block, labels, d);
+  place_on_model(r, block, d, targets);
+
+  auto arc = [&](double x) {  // the wall's arc length from x = 0 to x
+    double s = 0;
+    const int steps = 4000;
+    for (int i = 0; i < steps; ++i) {
+      const double a = x * i / steps, b = x * (i + 1) / steps;
+      s += std::hypot(b - a, wall(b) - wall(a));
+    }
+    return s;
+  };
+  std::vector<Vec3> on_wall, opposite;  // the nodes of the two edges on z = 0, by x
+  for (const Vec3& p : r.mesh.nodes) {
+    if (std::abs(p.z) > 1e-9) continue;
+    if (std::abs(p.y - wall(p.x)) < 0.01) on_wall.push_back(p);
+    if (std::abs(p.y - 1) < 1e-9) opposite.push_back(p);
+  }
+  auto by_x = [](const Vec3& a, const Vec3& b) { return a.x < b.x; };
+  std::sort(on_wall.begin(), on_wall.end(), by_x);
+  std::sort(opposite.begin(), opposite.end(), by_x);
+  ASSERT_EQ(on_wall.size(), 9u);
+  ASSERT_EQ(opposite.size(), 9u);
+  const double total = arc(1);
+  double graded = 0;  // how far the wall's fractions are from equal steps
+  for (int t = 0; t <= 8; ++t) {
+    const double fraction = arc(on_wall[t].x) / total;
+    graded = std::max(graded, std::abs(fraction - t / 8.0));
+    EXPECT_NEAR(opposite[t].x, fraction, 0.01) << "node " << t;
+  }
+  EXPECT_GT(graded, 0.05);  // the wall edge's nodes are gathered where it bends
+  EXPECT_EQ(summarize_quality(r.mesh).inverted, 0);
+}

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <numeric>
 #include <string>
 #include <tuple>
@@ -240,13 +241,20 @@ Vec3 along(const AlongSurface& w, const Vec3& a, const Vec3& b, double t, const 
   return on + off * std::min(1.0, share * g / o);
 }
 
-/// The n - 1 points that divide the polyline s into n parts of equal measure: arc length,
-/// plus as much again for turning where it bends (a fillet between flats gets its share of
-/// the nodes). Empty when s has no length.
-std::vector<Vec3> equal_measure_points(const std::vector<Vec3>& s, int n) {
+/// A polyline's cumulative measures at its points, each from 0 to 1: by arc length, and by
+/// arc length plus a share for its turning where it bends, that share growing with the
+/// turning up to as much again as the length at 90 degrees (a fillet between flats gets its
+/// share of the nodes; a projection that is nearly straight is spread by its length).
+struct PathMeasure {
+  std::vector<double> length, with_turning;
+  double turning = 0;  // radians
+};
+
+PathMeasure path_measure(const std::vector<Vec3>& s) {
   const int M = static_cast<int>(s.size()) - 1;
   std::vector<double> seg(M + 1, 0), turn(M + 1, 0);
-  double total_len = 0, total_turn = 0;
+  double total_len = 0;
+  PathMeasure pm;
   for (int k = 1; k <= M; ++k) {
     seg[k] = norm(s[k] - s[k - 1]);
     total_len += seg[k];
@@ -254,64 +262,181 @@ std::vector<Vec3> equal_measure_points(const std::vector<Vec3>& s, int n) {
       const Vec3 u = s[k] - s[k - 1], w = s[k + 1] - s[k];
       const double nu = norm(u), nw = norm(w);
       if (nu > 0 && nw > 0) turn[k] = std::acos(std::clamp(dot(u, w) / (nu * nw), -1.0, 1.0));
-      total_turn += turn[k];
+      pm.turning += turn[k];
     }
   }
   if (!(total_len > 0)) return {};
-  std::vector<double> len(M + 1, 0);
-  const bool bends = total_turn > 1e-3;
-  for (int k = 1; k <= M; ++k)
-    len[k] = len[k - 1] + seg[k] / total_len + (bends ? 0.5 * (turn[k - 1] + (k < M ? turn[k] : 0)) / total_turn : 0);
-  std::vector<Vec3> out;
-  for (int t = 1; t < n; ++t) {
-    const double target = len[M] * t / n;
-    int k = static_cast<int>(std::upper_bound(len.begin(), len.end(), target) - len.begin());
-    k = std::clamp(k, 1, M);
-    const double span = len[k] - len[k - 1];
-    const double f = span > 0 ? (target - len[k - 1]) / span : 0;
-    out.push_back(s[k - 1] + (s[k] - s[k - 1]) * f);
+  const double share = pm.turning > 1e-3 ? std::min(1.0, pm.turning / (std::numbers::pi / 2)) : 0.0;
+  pm.length.assign(M + 1, 0);
+  pm.with_turning.assign(M + 1, 0);
+  for (int k = 1; k <= M; ++k) {
+    pm.length[k] = pm.length[k - 1] + seg[k] / total_len;
+    pm.with_turning[k] = pm.with_turning[k - 1] + seg[k] / total_len +
+                         (share > 0 ? share * 0.5 * (turn[k - 1] + (k < M ? turn[k] : 0)) / pm.turning : 0);
   }
-  return out;
+  for (double& x : pm.with_turning) x /= pm.with_turning[M];
+  return pm;
 }
 
-}  // namespace
+/// Where the cumulative measure cum (ascending, 0 to 1) reaches x: the segment k (points k - 1
+/// and k) and the fraction along it.
+std::pair<int, double> locate(const std::vector<double>& cum, double x) {
+  const int M = static_cast<int>(cum.size()) - 1;
+  const int k = std::clamp(static_cast<int>(std::upper_bound(cum.begin(), cum.end(), x) - cum.begin()), 1, M);
+  const double span = cum[k] - cum[k - 1];
+  return {k, span > 0 ? std::clamp((x - cum[k - 1]) / span, 0.0, 1.0) : 0.0};
+}
 
-std::vector<std::array<Index, 2>> place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d,
-                                                 const Projector& targets,
-                                                 const std::set<std::array<Index, 2>>& straight) {
-  std::vector<std::array<Index, 2>> bent;
-  if (r.labels.empty()) return bent;  // no surfaces: the trilinear placement stands
-  HexMesh& m = r.mesh;
-  const Topology topo = build_topology(m);
-  const std::vector<std::vector<int>> ent = node_surface_labels(m, topo, r.labels);
-  // The closest point of node v's entity to p (p itself in the volume, at a vertex, or where
-  // the targets lack the entity).
-  auto project = [&](Index v, const Vec3& p) {
+/// Blends the fractions at (0 to 1, ascending) toward equal steps just enough that no step
+/// is below a quarter of an equal one: where a path turns sharply at one point (a projection
+/// that jumps near a corner), its turning's share would stack nodes onto each other.
+void keep_apart(std::vector<double>& at) {
+  const int n = static_cast<int>(at.size()) - 1;
+  const double equal = 1.0 / n, least = 0.25 * equal;
+  double blend = 0;
+  for (int t = 1; t <= n; ++t) {
+    const double step = at[t] - at[t - 1];
+    if (step < least) blend = std::max(blend, (least - step) / (equal - step));
+  }
+  for (int t = 0; t <= n; ++t) at[t] = (1 - blend) * at[t] + blend * t * equal;
+}
+
+/// Block edges on the model turning less than this keep no measure of their own
+/// (match_opposite_edges).
+constexpr double kFixedTurning = 10 * std::numbers::pi / 180;
+
+/// A block edge as it is placed: its nodes from its lower corner to its higher one, the path
+/// they are spread along (its chord, bent along a wall it runs beside, or that projected onto
+/// its curve or surface), and each node's fraction along the path: of its arc length on the
+/// model, of its chord's parameter in the volume (a bent edge keeps the chord's steps).
+struct BlockEdge {
+  std::vector<Index> nodes;
+  std::vector<Vec3> path;
+  std::vector<double> measure;  // the path's cumulative fraction at its points, 0 to 1
+  std::vector<double> at;       // one per node, 0 to 1; empty: a degenerate edge, left as it is
+  bool on_model = false;        // on a curve or across a surface: its nodes are projected
+  bool fixed = false;           // on the model and turning: its own measure stands
+};
+
+/// The closest point of node v's entity (node_entities.hpp) to p: p itself in the volume, at a
+/// vertex, or where the targets lack the entity.
+struct OntoEntity {
+  const std::vector<std::vector<int>>& ent;
+  const Projector& targets;
+  Vec3 operator()(Index v, const Vec3& p) const {
     const auto& s = ent[v];
     if (s.size() == 1 && targets.has_surface(s[0])) return targets.project_to_surface(s[0], p);
     if (s.size() == 2 && targets.has_curve(s[0], s[1])) return targets.project_to_curve(s[0], s[1], p);
     return p;
-  };
-  std::vector<char> placed(m.nodes.size(), 0);
-  for (Index v = 0; v < blocks.num_nodes(); ++v) placed[v] = 1;  // block corners stay
-
-  std::vector<int> surfaces;  // the model surfaces on the boundary (the targets have no cut)
-  for (const auto& hl : r.labels)
-    for (int l : hl)
-      if (l >= 0 && targets.has_surface(l)) surfaces.push_back(l);
-  std::sort(surfaces.begin(), surfaces.end());
-  surfaces.erase(std::unique(surfaces.begin(), surfaces.end()), surfaces.end());
-
-  std::vector<Lattice> lat(blocks.hexes.size());
-  for (Index h = 0, first = 0; h < blocks.num_hexes(); ++h) {
-    lat[h] = {d[h], first, &m};
-    first += static_cast<Index>(d[h][0]) * d[h][1] * d[h][2];
   }
+};
 
-  // 1. Block edges: their inner nodes at equal arc length along the projection of the chord.
-  for (Index h = 0; h < blocks.num_hexes(); ++h) {
+/// The block edge through `nodes` (corner to corner) with its path and its nodes' natural
+/// fractions: on the model at equal measure (ascending its turning, path_measure), in the
+/// volume at equal steps of its chord. `surfaces`: the model's surfaces on the boundary; an
+/// edge in the volume or across one surface that `may_bend` follows a wall it runs beside
+/// (surface_along), and is then added to `bent`.
+BlockEdge block_edge(std::vector<Index> nodes, const HexMesh& m, const OntoEntity& onto, const std::vector<int>& surfaces,
+                     bool may_bend, std::vector<std::array<Index, 2>>& bent) {
+  BlockEdge be;
+  be.nodes = std::move(nodes);
+  const int n = static_cast<int>(be.nodes.size()) - 1;
+  const Index mid = be.nodes[n / 2];
+  const std::vector<int>& own = onto.ent[mid];
+  const Vec3 a = m.nodes[be.nodes.front()], b = m.nodes[be.nodes.back()];
+  be.on_model = !own.empty();
+  // In the volume an edge is straight, or runs along the surface it runs beside. An edge
+  // across one surface (not on a curve) beside another surface follows that one too, then its
+  // own, where its chord would pass beyond that wall: a layer's far edge on a flat end face
+  // bends with the curved wall it lines. (Where the chord only comes close, the smoothing of
+  // the nodes on a plane does better: a hole 0.47 from a side, min SJ 0.84 against 0.21 when
+  // bent from a quarter of the offset.)
+  AlongSurface w;
+  if (may_bend && own.size() <= 1) {
+    std::vector<int> others;
+    for (int l : surfaces)
+      if (own.empty() || l != own[0]) others.push_back(l);
+    w = surface_along(a, b, others, onto.targets, own);
+    if (w.surface >= 0) bent.push_back({be.nodes.front(), be.nodes.back()});
+  }
+  const int M = 16 * n;
+  be.path.resize(M + 1);
+  for (int k = 0; k <= M; ++k) {
+    const double t = double(k) / M;
+    const Vec3 p = w.surface >= 0 ? along(w, a, b, t, onto.targets) : a + (b - a) * t;
+    be.path[k] = k == 0 ? a : k == M ? b : be.on_model ? onto(mid, p) : p;
+  }
+  const PathMeasure pm = path_measure(be.path);
+  if (pm.length.empty()) return be;  // a degenerate block edge
+  be.fixed = be.on_model && pm.turning >= kFixedTurning;
+  if (!be.on_model) {
+    for (int k = 0; k <= M; ++k) be.measure.push_back(double(k) / M);
+    for (int t = 0; t <= n; ++t) be.at.push_back(double(t) / n);
+    return be;
+  }
+  be.measure = pm.length;
+  for (int t = 0; t <= n; ++t) {
+    const auto [k, f] = locate(pm.with_turning, double(t) / n);
+    be.at.push_back(pm.length[k - 1] + (pm.length[k] - pm.length[k - 1]) * f);
+  }
+  keep_apart(be.at);
+  return be;
+}
+
+/// Opposite edges of a block face spread their nodes alike. An edge on a curve or surface
+/// that turns keeps its own measure (kFixedTurning); every other edge takes the mean of its
+/// opposite edges' fractions, over every block face it bounds (Gauss-Seidel sweeps). A Coons
+/// patch between a fillet's edge, its nodes gathered on the fillet, and a straight edge spread
+/// by length slants its rows and flattens its hexes: a rounded pocket's ring of blocks, 11
+/// inverted hexes as placed; matched, none.
+void match_opposite_edges(std::vector<BlockEdge>& E, const HexMesh& blocks, const std::vector<std::array<int, 12>>& of_block) {
+  struct Opposite {
+    int edge;
+    bool reversed;
+  };
+  std::vector<std::vector<Opposite>> opp(E.size());
+  for (Index h = 0; h < blocks.num_hexes(); ++h)
+    for (int f = 0; f < 6; ++f) {
+      const auto& c = ref::kFaces[f];
+      const auto side = ref::face_edges(f);
+      for (int k = 0; k < 4; ++k) {
+        // Side k runs c[k] -> c[k+1]; its opposite, parallel to it, c[k+3] -> c[k+2].
+        const int e = of_block[h][side[k]], o = of_block[h][side[(k + 2) % 4]];
+        if (e < 0 || o < 0 || E[o].at.empty()) continue;
+        const bool e_forward = blocks.hexes[h][c[k]] == E[e].nodes.front();
+        const bool o_forward = blocks.hexes[h][c[(k + 3) % 4]] == E[o].nodes.front();
+        opp[e].push_back({o, e_forward != o_forward});
+      }
+    }
+  for (int sweep = 0; sweep < 64; ++sweep) {
+    double change = 0;
+    for (size_t e = 0; e < E.size(); ++e) {
+      if (E[e].fixed || E[e].at.empty() || opp[e].empty()) continue;
+      const int n = static_cast<int>(E[e].at.size()) - 1;
+      for (int t = 1; t < n; ++t) {
+        double sum = 0;
+        for (const Opposite& o : opp[e]) sum += o.reversed ? 1 - E[o.edge].at[n - t] : E[o.edge].at[t];
+        const double x = sum / static_cast<double>(opp[e].size());
+        change = std::max(change, std::abs(x - E[e].at[t]));
+        E[e].at[t] = x;
+      }
+    }
+    if (change < 1e-6) break;
+  }
+}
+
+/// The block edges of every block of `lat` (each once), and of_block[h][e]: block h's local
+/// edge e among them (-1 where it has no inner node).
+std::vector<BlockEdge> block_edges(const HexMesh& m, const std::vector<Lattice>& lat, const OntoEntity& onto,
+                                   const std::vector<int>& surfaces, const std::set<std::array<Index, 2>>& straight,
+                                   std::vector<std::array<int, 12>>& of_block, std::vector<std::array<Index, 2>>& bent) {
+  std::vector<BlockEdge> E;
+  of_block.assign(lat.size(), {});
+  std::map<std::array<Index, 3>, int> edge_id;  // corners ascending, and the node next to the first
+  for (size_t h = 0; h < lat.size(); ++h) {
     const Lattice& L = lat[h];
     for (int e = 0; e < 12; ++e) {
+      of_block[h][e] = -1;
       const int g = ref::edge_group(e);
       const int n = L.n[g];
       if (n < 2) continue;
@@ -321,50 +446,23 @@ std::vector<std::array<Index, 2>> place_on_model(Refined& r, const HexMesh& bloc
         q[g] = t;
         return L.node(q[0], q[1], q[2]);
       };
-      if (placed[node(1)]) continue;  // shared with a block done before
-      const Index mid = node(n / 2);
-      const Vec3 a = m.nodes[node(0)], b = m.nodes[node(n)];
-      std::array<Index, 2> corners{node(0), node(n)};
-      if (corners[0] > corners[1]) std::swap(corners[0], corners[1]);
-      const bool may_bend = !straight.count(corners);
-      if (ent[mid].empty()) {  // in the volume: straight, or along the surface it runs beside
-        const AlongSurface w = may_bend ? surface_along(a, b, surfaces, targets, {}) : AlongSurface{};
-        if (w.surface >= 0) bent.push_back(corners);
-        for (int t = 1; t < n; ++t) {
-          if (w.surface >= 0) m.nodes[node(t)] = along(w, a, b, double(t) / n, targets);
-          placed[node(t)] = 1;
-        }
-        continue;
-      }
-      const int M = 16 * n;
-      std::vector<Vec3> s(M + 1);
-      // An edge across one surface (not on a curve) beside another surface follows that one too,
-      // then its own, where its chord would pass beyond that wall: a layer's far edge on a flat
-      // end face bends with the curved wall it lines. (Where the chord only comes close, the
-      // smoothing of the nodes on a plane does better: a hole 0.47 from a side, min SJ 0.84
-      // against 0.21 when bent from a quarter of the offset.)
-      AlongSurface w;
-      if (ent[mid].size() == 1 && may_bend) {
-        std::vector<int> others;
-        for (int l : surfaces)
-          if (l != ent[mid][0]) others.push_back(l);
-        w = surface_along(a, b, others, targets, ent[mid]);
-        if (w.surface >= 0) bent.push_back(corners);
-      }
-      auto chord = [&](double t) { return w.surface >= 0 ? along(w, a, b, t, targets) : a + (b - a) * t; };
-      for (int k = 0; k <= M; ++k) s[k] = k == 0 ? a : k == M ? b : project(mid, chord(double(k) / M));
-      const std::vector<Vec3> inner = equal_measure_points(s, n);
-      if (inner.empty()) continue;  // a degenerate block edge: left as it is
-      for (int t = 1; t < n; ++t) {
-        const Index v = node(t);
-        m.nodes[v] = project(v, inner[t - 1]);
-        placed[v] = 1;
-      }
+      const bool forward = node(0) < node(n);
+      const std::array<Index, 3> key{std::min(node(0), node(n)), std::max(node(0), node(n)), forward ? node(1) : node(n - 1)};
+      auto [it, fresh] = edge_id.try_emplace(key, static_cast<int>(E.size()));
+      of_block[h][e] = it->second;
+      if (!fresh) continue;  // shared with a block done before
+      std::vector<Index> nodes;
+      for (int t = 0; t <= n; ++t) nodes.push_back(node(forward ? t : n - t));
+      const bool may_bend = !straight.count({nodes.front(), nodes.back()});
+      E.push_back(block_edge(std::move(nodes), m, onto, surfaces, may_bend, bent));
     }
   }
+  return E;
+}
 
-  // 2. Block faces: Coons patches of their four edges, projected onto the face's surface.
-  for (Index h = 0; h < blocks.num_hexes(); ++h) {
+/// Block faces: Coons patches of their four edges (placed), projected onto the face's surface.
+void place_block_faces(HexMesh& m, const std::vector<Lattice>& lat, const OntoEntity& onto, std::vector<char>& placed) {
+  for (size_t h = 0; h < lat.size(); ++h) {
     const Lattice& L = lat[h];
     for (int f = 0; f < 6; ++f) {
       const int a = ref::face_axis(f), u = (a + 1) % 3, w = (a + 2) % 3;
@@ -385,14 +483,17 @@ std::vector<std::array<Index, 2>> place_on_model(Refined& r, const HexMesh& bloc
                          (P(0, 0) * ((1 - s) * (1 - t)) + P(nu, 0) * (s * (1 - t)) + P(0, nw) * ((1 - s) * t) +
                           P(nu, nw) * (s * t));
           const Index v = node(i, k);
-          m.nodes[v] = project(v, p);
+          m.nodes[v] = onto(v, p);
           placed[v] = 1;
         }
     }
   }
 
-  // 3. Block interiors: transfinite interpolation of the six faces.
-  for (Index h = 0; h < blocks.num_hexes(); ++h) {
+}
+
+/// Block interiors: transfinite interpolation of the six faces (placed).
+void place_block_interiors(HexMesh& m, const std::vector<Lattice>& lat) {
+  for (size_t h = 0; h < lat.size(); ++h) {
     const Lattice& L = lat[h];
     const auto [n0, n1, n2] = L.n;
     auto X = [&](int i, int j, int l) { return m.nodes[L.node(i, j, l)]; };
@@ -414,6 +515,54 @@ std::vector<std::array<Index, 2>> place_on_model(Refined& r, const HexMesh& bloc
           m.nodes[L.node(i, j, l)] = p;
         }
   }
+}
+
+}  // namespace
+
+std::vector<std::array<Index, 2>> place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d,
+                                                 const Projector& targets,
+                                                 const std::set<std::array<Index, 2>>& straight) {
+  std::vector<std::array<Index, 2>> bent;
+  if (r.labels.empty()) return bent;  // no surfaces: the trilinear placement stands
+  HexMesh& m = r.mesh;
+  const Topology topo = build_topology(m);
+  const std::vector<std::vector<int>> ent = node_surface_labels(m, topo, r.labels);
+  const OntoEntity onto{ent, targets};
+  std::vector<char> placed(m.nodes.size(), 0);
+  for (Index v = 0; v < blocks.num_nodes(); ++v) placed[v] = 1;  // block corners stay
+
+  std::vector<int> surfaces;  // the model surfaces on the boundary (the targets have no cut)
+  for (const auto& hl : r.labels)
+    for (int l : hl)
+      if (l >= 0 && targets.has_surface(l)) surfaces.push_back(l);
+  std::sort(surfaces.begin(), surfaces.end());
+  surfaces.erase(std::unique(surfaces.begin(), surfaces.end()), surfaces.end());
+
+  std::vector<Lattice> lat(blocks.hexes.size());
+  for (Index h = 0, first = 0; h < blocks.num_hexes(); ++h) {
+    lat[h] = {d[h], first, &m};
+    first += static_cast<Index>(d[h][0]) * d[h][1] * d[h][2];
+  }
+
+  // 1. Block edges: their paths (the chord, bent along a wall it runs beside, projected onto
+  // its curve or surface) and their nodes' measures along them; then opposite edges matched.
+  std::vector<std::array<int, 12>> of_block;
+  std::vector<BlockEdge> E = block_edges(m, lat, onto, surfaces, straight, of_block, bent);
+  match_opposite_edges(E, blocks, of_block);
+  for (BlockEdge& be : E) {
+    const int n = static_cast<int>(be.nodes.size()) - 1;
+    for (int t = 1; t < n; ++t) {
+      const Index v = be.nodes[t];
+      placed[v] = 1;
+      if (be.at.empty()) continue;  // a degenerate block edge: left as it is
+      const auto [k, f] = locate(be.measure, be.at[t]);
+      const Vec3 p = be.path[k - 1] + (be.path[k] - be.path[k - 1]) * f;
+      m.nodes[v] = be.on_model ? onto(v, p) : p;
+    }
+  }
+
+  place_block_faces(m, lat, onto, placed);
+  place_block_interiors(m, lat);
   std::sort(bent.begin(), bent.end());
   return bent;
 }
