@@ -1,6 +1,7 @@
 #include "ops/pillow.hpp"
 
 #include <algorithm>
+#include <sstream>
 #include <functional>
 #include <numeric>
 #include <unordered_map>
@@ -88,6 +89,14 @@ PillowResult refuse(PillowRefusal r, std::string msg) {
   return p;
 }
 
+/// " at (x, y, z)": where edge e's middle is, for a refusal's message.
+std::string edge_at(const HexMesh& m, const Topology& t, Index e) {
+  const Vec3 p = (m.nodes[t.edges[e][0]] + m.nodes[t.edges[e][1]]) * 0.5;
+  std::ostringstream o;
+  o << " at (" << p.x << ", " << p.y << ", " << p.z << ")";
+  return o.str();
+}
+
 /// Every quad of F is a face of the mesh, listed once.
 PillowResult check_quads_listed(const HexMesh& m, const Topology& t, std::span<const HexFace> F, Analysis& A) {
   A.in_f.assign(t.num_faces(), -1);
@@ -108,15 +117,15 @@ PillowResult check_quads_listed(const HexMesh& m, const Topology& t, std::span<c
 }
 
 /// The edges of F and their number of quads: at most 2 each.
-PillowResult check_manifold_edges(const Topology& t, std::span<const HexFace> F, Analysis& A) {
+PillowResult check_manifold_edges(const HexMesh& m, const Topology& t, std::span<const HexFace> F, Analysis& A) {
   for (const HexFace& q : F)
     for (int le : ref::face_edges(q.local)) ++A.edge_count[t.hex_edges[q.hex][le]];
   for (auto [e, c] : A.edge_count)
     if (c > 2)
       return refuse(PillowRefusal::NonManifoldEdge, "edge " + std::to_string(e) + " (nodes " +
                                                         std::to_string(t.edges[e][0]) + ", " +
-                                                        std::to_string(t.edges[e][1]) + ") lies in " +
-                                                        std::to_string(c) + " quads of the set");
+                                                        std::to_string(t.edges[e][1]) + ")" + edge_at(m, t, e) +
+                                                        " lies in " + std::to_string(c) + " quads of the set");
   return {};
 }
 
@@ -213,7 +222,7 @@ PillowResult check_border_loops(const Topology& t, const Analysis& A) {
 
 /// Separation around every edge of F, on the chosen side; the fans give the labels of the new
 /// side faces.
-PillowResult check_separation(const Topology& t, std::span<const HexFace> F, Analysis& A) {
+PillowResult check_separation(const HexMesh& m, const Topology& t, std::span<const HexFace> F, Analysis& A) {
   for (size_t i = 0; i < F.size(); ++i)
     for (int le : ref::face_edges(F[i].local)) {
       Index e = t.hex_edges[F[i].hex][le];
@@ -229,7 +238,7 @@ PillowResult check_separation(const Topology& t, std::span<const HexFace> F, Ana
       if (ok && end.boundary) ok = c == 1;
       if (!ok)
         return refuse(PillowRefusal::NotSeparating,
-                      "going around edge " + std::to_string(e) + " from quad " + std::to_string(i) +
+                      "going around edge " + std::to_string(e) + edge_at(m, t, e) + " from quad " + std::to_string(i) +
                           " on the chosen side " +
                           (end.hex == kNone ? "does not close"
                            : end.boundary   ? "reaches the mesh boundary"
@@ -308,9 +317,9 @@ Analysis analyse(const HexMesh& m, const Topology& t, std::span<const HexFace> F
     return A;
   }
   const std::function<PillowResult()> checks[] = {
-      [&] { return check_quads_listed(m, t, F, A); }, [&] { return check_manifold_edges(t, F, A); },
+      [&] { return check_quads_listed(m, t, F, A); }, [&] { return check_manifold_edges(m, t, F, A); },
       [&] { return check_fans(m, t, F, A); },         [&] { return check_border_loops(t, A); },
-      [&] { return check_separation(t, F, A); },      [&] { return find_side_hexes(m, t, F, A); }};
+      [&] { return check_separation(m, t, F, A); },      [&] { return find_side_hexes(m, t, F, A); }};
   for (const auto& check : checks)
     if (PillowResult r = check(); !r.ok()) {
       A.result = std::move(r);
