@@ -390,6 +390,9 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
     EXPECT_EQ(j["status"], "ok");
     EXPECT_EQ(j["blocks"], p.blocks);
     EXPECT_EQ(j["refined"]["inverted"], 0);
+    // Valid by construction: as placed on the model, before its smoothing (step 6 spreads
+    // opposite block edges alike; the blind hole over a tunnel folded 11 hexes before).
+    EXPECT_EQ(j["refined"]["placed"]["inverted"], 0);
     EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), 0.3);
     const funsheet::HexMesh m = funsheet::io::read_hex_mesh((out / "mesh.vtk").string());
     funsheet::Vec3 lo = m.nodes[0], hi = m.nodes[0];
@@ -553,7 +556,10 @@ TEST(GenerateCad, SlotWithRoundEndsGivesTheBlindHolesBlocks) {
 // each rim's 4 block nodes sit at the corners' middles, derived in the .geo, and the block
 // smoothing keeps each on its corner's arc (BendGuard::allows): within 1e-3 of the circle of
 // radius 0.5 round the corner's centre, and more than 0.05 past the centre along both axes
-// (off the straight sides, where the arc's ends are).
+// (off the straight sides, where the arc's ends are). Each wall face's rim edge then gathers
+// its nodes on the two corners' arcs, and the block edge opposite it is spread alike
+// (ops/refine.hpp, place_on_model): spread by its length, the ring of blocks folded 11 refined
+// hexes as placed and the smoothed mesh's minimum was 0.35; now none, and at least 0.6.
 TEST(GenerateCad, RoundedPocketHasItsRimNodesInItsCorners) {
   const std::string step = corpus("cad/rounded_pocket.step");
   fs::path out = scratch("cad_rounded_pocket");
@@ -562,7 +568,8 @@ TEST(GenerateCad, RoundedPocketHasItsRimNodesInItsCorners) {
   EXPECT_EQ(j["status"], "ok");
   EXPECT_EQ(j["blocks"], 58);
   EXPECT_EQ(j["refined"]["inverted"], 0);
-  EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), 0.3);
+  EXPECT_EQ(j["refined"]["placed"]["inverted"], 0);
+  EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), 0.6);
   const funsheet::HexMesh b = funsheet::io::read_hex_mesh((out / "blocks.vtk").string());
   std::set<funsheet::Index> used;
   for (const funsheet::Hex& h : b.hexes) used.insert(h.begin(), h.end());

@@ -294,6 +294,9 @@ TEST(Pillow, MutatedSurfacesAreRefusedEachWithItsReason) {
     auto f = cube;
     f.push_back(face_at(m, t, {2, 1.5, 3.5}));
     EXPECT_EQ(check(f, 0), PillowRefusal::NonManifoldEdge);
+    // The message says where: the edge (2, 1, 3)-(2, 2, 3) it shares with the top.
+    const std::string msg = check_pillow_set(m, t, orient_faces(m, t, f, 0)).message;
+    EXPECT_NE(msg.find("at (2, 1.5, 3) lies in 3 quads"), std::string::npos) << msg;
   }
   // A pinch: a quad touching the surface at its corner (3,3,3) only.
   {

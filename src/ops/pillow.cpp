@@ -1,9 +1,9 @@
 #include "ops/pillow.hpp"
 
 #include <algorithm>
-#include <sstream>
 #include <functional>
 #include <numeric>
+#include <sstream>
 #include <unordered_map>
 
 #include "mesh/reference_hex.hpp"
