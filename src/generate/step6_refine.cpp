@@ -140,6 +140,11 @@ RefinedStage refine_at_k1(const BlockStage& b, const std::string& why) {
   return R;
 }
 
+/// Whether quality a has fewer inverted hexes than b, or as many and a higher minimum.
+bool fewer_folds(const QualitySummary& a, const QualitySummary& b) {
+  return a.inverted < b.inverted || (a.inverted == b.inverted && a.min_scaled_jacobian > b.min_scaled_jacobian);
+}
+
 /// The blocks refined with divisions d and placed on the model (ops/refine.hpp). A block edge
 /// that runs beside a curved surface bends with it (a layer's far side along a hole's wall);
 /// where a block is thin beside the bend, its refined hexes fold (the off-centre hole: the
@@ -148,39 +153,43 @@ RefinedStage refine_at_k1(const BlockStage& b, const std::string& why) {
 /// with an inverted refined hex, are kept straight, and the blocks placed again, up to 4
 /// times, as long as that lowers the count of inverted hexes. Returns the first placement,
 /// then the one with the fewest inverted hexes (then the highest minimum scaled Jacobian)
-/// when that is another, each with its quality.
+/// when that is another, each with its quality. The edges of those blocks are graded too
+/// (place_on_model): at the full turning share a projection that kinks stacks nodes (the bosses
+/// on a half cylinder fold 106 and 72 hexes so), while the full share resolves small fillets
+/// elsewhere (graded everywhere, pythonocc's sample part ends 0.57 from its model after the
+/// first round, against 0.25; its tolerance 0.40).
 struct Placement {
   Refined refined;
   QualitySummary quality;
 };
 std::vector<Placement> placements(const BlockStage& b, const Divisions& d, const Projector& targets) {
-  std::set<std::array<Index, 2>> straight;
+  std::set<std::array<Index, 2>> straight, graded;
   std::vector<Placement> out;
   QualitySummary best_q;
   for (int attempt = 0; attempt < 4; ++attempt) {
     Refined rf = refine(b.blocks, b.block_labels, d);
-    const std::vector<std::array<Index, 2>> bent = place_on_model(rf, b.blocks, d, targets, straight);
+    const std::vector<std::array<Index, 2>> bent = place_on_model(rf, b.blocks, d, targets, straight, graded);
     const QualitySummary q = summarize_quality(rf.mesh);
-    const bool better = attempt == 0 || q.inverted < best_q.inverted ||
-                        (q.inverted == best_q.inverted && q.min_scaled_jacobian > best_q.min_scaled_jacobian);
+    const bool better = attempt == 0 || fewer_folds(q, best_q);
     if (!better) break;
     if (out.size() == 2) out.pop_back();
     out.push_back({std::move(rf), q});
     best_q = q;
     if (q.inverted == 0) break;
-    // The bent edges of the blocks with an inverted hex.
+    // The edges of the blocks with an inverted hex: graded, and straight where they bent.
     const Refined& last = out.back().refined;
     std::set<Index> folded;
     for (Index h = 0; h < last.mesh.num_hexes(); ++h)
       if (scaled_jacobian(last.mesh, h) <= 0) folded.insert(last.parent[h]);
-    const size_t before = straight.size();
+    const size_t before = straight.size() + graded.size();
     for (Index k : folded)
       for (int e = 0; e < 12; ++e) {
         std::array<Index, 2> c{b.blocks.hexes[k][ref::kEdges[e][0]], b.blocks.hexes[k][ref::kEdges[e][1]]};
         if (c[0] > c[1]) std::swap(c[0], c[1]);
+        graded.insert(c);
         if (std::binary_search(bent.begin(), bent.end(), c)) straight.insert(c);
       }
-    if (straight.size() == before) break;  // nothing left to straighten
+    if (straight.size() + graded.size() == before) break;  // nothing left to change
   }
   return out;
 }

@@ -250,7 +250,7 @@ struct PathMeasure {
   double turning = 0;  // radians
 };
 
-PathMeasure path_measure(const std::vector<Vec3>& s) {
+PathMeasure path_measure(const std::vector<Vec3>& s, bool graded) {
   const int M = static_cast<int>(s.size()) - 1;
   std::vector<double> seg(M + 1, 0), turn(M + 1, 0);
   double total_len = 0;
@@ -266,7 +266,7 @@ PathMeasure path_measure(const std::vector<Vec3>& s) {
     }
   }
   if (!(total_len > 0)) return {};
-  const double share = pm.turning > 1e-3 ? std::min(1.0, pm.turning / (std::numbers::pi / 2)) : 0.0;
+  const double share = !(pm.turning > 1e-3) ? 0.0 : graded ? std::min(1.0, pm.turning / (std::numbers::pi / 2)) : 1.0;
   pm.length.assign(M + 1, 0);
   pm.with_turning.assign(M + 1, 0);
   for (int k = 1; k <= M; ++k) {
@@ -337,7 +337,7 @@ struct OntoEntity {
 /// edge in the volume or across one surface that `may_bend` follows a wall it runs beside
 /// (surface_along), and is then added to `bent`.
 BlockEdge block_edge(std::vector<Index> nodes, const HexMesh& m, const OntoEntity& onto, const std::vector<int>& surfaces,
-                     bool may_bend, std::vector<std::array<Index, 2>>& bent) {
+                     bool may_bend, bool graded, std::vector<std::array<Index, 2>>& bent) {
   BlockEdge be;
   be.nodes = std::move(nodes);
   const int n = static_cast<int>(be.nodes.size()) - 1;
@@ -366,7 +366,7 @@ BlockEdge block_edge(std::vector<Index> nodes, const HexMesh& m, const OntoEntit
     const Vec3 p = w.surface >= 0 ? along(w, a, b, t, onto.targets) : a + (b - a) * t;
     be.path[k] = k == 0 ? a : k == M ? b : be.on_model ? onto(mid, p) : p;
   }
-  const PathMeasure pm = path_measure(be.path);
+  const PathMeasure pm = path_measure(be.path, graded);
   if (pm.length.empty()) return be;  // a degenerate block edge
   be.fixed = be.on_model && pm.turning >= kFixedTurning;
   if (!be.on_model) {
@@ -379,7 +379,7 @@ BlockEdge block_edge(std::vector<Index> nodes, const HexMesh& m, const OntoEntit
     const auto [k, f] = locate(pm.with_turning, double(t) / n);
     be.at.push_back(pm.length[k - 1] + (pm.length[k] - pm.length[k - 1]) * f);
   }
-  keep_apart(be.at);
+  if (graded) keep_apart(be.at);
   return be;
 }
 
@@ -429,7 +429,8 @@ void match_opposite_edges(std::vector<BlockEdge>& E, const HexMesh& blocks, cons
 /// edge e among them (-1 where it has no inner node).
 std::vector<BlockEdge> block_edges(const HexMesh& m, const std::vector<Lattice>& lat, const OntoEntity& onto,
                                    const std::vector<int>& surfaces, const std::set<std::array<Index, 2>>& straight,
-                                   std::vector<std::array<int, 12>>& of_block, std::vector<std::array<Index, 2>>& bent) {
+                                   const std::set<std::array<Index, 2>>& graded, std::vector<std::array<int, 12>>& of_block,
+                                   std::vector<std::array<Index, 2>>& bent) {
   std::vector<BlockEdge> E;
   of_block.assign(lat.size(), {});
   std::map<std::array<Index, 3>, int> edge_id;  // corners ascending, and the node next to the first
@@ -453,8 +454,8 @@ std::vector<BlockEdge> block_edges(const HexMesh& m, const std::vector<Lattice>&
       if (!fresh) continue;  // shared with a block done before
       std::vector<Index> nodes;
       for (int t = 0; t <= n; ++t) nodes.push_back(node(forward ? t : n - t));
-      const bool may_bend = !straight.count({nodes.front(), nodes.back()});
-      E.push_back(block_edge(std::move(nodes), m, onto, surfaces, may_bend, bent));
+      const std::array<Index, 2> corners{nodes.front(), nodes.back()};
+      E.push_back(block_edge(std::move(nodes), m, onto, surfaces, !straight.count(corners), graded.count(corners) > 0, bent));
     }
   }
   return E;
@@ -521,7 +522,8 @@ void place_block_interiors(HexMesh& m, const std::vector<Lattice>& lat) {
 
 std::vector<std::array<Index, 2>> place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d,
                                                  const Projector& targets,
-                                                 const std::set<std::array<Index, 2>>& straight) {
+                                                 const std::set<std::array<Index, 2>>& straight,
+                                                 const std::set<std::array<Index, 2>>& graded) {
   std::vector<std::array<Index, 2>> bent;
   if (r.labels.empty()) return bent;  // no surfaces: the trilinear placement stands
   HexMesh& m = r.mesh;
@@ -547,7 +549,7 @@ std::vector<std::array<Index, 2>> place_on_model(Refined& r, const HexMesh& bloc
   // 1. Block edges: their paths (the chord, bent along a wall it runs beside, projected onto
   // its curve or surface) and their nodes' measures along them; then opposite edges matched.
   std::vector<std::array<int, 12>> of_block;
-  std::vector<BlockEdge> E = block_edges(m, lat, onto, surfaces, straight, of_block, bent);
+  std::vector<BlockEdge> E = block_edges(m, lat, onto, surfaces, straight, graded, of_block, bent);
   match_opposite_edges(E, blocks, of_block);
   for (BlockEdge& be : E) {
     const int n = static_cast<int>(be.nodes.size()) - 1;

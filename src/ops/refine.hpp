@@ -56,11 +56,20 @@ Divisions divisions_from_sheets(const Sheets& sheets, const std::vector<int>& sh
 /// projected onto that); other edges in the volume stay straight. Block corners do not move. A
 /// node's entity is that of its boundary faces' surface labels (node_entities.hpp); entities
 /// the targets do not have are left as interpolated.
+/// An edge on the model spreads its nodes at equal measure: arc length plus as much again for
+/// its turning where it bends (a fillet between flats gets its share of the nodes); an edge
+/// turning less than 10 degrees (in the volume, on a plane, along a straight curve) spreads
+/// them as the edges opposite it across its block faces do, so a face's Coons patch does not
+/// slant its rows between a fillet's edge and a straight one. `graded`: block edges (corner
+/// nodes ascending) whose turning's share grows with the turning instead (full at 90 degrees)
+/// and whose steps are none below a quarter of an equal one (a projection that kinks does not
+/// stack nodes there).
 /// `straight`: block edges (their two corner nodes, ascending) kept on their chord (or its
 /// projection) even where they run beside a surface. Returns the block edges it bent along
 /// a surface they run beside, ascending.
 std::vector<std::array<Index, 2>> place_on_model(Refined& r, const HexMesh& blocks, const Divisions& d,
                                                  const Projector& targets,
-                                                 const std::set<std::array<Index, 2>>& straight = {});
+                                                 const std::set<std::array<Index, 2>>& straight = {},
+                                                 const std::set<std::array<Index, 2>>& graded = {});
 
 }  // namespace funsheet
