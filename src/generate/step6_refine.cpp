@@ -153,7 +153,8 @@ bool fewer_folds(const QualitySummary& a, const QualitySummary& b) {
 /// with an inverted refined hex, are kept straight, and the blocks placed again, up to 4
 /// times, as long as that lowers the count of inverted hexes. Returns the first placement,
 /// then the one with the fewest inverted hexes (then the highest minimum scaled Jacobian)
-/// when that is another, each with its quality. The edges of those blocks are graded too
+/// when that is another, and when that still folds, the blocks placed with every edge graded;
+/// each with its quality. The edges of the blocks that fold are graded too
 /// (place_on_model): at the full turning share a projection that kinks stacks nodes (the bosses
 /// on a half cylinder fold 106 and 72 hexes so), while the full share resolves small fillets
 /// elsewhere (graded everywhere, pythonocc's sample part ends 0.57 from its model after the
@@ -161,6 +162,7 @@ bool fewer_folds(const QualitySummary& a, const QualitySummary& b) {
 struct Placement {
   Refined refined;
   QualitySummary quality;
+  bool all_graded = false;  // every edge graded: a fallback, not kept for being valid
 };
 std::vector<Placement> placements(const BlockStage& b, const Divisions& d, const Projector& targets) {
   std::set<std::array<Index, 2>> straight, graded;
@@ -191,6 +193,14 @@ std::vector<Placement> placements(const BlockStage& b, const Divisions& d, const
       }
     if (straight.size() + graded.size() == before) break;  // nothing left to change
   }
+  if (out.back().quality.inverted > 0) {  // and every edge graded, from the start
+    for (const Hex& k : b.blocks.hexes)
+      for (const auto& e : ref::kEdges) graded.insert({std::min(k[e[0]], k[e[1]]), std::max(k[e[0]], k[e[1]])});
+    Refined rf = refine(b.blocks, b.block_labels, d);
+    place_on_model(rf, b.blocks, d, targets, {}, graded);
+    const QualitySummary q = summarize_quality(rf.mesh);
+    out.push_back({std::move(rf), q, true});
+  }
   return out;
 }
 
@@ -209,24 +219,32 @@ void refine_once(const BRep& model, const Projector& targets, const GenerateOpti
   // untangle and smooth. On a faceted model they were placed on the facets, and smoothing
   // them along the facets is what evens them out (gmds' quarter crown: min SJ 0.04 kept).
   if (model.cad) so.keep = [&](const std::vector<int>& e) { return curved_entity(model, e); };
-  // A placement valid by construction is kept. One that still folds after the straightening
-  // is smoothed beside the first placement, and the better smoothed mesh is kept (by its
-  // inverted hexes, then its minimum): straightening part of the bent edges can leave the
-  // rest to fold worse (a blind hole 1.18 across, 0.90 deep: 0.48 from the first, 0.32 so).
+  // A placement valid by construction is kept. When the best one still folds, every
+  // placement tried is smoothed and the best smoothed mesh kept: within the Hausdorff
+  // tolerance first, then by its inverted hexes, then its minimum. Straightening part of the
+  // bent edges can leave the rest to fold worse (a blind hole 1.18 across, 0.90 deep: 0.48
+  // from the first, 0.32 so); a blind hole 0.88 across, 1.92 deep, ends 0.21 from those and
+  // 0.86 with every edge graded; pythonocc's sample part, graded everywhere, is valid as placed
+  // but 0.69 from its model (tolerance 0.40), 0.25 from the others.
   size_t chosen = placed.size() - 1;
   std::vector<HexMesh> smoothed;
   std::vector<int> sweeps;
-  if (placed.back().quality.inverted > 0 && placed.size() == 2) {
+  std::vector<double> hausdorff;
+  if ((placed.back().all_graded || placed.back().quality.inverted > 0) && placed.size() > 1) {
+    const double tolerance = opt.hausdorff_tolerance * bbox_diagonal(model.points);
     std::vector<QualitySummary> q;
+    auto better = [&](size_t i, size_t c) {
+      const bool in_i = hausdorff[i] <= tolerance, in_c = hausdorff[c] <= tolerance;
+      return in_i != in_c ? in_i : fewer_folds(q[i], q[c]);
+    };
+    chosen = 0;
     for (const Placement& p : placed) {
       smoothed.push_back(p.refined.mesh);
       sweeps.push_back(smooth(smoothed.back(), p.refined.labels, targets, so).sweeps);
       q.push_back(summarize_quality(smoothed.back()));
+      hausdorff.push_back(hausdorff_to_model(smoothed.back(), p.refined.labels, model, targets));
+      if (better(q.size() - 1, chosen)) chosen = q.size() - 1;
     }
-    chosen = q[0].inverted < q[1].inverted ||
-                     (q[0].inverted == q[1].inverted && q[0].min_scaled_jacobian > q[1].min_scaled_jacobian)
-                 ? 0
-                 : 1;
   }
   Refined& rf = placed[chosen].refined;
   R.placed_quality = placed[chosen].quality;
@@ -239,11 +257,12 @@ void refine_once(const BRep& model, const Projector& targets, const GenerateOpti
   if (smoothed.empty()) {
     R.refined = std::move(rf.mesh);
     R.smooth_sweeps_refined = smooth(R.refined, R.refined_labels, targets, so).sweeps;
+    R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);
   } else {
     R.refined = std::move(smoothed[chosen]);
     R.smooth_sweeps_refined = sweeps[chosen];
+    R.hausdorff = hausdorff[chosen];
   }
-  R.hausdorff = hausdorff_to_model(R.refined, R.refined_labels, model, targets);
 }
 
 /// The progress line of one refinement round: divisions, hexes, Hausdorff vs tolerance.

@@ -242,9 +242,9 @@ Vec3 along(const AlongSurface& w, const Vec3& a, const Vec3& b, double t, const 
 }
 
 /// A polyline's cumulative measures at its points, each from 0 to 1: by arc length, and by
-/// arc length plus a share for its turning where it bends, that share growing with the
-/// turning up to as much again as the length at 90 degrees (a fillet between flats gets its
-/// share of the nodes; a projection that is nearly straight is spread by its length).
+/// arc length plus as much again for its turning where it bends (a fillet between flats gets
+/// its share of the nodes). `graded`: that share grows with the turning instead, as much again
+/// only at 90 degrees (a projection that is nearly straight but kinks is spread by its length).
 struct PathMeasure {
   std::vector<double> length, with_turning;
   double turning = 0;  // radians
@@ -332,8 +332,8 @@ struct OntoEntity {
 };
 
 /// The block edge through `nodes` (corner to corner) with its path and its nodes' natural
-/// fractions: on the model at equal measure (ascending its turning, path_measure), in the
-/// volume at equal steps of its chord. `surfaces`: the model's surfaces on the boundary; an
+/// fractions: on the model at equal measure (path_measure; `graded`, and then kept apart), in
+/// the volume at equal steps of its chord. `surfaces`: the model's surfaces on the boundary; an
 /// edge in the volume or across one surface that `may_bend` follows a wall it runs beside
 /// (surface_along), and is then added to `bent`.
 BlockEdge block_edge(std::vector<Index> nodes, const HexMesh& m, const OntoEntity& onto, const std::vector<int>& surfaces,
