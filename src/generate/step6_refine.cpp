@@ -157,7 +157,7 @@ bool fewer_folds(const QualitySummary& a, const QualitySummary& b) {
 /// each with its quality. The edges of the blocks that fold are graded too
 /// (place_on_model): at the full turning share a projection that kinks stacks nodes (the bosses
 /// on a half cylinder fold 106 and 72 hexes so), while the full share resolves small fillets
-/// elsewhere (graded everywhere, pythonocc's sample part ends 0.57 from its model after the
+/// elsewhere (graded everywhere, pythonocc's sample part ends 0.69 from its model after the
 /// first round, against 0.25; its tolerance 0.40).
 struct Placement {
   Refined refined;
