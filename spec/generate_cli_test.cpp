@@ -596,6 +596,24 @@ TEST(GenerateCad, RoundedPocketHasItsRimNodesInItsCorners) {
   fs::remove_all(out);
 }
 
+// A deep blind hole whose placement folds however its edges are spread
+// (corpus/cad/blind_hole_deep_folding.geo: 54 inverted hexes as placed). Every placement tried
+// is smoothed and the best kept; of the first two (full turning share; the folded blocks'
+// edges graded and straightened) the better ended at min scaled Jacobian 0.21, below issue
+// 20's bar of 0.3, and the one with every edge graded at 0.86.
+TEST(GenerateCad, ADeepBlindHoleWhosePlacementFoldsKeepsTheBestSmoothedPlacement) {
+  const std::string step = corpus("cad/blind_hole_deep_folding.step");
+  fs::path out = scratch("cad_blind_hole_deep_folding");
+  const nlohmann::json j = generate_report(step, out, "");
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["blocks"], 58);
+  EXPECT_EQ(j["refined"]["inverted"], 0);
+  EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), 0.6);
+  EXPECT_TRUE(j["refined"]["hausdorff_within_tolerance"].get<bool>());
+  fs::remove_all(out);
+}
+
 // The boss near a half cylinder's end (corpus/cad/boss_near_end.geo, found by the boss
 // property): its 38 blocks are fundamental at step 5, and the block smoothing squeezed a
 // block face of the curved top to 0.003 wide along the end's semicircle, so that the check

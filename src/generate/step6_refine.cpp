@@ -231,10 +231,9 @@ void refine_once(const BRep& model, const Projector& targets, const GenerateOpti
   std::vector<int> sweeps;
   std::vector<double> hausdorff;
   if ((placed.back().all_graded || placed.back().quality.inverted > 0) && placed.size() > 1) {
-    const double tolerance = opt.hausdorff_tolerance * bbox_diagonal(model.points);
     std::vector<QualitySummary> q;
-    auto better = [&](size_t i, size_t c) {
-      const bool in_i = hausdorff[i] <= tolerance, in_c = hausdorff[c] <= tolerance;
+    auto better = [&](size_t i, size_t c) {  // R.hausdorff_bound <= 0: no tolerance
+      const bool in_i = hausdorff[i] <= R.hausdorff_bound, in_c = hausdorff[c] <= R.hausdorff_bound;
       return in_i != in_c ? in_i : fewer_folds(q[i], q[c]);
     };
     chosen = 0;
