@@ -339,7 +339,6 @@ TEST(GenerateTags, EveryFormatCarriesTheBoundaryQuadsAndBlocks) {
   }
 }
 
-// `funsheet check MESH --model STEP` finds the mesh fundamental on the CAD.
 // `funsheet generate STEP -o OUT ARGS --quiet`: its report; empty (and a failure) when the
 // run does not exit 0.
 static nlohmann::json generate_report(const std::string& step, const fs::path& out, const std::string& args) {
@@ -348,6 +347,16 @@ static nlohmann::json generate_report(const std::string& step, const fs::path& o
   return r.code == 0 ? nlohmann::json::parse(slurp(out / "report.json")) : nlohmann::json{};
 }
 
+// A generate report with status ok, `blocks` blocks, and a refined mesh with no inverted hex
+// whose minimum scaled Jacobian is at least `min_sj`.
+static void expect_ok_refined(const nlohmann::json& j, int blocks, double min_sj) {
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["blocks"], blocks);
+  EXPECT_EQ(j["refined"]["inverted"], 0);
+  EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), min_sj);
+}
+
+// `funsheet check MESH --model STEP` finds the mesh fundamental on the CAD.
 static void expect_fundamental_on(const fs::path& mesh, const std::string& step) {
   SCOPED_TRACE(mesh.filename().string());
   const CmdResult r = run_funsheet("check " + mesh.string() + " --model " + step + " --json");
@@ -565,11 +574,8 @@ TEST(GenerateCad, RoundedPocketHasItsRimNodesInItsCorners) {
   fs::path out = scratch("cad_rounded_pocket");
   const nlohmann::json j = generate_report(step, out, "");
   ASSERT_FALSE(j.empty());
-  EXPECT_EQ(j["status"], "ok");
-  EXPECT_EQ(j["blocks"], 58);
-  EXPECT_EQ(j["refined"]["inverted"], 0);
+  expect_ok_refined(j, 58, 0.6);
   EXPECT_EQ(j["refined"]["placed"]["inverted"], 0);
-  EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), 0.6);
   const funsheet::HexMesh b = funsheet::io::read_hex_mesh((out / "blocks.vtk").string());
   std::set<funsheet::Index> used;
   for (const funsheet::Hex& h : b.hexes) used.insert(h.begin(), h.end());
@@ -606,10 +612,7 @@ TEST(GenerateCad, ADeepBlindHoleWhosePlacementFoldsKeepsTheBestSmoothedPlacement
   fs::path out = scratch("cad_blind_hole_deep_folding");
   const nlohmann::json j = generate_report(step, out, "");
   ASSERT_FALSE(j.empty());
-  EXPECT_EQ(j["status"], "ok");
-  EXPECT_EQ(j["blocks"], 58);
-  EXPECT_EQ(j["refined"]["inverted"], 0);
-  EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), 0.6);
+  expect_ok_refined(j, 58, 0.6);
   EXPECT_TRUE(j["refined"]["hausdorff_within_tolerance"].get<bool>());
   fs::remove_all(out);
 }
