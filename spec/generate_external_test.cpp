@@ -10,10 +10,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -315,4 +317,61 @@ TEST(GenerateExternalPillow, CutsEndingOnOneNotchArePillowedAsOneSheet) {
     ++pillowed;
   EXPECT_EQ(pillowed, 22) << e;
   EXPECT_TRUE(j.contains("fundamental_mesh")) << e;
+}
+
+// The default chain runs steps 2-5 once per set of curve types (generate/chain.cpp): the
+// vertex table only judges an assignment, and the cuts and sheets follow from the types, so a
+// later link with an earlier one's types would repeat that run to the same end. The STEP tray
+// with a step: exact/derived and greedy/derived give the same types (`funsheet classify` with
+// each), and step 4 stops at the same sheet (docs/generator.md, "On models written by
+// others"). Asserted: one step 2 (one "step 2:" progress line per run), and greedy/derived's
+// attempt gives exact/derived's outcome, saying so.
+TEST(GenerateExternalChain, ALinkWithAnEarlierLinksCurveTypesIsNotRunAgain) {
+  const fs::path step = fs::path(FUNSHEET_SHARED_DIR) / "external/models/nightmare_of_polycubes/cuboid_tray_with_step.step";
+  if (!fs::exists(step)) GTEST_SKIP() << step << " absent";
+  const ClassifyRun a = classify_external("nightmare_of_polycubes/cuboid_tray_with_step.step", "--rules derived --solver exact");
+  const ClassifyRun b = classify_external("nightmare_of_polycubes/cuboid_tray_with_step.step", "--rules derived --solver greedy");
+  ASSERT_TRUE(a.json["valid"].get<bool>() && b.json["valid"].get<bool>());
+  ASSERT_EQ(a.json["curves"], b.json["curves"]) << "the two links no longer give the same types: pick another model";
+  const fs::path out = fs::temp_directory_path() / ("funsheet_generate_tray_chain_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const fs::path err = out.string() + ".err";
+  std::system((std::string(FUNSHEET_BIN) + " generate " + step.string() + " -o " + out.string() + " 2> " + err.string()).c_str());
+  const std::string e = slurp(err);
+  fs::remove(err);
+  ASSERT_TRUE(fs::exists(out / "report.json")) << e;
+  const nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  fs::remove_all(out);
+  int step2 = 0;
+  for (size_t at = e.find("step 2:"); at != std::string::npos; at = e.find("step 2:", at + 1)) ++step2;
+  EXPECT_EQ(step2, 1) << e;
+  const auto& chain = j["classification_chain"];
+  ASSERT_EQ(chain.size(), 4u);
+  EXPECT_EQ(chain[2]["solver"], "exact");
+  EXPECT_EQ(chain[3]["solver"], "greedy");
+  EXPECT_EQ(chain[3]["rules"], "derived");
+  EXPECT_EQ(chain[3]["outcome"], "pillow_refused");
+  EXPECT_EQ(chain[3]["reason"].get<std::string>().rfind("the same curve types as exact/derived (", 0), 0u) << chain[3]["reason"];
+}
+
+// Axial planes of a faceted model are fitted to its rounded points (model/brep_build.cpp): in
+// trimesh's angle block (a float STL, symmetric about x = 0), the circle C30 between S1 and S11
+// gets the plane x = 4.09e-7, and the seven circles of the bores on the symmetry plane x = 0
+// (`funsheet model --json`'s curves 31-37). Two sheets 4e-7 apart made PLC points 1e-15 apart
+// (the PLC refused, after minutes). Asserted: one axial cut normal to x, on x = 0 to within
+// 1e-12, along C30 and the seven others.
+TEST(GenerateExternalClassify, AxialPlanesWithinRoundingOfOneAnotherAreOneCut) {
+  const ClassifyRun run = classify_external("trimesh/angle_block.STL", "");
+  if (!run.present) GTEST_SKIP() << "trimesh/angle_block.STL absent";
+  ASSERT_EQ(run.exit_code, 0);
+  int along_x = 0;
+  for (const auto& c : run.json["cuts"]) {
+    if (c["kind"] != "axial" || std::abs(std::abs(c["normal"][0].get<double>()) - 1) > 1e-9) continue;
+    ++along_x;
+    EXPECT_NEAR(c["offset"].get<double>(), 0, 1e-12);
+    std::vector<int> curves = c["curves"].get<std::vector<int>>();
+    std::sort(curves.begin(), curves.end());
+    EXPECT_EQ(curves, (std::vector<int>{30, 31, 32, 33, 34, 35, 36, 37}));
+  }
+  EXPECT_EQ(along_x, 1) << run.json["cuts"].dump().substr(0, 2000);
 }

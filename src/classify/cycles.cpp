@@ -138,6 +138,11 @@ void add_axial_cuts(const BRep& b, const detail::Solid& solid, Decomposition& d)
   // on the boundary, model/cad.hpp): the section is then taken of exactly that plane.
   const bool imprinted = !b.axial_planes.empty();
   std::vector<BRep::AxialPlane> planes = imprinted ? b.axial_planes : find_axial_planes(b);
+  // A faceted model's planes through the axes of more circles first: a plane fitted to one
+  // circle's rounded points then joins the one of many that it is within rounding of (below).
+  if (!imprinted)
+    std::stable_sort(planes.begin(), planes.end(),
+                     [](const BRep::AxialPlane& p, const BRep::AxialPlane& q) { return p.curves.size() > q.curves.size(); });
   if (b.curves.empty() && b.surfaces.size() == 1 && planes.empty()) {
     if (b.genus > 0 && b.cad) {
       // A CAD torus: three centre planes leave blocks whose faces would glue boundary faces
@@ -155,12 +160,16 @@ void add_axial_cuts(const BRep& b, const detail::Solid& solid, Decomposition& d)
   }
   for (const BRep::AxialPlane& pl : planes) {
     // The plane of an earlier axial cut (two crossing bores' axes span one plane, each
-    // bore's pair holding it): one cut, along the curves of both.
+    // bore's pair holding it): one cut, along the curves of both. A faceted model's axes are
+    // fitted to its facets' rounded points, so its planes are one within 1e-5 of the model's
+    // size (trimesh's angle block: two circles' planes 4e-7 apart, whose sections would make a
+    // sliver between two sheets and PLC points 1e-15 apart); a CAD part's are exact.
     const double off = dot(pl.normal, pl.through[0]);
+    const double apart = imprinted ? 1e-9 : 1e-5;
     bool same = false;
     for (Cut& o : d.cuts)
       if (o.kind == "axial" && std::abs(std::abs(dot(o.normal, pl.normal)) - 1) < 1e-9 &&
-          std::abs(o.offset - off * (dot(o.normal, pl.normal) > 0 ? 1 : -1)) <= 1e-9 * scale) {
+          std::abs(o.offset - off * (dot(o.normal, pl.normal) > 0 ? 1 : -1)) <= apart * scale) {
         for (int c : pl.curves)
           if (std::find(o.curves.begin(), o.curves.end(), c) == o.curves.end()) o.curves.push_back(c);
         same = true;

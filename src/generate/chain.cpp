@@ -8,6 +8,7 @@
 #include "generate/steps.hpp"
 #include "model/brep.hpp"
 
+#include <algorithm>
 #include <optional>
 
 namespace funsheet::generate {
@@ -17,6 +18,11 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
   ChainResult out;
   std::optional<ChainResult> fallback;  // the first link that wrote blocks, or that stopped
   std::string no_plan;                  // every link's step 1 problem or error, for the final error
+  struct Tried {                        // a link that ran steps 2-5 and was not ok
+    classify::CurveTypes types;
+    std::string name, outcome, reason;
+  };
+  std::vector<Tried> tried;
   for (const classify::ClassifyOptions& o : classify::default_chain()) {
     const std::string name = classify::chain_name(o);
     classify::ChainAttempt attempt{o, "", ""};
@@ -31,6 +37,17 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
       detail::say(opt, "step 1: " + name + " gives no plan (" + why + "); next in the chain");
       continue;
     }
+    // The same curve types as an earlier link's give the same cuts and sheets (the vertex
+    // table only judges them), so the same steps 2-5: that link's outcome, not a second run.
+    if (auto same = std::find_if(tried.begin(), tried.end(), [&](const Tried& t) { return t.types == c.types; });
+        same != tried.end()) {
+      attempt.outcome = same->outcome;
+      attempt.reason = "the same curve types as " + same->name + " (" + same->reason + ")";
+      out.attempts.push_back(attempt);
+      if (attempt.outcome == "error") no_plan += (no_plan.empty() ? "" : "; ") + name + ": " + attempt.reason;
+      detail::say(opt, "step 1: " + name + " gives the curve types of " + same->name + "; next in the chain");
+      continue;
+    }
     Plan plan = plan_from_classification(model, c);  // cannot throw now: plan_problem is empty
     const double tc = detail::seconds_since(t0.wall0), cc = detail::cpu_seconds() - t0.cpu0;
     detail::say(opt, "step 1: classified (" + name + "); " + std::to_string(plan.cuts.size()) +
@@ -43,6 +60,7 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
       attempt.outcome = "error";
       attempt.reason = e.what();
       out.attempts.push_back(attempt);
+      tried.push_back({c.types, name, attempt.outcome, attempt.reason});
       no_plan += (no_plan.empty() ? "" : "; ") + name + ": " + e.what();
       detail::say(opt, "steps 2-5: " + name + " fails (" + std::string(e.what()) + "); next in the chain");
       continue;
@@ -63,6 +81,7 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
     attempt.outcome = status;
     attempt.reason = !r.failure.empty() ? r.failure : "status " + status;
     out.attempts.push_back(attempt);
+    tried.push_back({c.types, name, attempt.outcome, attempt.reason});
     detail::say(opt, "step 1: " + name + "'s blocks have status " + status + "; next in the chain");
     // Among links that are not ok, one that wrote blocks beats one whose pipeline stopped.
     if (!fallback || (fallback->result.stop != Stop::none && r.stop == Stop::none)) {
