@@ -62,16 +62,16 @@ nlohmann::json chain_json(const std::vector<ChainAttempt>& attempts) {
   return a;
 }
 
-Classification classify(const BRep& b, const ClassifyOptions& o) {
+Classification classify(const BRep& b, const ClassifyOptions& o, DecompositionMemo* memo) {
   Classification c;
   if (o.solver == Solver::greedy) {
     GreedyResult g = solve_greedy(b, o.rules);
-    c = classification_of(b, g.types, o);
+    c = classification_of(b, g.types, o, memo);
     c.valid = c.valid && g.ended;
     c.greedy = std::move(g);
   } else {
     ExactResult e = solve_exact(b, o.rules, o.objective, o.all, o.domain);
-    c = classification_of(b, e.satisfiable ? e.types : initial_types(b), o);
+    c = classification_of(b, e.satisfiable ? e.types : initial_types(b), o, memo);
     c.valid = c.valid && e.satisfiable;
     if (!e.satisfiable && o.domain == Domain::buildable)
       c.only_unbuildable = solve_exact(b, o.rules, Objective::none, false, Domain::table).satisfiable;
@@ -81,14 +81,21 @@ Classification classify(const BRep& b, const ClassifyOptions& o) {
   return c;
 }
 
-Classification classification_of(const BRep& b, const CurveTypes& types, const ClassifyOptions& o) {
+Classification classification_of(const BRep& b, const CurveTypes& types, const ClassifyOptions& o,
+                                 DecompositionMemo* memo) {
+  auto decomposed = [&](const CurveTypes& t) {
+    if (!memo) return decompose(b, t);
+    auto it = memo->find(t);
+    if (it == memo->end()) it = memo->emplace(t, decompose(b, t)).first;
+    return it->second;
+  };
   Classification c;
   c.options = o;
   c.initial = initial_types(b);
   c.types = types;
   c.valid = invalid_vertices(b, types, o.rules).empty();
   if (c.valid) {
-    c.decomposition = decompose(b, c.types);
+    c.decomposition = decomposed(c.types);
     // Sect. 3.3 step 4: a virtual curve closing an open cycle that runs along a model curve
     // is that curve; when the cut bisects it, it is split into two hexes by the cycle's level
     // 3 sheets: Type 2 (kept only where its ends stay valid).
@@ -103,7 +110,7 @@ Classification classification_of(const BRep& b, const CurveTypes& types, const C
         if (ok) c.types = std::move(t2), changed = true;
       }
       if (!changed) break;
-      c.decomposition = decompose(b, c.types);
+      c.decomposition = decomposed(c.types);
     }
   }
   return c;

@@ -2,6 +2,7 @@
 // The classification as one JSON object (funsheet classify --json; embedded in the
 // generator's report.json). Schema: docs/classification.md.
 #include <nlohmann/json.hpp>
+#include <map>
 #include <string>
 
 #include "classify/cycles.hpp"
@@ -28,13 +29,19 @@ struct Classification {
   bool only_unbuildable = false;  // exact, buildable domain: none, but the table domain has one
 };
 
+/// The decompositions already computed, by curve types: a decomposition follows from the types
+/// alone (the vertex table only judges them), so the links of the default chain that give one
+/// assignment share it (trimesh's featuretype: 13 s each).
+using DecompositionMemo = std::map<CurveTypes, Decomposition>;
+
 /// Runs the chosen solver and, when the assignment is valid, the cycles/cuts/fun sheets.
-Classification classify(const BRep& brep, const ClassifyOptions& options);
+Classification classify(const BRep& brep, const ClassifyOptions& options, DecompositionMemo* memo = nullptr);
 
 /// The classification with the given types (the solver's part done): valid when every
 /// vertex matches the table; then the cycles, cuts and fun sheets (decompose) and the closure
 /// of Sect. 3.3 step 4. `classify` runs a solver and then this.
-Classification classification_of(const BRep& brep, const CurveTypes& types, const ClassifyOptions& options);
+Classification classification_of(const BRep& brep, const CurveTypes& types, const ClassifyOptions& options,
+                                 DecompositionMemo* memo = nullptr);
 
 /// The JSON object; `trace` adds the greedy's steps.
 nlohmann::json report_json(const BRep& brep, const Classification& c, bool trace);

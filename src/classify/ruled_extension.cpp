@@ -14,6 +14,7 @@
 
 #include "classify/cycles.hpp"
 #include "classify/decompose.hpp"
+#include "classify/ray_index.hpp"
 #include "mesh/union_find.hpp"
 #include "model/brep.hpp"
 #include "model/cad.hpp"
@@ -26,37 +27,6 @@ Vec3 newell(const BRep& b, const std::vector<Index>& poly) {
   for (size_t k = 0; k < poly.size(); ++k) n += cross(b.points[poly[k]], b.points[poly[(k + 1) % poly.size()]]);
   return n;
 }
-
-/// First hit of the ray o + s d (s > smin) with the model's polygons (fan-triangulated),
-/// skipping those with a corner `skip` or `skip2` (the ray's foot's, or the ends of the curve
-/// segment it stands on); s < 0 when none.
-double first_hit(const BRep& b, const Vec3& o, const Vec3& d, Index skip, Index skip2, double smin, int& surface,
-                 size_t& polygon) {
-  double best = std::numeric_limits<double>::infinity();
-  surface = -1;
-  for (size_t p = 0; p < b.polygons.size(); ++p) {
-    const auto& poly = b.polygons[p];
-    if (std::find(poly.begin(), poly.end(), skip) != poly.end() || std::find(poly.begin(), poly.end(), skip2) != poly.end())
-      continue;
-    for (size_t k = 1; k + 1 < poly.size(); ++k) {
-      // Moller-Trumbore
-      const Vec3 &a = b.points[poly[0]], &e1 = b.points[poly[k]] - a, &e2 = b.points[poly[k + 1]] - a;
-      const Vec3 h = cross(d, e2);
-      const double det = dot(e1, h);
-      if (std::abs(det) < 1e-300) continue;
-      const Vec3 sv = o - a;
-      const double u = dot(sv, h) / det;
-      if (u < -1e-12 || u > 1 + 1e-12) continue;
-      const Vec3 q = cross(sv, e1);
-      const double v = dot(d, q) / det;
-      if (v < -1e-12 || u + v > 1 + 1e-12) continue;
-      const double s = dot(e2, q) / det;
-      if (s > smin && s < best) best = s, surface = b.polygon_surface[p], polygon = p;
-    }
-  }
-  return surface < 0 ? -1 : best;
-}
-
 
 /// At an open curve's end vertex, the extension's side runs along the other curve of s there
 /// continued (paper Fig. 12: the extension meets the adjacent sheet along it). On facets the
@@ -220,11 +190,11 @@ std::vector<int> keys(const Profile& q) {
   return k;
 }
 
-/// The crossing of the ray p + t r after t = smin with the model (first_hit), or false.
-bool cross_boundary(const BRep& b, const std::vector<Vec3>& at_plane, const Vec3& p, const Vec3& r, Index skip,
+/// The crossing of the ray p + t r after t = smin with the model (RayIndex::first_hit), or false.
+bool cross_boundary(const BRep& b, const RayIndex& rays, const std::vector<Vec3>& at_plane, const Vec3& p, const Vec3& r, Index skip,
                     Index skip2, double smin, double& t, Exit& e) {
   size_t hit = 0;
-  t = first_hit(b, p, r, skip, skip2, smin, e.surface, hit);
+  t = rays.first_hit(p, r, skip, skip2, smin, e.surface, hit);
   if (t < 0) return false;
   e.at = p + r * t;
   e.key = b.surfaces[e.surface].planar ? e.surface : -2 - static_cast<int>(hit);
@@ -257,19 +227,19 @@ constexpr long kPastNotchRulings = 20000;
 /// between them are inside or outside by their midpoints: a ruling through an edge of the
 /// boundary (a graze: two crossings within tol) stays inside, and a part inside along a wall
 /// (within tol of the outside) is none.
-bool shoot(const BRep& b, const Solid& solid, const std::vector<Vec3>& at_plane, const Vec3& p, const Vec3& r,
+bool shoot(const BRep& b, const RayIndex& rays, const Solid& solid, const std::vector<Vec3>& at_plane, const Vec3& p, const Vec3& r,
            Index skip, Index skip2, double tol, int pieces, Profile& out, long& budget) {
   out.clear();
   if (pieces > 1 && --budget < 0) return false;
   double t = 0;
   Exit e;
-  if (!cross_boundary(b, at_plane, p, r, skip, skip2, tol, t, e)) return false;
+  if (!cross_boundary(b, rays, at_plane, p, r, skip, skip2, tol, t, e)) return false;
   if (pieces == 1) {
     out.push_back(e);
     return true;
   }
   std::vector<std::pair<double, Exit>> xs{{t, e}};
-  for (int k = 0; k < 4 * pieces && cross_boundary(b, at_plane, p, r, skip, skip2, t + 1e-6 * tol, t, e); ++k)
+  for (int k = 0; k < 4 * pieces && cross_boundary(b, rays, at_plane, p, r, skip, skip2, t + 1e-6 * tol, t, e); ++k)
     if (t - xs.back().first > tol) xs.push_back({t, e});
   // Whether the part before crossing i is inside (the first: the ruling starts into the solid).
   std::vector<char> in(xs.size() + 1, 0);
@@ -334,14 +304,14 @@ std::string join_profiles(const Solid& solid, Column& x, double tol, double diag
 /// segment (the foot and direction interpolated), with its two profiles (join_profiles). A
 /// problem (and no column) when a ruling misses the boundary, a jump runs inside the solid,
 /// or the changes do not end.
-std::vector<Column> exit_columns(const BRep& b, const Solid& solid, const std::vector<Vec3>& at_plane, const Column& a,
+std::vector<Column> exit_columns(const BRep& b, const RayIndex& rays, const Solid& solid, const std::vector<Vec3>& at_plane, const Column& a,
                                  const Column& c, Index a_point, Index c_point, double tol, double diag, int pieces,
                                  long& budget, std::string& problem) {
   auto column_at = [&](double t, Column& out) {
     out.p = a.p + (c.p - a.p) * t;
     out.r = a.r == c.r ? a.r : normalized(a.r * (1 - t) + c.r * t);
     out.n = normalized(a.n * (1 - t) + c.n * t);
-    if (!shoot(b, solid, at_plane, out.p, out.r, a_point, c_point, tol, pieces, out.left, budget)) return false;
+    if (!shoot(b, rays, solid, at_plane, out.p, out.r, a_point, c_point, tol, pieces, out.left, budget)) return false;
     out.right = out.left;
     return true;
   };
@@ -519,7 +489,7 @@ void keep_joined(RuledExtension& out, const std::vector<int>& piece) {
 /// facets (exit_columns), the rulings where the exit changes; an open curve's end rulings
 /// must run along the boundary (side_inside); the strips as triangles facing the surface's
 /// outward normal (the cut's "+" side).
-RuledExtension sweep(const BRep& b, const Solid& solid, const std::vector<Vec3>& at_plane, const std::vector<Index>& pts,
+RuledExtension sweep(const BRep& b, const RayIndex& rays, const Solid& solid, const std::vector<Vec3>& at_plane, const std::vector<Index>& pts,
                      const std::vector<Vec3>& ruling, const std::vector<Vec3>& normal, bool open, double tol,
                      double diag, int pieces) {
   RuledExtension out;
@@ -528,7 +498,7 @@ RuledExtension sweep(const BRep& b, const Solid& solid, const std::vector<Vec3>&
   std::vector<Column> cols;
   for (size_t i = 0; i < n; ++i) {
     Column c{at_plane[pts[i]], ruling[i], normal[i], {}, {}};
-    if (!shoot(b, solid, at_plane, c.p, c.r, pts[i], pts[i], tol, pieces, c.left, budget)) {
+    if (!shoot(b, rays, solid, at_plane, c.p, c.r, pts[i], pts[i], tol, pieces, c.left, budget)) {
       out.problem = "the ruling at curve point " + std::to_string(pts[i]) + " does not meet the boundary";
       return out;
     }
@@ -537,7 +507,7 @@ RuledExtension sweep(const BRep& b, const Solid& solid, const std::vector<Vec3>&
   }
   std::vector<Column> all;
   for (size_t i = 0; i < strips; ++i) {
-    std::vector<Column> strip = exit_columns(b, solid, at_plane, cols[i], cols[(i + 1) % n], pts[i], pts[(i + 1) % n],
+    std::vector<Column> strip = exit_columns(b, rays, solid, at_plane, cols[i], cols[(i + 1) % n], pts[i], pts[(i + 1) % n],
                                              tol, diag, pieces, budget, out.problem);
     if (!out.problem.empty()) return out;
     all.insert(all.end(), strip.begin(), strip.end() - 1);
@@ -632,9 +602,10 @@ RuledExtension ruled_extension(const BRep& b, const Solid& solid, int s, int c, 
   // A ruling that leaves the solid and enters it again (past a notch under the curve) makes
   // the rulings jump across the solid where the notch begins: its pieces past the notch are
   // then part of the extension too, where they join the first ones.
-  RuledExtension swept = sweep(b, solid, at_plane, pts, ruling, normal, open, tol, diag, 1);
+  const RayIndex rays(b);
+  RuledExtension swept = sweep(b, rays, solid, at_plane, pts, ruling, normal, open, tol, diag, 1);
   if (swept.problem.find("across the solid") != std::string::npos) {
-    RuledExtension further = sweep(b, solid, at_plane, pts, ruling, normal, open, tol, diag, 2);
+    RuledExtension further = sweep(b, rays, solid, at_plane, pts, ruling, normal, open, tol, diag, 2);
     if (further.problem.empty()) return further;
   }
   return swept;

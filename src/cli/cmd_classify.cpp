@@ -37,10 +37,11 @@ void run(const Args& a) {
   } else {
     // When no link gives a plan, the first link's (the paper's) classification is shown.
     std::optional<classify::Classification> first;
+    classify::DecompositionMemo memo;
     for (classify::ClassifyOptions l : classify::default_chain()) {
       l.objective = o.objective;
       l.domain = o.domain;
-      classify::Classification t = classify::classify(b, l);
+      classify::Classification t = classify::classify(b, l, &memo);
       std::string why = classify::plan_problem(t);
       attempts.push_back({l, why.empty() ? "used" : "no_plan", why});
       if (!first) first = t;

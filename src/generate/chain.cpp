@@ -23,12 +23,13 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
     std::string name, outcome, reason;
   };
   std::vector<Tried> tried;
+  classify::DecompositionMemo memo;  // the links' decompositions, by curve types
   for (const classify::ClassifyOptions& o : classify::default_chain()) {
     const std::string name = classify::chain_name(o);
     classify::ChainAttempt attempt{o, "", ""};
     detail::say(opt, "step 1: classification " + name + " (default chain)");
     detail::Stopwatch t0;
-    classify::Classification c = classify::classify(model, o);
+    classify::Classification c = classify::classify(model, o, &memo);
     if (std::string why = classify::plan_problem(c); !why.empty()) {
       attempt.outcome = "no_plan";
       attempt.reason = why;
