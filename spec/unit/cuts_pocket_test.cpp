@@ -9,6 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <tuple>
+
+#include <algorithm>
 #include <filesystem>
 
 #include "classify/classify.hpp"
@@ -98,6 +101,16 @@ TEST(CutsPocket, SharedCyclePlaneAndFloorRing) {
       EXPECT_FALSE(m.x > -0.375 && m.x < -0.125 && m.y > 0.125 && m.y < 0.375) << "a cut polygon on the pocket floor";
     }
     EXPECT_NEAR(a, 1.0 - 0.25 * 0.25, 1e-12);
+    // A ring is given as its triangles, which come out of a set of face handles (memory
+    // order): they are sorted by all their corners, (x, y, z) one after the other, so that
+    // two runs give one order (triangles round one corner share their first two corners).
+    auto before = [](const std::vector<Vec3>& x, const std::vector<Vec3>& y) {
+      return std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(), [](const Vec3& p, const Vec3& q) {
+        return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+      });
+    };
+    EXPECT_GT(c.polygons.size(), 1u) << "the ring is one polygon: not given as triangles";
+    for (size_t k = 1; k < c.polygons.size(); ++k) EXPECT_TRUE(before(c.polygons[k - 1], c.polygons[k])) << "polygons " << k - 1 << ", " << k;
   }
   EXPECT_TRUE(found) << "no extension of the pocket floor";
   // And TetGen's input is valid (no triangle twice).

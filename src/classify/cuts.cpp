@@ -225,6 +225,16 @@ Sectioned section(const Solid::Impl& solid, const std::array<Vec3, 3>& pts,
 // with collinear points dropped.
 std::vector<std::vector<Vec3>> boundary_loops(const Sectioned& s, const std::set<CDT::Face_handle>& faces);
 
+/// Polygons in the order of their corners, compared by (x, y, z) one after the other: the
+/// sections' parts come out of sets of face handles (memory order), and two triangles with
+/// the same first corners (a ring's triangles round one point) must not change places from
+/// one run to the next.
+bool corners_before(const std::vector<Vec3>& a, const std::vector<Vec3>& c) {
+  return std::lexicographical_compare(a.begin(), a.end(), c.begin(), c.end(), [](const Vec3& p, const Vec3& q) {
+    return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+  });
+}
+
 // The polygons of a set of section faces: per connected part, its outer boundary; a part
 // with a hole (e.g. the plane of a pocket's floor continued around the pocket: a ring) is
 // given as its triangles instead, since one polygon cannot describe it and the PLC's
@@ -273,9 +283,7 @@ std::vector<std::vector<Vec3>> loops(const Sectioned& s, const std::set<CDT::Fac
       out.push_back(std::move(t));
     }
   }
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& c) {
-    return std::tie(a[0].x, a[0].y, a[0].z, a[1].x, a[1].y, a[1].z) < std::tie(c[0].x, c[0].y, c[0].z, c[1].x, c[1].y, c[1].z);
-  });
+  std::sort(out.begin(), out.end(), corners_before);
   return out;
 }
 
@@ -322,9 +330,7 @@ std::vector<std::vector<Vec3>> boundary_loops(const Sectioned& s, const std::set
     std::rotate(l3.begin(), it, l3.end());
     out.push_back(std::move(l3));
   }
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& c) {
-    return std::tie(a[0].x, a[0].y, a[0].z) < std::tie(c[0].x, c[0].y, c[0].z);
-  });
+  std::sort(out.begin(), out.end(), corners_before);
   return out;
 }
 
