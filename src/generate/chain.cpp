@@ -13,15 +13,40 @@
 
 namespace funsheet::generate {
 
+namespace {
+
+/// A link that ran steps 2-5 and was not ok: its curve types and how it ended.
+struct Tried {
+  classify::CurveTypes types;
+  std::string name, outcome, reason;
+};
+
+/// "; " between the links' reasons, for the final error.
+void add_reason(std::string& all, const std::string& name, const std::string& why) {
+  all += (all.empty() ? "" : "; ") + name + ": " + why;
+}
+
+/// No link is ok: the fallback is used (and refined once), and every attempt is listed as it
+/// went, the one used marked so.
+ChainResult use_fallback(ChainResult fallback, std::vector<classify::ChainAttempt> attempts, const BRep& model,
+                         const GenerateOptions& opt) {
+  refine_blocks(model, opt, fallback.result);
+  fallback.attempts = std::move(attempts);
+  for (classify::ChainAttempt& a : fallback.attempts)
+    if (a.options.solver == fallback.used.solver && a.options.rules == fallback.used.rules) {
+      a.reason = a.reason + "; used, since no link gives status ok";
+      a.outcome = "used";
+    }
+  return fallback;
+}
+
+}  // namespace
+
 ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
   const std::string src = model.source.empty() ? std::string("model") : model.source;
   ChainResult out;
   std::optional<ChainResult> fallback;  // the first link that wrote blocks, or that stopped
   std::string no_plan;                  // every link's step 1 problem or error, for the final error
-  struct Tried {                        // a link that ran steps 2-5 and was not ok
-    classify::CurveTypes types;
-    std::string name, outcome, reason;
-  };
   std::vector<Tried> tried;
   classify::DecompositionMemo memo;  // the links' decompositions, by curve types
   for (const classify::ClassifyOptions& o : classify::default_chain()) {
@@ -31,10 +56,8 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
     detail::Stopwatch t0;
     classify::Classification c = classify::classify(model, o, &memo);
     if (std::string why = classify::plan_problem(c); !why.empty()) {
-      attempt.outcome = "no_plan";
-      attempt.reason = why;
-      out.attempts.push_back(attempt);
-      no_plan += (no_plan.empty() ? "" : "; ") + name + ": " + why;
+      out.attempts.push_back({o, "no_plan", why});
+      add_reason(no_plan, name, why);
       detail::say(opt, "step 1: " + name + " gives no plan (" + why + "); next in the chain");
       continue;
     }
@@ -42,10 +65,8 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
     // table only judges them), so the same steps 2-5: that link's outcome, not a second run.
     if (auto same = std::find_if(tried.begin(), tried.end(), [&](const Tried& t) { return t.types == c.types; });
         same != tried.end()) {
-      attempt.outcome = same->outcome;
-      attempt.reason = "the same curve types as " + same->name + " (" + same->reason + ")";
-      out.attempts.push_back(attempt);
-      if (attempt.outcome == "error") no_plan += (no_plan.empty() ? "" : "; ") + name + ": " + attempt.reason;
+      out.attempts.push_back({o, same->outcome, "the same curve types as " + same->name + " (" + same->reason + ")"});
+      if (same->outcome == "error") add_reason(no_plan, name, out.attempts.back().reason);
       detail::say(opt, "step 1: " + name + " gives the curve types of " + same->name + "; next in the chain");
       continue;
     }
@@ -58,11 +79,9 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
       r = generate_blocks(model, plan, opt);
     } catch (const Error& e) {
       // Steps 2-5 refused this link's plan (e.g. its cuts make an invalid PLC): the next.
-      attempt.outcome = "error";
-      attempt.reason = e.what();
-      out.attempts.push_back(attempt);
-      tried.push_back({c.types, name, attempt.outcome, attempt.reason});
-      no_plan += (no_plan.empty() ? "" : "; ") + name + ": " + e.what();
+      out.attempts.push_back({o, "error", e.what()});
+      tried.push_back({c.types, name, "error", e.what()});
+      add_reason(no_plan, name, e.what());
       detail::say(opt, "steps 2-5: " + name + " fails (" + std::string(e.what()) + "); next in the chain");
       continue;
     }
@@ -95,15 +114,7 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
   if (!fallback)
     throw Error(src + ": no link of the default classification chain gives blocks (" + no_plan +
                 "); see docs/classification-default.md");
-  // None is ok: the fallback is used (and refined once), and every attempt is listed as it went.
-  refine_blocks(model, opt, fallback->result);
-  fallback->attempts = std::move(out.attempts);
-  for (classify::ChainAttempt& a : fallback->attempts)
-    if (a.options.solver == fallback->used.solver && a.options.rules == fallback->used.rules) {
-      a.reason = a.reason + "; used, since no link gives status ok";
-      a.outcome = "used";
-    }
-  return std::move(*fallback);
+  return use_fallback(std::move(*fallback), std::move(out.attempts), model, opt);
 }
 
 nlohmann::json chain_report(const std::vector<classify::ChainAttempt>& attempts, const classify::ClassifyOptions& used,
