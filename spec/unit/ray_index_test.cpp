@@ -1,8 +1,9 @@
 // classify::detail::RayIndex (classify/ray_index.hpp), the rulings' first hits with the model,
 // measured against the scan it replaces: every fan triangle of every polygon in order, the
-// same Moller-Trumbore test, the first smallest s kept. On the corpus' blind hole (a CAD part:
-// 1,092 facets, a curved wall) and a faceted corpus model (nonsweepable: 14 polygons, fan-split), from random points in and
-// around the box in random directions, from model points skipping their own polygons (as a
+// same Moller-Trumbore test, the first smallest s kept (written again here on purpose: it is the
+// reference). On the corpus' blind hole (a CAD part: 1,092 facets, a curved wall) and a faceted
+// corpus model (nonsweepable: 14 polygons, fan-split), from random points in and around the
+// box in random directions, from model points skipping their own polygons (as a
 // ruling's foot does), and along the axes from model points (rulings exactly -z, through
 // facet edges and corners: the ties).
 #include <gtest/gtest.h>

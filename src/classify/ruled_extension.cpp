@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <map>
 #include <string>
 #include <tuple>
@@ -191,8 +190,8 @@ std::vector<int> keys(const Profile& q) {
 }
 
 /// The crossing of the ray p + t r after t = smin with the model (RayIndex::first_hit), or false.
-bool cross_boundary(const BRep& b, const RayIndex& rays, const std::vector<Vec3>& at_plane, const Vec3& p, const Vec3& r, Index skip,
-                    Index skip2, double smin, double& t, Exit& e) {
+bool cross_boundary(const BRep& b, const RayIndex& rays, const std::vector<Vec3>& at_plane, const Vec3& p,
+                    const Vec3& r, Index skip, Index skip2, double smin, double& t, Exit& e) {
   size_t hit = 0;
   t = rays.first_hit(p, r, skip, skip2, smin, e.surface, hit);
   if (t < 0) return false;
@@ -227,8 +226,8 @@ constexpr long kPastNotchRulings = 20000;
 /// between them are inside or outside by their midpoints: a ruling through an edge of the
 /// boundary (a graze: two crossings within tol) stays inside, and a part inside along a wall
 /// (within tol of the outside) is none.
-bool shoot(const BRep& b, const RayIndex& rays, const Solid& solid, const std::vector<Vec3>& at_plane, const Vec3& p, const Vec3& r,
-           Index skip, Index skip2, double tol, int pieces, Profile& out, long& budget) {
+bool shoot(const BRep& b, const RayIndex& rays, const Solid& solid, const std::vector<Vec3>& at_plane, const Vec3& p,
+           const Vec3& r, Index skip, Index skip2, double tol, int pieces, Profile& out, long& budget) {
   out.clear();
   if (pieces > 1 && --budget < 0) return false;
   double t = 0;
@@ -304,9 +303,10 @@ std::string join_profiles(const Solid& solid, Column& x, double tol, double diag
 /// segment (the foot and direction interpolated), with its two profiles (join_profiles). A
 /// problem (and no column) when a ruling misses the boundary, a jump runs inside the solid,
 /// or the changes do not end.
-std::vector<Column> exit_columns(const BRep& b, const RayIndex& rays, const Solid& solid, const std::vector<Vec3>& at_plane, const Column& a,
-                                 const Column& c, Index a_point, Index c_point, double tol, double diag, int pieces,
-                                 long& budget, std::string& problem) {
+std::vector<Column> exit_columns(const BRep& b, const RayIndex& rays, const Solid& solid,
+                                 const std::vector<Vec3>& at_plane, const Column& a, const Column& c, Index a_point,
+                                 Index c_point, double tol, double diag, int pieces, long& budget,
+                                 std::string& problem) {
   auto column_at = [&](double t, Column& out) {
     out.p = a.p + (c.p - a.p) * t;
     out.r = a.r == c.r ? a.r : normalized(a.r * (1 - t) + c.r * t);
@@ -489,9 +489,9 @@ void keep_joined(RuledExtension& out, const std::vector<int>& piece) {
 /// facets (exit_columns), the rulings where the exit changes; an open curve's end rulings
 /// must run along the boundary (side_inside); the strips as triangles facing the surface's
 /// outward normal (the cut's "+" side).
-RuledExtension sweep(const BRep& b, const RayIndex& rays, const Solid& solid, const std::vector<Vec3>& at_plane, const std::vector<Index>& pts,
-                     const std::vector<Vec3>& ruling, const std::vector<Vec3>& normal, bool open, double tol,
-                     double diag, int pieces) {
+RuledExtension sweep(const BRep& b, const RayIndex& rays, const Solid& solid, const std::vector<Vec3>& at_plane,
+                     const std::vector<Index>& pts, const std::vector<Vec3>& ruling, const std::vector<Vec3>& normal,
+                     bool open, double tol, double diag, int pieces) {
   RuledExtension out;
   long budget = kPastNotchRulings;  // (counted with pieces > 1 only)
   const size_t n = pts.size(), strips = open ? n - 1 : n;
