@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -614,6 +615,35 @@ TEST(GenerateCad, ADeepBlindHoleWhosePlacementFoldsKeepsTheBestSmoothedPlacement
   ASSERT_FALSE(j.empty());
   expect_ok_refined(j, 58, 0.6);
   EXPECT_TRUE(j["refined"]["hausdorff_within_tolerance"].get<bool>());
+  fs::remove_all(out);
+}
+
+// The same deep blind hole with --circle-sectors 8: four planes through the hole's axis, 45
+// degrees apart, instead of two, so that every block face along the hole turns 45 degrees
+// (sagitta 8 % of the radius, not 29 %). Its refined mesh is then valid as placed, before any
+// smoothing (with 4 sectors 54 hexes fold as placed: the test above), and fundamental on the
+// STEP file. 108 blocks were measured (58 with 4 sectors); the count is not derived here.
+TEST(GenerateCad, EightCircleSectorsMakeTheDeepBlindHoleValidAsPlaced) {
+  const std::string step = corpus("cad/blind_hole_deep_folding.step");
+  fs::path out = scratch("cad_blind_hole_deep_folding_8");
+  const nlohmann::json j = generate_report(step, out, "--circle-sectors 8");
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(j["status"], "ok");
+  std::vector<funsheet::Vec3> axial;
+  for (const auto& c : j["classification"]["cuts"])
+    if (c["kind"] == "axial") axial.push_back({c["normal"][0], c["normal"][1], c["normal"][2]});
+  ASSERT_EQ(axial.size(), 4u);
+  std::vector<double> angles;  // between the planes' normals, folded into [0, 90]
+  for (std::size_t a = 0; a < axial.size(); ++a)
+    for (std::size_t b = a + 1; b < axial.size(); ++b)
+      angles.push_back(std::acos(std::min(1.0, std::abs(funsheet::dot(axial[a], axial[b])))) * 180 / std::numbers::pi);
+  std::sort(angles.begin(), angles.end());  // four pairs 45 degrees apart, two 90
+  for (std::size_t k = 0; k < angles.size(); ++k) EXPECT_NEAR(angles[k], k < 4 ? 45 : 90, 1e-6) << k;
+  EXPECT_EQ(j["refined"]["placed"]["inverted"], 0);
+  EXPECT_GE(j["refined"]["placed"]["min_scaled_jacobian"].get<double>(), 0.5);
+  EXPECT_EQ(j["refined"]["inverted"], 0);
+  EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), 0.8);
+  for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
   fs::remove_all(out);
 }
 

@@ -149,9 +149,10 @@ TEST(GenerateOptionsCli, ManyKeptBlocksAreNotSmoothed) {
   EXPECT_NE(j["refined"]["skipped_reason"].get<std::string>().find("not smoothed"), std::string::npos);
 }
 
-TEST(GenerateOptionsCli, BadSegmentOrFeatureAngleExitsTwoWithOneLine) {
+TEST(GenerateOptionsCli, BadModelOptionsExitTwoWithOneLine) {
   const fs::path out = scratch() / "bad";
-  for (const std::string bad : {"--segment sideways", "--feature-angle 200", "--feature-angle abc"}) {
+  for (const std::string bad :
+       {"--segment sideways", "--feature-angle 200", "--feature-angle abc", "--circle-sectors 6", "--circle-sectors x"}) {
     fs::remove_all(out);
     CliRun r = run("generate " + cube_obj() + " -o " + out.string() + " " + bad);
     EXPECT_EQ(r.code, 2) << bad;

@@ -197,6 +197,40 @@ TEST(ModelCad, AConcaveSemicircleGetsOnePlaneNormalToItAtItsMiddle) {
   EXPECT_NEAR(dot(e[0].normal, e[0].through[0]), 0, 1e-12);
 }
 
+TEST(ModelCad, EightCircleSectorsImprintFourPlanesThroughEachCirclesAxis) {
+  // corpus/cad/plate_hole.geo: one hole through the plate. With circle_sectors 8 its axis holds
+  // four planes, 45 degrees apart (the two of 4 sectors and their bisectors), each imprinted on
+  // the faces: the input points on it lie on it. The slot's stadium (corpus/cad/slot.geo) is
+  // not a circle and keeps its two.
+  ModelOptions eight;
+  eight.circle_sectors = 8;
+  const BRep four = read_model(cad("plate_hole.step"));
+  const BRep b = read_model(cad("plate_hole.step"), eight);
+  EXPECT_EQ(b.imprint_problem, "");
+  ASSERT_EQ(four.axial_planes.size(), 2u);
+  ASSERT_EQ(b.axial_planes.size(), 4u);
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_NEAR(std::abs(dot(b.axial_planes[i].normal, four.axial_planes[i].normal)), 1, 1e-12);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const BRep::AxialPlane& a = b.axial_planes[i];
+    for (std::size_t j = i + 1; j < 4; ++j) {
+      const double c = std::abs(dot(a.normal, b.axial_planes[j].normal));
+      EXPECT_TRUE(std::abs(c - std::sqrt(0.5)) < 1e-9 || c < 1e-9) << i << " " << j << ": " << c;
+    }
+    EXPECT_NEAR(norm(a.through[0] - b.axial_planes[0].through[0]), 0, 1e-12);  // all through one centre
+    EXPECT_GT(a.points.size(), 4u);
+    for (Index p : a.points) EXPECT_NEAR(dot(a.normal, b.points[p] - a.through[0]), 0, 1e-9) << i << " " << p;
+  }
+  EXPECT_EQ(read_model(cad("slot.step"), eight).axial_planes.size(), 2u);
+  eight.circle_sectors = 6;
+  try {
+    read_model(cad("plate_hole.step"), eight);
+    ADD_FAILURE() << "6 circle sectors accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("plate_hole.step"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("circle sectors must be 4 or 8"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ModelCad, BadCadInputIsOneLineNamingTheFile) {
   const fs::path dir = fs::temp_directory_path() / ("funsheet_cad_" + std::to_string(::getpid()));
   fs::create_directories(dir);

@@ -5,6 +5,7 @@
 
 #include "classify/report.hpp"
 #include "cli/command.hpp"
+#include "cli/model_options.hpp"
 #include "model/read_model.hpp"
 
 namespace {
@@ -14,6 +15,7 @@ struct Args {
   std::string model, solver, objective = "changes", rules;  // solver, rules: "" = default chain
   std::string domain = "buildable";
   bool all = false, json = false, trace = false;
+  ModelOptions model_options;
 };
 
 void run(const Args& a) {
@@ -28,7 +30,7 @@ void run(const Args& a) {
   o.all = a.all;
   o.domain = classify::parse_domain(a.domain);
   if (a.all && o.solver != classify::Solver::exact) throw Error("--all needs --solver exact");
-  BRep b = read_model(a.model);
+  BRep b = read_model(a.model, a.model_options);
   std::vector<classify::ChainAttempt> attempts;
   classify::Classification c;
   if (!chain) {
@@ -117,6 +119,7 @@ cli::Command reg{"classify", "Classify a model's curves and vertices (paper Sect
                    app.add_option("--rules", a->rules, "vertex table: paper or derived");
                    app.add_flag("--json", a->json, "print one JSON object");
                    app.add_flag("--trace", a->trace, "print the greedy's steps");
+                   cli::add_model_options(app, a->model_options);
                    app.callback([a] { run(*a); });
                  }};
 }  // namespace

@@ -1,4 +1,5 @@
-// --segment and --feature-angle, shared by `model` and `generate` (cli/model_options.hpp).
+// --segment, --feature-angle and --circle-sectors, shared by `model`, `classify` and `generate`
+// (cli/model_options.hpp).
 #include "cli/model_options.hpp"
 
 #include <map>
@@ -25,6 +26,11 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
   app.add_option("--feature-angle", o.feature_angle_deg,
                  "degrees; facets whose normals differ more are on different surfaces (triangle meshes)")
       ->check(CLI::Range(0.0, 180.0))
+      ->capture_default_str();
+  app.add_option("--circle-sectors", o.circle_sectors,
+                 "block faces along each full circle: 4 (two planes through its axis) or 8 (four planes, 45 degrees "
+                 "apart: shallower arcs per block, more blocks; docs/models.md)")
+      ->check(CLI::IsMember({4, 8}))
       ->capture_default_str();
 }
 

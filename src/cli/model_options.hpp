@@ -1,13 +1,14 @@
 #pragma once
-// The options of reading a model file that `model` and `generate` share: --segment and
-// --feature-angle (docs/models.md, "Surfaces"). Their defaults are ModelOptions' own.
+// The options of reading a model file that `model`, `classify` and `generate` share:
+// --segment and --feature-angle (docs/models.md, "Surfaces"), --circle-sectors (docs/models.md,
+// "Circles"). Their defaults are ModelOptions' own.
 #include <CLI/CLI.hpp>
 
 #include "model/read_model.hpp"
 
 namespace funsheet::cli {
 
-/// Adds --segment auto|polygons|feature-angle and --feature-angle DEG to `app`, parsed into
+/// Adds --segment auto|polygons|feature-angle, --feature-angle DEG and --circle-sectors 4|8 to `app`, parsed into
 /// `o` (which must outlive the parse, e.g. held by the command's shared arguments).
 void add_model_options(CLI::App& app, ModelOptions& o);
 

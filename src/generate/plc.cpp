@@ -1255,7 +1255,12 @@ std::vector<std::string> validate_plc(const Plc& plc, size_t max_problems) {
     std::map<std::array<double, 3>, Index> seen;
     for (Index i = 0; i < n; ++i) {
       auto [it, ok] = seen.emplace(std::array<double, 3>{plc.points[i].x, plc.points[i].y, plc.points[i].z}, i);
-      if (!ok) report("points " + std::to_string(it->second) + " and " + std::to_string(i) + " coincide");
+      if (!ok) {
+        std::ostringstream s;
+        s << "points " << it->second << " and " << i << " coincide, at (" << plc.points[i].x << ", " << plc.points[i].y
+          << ", " << plc.points[i].z << ")";
+        report(s.str());
+      }
     }
   }
   if (out.empty()) {

@@ -78,6 +78,10 @@ struct BRep {
   /// A CAD part meshed with its axial planes imprinted (cad.hpp): those planes, the polygons
   /// having edges along every line where one meets the boundary. Empty otherwise.
   std::vector<AxialPlane> axial_planes;
+  /// How many block faces run along each full circle: the planes through its axis
+  /// (find_axial_planes) are half as many, 180 / (circle_sectors / 2) degrees apart; 4 or 8
+  /// (ModelOptions::circle_sectors).
+  int circle_sectors = 4;
   /// Why a CAD part with circles could not be meshed with its axial planes imprinted (its
   /// facets are then Gmsh's of the faces as read); empty otherwise.
   std::string imprint_problem;

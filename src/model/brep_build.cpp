@@ -394,8 +394,11 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
   if (volume < 0) fail("faces are oriented inward (negative volume " + std::to_string(volume) + ")");
   if (!(volume > 1e-12 * diag * diag * diag)) fail("zero volume");
 
+  if (opt.circle_sectors != 4 && opt.circle_sectors != 8)
+    fail("circle sectors must be 4 or 8, not " + std::to_string(opt.circle_sectors));
   BRep b;
   b.source = source;
+  b.circle_sectors = opt.circle_sectors;
   b.points = points;
   b.polygons = polygons;
   segment_surfaces(H, G, opt, triangle_mesh, polygon_tags, b);
@@ -534,6 +537,7 @@ std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
     std::vector<int> curves;
     double arc_deg = 0;  // of arcs: the first one's turning (its circle's radial direction
     Vec3 middle{};       // at half of it is `middle`); of circles 0
+    bool round = true;   // a circle (not a slot's stadium or an ellipse)
   };
   std::vector<Axis> axes;
   for (std::size_t c = 0; c < b.curves.size(); ++c) {
@@ -584,18 +588,20 @@ std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
     if (!(rmax > 0) || off > 1e-3 * rmax) continue;
     // Not a circle but planar (a slot's stadium, an ellipse): its axis runs through the
     // centroid of the region it bounds (the points' mean leans towards where they are dense).
-    if (rmax - rmin > 1e-3 * rmax) centre = area_centroid(p, n, centre);
+    const bool round = rmax - rmin <= 1e-3 * rmax;
+    if (!round) centre = area_centroid(p, n, centre);
     bool joined = false;  // coaxial with an earlier circle: one axis
     for (Axis& a : axes) {
       if (a.arc_deg > 0) continue;
       const Vec3 w = centre - a.centre;
       if (norm(cross(a.dir, n)) < 1e-6 && norm(w - a.dir * dot(w, a.dir)) < 1e-6 * scale) {
         a.curves.push_back(static_cast<int>(c));
+        a.round = a.round && round;
         joined = true;
         break;
       }
     }
-    if (!joined) axes.push_back({centre, n, rmax, p.front(), {static_cast<int>(c)}});
+    if (!joined) axes.push_back({centre, n, rmax, p.front(), {static_cast<int>(c)}, 0, {}, round});
   }
   for (const Axis& a : axes) {
     if (a.arc_deg > 0) {  // an arc: one plane, through its middle
@@ -612,7 +618,11 @@ std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
       }
     if (!(norm(u) > 0)) u = normalized((a.first - a.centre) - a.dir * dot(a.first - a.centre, a.dir));
     const Vec3 v = normalized(cross(a.dir, u));
-    for (const Vec3& normal : {u, v}) {
+    // Two planes, or four about a circle's axis (BRep::circle_sectors, docs/models.md): a block
+    // face along the circle then turns 45 degrees, its sagitta 8 % of the radius, not 29 %.
+    std::vector<Vec3> normals{u, v};
+    if (b.circle_sectors == 8 && a.round) normals.push_back(normalized(u + v)), normals.push_back(normalized(u - v));
+    for (const Vec3& normal : normals) {
       const Vec3 inplane = normalized(cross(normal, a.dir));
       out.push_back({{a.centre, a.centre + a.dir * a.radius, a.centre + inplane * a.radius}, normal, a.curves, {}});
     }

@@ -21,6 +21,9 @@ struct ModelOptions {
   double planarity_tol = 1e-6;       // a polygon's vertices within this * bbox diagonal of its plane
   double weld_tol = 1e-9;            // points closer than this * bbox diagonal are one point
   bool check_self_intersection = true;
+  /// Block faces along each full circle (planned sheets: planes through its axis, BRep::
+  /// circle_sectors): 4 (two planes) or 8 (four, 45 degrees apart).
+  int circle_sectors = 4;
 };
 
 /// Reads OFF (own parser, indices kept), OBJ/STL/PLY (OpenMesh), and VTK legacy tet
