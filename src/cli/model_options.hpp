@@ -8,8 +8,9 @@
 
 namespace funsheet::cli {
 
-/// Adds --segment auto|polygons|feature-angle, --feature-angle DEG and --circle-sectors 4|8 to `app`, parsed into
-/// `o` (which must outlive the parse, e.g. held by the command's shared arguments).
+/// Adds --segment auto|polygons|feature-angle, --feature-angle DEG and --circle-sectors 4|8 to
+/// `app`, parsed into `o` (which must outlive the parse, e.g. held by the command's shared
+/// arguments).
 void add_model_options(CLI::App& app, ModelOptions& o);
 
 }  // namespace funsheet::cli

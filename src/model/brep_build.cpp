@@ -378,6 +378,8 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
                 const std::string& source, const ModelOptions& opt, bool triangle_mesh,
                 const std::vector<int>& polygon_tags) {
   const Fail fail{source};
+  if (opt.circle_sectors != 4 && opt.circle_sectors != 8)
+    fail("circle sectors must be 4 or 8, not " + std::to_string(opt.circle_sectors));
   if (polygons.empty()) fail("empty model (no faces)");
   const Index np = static_cast<Index>(points.size());
   const Index nf = static_cast<Index>(polygons.size());
@@ -394,8 +396,6 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
   if (volume < 0) fail("faces are oriented inward (negative volume " + std::to_string(volume) + ")");
   if (!(volume > 1e-12 * diag * diag * diag)) fail("zero volume");
 
-  if (opt.circle_sectors != 4 && opt.circle_sectors != 8)
-    fail("circle sectors must be 4 or 8, not " + std::to_string(opt.circle_sectors));
   BRep b;
   b.source = source;
   b.circle_sectors = opt.circle_sectors;
