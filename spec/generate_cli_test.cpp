@@ -621,8 +621,9 @@ TEST(GenerateCad, ADeepBlindHoleWhosePlacementFoldsKeepsTheBestSmoothedPlacement
 // The same deep blind hole with --circle-sectors 8: four planes through the hole's axis, 45
 // degrees apart, instead of two, so that every block face along the hole turns 45 degrees
 // (sagitta 8 % of the radius, not 29 %). Its refined mesh is then valid as placed, before any
-// smoothing (with 4 sectors 54 hexes fold as placed: the test above), and fundamental on the
-// STEP file. 108 blocks were measured (58 with 4 sectors); the count is not derived here.
+// smoothing, and fundamental on the STEP file. With 4 sectors (the test above, which does not
+// assert it) 54 hexes were measured folded as placed; 108 blocks were measured with 8 (58 with
+// 4), a count not derived here and so not asserted.
 TEST(GenerateCad, EightCircleSectorsMakeTheDeepBlindHoleValidAsPlaced) {
   const std::string step = corpus("cad/blind_hole_deep_folding.step");
   fs::path out = scratch("cad_blind_hole_deep_folding_8");
