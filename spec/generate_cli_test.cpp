@@ -603,7 +603,7 @@ TEST(GenerateCad, RoundedPocketHasItsRimNodesInItsCorners) {
   fs::remove_all(out);
 }
 
-// A deep blind hole whose placement folds however its edges are spread
+// A deep blind hole whose placement folds however its edges are spread, with 4 circle sectors
 // (corpus/cad/blind_hole_deep_folding.geo: 54 inverted hexes as placed). Every placement tried
 // is smoothed and the best kept; of the first two (full turning share; the folded blocks'
 // edges graded and straightened) the better ended at min scaled Jacobian 0.21, below issue
@@ -611,7 +611,7 @@ TEST(GenerateCad, RoundedPocketHasItsRimNodesInItsCorners) {
 TEST(GenerateCad, ADeepBlindHoleWhosePlacementFoldsKeepsTheBestSmoothedPlacement) {
   const std::string step = corpus("cad/blind_hole_deep_folding.step");
   fs::path out = scratch("cad_blind_hole_deep_folding");
-  const nlohmann::json j = generate_report(step, out, "");
+  const nlohmann::json j = generate_report(step, out, "--circle-sectors 4");
   ASSERT_FALSE(j.empty());
   expect_ok_refined(j, 58, 0.6);
   EXPECT_TRUE(j["refined"]["hausdorff_within_tolerance"].get<bool>());
@@ -645,6 +645,48 @@ TEST(GenerateCad, EightCircleSectorsMakeTheDeepBlindHoleValidAsPlaced) {
   EXPECT_EQ(j["refined"]["inverted"], 0);
   EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), 0.8);
   for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
+  fs::remove_all(out);
+}
+
+// The same deep blind hole with the default --circle-sectors auto: the run with 4 sectors folds
+// refined hexes as placed in the blocks along the hole's wall, so the part is generated again
+// with 8 sectors at the hole's circles (the axis' two bisecting planes added), and that run,
+// valid as placed, is kept. The first run's folds are this part's (the test above), asserted
+// here as the trigger.
+TEST(GenerateCad, AutoCircleSectorsSplitTheBlocksAlongAHoleWhoseRefinedMeshFolds) {
+  const std::string step = corpus("cad/blind_hole_deep_folding.step");
+  fs::path out = scratch("cad_blind_hole_deep_folding_auto");
+  const nlohmann::json j = generate_report(step, out, "");
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["circle_sectors_choice"], "auto");
+  const nlohmann::json& tried = j["circle_sectors_tried"];
+  ASSERT_EQ(tried.size(), 2u);
+  EXPECT_TRUE(tried[0]["eight_sector_circles"].empty());
+  EXPECT_GT(tried[0]["placed_inverted"].get<int>(), 0);
+  EXPECT_EQ(tried[1]["status"], "ok");
+  EXPECT_EQ(tried[1]["placed_inverted"], 0);
+  EXPECT_FALSE(j["eight_sector_circles"].empty());  // the second run, kept
+  EXPECT_EQ(j["eight_sector_circles"], tried[1]["eight_sector_circles"]);
+  int axial = 0;
+  for (const auto& c : j["classification"]["cuts"]) axial += c["kind"] == "axial";
+  EXPECT_EQ(axial, 4);
+  EXPECT_EQ(j["refined"]["placed"]["inverted"], 0);
+  EXPECT_EQ(j["refined"]["inverted"], 0);
+  EXPECT_GE(j["refined"]["min_scaled_jacobian"].get<double>(), 0.8);
+  for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
+  // A part that does not fold is run once (plate_hole: valid as placed with 4).
+  const std::string plate = corpus("cad/plate_hole.step");
+  const nlohmann::json p = generate_report(plate, out, "");
+  ASSERT_FALSE(p.empty());
+  EXPECT_EQ(p["circle_sectors_tried"].size(), 1u);
+  EXPECT_EQ(p["circle_sectors"], 4);
+  EXPECT_TRUE(p["eight_sector_circles"].empty());
+  // An explicit count is kept whatever the folds.
+  const nlohmann::json e = generate_report(step, out, "--circle-sectors 4 --refine 2");
+  ASSERT_FALSE(e.empty());
+  EXPECT_EQ(e["circle_sectors_choice"], "explicit");
+  EXPECT_EQ(e["circle_sectors_tried"].size(), 1u);
   fs::remove_all(out);
 }
 
@@ -724,14 +766,15 @@ TEST(GenerateCad, TheRefinedMeshAsPlacedIsValidReportedAndWritten) {
 // returned a flat tet ("both hexes at a quad of cut 2 lie on one side of it"; step 2 now runs
 // it again with -q2); and blind_hole_exit_on_axial_plane (scripts/measure-holes), whose
 // extension ended an ulp off an axial plane through points that are not doubles. Each gives
-// the blind hole's 58 blocks, fundamental on its CAD.
+// the blind hole's 58 blocks with 4 circle sectors (blind_hole_flat_tets folds as placed so,
+// and --circle-sectors auto would take 8 there), fundamental on its CAD.
 TEST(GenerateCad, BlindHolesThePropertyFoundGiveTheirBlocks) {
   for (const char* name :
        {"blind_hole_shallow", "blind_hole_off_grid", "blind_hole_flat_tets", "blind_hole_exit_on_axial_plane"}) {
     SCOPED_TRACE(name);
     const std::string step = corpus(std::string("cad/") + name + ".step");
     fs::path out = scratch(std::string("cad_") + name);
-    CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --refine 1 --quiet");
+    CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --refine 1 --circle-sectors 4 --quiet");
     ASSERT_EQ(r.code, 0) << r.err;
     nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
     EXPECT_EQ(j["status"], "ok");

@@ -4,6 +4,7 @@
 // The counts are derived by hand in the comments.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -229,6 +230,38 @@ TEST(ModelCad, EightCircleSectorsImprintFourPlanesThroughEachCirclesAxis) {
     EXPECT_NE(std::string(e.what()).find("plate_hole.step"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("circle sectors must be 4 or 8"), std::string::npos) << e.what();
   }
+}
+
+TEST(ModelCad, EightSectorCurvesGiveFourPlanesAtTheirCircleOnly) {
+  // ModelOptions::eight_sector_curves (generate --circle-sectors auto's second run): with 4
+  // sectors, the axis of a listed circle holds four planes, imprinted as with 8; a listed curve
+  // that is no circle (a straight edge of the plate) adds none.
+  const BRep four = read_model(cad("plate_hole.step"));
+  ASSERT_EQ(four.axial_planes.size(), 2u);
+  const std::vector<int> circles = four.axial_planes[0].curves;
+  ASSERT_FALSE(circles.empty());
+  int straight = -1;
+  for (std::size_t c = 0; c < four.curves.size() && straight < 0; ++c)
+    if (std::find(circles.begin(), circles.end(), static_cast<int>(c)) == circles.end() && four.curves[c].vertices[0] >= 0)
+      straight = static_cast<int>(c);
+  ASSERT_GE(straight, 0);
+  ModelOptions listed;
+  listed.eight_sector_curves = {circles.front()};
+  const BRep b = read_model(cad("plate_hole.step"), listed);
+  EXPECT_EQ(b.circle_sectors, 4);
+  EXPECT_EQ(b.imprint_problem, "");
+  ASSERT_EQ(b.axial_planes.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {  // 45 or 90 degrees apart, every imprinted point on its plane
+    const BRep::AxialPlane& a = b.axial_planes[i];
+    for (std::size_t j = i + 1; j < 4; ++j) {
+      const double c = std::abs(dot(a.normal, b.axial_planes[j].normal));
+      EXPECT_TRUE(std::abs(c - std::sqrt(0.5)) < 1e-9 || c < 1e-9) << i << " " << j << ": " << c;
+    }
+    EXPECT_GT(a.points.size(), 4u);
+    for (Index p : a.points) EXPECT_NEAR(dot(a.normal, b.points[p] - a.through[0]), 0, 1e-9);
+  }
+  listed.eight_sector_curves = {straight};
+  EXPECT_EQ(read_model(cad("plate_hole.step"), listed).axial_planes.size(), 2u);
 }
 
 TEST(ModelCad, BadCadInputIsOneLineNamingTheFile) {

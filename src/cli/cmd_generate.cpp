@@ -22,6 +22,7 @@ namespace fs = std::filesystem;
 struct Args {
   std::string model, outdir, solver, rules, objective, format = "vtk";  // solver, rules: "" = default chain
   generate::GenerateOptions go;
+  bool auto_sectors = false;  // --circle-sectors auto (the default)
   bool quiet = false;
 };
 
@@ -73,26 +74,18 @@ void run(const Args& a) {
   if (go.tetgen_time_limit_s < 0) throw Error("--tetgen-time-limit must be 0 (none) or positive seconds");
   if (!a.quiet) go.progress = [](const std::string& s) { std::cerr << "funsheet generate: " << s << "\n"; };
 
-  BRep model = read_model(a.model, go.model);
+  generate::FileRun f = generate::generate_file(a.model, chain ? nullptr : &co, go, a.auto_sectors);
+  const BRep& model = f.model;
   if (!model.imprint_problem.empty())
     std::cerr << "funsheet: warning: " << a.model << ": its axial planes could not be imprinted on its faces ("
               << model.imprint_problem << "): the axial cuts cross its facets\n";
-  generate::Plan plan;
-  generate::GenerateResult r;
-  std::vector<classify::ChainAttempt> attempts;
-  if (chain) {
-    generate::ChainResult c = generate::generate_with_chain(model, go);
-    plan = std::move(c.plan);
-    r = std::move(c.result);
-    co = c.used;
-    attempts = std::move(c.attempts);
-  } else {
-    r = generate::generate(model, co, go, &plan);
-    attempts.push_back({co, "used", ""});
-  }
+  const generate::Plan& plan = f.plan;
+  const generate::GenerateResult& r = f.result;
+  co = f.used;
   nlohmann::json report = generate::make_report(plan, r, go);
   report["model"] = a.model;
-  report.update(generate::chain_report(attempts, co, chain));
+  report.update(generate::chain_report(f.attempts, co, chain));
+  report.update(generate::sectors_report(f));
   if (!a.quiet)
     std::cerr << "funsheet generate: classification " << classify::chain_name(co)
               << (chain ? " (default chain)" : " (--solver/--rules)") << "\n";
@@ -159,7 +152,7 @@ cli::Command reg{"generate", "Generate a block-structured hex mesh (paper Sect. 
                    app.add_flag("--quiet", a->quiet, "no progress lines on stderr");
                    app.add_option("--tet-quality", go.tet_quality, "TetGen radius-edge bound (-q), e.g. 2; 0: none")->capture_default_str();
                    app.add_option("--max-volume", go.max_volume, "TetGen volume bound (-a); 0: none")->capture_default_str();
-                   cli::add_model_options(app, go.model);
+                   cli::add_model_options(app, go.model, &a->auto_sectors);
                    app.add_option("--tetgen-time-limit", go.tetgen_time_limit_s, "seconds TetGen may run before it is stopped and retried on the PLC turned by a rigid rotation (TetGen 1.5.0 can loop on nearly degenerate input); 0: no limit")->capture_default_str();
                    app.callback([a] { run(*a); });
                  }};

@@ -8,7 +8,7 @@
 
 namespace funsheet::cli {
 
-void add_model_options(CLI::App& app, ModelOptions& o) {
+void add_model_options(CLI::App& app, ModelOptions& o, bool* auto_sectors) {
   using S = ModelOptions::Segmentation;
   const std::map<std::string, S> names{{"auto", S::automatic}, {"polygons", S::polygons}, {"feature-angle", S::feature_angle}};
   std::string current;  // the name of o's segmentation, shown as the default
@@ -27,11 +27,25 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
                  "degrees; facets whose normals differ more are on different surfaces (triangle meshes)")
       ->check(CLI::Range(0.0, 180.0))
       ->capture_default_str();
-  app.add_option("--circle-sectors", o.circle_sectors,
-                 "block faces along each full circle: 4 (two planes through its axis) or 8 (four planes, 45 degrees "
-                 "apart: shallower arcs per block, more blocks; docs/models.md)")
-      ->check(CLI::IsMember({4, 8}))
-      ->capture_default_str();
+  const std::string what =
+      "block faces along each full circle: 4 (two planes through its axis) or 8 (four planes, 45 degrees apart: "
+      "shallower arcs per block, more blocks)";
+  if (!auto_sectors) {
+    app.add_option("--circle-sectors", o.circle_sectors, what + "; docs/models.md")
+        ->check(CLI::IsMember({4, 8}))
+        ->capture_default_str();
+    return;
+  }
+  *auto_sectors = true;
+  app.add_option_function<std::string>(
+         "--circle-sectors",
+         [&o, auto_sectors](const std::string& v) {
+           *auto_sectors = v == "auto";
+           if (!*auto_sectors) o.circle_sectors = std::stoi(v);
+         },
+         what + "; auto: 4, and 8 when the refined mesh with 4 folds as placed (docs/models.md)")
+      ->check(CLI::IsMember({"4", "8", "auto"}))
+      ->default_str("auto");
 }
 
 }  // namespace funsheet::cli

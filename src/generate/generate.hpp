@@ -171,6 +171,8 @@ struct RefinedStage {
   /// smoothing: valid here means valid by construction, not untangled afterwards
   /// (docs/models.md, "CAD parts").
   QualitySummary placed_quality;
+  /// The blocks with a refined hex folded (scaled Jacobian <= 0) as placed or after smoothing.
+  std::vector<Index> folded_blocks;
   double hausdorff = 0;  // two-sided, sampled: refined boundary vs the model's surfaces (NaN: not measured)
   std::vector<int> sheet_divisions;  // per primal sheet of `blocks`: its divisions in `refined`
   int refine_rounds = 0;             // refinements made to meet the Hausdorff tolerance
@@ -240,6 +242,44 @@ struct ChainResult {
 /// link used. Throws Error when no link gives a plan.
 ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt);
 
+/// One run of `generate_file` with a number of circle sectors: its status, the refined hexes
+/// folded as placed (-1: no refined mesh) and the refined minimum scaled Jacobian.
+struct SectorsTry {
+  int sectors = 4;
+  std::string status;  // result_status, or "error" (the run threw: `error`)
+  Index placed_inverted = -1;
+  double refined_min = 0;
+  double wall_s = 0;
+  std::string error;
+  std::vector<int> eight_sector_curves;  // with sectors 4: the circles given 8 all the same
+};
+/// `generate`'s whole run on a model file: the model read, the plan, the result (refined once)
+/// and the classification and circle sectors used.
+struct FileRun {
+  BRep model;
+  Plan plan;
+  GenerateResult result;
+  classify::ClassifyOptions used;
+  std::vector<classify::ChainAttempt> attempts;
+  bool chain = true;  // the default classification chain (else the given options)
+  int circle_sectors = 4;
+  bool auto_sectors = false;
+  std::vector<SectorsTry> sectors_tried;  // in order; the one kept has circle_sectors
+};
+/// Reads `path` (opt.model) and runs steps 1-6: the default chain, or `given` when not null.
+/// With `auto_sectors` (generate --circle-sectors auto, the default): 4 circle sectors; where
+/// refined hexes fold (as placed, or after smoothing) in blocks on the curved surface beside a
+/// full circle, the whole run again with 8 sectors at those circles
+/// (ModelOptions::eight_sector_curves), and the better kept: status ok first, then a refined
+/// minimum scaled Jacobian higher by over 0.02, then valid as placed (docs/models.md,
+/// "Circles"). Errors of the first run (a bad file, no link gives blocks) are thrown; the
+/// second run's are recorded in sectors_tried.
+FileRun generate_file(const std::string& path, const classify::ClassifyOptions* given, const GenerateOptions& opt,
+                      bool auto_sectors);
+/// report.json's "circle_sectors" (used), "eight_sector_circles" (with 4: the circles given 8),
+/// "circle_sectors_choice" ("auto" or "explicit") and "circle_sectors_tried" ([{sectors,
+/// eight_sector_circles, status, placed_inverted, refined_min_scaled_jacobian, wall_s, error}]).
+nlohmann::json sectors_report(const FileRun& f);
 /// report.json's fields on the classification used: "classification_choice" ("default
 /// chain" or "explicit"), "classification_chain" ([{solver, rules, outcome, reason}]),
 /// "solver_used" and "rule_used" (the vertex table: "paper" or "derived").

@@ -82,6 +82,9 @@ struct BRep {
   /// (find_axial_planes) are half as many, 180 / (circle_sectors / 2) degrees apart; 4 or 8
   /// (ModelOptions::circle_sectors).
   int circle_sectors = 4;
+  /// Curves whose circle's axis gets 8 sectors when circle_sectors is 4 (ModelOptions::
+  /// eight_sector_curves).
+  std::vector<int> eight_sector_curves;
   /// Why a CAD part with circles could not be meshed with its axial planes imprinted (its
   /// facets are then Gmsh's of the faces as read); empty otherwise.
   std::string imprint_problem;

@@ -399,6 +399,7 @@ BRep build_brep(std::vector<Vec3> points, std::vector<std::vector<Index>> polygo
   BRep b;
   b.source = source;
   b.circle_sectors = opt.circle_sectors;
+  b.eight_sector_curves = opt.eight_sector_curves;
   b.points = points;
   b.polygons = polygons;
   segment_surfaces(H, G, opt, triangle_mesh, polygon_tags, b);
@@ -620,8 +621,12 @@ std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
     const Vec3 v = normalized(cross(a.dir, u));
     // Two planes, or four about a circle's axis (BRep::circle_sectors, docs/models.md): a block
     // face along the circle then turns 45 degrees, its sagitta 8 % of the radius, not 29 %.
+    // Four with 8 sectors, or where one of the axis' circles is listed (BRep::eight_sector_curves).
     std::vector<Vec3> normals{u, v};
-    if (b.circle_sectors == 8 && a.round) normals.push_back(normalized(u + v)), normals.push_back(normalized(u - v));
+    const bool listed = std::any_of(a.curves.begin(), a.curves.end(), [&](int c) {
+      return std::find(b.eight_sector_curves.begin(), b.eight_sector_curves.end(), c) != b.eight_sector_curves.end();
+    });
+    if ((b.circle_sectors == 8 || listed) && a.round) normals.push_back(normalized(u + v)), normals.push_back(normalized(u - v));
     for (const Vec3& normal : normals) {
       const Vec3 inplane = normalized(cross(normal, a.dir));
       out.push_back({{a.centre, a.centre + a.dir * a.radius, a.centre + inplane * a.radius}, normal, a.curves, {}});

@@ -24,6 +24,9 @@ struct ModelOptions {
   /// Block faces along each full circle (planned sheets: planes through its axis, BRep::
   /// circle_sectors): 4 (two planes) or 8 (four, 45 degrees apart).
   int circle_sectors = 4;
+  /// With 4: the curves (ids of the BRep read with these options) whose circle's axis gets 8
+  /// sectors all the same (generate::generate_file, --circle-sectors auto).
+  std::vector<int> eight_sector_curves;
 };
 
 /// Reads OFF (own parser, indices kept), OBJ/STL/PLY (OpenMesh), and VTK legacy tet
