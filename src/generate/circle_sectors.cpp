@@ -58,12 +58,20 @@ bool better(const SectorsTry& b, const SectorsTry& a) {
 
 /// The full circles (curve ids) beside the folds of r: of the axes that 8 sectors give four
 /// planes, those with a circle on a curved surface that a block with a folded refined hex
-/// has a face on. Each block face along such a circle turns 90 degrees; 8 sectors halve that.
-std::vector<int> circles_at_folds(const BRep& model, const GenerateResult& r) {
-  std::set<int> at;  // curved surfaces of the folded blocks
+/// has a face on, or a face on that surface's extension (a blind hole's tube under its floor).
+/// Each block face along such a circle turns 90 degrees; 8 sectors halve that.
+std::vector<int> circles_at_folds(const BRep& model, const Plan& plan, const GenerateResult& r) {
+  std::set<int> at;  // curved surfaces of the folded blocks, or extended by their cuts
+  const nlohmann::json& cuts = plan.classification.at("cuts");
   for (Index k : r.folded_blocks)
-    for (int l : r.block_labels[k])
-      if (l >= 0 && l < kCutLabelBase && !model.surfaces[l].planar) at.insert(l);
+    for (int l : r.block_labels[k]) {
+      int s = l;
+      if (l >= kCutLabelBase) {
+        const std::size_t c = static_cast<std::size_t>(l - kCutLabelBase);
+        s = c < cuts.size() && cuts[c].value("kind", "") == "extension" ? cuts[c].value("surface", -1) : -1;
+      }
+      if (s >= 0 && s < static_cast<int>(model.surfaces.size()) && !model.surfaces[s].planar) at.insert(s);
+    }
   BRep eight = model;
   eight.circle_sectors = 8;
   std::map<std::vector<int>, int> planes;  // per axis (its circles): planes with 8 sectors
@@ -92,7 +100,7 @@ FileRun generate_file(const std::string& path, const classify::ClassifyOptions* 
   first.auto_sectors = auto_sectors;
   const GenerateResult& r = first.result;
   if (!auto_sectors || r.stop != Stop::none || !r.refined_run || r.folded_blocks.empty()) return first;
-  mo.eight_sector_curves = circles_at_folds(first.model, r);
+  mo.eight_sector_curves = circles_at_folds(first.model, first.plan, r);
   if (mo.eight_sector_curves.empty()) return first;
   detail::say(opt, "circle sectors: with 4, refined hexes of " + std::to_string(r.folded_blocks.size()) +
                        " blocks fold as placed, beside circles " + list(mo.eight_sector_curves) +
