@@ -234,6 +234,57 @@ FUNSHEET_PROP(PillowProperties, PillowOfABoundarySurfaceCapturesIt,
   }
 }
 
+FUNSHEET_PROP(PillowProperties, ACrossingQuadSetPillowsAsTwoPartsInTurn,
+              {.min_shares = {{{"sides: ++"}, 0.12}, {{"sides: +-"}, 0.12}, {{"sides: -+"}, 0.12}, {{"sides: --"}, 0.12}}}) {
+  // Two grid planes x = i and y = j through an nx x ny x nz grid of unit cells (2..5 each),
+  // each pillowed from a random side: the set crosses itself along x = i, y = j, so one pillow
+  // refuses it (non_manifold_edge); crossing_free_parts gives two parts, each a half of one
+  // plane and a half of the other (whatever the sides, one pair of halves faces into the
+  // quadrant between them), and the two pillows in turn give a valid, positive mesh with one
+  // new hex per quad and two new sheets.
+  const int nx = gen::uniform(2, 6), ny = gen::uniform(2, 6), nz = gen::uniform(2, 6);
+  const int i = gen::uniform(1, nx), j = gen::uniform(1, ny);
+  const int sx = gen::uniform(0, 2) ? 1 : -1, sy = gen::uniform(0, 2) ? 1 : -1;
+  RC_TAG(std::string("sides: ") + (sx > 0 ? "+" : "-") + (sy > 0 ? "+" : "-"));
+  HexMesh m = funsheet::box_grid(nx, ny, nz, {double(nx), double(ny), double(nz)});
+  FaceLabels L = no_labels(m);
+  std::vector<HexFace> F;  // plane x = i from side sx, plane y = j from side sy
+  for (Index h = 0; h < m.num_hexes(); ++h) {
+    Vec3 c{0, 0, 0};
+    for (Index v : m.hexes[h]) c += m.nodes[v] * 0.125;
+    for (int lf = 0; lf < 6; ++lf) {
+      Vec3 f{0, 0, 0};
+      for (int k : ref::kFaces[lf]) f += m.nodes[m.hexes[h][k]] * 0.25;
+      if (std::abs(f.x - i) < 1e-9 && std::abs(c.y - f.y) < 1e-9 && (c.x - i) * sx > 0) F.push_back({h, lf});
+      if (std::abs(f.y - j) < 1e-9 && std::abs(c.x - f.x) < 1e-9 && (c.y - j) * sy > 0) F.push_back({h, lf});
+    }
+  }
+  RC_ASSERT(F.size() == static_cast<size_t>((nx + ny) * nz));
+  FailureDump dump("pillow_crossing", m, L, F, std::to_string(nx) + "x" + std::to_string(ny) + "x" + std::to_string(nz));
+  {
+    HexMesh once = m;
+    FaceLabels L1 = L;
+    RC_ASSERT(pillow(once, L1, F).refusal == PillowRefusal::NonManifoldEdge);
+  }
+  const Index sheets0 = primal_sheets(m, build_topology(m)).count();
+  const std::vector<std::vector<HexFace>> parts = crossing_free_parts(m, build_topology(m), F);
+  RC_ASSERT(parts.size() == 2u);
+  // The part facing into the quadrant on sides sx, sy: the half of x = i on side sy of y = j and
+  // the half of y = j on side sx of x = i (sizes counted by hand); the other part the rest.
+  const size_t half_x = static_cast<size_t>((sy > 0 ? ny - j : j) * nz);
+  const size_t half_y = static_cast<size_t>((sx > 0 ? nx - i : i) * nz);
+  const std::multiset<size_t> sizes{parts[0].size(), parts[1].size()};
+  RC_ASSERT(sizes == (std::multiset<size_t>{half_x + half_y, F.size() - half_x - half_y}));
+  for (const std::vector<HexFace>& part : parts) {
+    PillowResult r = pillow(m, L, part);
+    RC_ASSERT(r.message == "");
+    RC_ASSERT(first_combinatorial_problem(m) == "");
+    RC_ASSERT(all_positive(m));
+  }
+  RC_ASSERT(m.num_hexes() == static_cast<Index>(nx * ny * nz + F.size()));
+  RC_ASSERT(primal_sheets(m, build_topology(m)).count() == sheets0 + 2);
+}
+
 FUNSHEET_PROP(PillowProperties, WholeBoundaryOfAJitteredBoxStaysPositive,
               {.min_shares = {{{"box: jittered interior nodes"}, 0.20}}}) {
   // (Grids with 2 or more cells along every axis have interior nodes, which the generator

@@ -142,34 +142,42 @@ std::vector<HexFace> sheet_quads(const Working& w, const Topology& t, const FunS
   return F;
 }
 
-/// Pillows one fun sheet along its quads (sheet_quads).
+/// Pillows one fun sheet along its quads (sheet_quads). Where they cross themselves (two of
+/// its cuts through one another: crossing_free_parts), each part in turn, as its own sheet.
 SheetPillowed pillow_fun_sheet(Working& w, const FunSheetSpec& spec, int index, const std::string& src) {
   HexMesh& m = w.mesh;
-  const std::vector<HexFace> F = sheet_quads(w, build_topology(m), spec, src);
-  PillowResult r = pillow(m, w.labels, F);
-  if (!r.ok())
-    return {{}, src + ": pillowing fun sheet " + spec.name + " was refused (" + to_string(r.refusal) + "): " + r.message};
-  for (size_t k = 0; k < F.size(); ++k) w.side.push_back(w.side[F[k].hex]);
-  update_cut_faces(w.cut_faces, m, F, r);
-  // The components of F (quads joined by an edge), in the order of their first quad.
-  UnionFind components(F.size());
-  std::map<std::array<Index, 2>, Index> edge_quad;
-  for (size_t k = 0; k < F.size(); ++k) {
-    const auto& fc = ref::kFaces[F[k].local];
-    const Hex& x = m.hexes[r.first_new_hex + static_cast<Index>(k)];  // the new hex keeps F's nodes
-    for (int i = 0; i < 4; ++i) {
-      std::array<Index, 2> e{x[fc[i]], x[fc[(i + 1) % 4]]};
-      if (e[0] > e[1]) std::swap(e[0], e[1]);
-      auto [it, fresh] = edge_quad.try_emplace(e, static_cast<Index>(k));
-      if (!fresh) components.join(it->second, static_cast<Index>(k));
-    }
-  }
+  const std::vector<HexFace> all = [&] {
+    const Topology t = build_topology(m);
+    return sheet_quads(w, t, spec, src);
+  }();
+  const std::vector<std::vector<HexFace>> parts = crossing_free_parts(m, build_topology(m), all);
   SheetPillowed out;
-  for (size_t k = 0; k < F.size(); ++k)
-    if (components.find(static_cast<Index>(k)) == static_cast<Index>(k))
-      out.inserted.push_back({r.first_new_hex + static_cast<Index>(k), ref::face_axis(F[k].local), spec.level,
-                              spec.name + (out.inserted.empty() ? "" : " part " + std::to_string(out.inserted.size() + 1)),
-                              index});
+  for (const std::vector<HexFace>& F : parts) {
+    PillowResult r = pillow(m, w.labels, F);
+    if (!r.ok())
+      return {{}, src + ": pillowing fun sheet " + spec.name + (parts.size() > 1 ? " (a part of it: it crosses itself)" : "") +
+                      " was refused (" + to_string(r.refusal) + "): " + r.message};
+    for (size_t k = 0; k < F.size(); ++k) w.side.push_back(w.side[F[k].hex]);
+    update_cut_faces(w.cut_faces, m, F, r);
+    // The components of F (quads joined by an edge), in the order of their first quad.
+    UnionFind components(F.size());
+    std::map<std::array<Index, 2>, Index> edge_quad;
+    for (size_t k = 0; k < F.size(); ++k) {
+      const auto& fc = ref::kFaces[F[k].local];
+      const Hex& x = m.hexes[r.first_new_hex + static_cast<Index>(k)];  // the new hex keeps F's nodes
+      for (int i = 0; i < 4; ++i) {
+        std::array<Index, 2> e{x[fc[i]], x[fc[(i + 1) % 4]]};
+        if (e[0] > e[1]) std::swap(e[0], e[1]);
+        auto [it, fresh] = edge_quad.try_emplace(e, static_cast<Index>(k));
+        if (!fresh) components.join(it->second, static_cast<Index>(k));
+      }
+    }
+    for (size_t k = 0; k < F.size(); ++k)
+      if (components.find(static_cast<Index>(k)) == static_cast<Index>(k))
+        out.inserted.push_back({r.first_new_hex + static_cast<Index>(k), ref::face_axis(F[k].local), spec.level,
+                                spec.name + (out.inserted.empty() ? "" : " part " + std::to_string(out.inserted.size() + 1)),
+                                index});
+  }
   return out;
 }
 

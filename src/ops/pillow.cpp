@@ -534,6 +534,51 @@ PillowResult pillow(HexMesh& mesh, FaceLabels& labels, std::span<const HexFace> 
   return r;
 }
 
+std::vector<std::vector<HexFace>> crossing_free_parts(const HexMesh&, const Topology& t, std::span<const HexFace> F) {
+  std::vector<Index> in_f(t.num_faces(), -1);
+  for (size_t i = 0; i < F.size(); ++i) in_f[t.hex_faces[F[i].hex][F[i].local]] = static_cast<Index>(i);
+  std::unordered_map<Index, std::vector<Index>> quads_at;  // edge -> quads of F
+  for (size_t i = 0; i < F.size(); ++i)
+    for (int le : ref::face_edges(F[i].local)) quads_at[t.hex_edges[F[i].hex][le]].push_back(static_cast<Index>(i));
+  UnionFind parts(F.size());
+  bool crossed = false;
+  for (const auto& [e, q] : quads_at) {
+    if (q.size() == 2) parts.join(q[0], q[1]);
+    if (q.size() != 4) continue;
+    // The pair whose sides face into the wedge between them: the walk from one's side hex
+    // around e ends at the other, seen from its side hex.
+    std::vector<Index> pair;
+    for (Index i : q) {
+      const FanEnd end = walk_fan(t, F[i].hex, F[i].local, e, in_f, nullptr);
+      if (end.hex == kNone || end.boundary) continue;
+      const Index j = in_f[t.hex_faces[end.hex][end.local]];
+      if (j != i && F[j].hex == end.hex && F[j].local == end.local) {
+        pair = {i, j};
+        break;
+      }
+    }
+    if (pair.empty()) {  // not a crossing this resolves: all four together (the pillow refuses)
+      for (Index i : q) parts.join(q[0], i);
+      continue;
+    }
+    crossed = true;
+    parts.join(pair[0], pair[1]);
+    std::vector<Index> rest;
+    for (Index i : q)
+      if (i != pair[0] && i != pair[1]) rest.push_back(i);
+    parts.join(rest[0], rest[1]);
+  }
+  if (!crossed) return {std::vector<HexFace>(F.begin(), F.end())};
+  std::vector<std::vector<HexFace>> out;
+  std::unordered_map<Index, size_t> part_of;
+  for (size_t i = 0; i < F.size(); ++i) {
+    auto [it, fresh] = part_of.try_emplace(parts.find(static_cast<Index>(i)), out.size());
+    if (fresh) out.emplace_back();
+    out[it->second].push_back(F[i]);
+  }
+  return out;
+}
+
 std::vector<HexFace> boundary_quads(const HexMesh& m, const Topology& t) {
   std::vector<HexFace> out;
   for (Index f : t.boundary_faces) out.push_back(t.face_hexes[f][0]);

@@ -86,6 +86,17 @@ std::vector<HexFace> orient_faces(const HexMesh& mesh, const Topology& topo,
                                   std::span<const Index> faces, int side = 0,
                                   std::span<const HexFace> seeds = {});
 
+/// A quad set that crosses itself (two of its surfaces through one another, e.g. the planes of
+/// two crossing slits continued into the volume) has edges in 4 of its quads, which no pillow
+/// takes. Around such an edge, two quads whose sides face into the wedge between them (the walk
+/// around the edge from one's side hex reaches the other from its side hex) are kept together,
+/// and the other two together: the crossing resolved into two parts that touch along it. The
+/// parts (quads joined by edges, at a crossing edge only within its pair), in the order of their
+/// first quad; one part, F itself, when no edge has 4 quads or a crossing has no such pair.
+/// Each part can then be pillowed in turn, as its own sheet.
+std::vector<std::vector<HexFace>> crossing_free_parts(const HexMesh& mesh, const Topology& topo,
+                                                      std::span<const HexFace> side_faces);
+
 /// The interior faces carrying a label (a cut surface), and boundary faces with it.
 std::vector<Index> labelled_faces(const HexMesh& mesh, const Topology& topo,
                                   const FaceLabels& labels, std::span<const int> wanted);
