@@ -21,6 +21,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -1241,57 +1242,68 @@ Plc build_plc(const BRep& model, const std::vector<CutPolygon>& cuts, double sna
 
 // ---- validation on the double coordinates (exact predicates) ----------------------------
 
-std::vector<std::string> validate_plc(const Plc& plc, size_t max_problems) {
-  using E = CGAL::Exact_predicates_inexact_constructions_kernel;
-  std::vector<std::string> out;
-  auto report = [&](const std::string& s) {
-    if (out.size() < max_problems) out.push_back(s);
-  };
-  const Index n = static_cast<Index>(plc.points.size());
-  std::vector<E::Point_3> p;
-  for (const Vec3& v : plc.points) p.emplace_back(v.x, v.y, v.z);
-  if (plc.markers.size() != plc.triangles.size()) report("markers and triangles differ in number");
-  {
-    std::map<std::array<double, 3>, Index> seen;
-    for (Index i = 0; i < n; ++i) {
-      auto [it, ok] = seen.emplace(std::array<double, 3>{plc.points[i].x, plc.points[i].y, plc.points[i].z}, i);
-      if (!ok) {
-        std::ostringstream s;
-        s << "points " << it->second << " and " << i << " coincide, at (" << plc.points[i].x << ", " << plc.points[i].y
-          << ", " << plc.points[i].z << ")";
-        report(s.str());
-      }
+namespace {
+
+using E = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+/// validate_plc's problems, at most `max` of them, one line each.
+struct Problems {
+  size_t max = 0;
+  std::vector<std::string> lines;
+  void add(const std::string& s) {
+    if (lines.size() < max) lines.push_back(s);
+  }
+  bool empty() const { return lines.empty(); }
+  bool full() const { return lines.size() >= max; }
+};
+
+/// Two points with the same coordinates.
+void check_coincident_points(const Plc& plc, Problems& out) {
+  std::map<std::array<double, 3>, Index> seen;
+  for (Index i = 0; i < static_cast<Index>(plc.points.size()); ++i) {
+    auto [it, ok] = seen.emplace(std::array<double, 3>{plc.points[i].x, plc.points[i].y, plc.points[i].z}, i);
+    if (!ok) {
+      std::ostringstream s;
+      s << "points " << it->second << " and " << i << " coincide, at (" << plc.points[i].x << ", " << plc.points[i].y
+        << ", " << plc.points[i].z << ")";
+      out.add(s.str());
     }
   }
-  if (out.empty()) {
-    // Distinct points closer than 1e-9 of the box diagonal (the snapping tolerance): TetGen
-    // merges them (its own tolerance is 1e-8) and leaves facets with a repeated corner, on
-    // which 1.5.0 may crash. Sorted by x, each point is compared with those within d in x.
-    const double d = 1e-9 * bbox_diagonal(plc.points);
-    std::vector<Index> order(static_cast<size_t>(n));
-    for (Index i = 0; i < n; ++i) order[static_cast<size_t>(i)] = i;
-    std::sort(order.begin(), order.end(), [&](Index a, Index b) { return plc.points[a].x < plc.points[b].x; });
-    for (size_t k = 0; k < order.size() && out.empty(); ++k)
-      for (size_t j = k + 1; j < order.size() && plc.points[order[j]].x - plc.points[order[k]].x <= d; ++j)
-        if (const double e = norm(plc.points[order[j]] - plc.points[order[k]]); e <= d) {
-          std::ostringstream s;
-          s << "points " << std::min(order[k], order[j]) << " and " << std::max(order[k], order[j]) << " are " << e
-            << " apart, below 1e-9 of the box diagonal (TetGen would merge them), near (" << plc.points[order[k]].x
-            << ", " << plc.points[order[k]].y << ", " << plc.points[order[k]].z << ")";
-          report(s.str());
-          break;
-        }
-  }
-  const size_t T = plc.triangles.size();
-  std::vector<E::Triangle_3> tri;
-  std::vector<CGAL::Bbox_3> box;
+}
+
+/// Distinct points closer than 1e-9 of the box diagonal (the snapping tolerance): TetGen
+/// merges them (its own tolerance is 1e-8) and leaves facets with a repeated corner, on which
+/// 1.5.0 may crash. Sorted by x, each point is compared with those within d in x; the first
+/// pair found is reported.
+void check_close_points(const Plc& plc, Problems& out) {
+  const double d = 1e-9 * bbox_diagonal(plc.points);
+  std::vector<Index> order(plc.points.size());
+  std::iota(order.begin(), order.end(), Index{0});
+  std::sort(order.begin(), order.end(), [&](Index a, Index b) { return plc.points[a].x < plc.points[b].x; });
+  for (size_t k = 0; k < order.size(); ++k)
+    for (size_t j = k + 1; j < order.size() && plc.points[order[j]].x - plc.points[order[k]].x <= d; ++j)
+      if (const double e = norm(plc.points[order[j]] - plc.points[order[k]]); e <= d) {
+        std::ostringstream s;
+        s << "points " << std::min(order[k], order[j]) << " and " << std::max(order[k], order[j]) << " are " << e
+          << " apart, below 1e-9 of the box diagonal (TetGen would merge them), near (" << plc.points[order[k]].x
+          << ", " << plc.points[order[k]].y << ", " << plc.points[order[k]].z << ")";
+        out.add(s.str());
+        return;
+      }
+}
+
+/// Each triangle: its corners exist (false, at once, when one does not), are not on one line,
+/// and no other triangle has the same three. Fills `tri` and `box` (per triangle).
+bool check_triangles(const Plc& plc, const std::vector<E::Point_3>& p, std::vector<E::Triangle_3>& tri,
+                     std::vector<CGAL::Bbox_3>& box, Problems& out) {
+  const Index n = static_cast<Index>(plc.points.size());
   std::map<std::array<Index, 3>, size_t> sorted_tris;
-  for (size_t t = 0; t < T; ++t) {
+  for (size_t t = 0; t < plc.triangles.size(); ++t) {
     auto v = plc.triangles[t];
     for (Index x : v)
       if (x < 0 || x >= n) {
-        report("triangle " + std::to_string(t) + " refers to a missing point");
-        return out;
+        out.add("triangle " + std::to_string(t) + " refers to a missing point");
+        return false;
       }
     tri.emplace_back(p[v[0]], p[v[1]], p[v[2]]);
     box.push_back(tri.back().bbox());
@@ -1301,67 +1313,79 @@ std::vector<std::string> validate_plc(const Plc& plc, size_t max_problems) {
       s << "triangle " << t << " (marker " << (t < plc.markers.size() ? plc.markers[t] : -1) << ") is degenerate: its corners";
       for (Index x : v) s << " (" << plc.points[x].x << ", " << plc.points[x].y << ", " << plc.points[x].z << ")";
       s << " are on one line";
-      report(s.str());
+      out.add(s.str());
     }
-    std::array<Index, 3> s = v;
-    std::sort(s.begin(), s.end());
-    auto [it, ok] = sorted_tris.emplace(s, t);
+    std::array<Index, 3> sorted = v;
+    std::sort(sorted.begin(), sorted.end());
+    auto [it, ok] = sorted_tris.emplace(sorted, t);
     if (!ok)
-      report("triangles " + std::to_string(it->second) + " (marker " + std::to_string(plc.markers[it->second]) + ") and " +
-             std::to_string(t) + " (marker " + std::to_string(plc.markers[t]) + ") are the same");
+      out.add("triangles " + std::to_string(it->second) + " (marker " + std::to_string(plc.markers[it->second]) + ") and " +
+              std::to_string(t) + " (marker " + std::to_string(plc.markers[t]) + ") are the same");
   }
-  if (!out.empty()) return out;
-  // The model's boundary: closed, each edge in two model triangles, in opposite directions.
+  return true;
+}
+
+/// The model's boundary: closed, each edge in two model triangles, in opposite directions
+/// (the first edge that is not is reported).
+void check_model_boundary(const Plc& plc, Problems& out) {
   std::map<std::pair<Index, Index>, int> directed;
-  for (size_t t = 0; t < T; ++t) {
+  for (size_t t = 0; t < plc.triangles.size(); ++t) {
     if (is_cut_label(plc.markers[t])) continue;
     for (int k = 0; k < 3; ++k) ++directed[{plc.triangles[t][k], plc.triangles[t][(k + 1) % 3]}];
   }
-  if (directed.empty()) report("no model triangles");
+  if (directed.empty()) out.add("no model triangles");
   for (auto& [e, count] : directed) {
     auto it = directed.find({e.second, e.first});
-    int back = it == directed.end() ? 0 : it->second;
+    const int back = it == directed.end() ? 0 : it->second;
     if (count != 1 || back != 1) {
       std::ostringstream s;
       s << "model boundary not a closed oriented 2-manifold at edge (" << e.first << "," << e.second
         << "): " << count << " triangle(s) one way, " << back << " the other";
-      report(s.str());
-      break;
+      out.add(s.str());
+      return;
     }
   }
-  // Cuts lie inside the solid: the winding number of the model's boundary around each cut
-  // triangle's centroid (a sum of solid angles, Van Oosterom-Strackee) is 1, not 0.
-  if (out.empty())
-    for (size_t t = 0; t < T; ++t) {
-      if (!is_cut_label(plc.markers[t])) continue;
-      const auto& v = plc.triangles[t];
-      Vec3 c = (plc.points[v[0]] + plc.points[v[1]] + plc.points[v[2]]) / 3.0;
-      double omega = 0;
-      for (size_t m = 0; m < T; ++m) {
-        if (is_cut_label(plc.markers[m])) continue;
-        Vec3 a = plc.points[plc.triangles[m][0]] - c, b = plc.points[plc.triangles[m][1]] - c,
-             d = plc.points[plc.triangles[m][2]] - c;
-        double la = norm(a), lb = norm(b), ld = norm(d);
-        omega += 2 * std::atan2(dot(a, cross(b, d)),
-                                la * lb * ld + dot(a, b) * ld + dot(a, d) * lb + dot(b, d) * la);
-      }
-      if (std::abs(omega) < 2 * M_PI) {
-        std::ostringstream s;
-        s << "cut triangle " << t << " (marker " << plc.markers[t] << ") lies outside the model (its centroid ("
-          << c.x << ", " << c.y << ", " << c.z << "), winding number " << omega / (4 * M_PI) << ")";
-        report(s.str());
-        break;
-      }
+}
+
+/// Cuts lie inside the solid: the winding number of the model's boundary around each cut
+/// triangle's centroid (a sum of solid angles, Van Oosterom-Strackee) is 1, not 0 (the first
+/// that is not is reported).
+void check_cuts_inside(const Plc& plc, Problems& out) {
+  const size_t T = plc.triangles.size();
+  for (size_t t = 0; t < T; ++t) {
+    if (!is_cut_label(plc.markers[t])) continue;
+    const auto& v = plc.triangles[t];
+    const Vec3 c = (plc.points[v[0]] + plc.points[v[1]] + plc.points[v[2]]) / 3.0;
+    double omega = 0;
+    for (size_t m = 0; m < T; ++m) {
+      if (is_cut_label(plc.markers[m])) continue;
+      const Vec3 a = plc.points[plc.triangles[m][0]] - c, b = plc.points[plc.triangles[m][1]] - c,
+                 d = plc.points[plc.triangles[m][2]] - c;
+      const double la = norm(a), lb = norm(b), ld = norm(d);
+      omega += 2 * std::atan2(dot(a, cross(b, d)), la * lb * ld + dot(a, b) * ld + dot(a, d) * lb + dot(b, d) * la);
     }
-  // Triangles meet only in shared vertices or shared edges.
-  for (size_t a = 0; a < T && out.size() < max_problems; ++a)
+    if (std::abs(omega) < 2 * M_PI) {
+      std::ostringstream s;
+      s << "cut triangle " << t << " (marker " << plc.markers[t] << ") lies outside the model (its centroid (" << c.x
+        << ", " << c.y << ", " << c.z << "), winding number " << omega / (4 * M_PI) << ")";
+      out.add(s.str());
+      return;
+    }
+  }
+}
+
+/// Triangles meet only in shared vertices or shared edges.
+void check_triangle_crossings(const Plc& plc, const std::vector<E::Point_3>& p, const std::vector<E::Triangle_3>& tri,
+                              const std::vector<CGAL::Bbox_3>& box, Problems& out) {
+  const size_t T = plc.triangles.size();
+  for (size_t a = 0; a < T && !out.full(); ++a)
     for (size_t b = a + 1; b < T; ++b) {
       if (!CGAL::do_overlap(box[a], box[b])) continue;
       const auto &A = plc.triangles[a], &B = plc.triangles[b];
       std::vector<int> sa, sb;  // local indices of shared vertices
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
-          if (A[i] == B[j]) { sa.push_back(i); sb.push_back(j); }
+          if (A[i] == B[j]) sa.push_back(i), sb.push_back(j);
       bool bad = false;
       if (sa.empty()) {
         bad = CGAL::do_intersect(tri[a], tri[b]);
@@ -1370,21 +1394,38 @@ std::vector<std::string> validate_plc(const Plc& plc, size_t max_problems) {
         E::Segment_3 ob(p[B[(sb[0] + 1) % 3]], p[B[(sb[0] + 2) % 3]]);
         bad = CGAL::do_intersect(tri[a], ob) || CGAL::do_intersect(tri[b], oa);
       } else if (sa.size() == 2) {
-        Index u = A[sa[0]], v = A[sa[1]];
-        Index ra = A[3 - sa[0] - sa[1]], rb = B[3 - sb[0] - sb[1]];
+        const Index u = A[sa[0]], v = A[sa[1]];
+        const Index ra = A[3 - sa[0] - sa[1]], rb = B[3 - sb[0] - sb[1]];
         if (CGAL::coplanar(p[u], p[v], p[ra], p[rb]))
           bad = CGAL::coplanar_orientation(p[u], p[v], p[ra], p[rb]) != CGAL::NEGATIVE;
       }
       if (bad) {
         std::ostringstream s;
         const Vec3 c = (plc.points[A[0]] + plc.points[A[1]] + plc.points[A[2]]) / 3.0;
-        s << "triangles " << a << " (marker " << plc.markers[a] << ") and " << b << " (marker "
-          << plc.markers[b] << ") cross or overlap, the first about (" << c.x << ", " << c.y << ", " << c.z << ")";
-        report(s.str());
-        if (out.size() >= max_problems) break;
+        s << "triangles " << a << " (marker " << plc.markers[a] << ") and " << b << " (marker " << plc.markers[b]
+          << ") cross or overlap, the first about (" << c.x << ", " << c.y << ", " << c.z << ")";
+        out.add(s.str());
+        if (out.full()) break;
       }
     }
-  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> validate_plc(const Plc& plc, size_t max_problems) {
+  Problems out{max_problems, {}};
+  if (plc.markers.size() != plc.triangles.size()) out.add("markers and triangles differ in number");
+  check_coincident_points(plc, out);
+  if (out.empty()) check_close_points(plc, out);
+  std::vector<E::Point_3> p;
+  for (const Vec3& v : plc.points) p.emplace_back(v.x, v.y, v.z);
+  std::vector<E::Triangle_3> tri;
+  std::vector<CGAL::Bbox_3> box;
+  if (!check_triangles(plc, p, tri, box, out) || !out.empty()) return out.lines;
+  check_model_boundary(plc, out);
+  if (out.empty()) check_cuts_inside(plc, out);
+  check_triangle_crossings(plc, p, tri, box, out);
+  return out.lines;
 }
 
 }  // namespace funsheet::generate
