@@ -302,127 +302,155 @@ bool near_box(const Vec3& x, const Polygon3& q, double tol) {
 
 }  // namespace
 
-Association associate_with_model(const HexMesh& m, const Topology& t, const BRep& g,
-                                 double tol) {
-  const std::string src = g.source.empty() ? "model" : g.source;
-  if (g.surfaces.empty()) throw Error(src + ": the model has no surfaces");
-  const double diagonal = bbox_diagonal(g.points);
-  if (tol <= 0) tol = 1e-3 * diagonal;
+namespace {
+
+// The chord allowance: a face (edge) is on a surface (curve) when its centroid (midpoint) is
+// within max(tol, kChord x the face's longer diagonal (the edge's length)). On a plane the
+// centroid of a face whose nodes lie on it is on it too; on a curved surface a face is a chord,
+// and its centroid is off the surface by up to r (1 - cos(a/2)) for an arc a of radius r (a
+// coarse block face spans 90 degrees of a cylinder: 0.29 r, 0.21 of its diagonal r sqrt 2).
+// kChord = 0.3 admits arcs up to about 120 degrees, and rejects a face whose nodes lie on a
+// surface but which cuts across it (its centroid off by about half its size).
+constexpr double kChord = 0.3;
+
+/// Distances from points to the model's surfaces and curves. A CAD model's polygons are Gmsh's
+/// facets of its curved faces, off the exact surface by their sagitta (model/cad.hpp: 16 per
+/// full turn, 2 % of a radius), while a mesh's nodes lie on the exact surface (projected
+/// there): distances are the exact ones (Gmsh's closest points), the facets only preselecting
+/// within a slack of 5 % of the diagonal.
+struct ModelDistance {
+  const BRep& g;
   std::vector<Polygon3> poly;
-  for (const auto& ids : g.polygons) poly.push_back(make_polygon(g, ids));
-  const int ns = static_cast<int>(g.surfaces.size());
-  // A CAD model's polygons are Gmsh's facets of its curved faces, off the exact surface by
-  // their sagitta (model/cad.hpp: 16 per full turn, 2 % of a radius), while a mesh's nodes
-  // lie on the exact surface (projected there): distances are the exact ones (Gmsh's closest
-  // points), the facets only preselecting within a slack of 5 % of the diagonal.
-  const CadGeometry* cad = g.cad.get();
-  const double slack = cad ? 0.05 * diagonal : 0;
-  // The distance from x to surface s, when it is at most `within` (else 1e300 or more).
-  auto surface_distance = [&](const Vec3& x, int s, double within) {
+  const CadGeometry* cad;
+  double slack;
+  ModelDistance(const BRep& model, double diagonal) : g(model), cad(model.cad.get()), slack(cad ? 0.05 * diagonal : 0) {
+    for (const auto& ids : g.polygons) poly.push_back(make_polygon(g, ids));
+  }
+  /// The distance from x to surface s, when it is at most `within` (else 1e300 or more).
+  double to_surface(const Vec3& x, int s, double within) const {
     double d = 1e300;
     for (Index p : g.surfaces[s].polygons)
       if (near_box(x, poly[p], within + slack)) d = std::min(d, polygon_distance(x, poly[p]));
     if (cad && d <= within + slack) d = norm(x - cad->closest_on_surface(s, x));
     return d;
-  };
+  }
+  /// Whether x is within `within` of curve c (its polyline, or the exact CAD edge).
+  bool on_curve(const Vec3& x, std::size_t c, double within) const {
+    const auto& k = g.curves[c];
+    double d = 1e300;
+    for (size_t i = 0; i + 1 < k.points.size(); ++i)
+      d = std::min(d, segment_distance(x, g.points[k.points[i]], g.points[k.points[i + 1]]));
+    Vec3 o;
+    if (cad && d <= within + slack && cad->closest_on_curve(k.surfaces[0], k.surfaces[1], x, o)) d = norm(x - o);
+    return d <= within;
+  }
+};
 
-  // Faces: the surface nearest to the face's centroid among those within tol of all four
-  // nodes and within the chord allowance of the centroid: max(tol, kChord x the face's longer
-  // diagonal). On a plane the centroid of a face whose nodes lie on it is on it too; on a
-  // curved surface a face is a chord, and its centroid is off the surface by up to
-  // r (1 - cos(a/2)) for an arc a of radius r (a coarse block face spans 90 degrees of a
-  // cylinder: 0.29 r, 0.21 of its diagonal r sqrt 2). kChord = 0.3 admits arcs up to about 120
-  // degrees, and rejects a face whose nodes lie on a surface but which cuts across it (its
-  // centroid off by about half its size).
-  constexpr double kChord = 0.3;
-  std::vector<int> face_surface(t.num_faces(), -1);
-  std::vector<Index> lost;
-  std::vector<char> surface_used(ns, 0);
+/// Faces: the surface nearest to the face's centroid among those within tol of all four nodes
+/// and within the chord allowance of the centroid. Fills a.face_surface and
+/// a.unassociated_faces; `used` marks the surfaces that got a face.
+void faces_on_surfaces(const HexMesh& m, const Topology& t, const ModelDistance& md, double tol, Association& a,
+                       std::vector<char>& used) {
+  const int ns = static_cast<int>(md.g.surfaces.size());
+  a.face_surface.assign(t.num_faces(), -1);
   for (Index f : t.boundary_faces) {
     const auto& q = t.faces[f];
-    Vec3 c = (m.nodes[q[0]] + m.nodes[q[1]] + m.nodes[q[2]] + m.nodes[q[3]]) / 4.0;
+    const Vec3 c = (m.nodes[q[0]] + m.nodes[q[1]] + m.nodes[q[2]] + m.nodes[q[3]]) / 4.0;
     const double chord = std::max(tol, kChord * std::max(norm(m.nodes[q[2]] - m.nodes[q[0]]), norm(m.nodes[q[3]] - m.nodes[q[1]])));
     int best = -1;
     double best_d = 1e300;
     for (int s = 0; s < ns; ++s) {
-      double d = surface_distance(c, s, chord);
+      const double d = md.to_surface(c, s, chord);
       if (d > chord || d >= best_d) continue;
       bool all = true;
-      for (Index n : q) all = all && surface_distance(m.nodes[n], s, tol) <= tol;
+      for (Index n : q) all = all && md.to_surface(m.nodes[n], s, tol) <= tol;
       if (all) best = s, best_d = d;
     }
-    face_surface[f] = best;
-    if (best < 0) lost.push_back(f);
-    else surface_used[best] = 1;
+    a.face_surface[f] = best;
+    if (best < 0) a.unassociated_faces.push_back(f);
+    else used[best] = 1;
   }
+}
 
-  Association a;
-  a.num_surfaces = ns;
-  a.face_surface = std::move(face_surface);
-  a.unassociated_faces = std::move(lost);
-  for (const auto& c : g.curves) a.curve_surfaces.push_back(c.surfaces);
-  a.num_vertices = static_cast<int>(g.vertices.size());
-
-  // Edges: a boundary edge between faces of the curve's two surfaces, lying on the curve's
-  // polyline within tol (its two nodes and its midpoint).
+/// Edges: a boundary edge between faces of the curve's two surfaces, lying on the curve within
+/// tol (its two nodes) and within the chord allowance (its midpoint). Fills a.edge_curve;
+/// `used` marks the curves that got an edge.
+void edges_on_curves(const HexMesh& m, const Topology& t, const ModelDistance& md, double tol, Association& a,
+                     std::vector<char>& used) {
   const BoundaryEdges be = boundary_edges(t);
   a.edge_curve.assign(t.num_edges(), -1);
-  std::vector<char> curve_used(g.curves.size(), 0);
   for (Index i = 0; i < be.size(); ++i) {
     const Index e = be.edges[i];
     std::vector<int> s;
     for (Index p : be.faces[i]) s.push_back(a.face_surface[t.boundary_faces[p]]);
     const Vec3 &p = m.nodes[t.edges[e][0]], &q = m.nodes[t.edges[e][1]];
-    Vec3 mid = (p + q) / 2.0;
+    const Vec3 mid = (p + q) / 2.0;
     const double chord = std::max(tol, kChord * norm(q - p));  // as for faces: an edge is a chord of a curved curve
-    for (size_t c = 0; c < g.curves.size(); ++c) {
-      const auto& k = g.curves[c];
-      auto on = [&](const Vec3& x, double within) {
-        double d = 1e300;
-        for (size_t i = 0; i + 1 < k.points.size(); ++i)
-          d = std::min(d, segment_distance(x, g.points[k.points[i]], g.points[k.points[i + 1]]));
-        Vec3 o;
-        if (cad && d <= within + slack && cad->closest_on_curve(k.surfaces[0], k.surfaces[1], x, o)) d = norm(x - o);
-        return d <= within;
-      };
-      bool sides = std::find(s.begin(), s.end(), k.surfaces[0]) != s.end() &&
-                   std::find(s.begin(), s.end(), k.surfaces[1]) != s.end();
-      if (sides && on(p, tol) && on(q, tol) && on(mid, chord)) {
+    for (size_t c = 0; c < md.g.curves.size(); ++c) {
+      const auto& k = md.g.curves[c];
+      const bool sides = std::find(s.begin(), s.end(), k.surfaces[0]) != s.end() &&
+                         std::find(s.begin(), s.end(), k.surfaces[1]) != s.end();
+      if (sides && md.on_curve(p, c, tol) && md.on_curve(q, c, tol) && md.on_curve(mid, c, chord)) {
         a.edge_curve[e] = static_cast<int>(c);
-        curve_used[c] = 1;
+        used[c] = 1;
         break;
       }
     }
   }
-  // Nodes: a boundary node within tol of a model vertex.
+}
+
+/// Nodes: a boundary node within tol of a model vertex (a vertex matched twice is warned
+/// about). Fills a.node_vertex; `used` marks the vertices that got a node.
+void nodes_on_vertices(const HexMesh& m, const Topology& t, const BRep& g, double tol, const std::string& src,
+                       Association& a, std::vector<char>& used) {
   a.node_vertex.assign(m.num_nodes(), -1);
-  std::vector<char> vertex_used(g.vertices.size(), 0);
   for (Index n = 0; n < m.num_nodes(); ++n) {
     if (!t.is_boundary_node[n]) continue;
     for (size_t v = 0; v < g.vertices.size(); ++v)
       if (norm(m.nodes[n] - g.points[g.vertices[v].point]) <= tol) {
-        if (vertex_used[v])
-          a.warnings.push_back(src + ": vertex " + std::to_string(v) +
-                               " is matched by more than one mesh node (also node " +
+        if (used[v])
+          a.warnings.push_back(src + ": vertex " + std::to_string(v) + " is matched by more than one mesh node (also node " +
                                std::to_string(n) + ")");
         a.node_vertex[n] = static_cast<int>(v);
-        vertex_used[v] = 1;
+        used[v] = 1;
         break;
       }
   }
+}
+
+/// The warnings for what has no mesh entity: unassociated faces, and each surface, curve and
+/// vertex with no face, edge or node on it.
+void warn_unmatched(const std::string& src, double tol, const std::vector<char>& surfaces, const std::vector<char>& curves,
+                    const std::vector<char>& vertices, Association& a) {
   if (!a.unassociated_faces.empty())
     a.warnings.push_back(src + ": " + std::to_string(a.unassociated_faces.size()) +
-                         " boundary faces lie on no model surface within " + std::to_string(tol) +
-                         " (first: face " + std::to_string(a.unassociated_faces[0]) + ")");
-  for (int s = 0; s < ns; ++s)
-    if (!surface_used[s])
-      a.warnings.push_back(src + ": surface " + std::to_string(s) + " has no mesh face on it");
-  for (size_t c = 0; c < g.curves.size(); ++c)
-    if (!curve_used[c])
-      a.warnings.push_back(src + ": curve " + std::to_string(c) + " has no mesh edge on it");
-  for (size_t v = 0; v < g.vertices.size(); ++v)
-    if (!vertex_used[v])
-      a.warnings.push_back(src + ": vertex " + std::to_string(v) + " has no mesh node on it");
+                         " boundary faces lie on no model surface within " + std::to_string(tol) + " (first: face " +
+                         std::to_string(a.unassociated_faces[0]) + ")");
+  for (size_t s = 0; s < surfaces.size(); ++s)
+    if (!surfaces[s]) a.warnings.push_back(src + ": surface " + std::to_string(s) + " has no mesh face on it");
+  for (size_t c = 0; c < curves.size(); ++c)
+    if (!curves[c]) a.warnings.push_back(src + ": curve " + std::to_string(c) + " has no mesh edge on it");
+  for (size_t v = 0; v < vertices.size(); ++v)
+    if (!vertices[v]) a.warnings.push_back(src + ": vertex " + std::to_string(v) + " has no mesh node on it");
+}
+
+}  // namespace
+
+Association associate_with_model(const HexMesh& m, const Topology& t, const BRep& g, double tol) {
+  const std::string src = g.source.empty() ? "model" : g.source;
+  if (g.surfaces.empty()) throw Error(src + ": the model has no surfaces");
+  const double diagonal = bbox_diagonal(g.points);
+  if (tol <= 0) tol = 1e-3 * diagonal;
+  const ModelDistance md(g, diagonal);
+  Association a;
+  a.num_surfaces = static_cast<int>(g.surfaces.size());
+  for (const auto& c : g.curves) a.curve_surfaces.push_back(c.surfaces);
+  a.num_vertices = static_cast<int>(g.vertices.size());
+  std::vector<char> surface_used(g.surfaces.size(), 0), curve_used(g.curves.size(), 0), vertex_used(g.vertices.size(), 0);
+  faces_on_surfaces(m, t, md, tol, a, surface_used);
+  edges_on_curves(m, t, md, tol, a, curve_used);
+  nodes_on_vertices(m, t, g, tol, src, a, vertex_used);
+  warn_unmatched(src, tol, surface_used, curve_used, vertex_used, a);
   return a;
 }
 
