@@ -648,11 +648,11 @@ TEST(GenerateCad, EightCircleSectorsMakeTheDeepBlindHoleValidAsPlaced) {
   fs::remove_all(out);
 }
 
-// The same deep blind hole with the default --circle-sectors auto: with 4 sectors, step 6's
-// first placement folds refined hexes in the blocks along the hole's wall, so the part is
-// generated again with 8 sectors at the hole's circles (the axis' two bisecting planes added),
-// and that run, ok and valid as placed, is kept without refining the first. The first
-// placement's folds are this part's (the test above), asserted here as the trigger.
+// The same deep blind hole with the default --circle-sectors auto: the run with 4 sectors folds
+// refined hexes as placed in the blocks along the hole's wall, so the part is generated again
+// with 8 sectors at the hole's circles (the axis' two bisecting planes added), and that run,
+// valid as placed, is kept. The first run's folds are this part's (the test above), asserted
+// here as the trigger.
 TEST(GenerateCad, AutoCircleSectorsSplitTheBlocksAlongAHoleWhoseRefinedMeshFolds) {
   const std::string step = corpus("cad/blind_hole_deep_folding.step");
   fs::path out = scratch("cad_blind_hole_deep_folding_auto");
@@ -664,8 +664,6 @@ TEST(GenerateCad, AutoCircleSectorsSplitTheBlocksAlongAHoleWhoseRefinedMeshFolds
   ASSERT_EQ(tried.size(), 2u);
   EXPECT_TRUE(tried[0]["eight_sector_circles"].empty());
   EXPECT_GT(tried[0]["placed_inverted"].get<int>(), 0);
-  EXPECT_FALSE(tried[0]["refined"].get<bool>());
-  EXPECT_TRUE(tried[1]["refined"].get<bool>());
   EXPECT_EQ(tried[1]["status"], "ok");
   EXPECT_EQ(tried[1]["placed_inverted"], 0);
   EXPECT_FALSE(j["eight_sector_circles"].empty());  // the second run, kept

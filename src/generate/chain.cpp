@@ -29,8 +29,8 @@ void add_reason(std::string& all, const std::string& name, const std::string& wh
 /// No link is ok: the fallback is used (and refined once), and every attempt is listed as it
 /// went, the one used marked so.
 ChainResult use_fallback(ChainResult fallback, std::vector<classify::ChainAttempt> attempts, const BRep& model,
-                         const GenerateOptions& opt, bool refine) {
-  if (refine) refine_blocks(model, opt, fallback.result);
+                         const GenerateOptions& opt) {
+  refine_blocks(model, opt, fallback.result);
   fallback.attempts = std::move(attempts);
   for (classify::ChainAttempt& a : fallback.attempts)
     if (a.options.solver == fallback.used.solver && a.options.rules == fallback.used.rules) {
@@ -42,7 +42,7 @@ ChainResult use_fallback(ChainResult fallback, std::vector<classify::ChainAttemp
 
 }  // namespace
 
-ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt, bool refine) {
+ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt) {
   const std::string src = model.source.empty() ? std::string("model") : model.source;
   ChainResult out;
   std::optional<ChainResult> fallback;  // the first link that wrote blocks, or that stopped
@@ -94,7 +94,7 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt, b
       out.used = o;
       out.plan = std::move(plan);
       out.result = std::move(r);
-      if (refine) refine_blocks(model, opt, out.result);
+      refine_blocks(model, opt, out.result);
       return out;
     }
     const std::string status = to_string(blocks);
@@ -114,7 +114,7 @@ ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt, b
   if (!fallback)
     throw Error(src + ": no link of the default classification chain gives blocks (" + no_plan +
                 "); see docs/classification-default.md");
-  return use_fallback(std::move(*fallback), std::move(out.attempts), model, opt, refine);
+  return use_fallback(std::move(*fallback), std::move(out.attempts), model, opt);
 }
 
 nlohmann::json chain_report(const std::vector<classify::ChainAttempt>& attempts, const classify::ClassifyOptions& used,

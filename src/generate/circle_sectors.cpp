@@ -1,7 +1,7 @@
 // `generate`'s run on a model file, and its choice of circle sectors (generate.hpp,
 // docs/models.md "Circles"): with 4 sectors, a block face along a circle turns 90 degrees;
-// where step 6's first placement then folds beside a circle, the model is read again with 8
-// there (planned sheets through the circle's axis, 45 degrees apart) and the better run kept.
+// where the refined mesh then folds as placed, the model is read again with 8 (planned
+// sheets through each circle's axis, 45 degrees apart) and the better result kept.
 #include "generate/generate.hpp"
 #include "generate/steps.hpp"
 #include "model/brep.hpp"
@@ -16,19 +16,18 @@ namespace funsheet::generate {
 
 namespace {
 
-/// Steps 1-6 on `model` (without `refine`: 1-5 and the block smoothing): the default chain, or
-/// the given classification.
-FileRun run_on(BRep model, const classify::ClassifyOptions* given, const GenerateOptions& opt, bool refine) {
+/// Steps 1-6 on `model`: the default chain, or the given classification.
+FileRun run_on(BRep model, const classify::ClassifyOptions* given, const GenerateOptions& opt) {
   FileRun f;
   f.chain = given == nullptr;
   if (f.chain) {
-    ChainResult c = generate_with_chain(model, opt, refine);
+    ChainResult c = generate_with_chain(model, opt);
     f.plan = std::move(c.plan);
     f.result = std::move(c.result);
     f.used = c.used;
     f.attempts = std::move(c.attempts);
   } else {
-    f.result = generate(model, *given, opt, &f.plan, refine);
+    f.result = generate(model, *given, opt, &f.plan);
     f.used = *given;
     f.attempts.push_back({*given, "used", ""});
   }
@@ -44,7 +43,7 @@ std::string list(const std::vector<int>& v) {
 }
 
 SectorsTry summary_of(const FileRun& f, double wall_s) {
-  return {f.circle_sectors, true, result_status(f.result), f.result.refined_run ? f.result.placed_quality.inverted : -1,
+  return {f.circle_sectors, result_status(f.result), f.result.refined_run ? f.result.placed_quality.inverted : -1,
           f.result.refined_run ? f.result.refined_quality.min_scaled_jacobian : 0, wall_s, "", f.model.eight_sector_curves};
 }
 
@@ -57,16 +56,15 @@ bool better(const SectorsTry& b, const SectorsTry& a) {
   return b.refined_min > a.refined_min;
 }
 
-/// The full circles (curve ids) beside folded blocks: of the axes that 8 sectors give four
-/// planes, those with a circle on a curved surface that a folded block has a face on, or a face
-/// on that surface's extension (a blind hole's tube under its floor). Each block face along
-/// such a circle turns 90 degrees; 8 sectors halve that.
-std::vector<int> circles_at_folds(const BRep& model, const Plan& plan, const FaceLabels& block_labels,
-                                  const std::vector<Index>& folded_blocks) {
+/// The full circles (curve ids) beside the folds of r: of the axes that 8 sectors give four
+/// planes, those with a circle on a curved surface that a block with a folded refined hex
+/// has a face on, or a face on that surface's extension (a blind hole's tube under its floor).
+/// Each block face along such a circle turns 90 degrees; 8 sectors halve that.
+std::vector<int> circles_at_folds(const BRep& model, const Plan& plan, const GenerateResult& r) {
   std::set<int> at;  // curved surfaces of the folded blocks, or extended by their cuts
   const nlohmann::json& cuts = plan.classification.at("cuts");
-  for (Index k : folded_blocks)
-    for (int l : block_labels[k]) {
+  for (Index k : r.folded_blocks)
+    for (int l : r.block_labels[k]) {
       int s = l;
       if (l >= kCutLabelBase) {
         const std::size_t c = static_cast<std::size_t>(l - kCutLabelBase);
@@ -90,62 +88,44 @@ std::vector<int> circles_at_folds(const BRep& model, const Plan& plan, const Fac
   return out;
 }
 
-/// A second run kept without refining the first: ok, valid as placed, and not poor.
-constexpr double kKeptSecondMin = 0.5;
-
 }  // namespace
 
 FileRun generate_file(const std::string& path, const classify::ClassifyOptions* given, const GenerateOptions& opt,
                       bool auto_sectors) {
   ModelOptions mo = opt.model;
+  if (auto_sectors) mo.circle_sectors = 4, mo.eight_sector_curves.clear();
   detail::Stopwatch w4;
-  if (!auto_sectors) {
-    FileRun f = run_on(read_model(path, mo), given, opt, true);
-    f.sectors_tried.push_back(summary_of(f, detail::seconds_since(w4.wall0)));
-    return f;
-  }
-  mo.circle_sectors = 4;
-  mo.eight_sector_curves.clear();
-  FileRun first = run_on(read_model(path, mo), given, opt, false);
-  first.auto_sectors = true;
-  const FirstPlacement probe = first_placement_folds(first.model, opt, first.result);
-  mo.eight_sector_curves = probe.folded_blocks.empty() ? std::vector<int>{}
-                                                       : circles_at_folds(first.model, first.plan, first.result.block_labels,
-                                                                          probe.folded_blocks);
-  if (mo.eight_sector_curves.empty()) {
-    refine_blocks(first.model, opt, first.result);
-    first.sectors_tried.push_back(summary_of(first, detail::seconds_since(w4.wall0)));
-    return first;
-  }
-  SectorsTry t4{4, false, to_string(block_status(first.result)), probe.folded_hexes, 0, detail::seconds_since(w4.wall0), "", {}};
-  detail::say(opt, "circle sectors: with 4, step 6's first placement folds " + std::to_string(probe.folded_hexes) +
-                       " refined hexes in " + std::to_string(probe.folded_blocks.size()) + " blocks beside circles " +
-                       list(mo.eight_sector_curves) + "; the model again with 8 sectors there (docs/models.md, \"Circles\")");
+  FileRun first = run_on(read_model(path, mo), given, opt);
+  first.sectors_tried.push_back(summary_of(first, detail::seconds_since(w4.wall0)));
+  first.auto_sectors = auto_sectors;
+  const GenerateResult& r = first.result;
+  if (!auto_sectors || r.stop != Stop::none || !r.refined_run || r.folded_blocks.empty()) return first;
+  mo.eight_sector_curves = circles_at_folds(first.model, first.plan, r);
+  if (mo.eight_sector_curves.empty()) return first;
+  detail::say(opt, "circle sectors: with 4, refined hexes of " + std::to_string(r.folded_blocks.size()) +
+                       " blocks fold as placed, beside circles " + list(mo.eight_sector_curves) +
+                       "; the model again with 8 sectors there (docs/models.md, \"Circles\")");
   detail::Stopwatch w8;
   std::optional<FileRun> second;
   std::string why;
   try {
-    second = run_on(read_model(path, mo), given, opt, true);
+    second = run_on(read_model(path, mo), given, opt);
   } catch (const Error& e) {
     why = e.what();
   }
   SectorsTry t8 = second ? summary_of(*second, detail::seconds_since(w8.wall0))
-                         : SectorsTry{4, true, "error", -1, 0, detail::seconds_since(w8.wall0), why, {}};
+                         : SectorsTry{4, "error", -1, 0, detail::seconds_since(w8.wall0), why, {}};
   t8.eight_sector_curves = mo.eight_sector_curves;
-  const bool valid = second && t8.status == "ok" && t8.placed_inverted == 0 && t8.refined_min >= kKeptSecondMin;
-  if (!valid) {  // the first refined too, and the better kept
-    detail::Stopwatch w;
-    refine_blocks(first.model, opt, first.result);
-    t4 = summary_of(first, t4.wall_s + detail::seconds_since(w.wall0));
-  }
-  const bool take = valid || (second && better(t8, t4));
+  std::vector<SectorsTry> tried = first.sectors_tried;
+  tried.push_back(t8);
+  const bool take = second && better(t8, tried.front());
   detail::say(opt, "circle sectors: 8 there gives status " + t8.status +
                        (second ? ", " + std::to_string(t8.placed_inverted) + " hexes folded as placed, refined min " +
                                      std::to_string(t8.refined_min)
                                : " (" + why + ")") +
                        (take ? "; kept" : "; the first kept"));
   FileRun& kept = take ? *second : first;
-  kept.sectors_tried = {t4, t8};
+  kept.sectors_tried = std::move(tried);
   kept.auto_sectors = true;
   return std::move(kept);
 }
@@ -155,11 +135,9 @@ nlohmann::json sectors_report(const FileRun& f) {
   for (const SectorsTry& t : f.sectors_tried) {
     nlohmann::json j = {{"sectors", t.sectors},
                         {"eight_sector_circles", t.eight_sector_curves},
-                        {"refined", t.refined},
                         {"status", t.status},
                         {"wall_s", t.wall_s}};
-    if (t.placed_inverted >= 0) j["placed_inverted"] = t.placed_inverted;
-    if (t.refined && t.placed_inverted >= 0) j["refined_min_scaled_jacobian"] = t.refined_min;
+    if (t.placed_inverted >= 0) j["placed_inverted"] = t.placed_inverted, j["refined_min_scaled_jacobian"] = t.refined_min;
     if (!t.error.empty()) j["error"] = t.error;
     tried.push_back(j);
   }

@@ -171,6 +171,8 @@ struct RefinedStage {
   /// smoothing: valid here means valid by construction, not untangled afterwards
   /// (docs/models.md, "CAD parts").
   QualitySummary placed_quality;
+  /// The blocks with a refined hex folded (scaled Jacobian <= 0) as placed or after smoothing.
+  std::vector<Index> folded_blocks;
   double hausdorff = 0;  // two-sided, sampled: refined boundary vs the model's surfaces (NaN: not measured)
   std::vector<int> sheet_divisions;  // per primal sheet of `blocks`: its divisions in `refined`
   int refine_rounds = 0;             // refinements made to meet the Hausdorff tolerance
@@ -220,10 +222,9 @@ std::string result_status(const GenerateResult& r);
 Plan plan_from_classification(const BRep& model, const classify::Classification& c);
 
 /// Steps 1-6: classify (options), plan, generate. The plan is stored in *plan if given.
-/// A failed classification is an Error (one line, with the classifier's reason). Without
-/// `refine`, steps 1-5 and the block smoothing only (refine_blocks does the rest).
+/// A failed classification is an Error (one line, with the classifier's reason).
 GenerateResult generate(const BRep& model, const classify::ClassifyOptions& copt,
-                        const GenerateOptions& opt, Plan* plan = nullptr, bool refine = true);
+                        const GenerateOptions& opt, Plan* plan = nullptr);
 
 /// What the default classification chain gave (docs/classification-default.md).
 struct ChainResult {
@@ -238,15 +239,13 @@ struct ChainResult {
 /// or stop, or whose blocks' block_status is not ok is passed over; the first whose blocks
 /// are ok is used. When none is, the first that wrote blocks is used (else the first that
 /// stopped), so the caller reports it as usual. Step 6's refinement then runs once, on the
-/// link used (not without `refine`: refine_blocks does it). Throws Error when no link gives a
-/// plan.
-ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt, bool refine = true);
+/// link used. Throws Error when no link gives a plan.
+ChainResult generate_with_chain(const BRep& model, const GenerateOptions& opt);
 
 /// One run of `generate_file` with a number of circle sectors: its status, the refined hexes
 /// folded as placed (-1: no refined mesh) and the refined minimum scaled Jacobian.
 struct SectorsTry {
   int sectors = 4;
-  bool refined = true;  // false: blocks and step 6's first placement only (placed_inverted from it)
   std::string status;  // result_status, or "error" (the run threw: `error`)
   Index placed_inverted = -1;
   double refined_min = 0;
@@ -268,14 +267,13 @@ struct FileRun {
   std::vector<SectorsTry> sectors_tried;  // in order; the one kept has circle_sectors
 };
 /// Reads `path` (opt.model) and runs steps 1-6: the default chain, or `given` when not null.
-/// With `auto_sectors` (generate --circle-sectors auto, the default): steps 1-5 with 4 circle
-/// sectors; where step 6's first placement folds (first_placement_folds) in blocks on the
-/// curved surface beside a full circle, or on that surface's extension, the whole run again
-/// with 8 sectors at those circles (ModelOptions::eight_sector_curves). That run is kept when
-/// it is ok, valid as placed, with a refined minimum scaled Jacobian of 0.5 or more; else the
-/// first is refined too and the better kept: status ok first, then a refined minimum higher by
-/// over 0.02, then valid as placed (docs/models.md, "Circles"). Errors of the first run (a bad
-/// file, no link gives blocks) are thrown; the second run's are recorded in sectors_tried.
+/// With `auto_sectors` (generate --circle-sectors auto, the default): 4 circle sectors; where
+/// refined hexes fold (as placed, or after smoothing) in blocks on the curved surface beside a
+/// full circle, the whole run again with 8 sectors at those circles
+/// (ModelOptions::eight_sector_curves), and the better kept: status ok first, then a refined
+/// minimum scaled Jacobian higher by over 0.02, then valid as placed (docs/models.md,
+/// "Circles"). Errors of the first run (a bad file, no link gives blocks) are thrown; the
+/// second run's are recorded in sectors_tried.
 FileRun generate_file(const std::string& path, const classify::ClassifyOptions* given, const GenerateOptions& opt,
                       bool auto_sectors);
 /// report.json's "circle_sectors" (used), "eight_sector_circles" (with 4: the circles given 8),
@@ -299,16 +297,6 @@ GenerateResult generate_blocks(const BRep& model, const Plan& plan, const Genera
 /// refined, smoothed, measured.
 void refine_blocks(const BRep& model, const GenerateOptions& opt, GenerateResult& r);
 
-/// Where step 6's first placement folds: its first round's divisions (as refine_blocks
-/// computes them) and its first placement on the model (place_on_model, no edge kept straight
-/// or graded), before any smoothing. The blocks with a refined hex folded (scaled Jacobian
-/// <= 0), ascending, and how many hexes fold. None when r stopped or step 6 would refine at
-/// k = 1 (kept sheets, inverted blocks).
-struct FirstPlacement {
-  std::vector<Index> folded_blocks;
-  Index folded_hexes = 0;
-};
-FirstPlacement first_placement_folds(const BRep& model, const GenerateOptions& opt, const GenerateResult& r);
 /// Steps 2-6 for a given plan: generate_blocks, then refine_blocks.
 GenerateResult generate_from_plan(const BRep& model, const Plan& plan, const GenerateOptions& opt);
 

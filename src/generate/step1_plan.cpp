@@ -46,14 +46,14 @@ Plan plan_from_classification(const BRep& model, const classify::Classification&
 }
 
 GenerateResult generate(const BRep& model, const classify::ClassifyOptions& copt, const GenerateOptions& opt,
-                        Plan* plan_out, bool refine) {
+                        Plan* plan_out) {
   detail::Stopwatch t0;
   classify::Classification c = classify::classify(model, copt);
   Plan plan = plan_from_classification(model, c);
   const double tc = detail::seconds_since(t0.wall0), cc = detail::cpu_seconds() - t0.cpu0;
   detail::say(opt, "step 1: classified; " + std::to_string(plan.cuts.size()) + " cut polygons, " +
                        std::to_string(plan.sheets.size()) + " fun sheets to insert");
-  GenerateResult r = refine ? generate_from_plan(model, plan, opt) : generate_blocks(model, plan, opt);
+  GenerateResult r = generate_from_plan(model, plan, opt);
   r.timings_s.insert(r.timings_s.begin(), {"classify", tc});
   r.timings_cpu_s.insert(r.timings_cpu_s.begin(), {"classify", cc});
   if (plan_out) *plan_out = std::move(plan);

@@ -247,6 +247,9 @@ void refine_once(const BRep& model, const Projector& targets, const GenerateOpti
   }
   Refined& rf = placed[chosen].refined;
   R.placed_quality = placed[chosen].quality;
+  R.folded_blocks.clear();
+  for (Index h = 0; h < rf.mesh.num_hexes(); ++h)
+    if (scaled_jacobian(rf.mesh, h) <= 0) R.folded_blocks.push_back(rf.parent[h]);
   if (stages) {  // the last round's, as placed: replaces an earlier round's
     std::erase_if(*stages, [](const StageMesh& s) { return s.name == "06_placed"; });
     stages->push_back(hex_stage("06_placed", rf.mesh, rf.labels));
@@ -262,6 +265,10 @@ void refine_once(const BRep& model, const Projector& targets, const GenerateOpti
     R.smooth_sweeps_refined = sweeps[chosen];
     R.hausdorff = hausdorff[chosen];
   }
+  for (Index h = 0; h < R.refined.num_hexes(); ++h)
+    if (scaled_jacobian(R.refined, h) <= 0) R.folded_blocks.push_back(R.refined_block[h]);
+  std::sort(R.folded_blocks.begin(), R.folded_blocks.end());
+  R.folded_blocks.erase(std::unique(R.folded_blocks.begin(), R.folded_blocks.end()), R.folded_blocks.end());
 }
 
 /// The progress line of one refinement round: divisions, hexes, Hausdorff vs tolerance.
@@ -271,15 +278,6 @@ std::string round_line(int round, const std::vector<int>& count, const RefinedSt
                                                     : " > tolerance " + std::to_string(tolerance);
   return "step 6: round " + std::to_string(round) + ": " + divisions_range(count) + " divisions per block sheet, " +
          std::to_string(R.refined.num_hexes()) + " hexes, Hausdorff " + std::to_string(R.hausdorff) + vs;
-}
-
-/// The first round's divisions per sheet: at least --refine, more along curved entities for the
-/// tolerance (sheet_divisions), within the budget of refined hexes.
-std::vector<int> first_round_divisions(const GenerateOptions& opt, const HexMesh& blocks, const FaceLabels& labels,
-                                       const Topology& bt, const Sheets& sheets, const Projector& targets,
-                                       double tolerance, std::vector<double>& sagitta) {
-  const std::vector<int> count = sheet_divisions(blocks, bt, sheets, labels, targets, opt.refine, tolerance, sagitta);
-  return within_budget(sheets, count, std::vector<int>(count.size(), opt.refine), opt.max_refined_hexes);
 }
 
 /// Each sheet of the block mesh divided alike (so the refinement conforms), as many times as
@@ -294,7 +292,9 @@ RefinedStage refine_to_tolerance(const BRep& model, const Projector& targets, co
   const double tolerance = opt.hausdorff_tolerance * bbox_diagonal(model.points);
   R.hausdorff_bound = tolerance;
   std::vector<double> sagitta;
-  std::vector<int> count = first_round_divisions(opt, b.blocks, b.block_labels, bt, sheets, targets, tolerance, sagitta);
+  std::vector<int> count =
+      sheet_divisions(b.blocks, bt, sheets, b.block_labels, targets, opt.refine, tolerance, sagitta);
+  count = within_budget(sheets, count, std::vector<int>(count.size(), opt.refine), opt.max_refined_hexes);
   for (int round = 1;; ++round) {
     refine_once(model, targets, opt, b, sheets, count, R, stages);
     R.refine_rounds = round;
@@ -484,27 +484,3 @@ double hausdorff_to_model(const HexMesh& m, const FaceLabels& labels, const BRep
 
 
 }  // namespace funsheet::generate::detail
-
-namespace funsheet::generate {
-
-FirstPlacement first_placement_folds(const BRep& model, const GenerateOptions& opt, const GenerateResult& r) {
-  using namespace detail;
-  FirstPlacement out;
-  if (r.stop != Stop::none || !r.kept.empty() || r.blocks_quality.inverted > 0) return out;
-  const Projector targets = Projector::from_brep(model);
-  const Topology bt = build_topology(r.blocks);
-  const Sheets sheets = primal_sheets(r.blocks, bt);
-  std::vector<double> sagitta;
-  const double tolerance = opt.hausdorff_tolerance * bbox_diagonal(model.points);
-  const Divisions d = divisions_from_sheets(
-      sheets, first_round_divisions(opt, r.blocks, r.block_labels, bt, sheets, targets, tolerance, sagitta));
-  Refined rf = refine(r.blocks, r.block_labels, d);
-  place_on_model(rf, r.blocks, d, targets);
-  for (Index h = 0; h < rf.mesh.num_hexes(); ++h)
-    if (scaled_jacobian(rf.mesh, h) <= 0) ++out.folded_hexes, out.folded_blocks.push_back(rf.parent[h]);
-  std::sort(out.folded_blocks.begin(), out.folded_blocks.end());
-  out.folded_blocks.erase(std::unique(out.folded_blocks.begin(), out.folded_blocks.end()), out.folded_blocks.end());
-  return out;
-}
-
-}  // namespace funsheet::generate
