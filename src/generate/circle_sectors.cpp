@@ -7,7 +7,6 @@
 #include "model/brep.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
@@ -47,11 +46,10 @@ SectorsTry summary_of(const FileRun& f, double wall_s) {
           f.result.refined_run ? f.result.refined_quality.min_scaled_jacobian : 0, wall_s, "", f.model.eight_sector_curves};
 }
 
-/// Whether b is better than a: ok first, then a refined minimum scaled Jacobian higher by
-/// more than 0.02, then valid as placed (by construction), then the higher minimum.
+/// Whether b is better than a: ok first, then valid as placed (by construction), then the
+/// higher refined minimum scaled Jacobian.
 bool better(const SectorsTry& b, const SectorsTry& a) {
   if ((b.status == "ok") != (a.status == "ok")) return b.status == "ok";
-  if (std::abs(b.refined_min - a.refined_min) > 0.02) return b.refined_min > a.refined_min;
   if ((b.placed_inverted == 0) != (a.placed_inverted == 0)) return b.placed_inverted == 0;
   return b.refined_min > a.refined_min;
 }

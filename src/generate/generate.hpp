@@ -269,11 +269,11 @@ struct FileRun {
 /// Reads `path` (opt.model) and runs steps 1-6: the default chain, or `given` when not null.
 /// With `auto_sectors` (generate --circle-sectors auto, the default): 4 circle sectors; where
 /// refined hexes fold (as placed, or after smoothing) in blocks on the curved surface beside a
-/// full circle, the whole run again with 8 sectors at those circles
-/// (ModelOptions::eight_sector_curves), and the better kept: status ok first, then a refined
-/// minimum scaled Jacobian higher by over 0.02, then valid as placed (docs/models.md,
-/// "Circles"). Errors of the first run (a bad file, no link gives blocks) are thrown; the
-/// second run's are recorded in sectors_tried.
+/// full circle, or on that surface's extension, the whole run again with 8 sectors at those circles
+/// (ModelOptions::eight_sector_curves), and the better kept: status ok first, then valid as
+/// placed, then the higher refined minimum scaled Jacobian (docs/models.md, "Circles").
+/// Errors of the first run (a bad file, no link gives blocks) are thrown; the second run's are
+/// recorded in sectors_tried.
 FileRun generate_file(const std::string& path, const classify::ClassifyOptions* given, const GenerateOptions& opt,
                       bool auto_sectors);
 /// report.json's "circle_sectors" (used), "eight_sector_circles" (with 4: the circles given 8),
