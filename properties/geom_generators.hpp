@@ -24,6 +24,24 @@ inline FaceLabels box_side_labels(const HexMesh& m) {
   return l;
 }
 
+/// The quads of the planes x = i and y = j of a box grid of unit cells, each from the side `sx`
+/// (+1: the hex at x > i) and `sy` of its plane: a quad set that crosses itself along the line
+/// x = i, y = j (ops/pillow.hpp, crossing_free_parts).
+inline std::vector<HexFace> crossing_planes(const HexMesh& m, int i, int j, int sx, int sy) {
+  std::vector<HexFace> F;
+  for (Index h = 0; h < m.num_hexes(); ++h) {
+    Vec3 c{0, 0, 0};
+    for (Index v : m.hexes[h]) c += m.nodes[v] * 0.125;
+    for (int lf = 0; lf < 6; ++lf) {
+      Vec3 f{0, 0, 0};
+      for (int k : ref::kFaces[lf]) f += m.nodes[m.hexes[h][k]] * 0.25;
+      if (std::abs(f.x - i) < 1e-9 && std::abs(c.y - f.y) < 1e-9 && (c.x - i) * sx > 0) F.push_back({h, lf});
+      if (std::abs(f.y - j) < 1e-9 && std::abs(c.x - f.x) < 1e-9 && (c.y - j) * sy > 0) F.push_back({h, lf});
+    }
+  }
+  return F;
+}
+
 /// Whether node (i, j, k) of an (nx, ny, nz) box grid (box_grid's numbering) is interior.
 inline bool grid_interior(int nx, int ny, int nz, Index n) {
   int i = n % (nx + 1), j = (n / (nx + 1)) % (ny + 1), k = n / ((nx + 1) * (ny + 1));

@@ -19,6 +19,7 @@
 #include "fundamental/association.hpp"
 #include "fundamental/fundamental.hpp"
 #include "generators.hpp"
+#include "geom_generators.hpp"
 #include "mesh/validity.hpp"
 #include "ops/extract.hpp"
 #include "ops/pillow.hpp"
@@ -248,17 +249,7 @@ FUNSHEET_PROP(PillowProperties, ACrossingQuadSetPillowsAsTwoPartsInTurn,
   RC_TAG(std::string("sides: ") + (sx > 0 ? "+" : "-") + (sy > 0 ? "+" : "-"));
   HexMesh m = funsheet::box_grid(nx, ny, nz, {double(nx), double(ny), double(nz)});
   FaceLabels L = no_labels(m);
-  std::vector<HexFace> F;  // plane x = i from side sx, plane y = j from side sy
-  for (Index h = 0; h < m.num_hexes(); ++h) {
-    Vec3 c{0, 0, 0};
-    for (Index v : m.hexes[h]) c += m.nodes[v] * 0.125;
-    for (int lf = 0; lf < 6; ++lf) {
-      Vec3 f{0, 0, 0};
-      for (int k : ref::kFaces[lf]) f += m.nodes[m.hexes[h][k]] * 0.25;
-      if (std::abs(f.x - i) < 1e-9 && std::abs(c.y - f.y) < 1e-9 && (c.x - i) * sx > 0) F.push_back({h, lf});
-      if (std::abs(f.y - j) < 1e-9 && std::abs(c.x - f.x) < 1e-9 && (c.y - j) * sy > 0) F.push_back({h, lf});
-    }
-  }
+  const std::vector<HexFace> F = funsheet::testing::crossing_planes(m, i, j, sx, sy);  // x = i from sx, y = j from sy
   RC_ASSERT(F.size() == static_cast<size_t>((nx + ny) * nz));
   FailureDump dump("pillow_crossing", m, L, F, std::to_string(nx) + "x" + std::to_string(ny) + "x" + std::to_string(nz));
   {

@@ -407,25 +407,6 @@ TEST(Extract, RefusalsLeaveTheMeshUntouched) {
             ExtractRefusal::IncompatibleEntities);
 }
 
-namespace {
-/// The quads of the grid planes x = i and y = j (unit cells), each from the side `sx` (+1: x > i)
-/// and `sy` of its plane: a quad set that crosses itself along the line x = i, y = j.
-std::vector<HexFace> crossing_planes(const HexMesh& m, int i, int j, int sx, int sy) {
-  std::vector<HexFace> F;
-  for (Index h = 0; h < m.num_hexes(); ++h) {
-    Vec3 c{0, 0, 0};
-    for (Index v : m.hexes[h]) c += m.nodes[v] * 0.125;
-    for (int lf = 0; lf < 6; ++lf) {
-      Vec3 f{0, 0, 0};
-      for (int k : ref::kFaces[lf]) f += m.nodes[m.hexes[h][k]] * 0.25;
-      if (std::abs(f.x - i) < 1e-9 && std::abs(c.y - f.y) < 1e-9 && (c.x - i) * sx > 0) F.push_back({h, lf});
-      if (std::abs(f.y - j) < 1e-9 && std::abs(c.x - f.x) < 1e-9 && (c.y - j) * sy > 0) F.push_back({h, lf});
-    }
-  }
-  return F;
-}
-}  // namespace
-
 TEST(Pillow, ACrossingQuadSetIsPillowedAsTwoPartsInTurn) {
   // The planes x = 2 and y = 1 of a 4 x 3 x 2 grid, the first from x > 2, the second from y > 1:
   // 6 + 8 = 14 quads, crossing along x = 2, y = 1 (2 edges in 4 quads each). The halves x > 2 of
@@ -433,7 +414,7 @@ TEST(Pillow, ACrossingQuadSetIsPillowedAsTwoPartsInTurn) {
   // them: one part of 8; the halves x < 2 (4) and y < 1 (2) the other: 6.
   HexMesh m = box_grid(4, 3, 2, {4, 3, 2});
   FaceLabels L = no_labels(m);
-  const std::vector<HexFace> F = crossing_planes(m, 2, 1, +1, +1);
+  const std::vector<HexFace> F = funsheet::testing::crossing_planes(m, 2, 1, +1, +1);
   ASSERT_EQ(F.size(), 14u);
   {
     HexMesh m2 = m;
@@ -449,7 +430,9 @@ TEST(Pillow, ACrossingQuadSetIsPillowedAsTwoPartsInTurn) {
     for (const HexFace& q : part) {  // the quadrant x > 2, y > 1 part: its side hexes there
       Vec3 c{0, 0, 0};
       for (Index v : m.hexes[q.hex]) c += m.nodes[v] * 0.125;
-      if (part.size() == 8) EXPECT_TRUE(c.x > 2 && c.y > 1) << c.x << " " << c.y;
+      if (part.size() == 8) {
+        EXPECT_TRUE(c.x > 2 && c.y > 1) << c.x << " " << c.y;
+      }
     }
     PillowResult r = pillow(m, L, part);
     ASSERT_TRUE(r.ok()) << r.message;
@@ -459,6 +442,8 @@ TEST(Pillow, ACrossingQuadSetIsPillowedAsTwoPartsInTurn) {
   EXPECT_EQ(m.num_hexes(), 24 + 14);
   EXPECT_EQ(primal_sheets(m, build_topology(m)).count(), sheets0 + 2);
   // A set that does not cross itself is one part, itself.
-  const std::vector<HexFace> plane = crossing_planes(box_grid(4, 3, 2, {4, 3, 2}), 2, 9, 1, 1);
-  EXPECT_EQ(crossing_free_parts(box_grid(4, 3, 2, {4, 3, 2}), build_topology(box_grid(4, 3, 2, {4, 3, 2})), plane).size(), 1u);
+  const HexMesh g = box_grid(4, 3, 2, {4, 3, 2});
+  const std::vector<HexFace> plane = funsheet::testing::crossing_planes(g, 2, 9, 1, 1);  // no y = 9 plane
+  ASSERT_EQ(plane.size(), 6u);
+  EXPECT_EQ(crossing_free_parts(g, build_topology(g), plane).size(), 1u);
 }
