@@ -43,7 +43,8 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool* auto_sectors) {
            *auto_sectors = v == "auto";
            if (!*auto_sectors) o.circle_sectors = std::stoi(v);
          },
-         what + "; auto: 4, and 8 when the refined mesh with 4 folds as placed (docs/models.md)")
+         what + "; auto: 4, and the run again with 8 at the circles beside refined hexes that fold with 4 "
+                "(docs/models.md)")
       ->check(CLI::IsMember({"4", "8", "auto"}))
       ->default_str("auto");
 }
