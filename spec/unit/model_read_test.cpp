@@ -162,6 +162,16 @@ TEST(ModelRead, SelfIntersectionIsRefused) {
   expect_refused(write("selfx.off", off(pts, tris)), "intersects itself");
 }
 
+TEST(ModelRead, APolygonThatTriangulatesFlatIsRefusedNotAborted) {
+  // Found by scripts/fuzz (fuzz_model; src/model/fuzz/regressions): a pyramid over the base
+  // 1 5 4 3 2 = (0,0,0) (-1,2,0) (0,3,0) (1,2,0) (0,8,0), which crosses itself; CGAL
+  // triangulated it with a flat triangle, and its self-intersection test's precondition
+  // aborted the process.
+  const std::string pts = "1 1 2\n0 0 0\n0 8 0\n1 2 0\n0 3 0\n-1 2 0\n";
+  const std::vector<std::string> faces = {"5 1 5 4 3 2", "3 1 2 0", "3 2 3 0", "3 3 4 0", "3 4 5 0", "3 5 1 0"};
+  expect_refused(write("crossed_base.off", off(pts, faces)), "flat triangle");
+}
+
 TEST(ModelRead, EmptyTruncatedUnknownAndMissingFilesAreRefused) {
   expect_refused(write("empty.off", ""), "empty file");
   expect_refused(write("nofaces.off", "OFF\n0 0 0\n"), "empty model (no faces)");

@@ -2,6 +2,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -31,9 +32,18 @@ double cgal_check_solid(const std::vector<Vec3>& points,
   }
   if (!PMP::triangulate_faces(mesh))
     throw Error(source + ": a polygon cannot be triangulated (not simple?)");
-  if (check_self_intersection && PMP::does_self_intersect(mesh))
-    throw Error(source + ": the surface intersects itself");
-  return PMP::volume(mesh);
+  // A polygon that is not simple can triangulate into a flat triangle, on which CGAL's
+  // self-intersection test has a precondition (it would abort).
+  for (Mesh::Face_index f : mesh.faces())
+    if (PMP::is_degenerate_triangle_face(f, mesh))
+      throw Error(source + ": a polygon triangulates into a flat triangle (it is not simple, or its corners are on one line)");
+  try {
+    if (check_self_intersection && PMP::does_self_intersect(mesh))
+      throw Error(source + ": the surface intersects itself");
+    return PMP::volume(mesh);
+  } catch (const CGAL::Failure_exception& e) {
+    throw Error(source + ": CGAL cannot check the surface (" + e.expression() + ")");
+  }
 }
 
 }  // namespace funsheet::detail
