@@ -97,4 +97,17 @@ TEST(ModelCli, SegmentOptionIsChecked) {
   EXPECT_NE(r.code, 0);
 }
 
+// `model` and `classify` take --circle-sectors 4 or 8 (auto is generate's alone): any other
+// value exits 2 with one line naming it, and 8 is read.
+TEST(ModelCli, CircleSectorsAreFourOrEight) {
+  for (const std::string cmd : {"model", "classify"})
+    for (const std::string bad : {"auto", "6", "x"}) {
+      CliRun r = run(cmd + " " + kCorpus + "cube.off --circle-sectors " + bad);
+      EXPECT_EQ(r.code, 2) << cmd << " " << bad;
+      EXPECT_EQ(r.err, "funsheet: error: --circle-sectors: " + bad + " not in {4,8} (see --help)\n") << cmd << " " << bad;
+      EXPECT_TRUE(r.out.empty()) << cmd << " " << bad;
+    }
+  EXPECT_EQ(run("model " + kCorpus + "cube.off --circle-sectors 8").code, 0);
+}
+
 }  // namespace

@@ -30,10 +30,11 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool* auto_sectors) {
   const std::string what =
       "block faces along each full circle: 4 (two planes through its axis) or 8 (four planes, 45 degrees apart: "
       "shallower arcs per block, more blocks)";
-  if (!auto_sectors) {
-    app.add_option("--circle-sectors", o.circle_sectors, what + "; docs/models.md")
-        ->check(CLI::IsMember({4, 8}))
-        ->capture_default_str();
+  if (!auto_sectors) {  // read as text, so that a wrong value is named as the others are ("auto not in {4,8}")
+    app.add_option_function<std::string>(
+           "--circle-sectors", [&o](const std::string& v) { o.circle_sectors = std::stoi(v); }, what + "; docs/models.md")
+        ->check(CLI::IsMember({"4", "8"}))
+        ->default_str(std::to_string(o.circle_sectors));
     return;
   }
   *auto_sectors = true;
