@@ -446,4 +446,30 @@ TEST(Pillow, ACrossingQuadSetIsPillowedAsTwoPartsInTurn) {
   const std::vector<HexFace> plane = funsheet::testing::crossing_planes(g, 2, 9, 1, 1);  // no y = 9 plane
   ASSERT_EQ(plane.size(), 6u);
   EXPECT_EQ(crossing_free_parts(g, build_topology(g), plane).size(), 1u);
+  // A dangling quad at an edge of x = 2 away from the crossing (the top of the cell at
+  // (2.5, 2.5, 0.5): that edge lies in 3 quads) stays in the part of the quads it meets there,
+  // so that part is refused as the whole set would be, not pillowed apart.
+  std::vector<HexFace> dangling = funsheet::testing::crossing_planes(g, 2, 1, +1, +1);
+  for (Index h = 0; h < g.num_hexes(); ++h) {
+    Vec3 c{0, 0, 0};
+    for (Index v : g.hexes[h]) c += g.nodes[v] * 0.125;
+    if (norm(c - Vec3{2.5, 2.5, 0.5}) < 1e-9)
+      for (int lf = 0; lf < 6; ++lf) {
+        Vec3 f{0, 0, 0};
+        for (int k : ref::kFaces[lf]) f += g.nodes[g.hexes[h][k]] * 0.25;
+        if (std::abs(f.z - 1) < 1e-9) dangling.push_back({h, lf});
+      }
+  }
+  ASSERT_EQ(dangling.size(), 15u);
+  const auto dparts = crossing_free_parts(g, build_topology(g), dangling);
+  ASSERT_EQ(dparts.size(), 2u);
+  for (const auto& part : dparts)
+    if (std::any_of(part.begin(), part.end(), [&](const HexFace& q) {
+          return q.hex == dangling.back().hex && q.local == dangling.back().local;
+        })) {
+      HexMesh m3 = g;
+      FaceLabels L3 = no_labels(g);
+      EXPECT_GT(part.size(), 1u);
+      EXPECT_EQ(pillow(m3, L3, part).refusal, PillowRefusal::NonManifoldEdge);
+    }
 }

@@ -146,11 +146,10 @@ std::vector<HexFace> sheet_quads(const Working& w, const Topology& t, const FunS
 /// its cuts through one another: crossing_free_parts), each part in turn, as its own sheet.
 SheetPillowed pillow_fun_sheet(Working& w, const FunSheetSpec& spec, int index, const std::string& src) {
   HexMesh& m = w.mesh;
-  const std::vector<HexFace> all = [&] {
+  const std::vector<std::vector<HexFace>> parts = [&] {
     const Topology t = build_topology(m);
-    return sheet_quads(w, t, spec, src);
+    return crossing_free_parts(m, t, sheet_quads(w, t, spec, src));
   }();
-  const std::vector<std::vector<HexFace>> parts = crossing_free_parts(m, build_topology(m), all);
   SheetPillowed out;
   for (const std::vector<HexFace>& F : parts) {
     PillowResult r = pillow(m, w.labels, F);

@@ -248,8 +248,9 @@ void refine_once(const BRep& model, const Projector& targets, const GenerateOpti
   Refined& rf = placed[chosen].refined;
   R.placed_quality = placed[chosen].quality;
   R.folded_blocks.clear();
-  for (Index h = 0; h < rf.mesh.num_hexes(); ++h)
-    if (scaled_jacobian(rf.mesh, h) <= 0) R.folded_blocks.push_back(rf.parent[h]);
+  if (R.placed_quality.inverted > 0)
+    for (Index h = 0; h < rf.mesh.num_hexes(); ++h)
+      if (scaled_jacobian(rf.mesh, h) <= 0) R.folded_blocks.push_back(rf.parent[h]);
   if (stages) {  // the last round's, as placed: replaces an earlier round's
     std::erase_if(*stages, [](const StageMesh& s) { return s.name == "06_placed"; });
     stages->push_back(hex_stage("06_placed", rf.mesh, rf.labels));

@@ -543,8 +543,10 @@ std::vector<std::vector<HexFace>> crossing_free_parts(const HexMesh&, const Topo
   UnionFind parts(F.size());
   bool crossed = false;
   for (const auto& [e, q] : quads_at) {
-    if (q.size() == 2) parts.join(q[0], q[1]);
-    if (q.size() != 4) continue;
+    if (q.size() != 4) {  // a manifold edge, or one that no pairing resolves: one part (pillow refuses 3)
+      for (Index i : q) parts.join(q[0], i);
+      continue;
+    }
     // The pair whose sides face into the wedge between them: the walk from one's side hex
     // around e ends at the other, seen from its side hex.
     std::vector<Index> pair;

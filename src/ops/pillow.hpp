@@ -91,8 +91,9 @@ std::vector<HexFace> orient_faces(const HexMesh& mesh, const Topology& topo,
 /// takes. Around such an edge, two quads whose sides face into the wedge between them (the walk
 /// around the edge from one's side hex reaches the other from its side hex) are kept together,
 /// and the other two together: the crossing resolved into two parts that touch along it. The
-/// parts (quads joined by edges, at a crossing edge only within its pair), in the order of their
-/// first quad; one part, F itself, when no edge has 4 quads or a crossing has no such pair.
+/// parts (quads joined by edges, at a crossing edge only within its pair; the quads at any
+/// other edge, 3 of them too, in one part, which the pillow then refuses), in the order of
+/// their first quad; one part, F itself, when no edge has 4 quads or a crossing has no such pair.
 /// Each part can then be pillowed in turn, as its own sheet.
 std::vector<std::vector<HexFace>> crossing_free_parts(const HexMesh& mesh, const Topology& topo,
                                                       std::span<const HexFace> side_faces);
