@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -29,8 +31,10 @@ constexpr int kFeatureCases = 30;
 /// A box with a slot from its top: sides x 4-7, y 2.5-4, z 1.5-3; the slot along x or y, its
 /// width (twice its ends' radius) 20-40 % of the cross side (less where the side along it is
 /// short), its length (ends included) 30-60 % of the side along it, its depth 25-75 % of the
-/// height, 0.3 or more from the sides.
-std::string slot_geo() {
+/// height, 0.3 or more from the sides. `stadium_planes`: whether its straight part is its ends'
+/// radius long or more (then a plane across each end's centre is planned, not one through the
+/// centroid; model/brep_build.cpp).
+std::string slot_geo(bool& stadium_planes) {
   const Vec3 size{draw(4000, 7000), draw(2500, 4000), draw(1500, 3000)};
   const int along = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(0, 2));
   const int across = 1 - along;
@@ -43,6 +47,9 @@ std::string slot_geo() {
   RC_TAG(std::string("slot along ") + "xy"[along]);
   RC_TAG(depth < 0.5 * size.z ? "depth: under half the height" : "depth: half the height or more");
   RC_TAG(length - width < 0.5 ? "straight part: under 0.5" : "straight part: 0.5 or more");
+  RC_PRE(std::abs(length - width - r) > 1e-3 * r);  // not on the border of the two plans
+  stadium_planes = length - width >= r;
+  RC_TAG(stadium_planes ? "planes: along it and across each end" : "planes: through its centroid");
   // The straight part as a box, the ends as cylinders, fused, taken from the block.
   std::array<double, 3> lo{}, ext{}, e1{}, e2{};
   lo[along] = c_along - (length / 2 - r), lo[across] = c_across - r, lo[2] = size.z - depth;
@@ -87,7 +94,9 @@ std::string boss_geo() {
 /// side, 0.3 or more from the sides; its floor at 40-70 % of the height) over a vee bottom: two
 /// planes meeting along a line along y under the hole's wall continued down (within 80 % of
 /// its radius of the axis, 0.1 or more off it: the plane planned through the axis is then not
-/// on it), up 10-30 % of the floor's height at the sides; the wall's tube leaves through both
+/// on it), up 10-30 % of the floor's height at the sides, and steeper than 6 degrees each (a
+/// crease under 5 degrees is a tangent join, one surface: CadOptions::tangent_angle_deg; drawn
+/// at 5.0 degrees by seed 4903705537372608716); the wall's tube leaves through both
 /// (ruled_extension.cpp). 9 surfaces, 17 curves, 10 vertices. Not drawn: a curved bottom, whose
 /// tube had one triangle outside the model in the PLC at about 1 case in 150 (two exits 3e-7
 /// apart), and a groove under part of the tube, whose PLC can have triangles flat in doubles
@@ -100,7 +109,8 @@ std::string hole_over_vee_geo() {
   const double cy = 0.3 + r + draw(0, 1000) * (size.y - 2 * r - 0.6);
   const double floor = draw(400, 700) * size.z;
   const double off = (0.1 + draw(0, 1000) * (0.8 * r - 0.1)) * (draw(0, 1000) < 0.5 ? -1 : 1);
-  const double ridge = cx + off, up = draw(100, 300) * floor;
+  const double ridge = cx + off;
+  const double up = std::max(draw(100, 300) * floor, std::tan(6 * M_PI / 180) * std::max(ridge, size.x - ridge));
   RC_TAG(off < 0 ? "ridge: before the axis" : "ridge: after the axis");
   std::ostringstream g;
   g << std::setprecision(17) << "SetFactory(\"OpenCASCADE\");\n"
@@ -119,14 +129,19 @@ std::string hole_over_vee_geo() {
 
 TEST(GenerateCadFamilies, RandomBoxesWithASlotWithRoundEndsGiveValidFundamentalBlocks) {
   // 6 box sides, the slot's wall (one face: flat sides and round ends, tangent) and floor
-  // (8 surfaces), 12 box edges and the 2 rims (14 curves), 8 corners, genus 0: the blind hole's
-  // 58 blocks, with the planes through the axis of the rims.
+  // (8 surfaces), 12 box edges and the 2 rims (14 curves), 8 corners, genus 0. With a plane
+  // along the slot and one across each round end: corpus/cad/slot.geo's 80 blocks, derived
+  // there; with the two planes through the centroid of a short slot's rims: the blind hole's 58.
+  // (Seed 9899789975913773194 drew a slot 3.9 long in a box 6.9 long, 0.31 from a side, whose
+  // blocks at a round end folded with the centroid's planes: -0.57 after the block smoothing.)
   CaseFolders folders("funsheet_slots");
   test::check_covered(
       [&] {
         const fs::path dir = folders.next();
-        const BRep model = export_and_read(dir, slot_geo(), 8, 14, 0);
-        assert_valid_fundamental_blocks(model, 58, false);
+        bool stadium_planes = false;
+        const std::string geo = slot_geo(stadium_planes);
+        const BRep model = export_and_read(dir, geo, 8, 14, 0, 8, stadium_planes ? 3 : 2);
+        assert_valid_fundamental_blocks(model, stadium_planes ? 80 : 58, false);
         fs::remove_all(dir);
       },
       {.default_cases = kFeatureCases});

@@ -72,9 +72,9 @@ struct CaseFolders {
 };
 
 /// The part exported to STEP in a fresh directory under root, read back with its expected
-/// topology (surfaces, curves, vertices, genus) and its two imprinted axial planes.
+/// topology (surfaces, curves, vertices, genus) and imprinted axial planes (two by default).
 inline BRep export_and_read(const fs::path& dir, const std::string& geo, size_t surfaces, size_t curves, int genus,
-                            size_t vertices = 8) {
+                            size_t vertices = 8, size_t planes = 2) {
   RC_LOG() << geo;
   fs::create_directories(dir);
   std::string log;
@@ -87,7 +87,7 @@ inline BRep export_and_read(const fs::path& dir, const std::string& geo, size_t 
   RC_ASSERT(model.curves.size() == curves);
   RC_ASSERT(model.vertices.size() == vertices);
   RC_ASSERT(model.genus == genus);
-  RC_ASSERT(model.axial_planes.size() == 2u);
+  RC_ASSERT(model.axial_planes.size() == planes);
   return model;
 }
 

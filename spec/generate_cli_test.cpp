@@ -537,22 +537,22 @@ TEST(GenerateChain, Step6RefinesOnceTheLinkWhoseBlocksAreOk) {
   fs::remove_all(out);
 }
 
-// The slot (corpus/cad/slot.geo, its 58 blocks derived there by hand: the blind hole's, its
-// rims not circles). Its rims had no axial planes, and step 5 kept 349 secondary sheets. With
-// the two planes through the axis of its rims: ok, 58 blocks, the blocks and the refined mesh
-// fundamental on the STEP file. (The blocks were not, while the block smoothing slid the
-// corners along a round end until one block face spanned it, too far from the wall for the
-// association, Def. 8: it now keeps each face within 0.2 of its diagonal of its surface,
-// SmoothOptions::face_fit.)
-TEST(GenerateCad, SlotWithRoundEndsGivesTheBlindHolesBlocks) {
+// The slot (corpus/cad/slot.geo, its 80 blocks derived there by hand). Its rims had no axial
+// planes, and step 5 kept 349 secondary sheets. With two planes through the centroid of its
+// rims, it was the blind hole's 58 blocks, and a long slot's blocks at a round end could fold
+// (model/brep_build.cpp, stadium). With the plane along it and one across each round end's
+// centre: ok, 80 blocks, the blocks and the refined mesh fundamental on the STEP file. (The
+// block smoothing keeps each block face within 0.2 of its diagonal of its surface,
+// SmoothOptions::face_fit: it slid corners along a round end until one face spanned it.)
+TEST(GenerateCad, SlotWithRoundEndsGetsAPlaneAcrossEachEnd) {
   const std::string step = corpus("cad/slot.step");
   fs::path out = scratch("cad_slot");
   CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --quiet --refine 2 --hausdorff-tolerance 0");
   ASSERT_EQ(r.code, 0) << r.err;
   nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
   EXPECT_EQ(j["status"], "ok");
-  EXPECT_EQ(j["fun_sheets"]["planned"], 2);
-  EXPECT_EQ(j["blocks"], 58);
+  EXPECT_EQ(j["fun_sheets"]["planned"], 3);
+  EXPECT_EQ(j["blocks"], 80);
   EXPECT_EQ(j["refined"]["inverted"], 0);
   for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
   fs::remove_all(out);

@@ -202,7 +202,7 @@ TEST(ModelCad, EightCircleSectorsImprintFourPlanesThroughEachCirclesAxis) {
   // corpus/cad/plate_hole.geo: one hole through the plate. With circle_sectors 8 its axis holds
   // four planes, 45 degrees apart (the two of 4 sectors and their bisectors), each imprinted on
   // the faces: the input points on it lie on it. The slot's stadium (corpus/cad/slot.geo) is
-  // not a circle and keeps its two.
+  // not a circle and keeps its three (ASlotGetsAPlaneAlongItAndOneAcrossEachRoundEnd).
   ModelOptions eight;
   eight.circle_sectors = 8;
   const BRep four = read_model(cad("plate_hole.step"));
@@ -221,7 +221,7 @@ TEST(ModelCad, EightCircleSectorsImprintFourPlanesThroughEachCirclesAxis) {
     EXPECT_GT(a.points.size(), 4u);
     for (Index p : a.points) EXPECT_NEAR(dot(a.normal, b.points[p] - a.through[0]), 0, 1e-9) << i << " " << p;
   }
-  EXPECT_EQ(read_model(cad("slot.step"), eight).axial_planes.size(), 2u);
+  EXPECT_EQ(read_model(cad("slot.step"), eight).axial_planes.size(), 3u);
   eight.circle_sectors = 6;
   try {
     read_model(cad("plate_hole.step"), eight);
@@ -262,6 +262,37 @@ TEST(ModelCad, EightSectorCurvesGiveFourPlanesAtTheirCircleOnly) {
   }
   listed.eight_sector_curves = {straight};
   EXPECT_EQ(read_model(cad("plate_hole.step"), listed).axial_planes.size(), 2u);
+}
+
+TEST(ModelCad, ASlotGetsAPlaneAlongItAndOneAcrossEachRoundEnd) {
+  // corpus/cad/slot.geo: a pocket x 2..4, y 1..2 with ends of radius 0.5 round (2.5, 1.5) and
+  // (3.5, 1.5), its straight part 1 long (twice the radius). The rims are stadiums: the plane
+  // y = 1.5 along the slot, and x = 2.5 and x = 3.5 through the ends' centres (not one plane
+  // x = 3 through the centroid), each holding both rims, imprinted.
+  const BRep b = read_model(cad("slot.step"));
+  EXPECT_EQ(b.imprint_problem, "");
+  ASSERT_EQ(b.axial_planes.size(), 3u);
+  std::vector<double> across;
+  int along = 0;
+  for (const BRep::AxialPlane& a : b.axial_planes) {
+    EXPECT_EQ(a.curves.size(), 2u);
+    EXPECT_GT(a.points.size(), 4u);
+    for (Index p : a.points) EXPECT_NEAR(dot(a.normal, b.points[p] - a.through[0]), 0, 1e-9);
+    if (std::abs(std::abs(a.normal.y) - 1) < 1e-9) {
+      ++along;
+      EXPECT_NEAR(a.through[0].y, 1.5, 1e-9);
+    } else {
+      EXPECT_NEAR(std::abs(a.normal.x), 1, 1e-9);
+      across.push_back(a.through[0].x);
+    }
+  }
+  EXPECT_EQ(along, 1);
+  std::sort(across.begin(), across.end());
+  ASSERT_EQ(across.size(), 2u);
+  EXPECT_NEAR(across[0], 2.5, 1e-9);
+  EXPECT_NEAR(across[1], 3.5, 1e-9);
+  // A rounded rectangle is no stadium: its two planes through the centroid stay.
+  EXPECT_EQ(read_model(cad("rounded_pocket.step")).axial_planes.size(), 2u);
 }
 
 TEST(ModelCad, BadCadInputIsOneLineNamingTheFile) {

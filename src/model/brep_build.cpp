@@ -426,6 +426,43 @@ static Vec3 area_centroid(const std::vector<Vec3>& p, const Vec3& n, const Vec3&
   return std::abs(area) > 0 ? sum / area : c0;
 }
 
+/// Whether the closed planar loop p (normal n, region centroid c) is a stadium, long along one
+/// of u, v (unit, in its plane): two straight sides along it, a radius r apart from the centre
+/// line, joined by semicircles of radius r (within 1e-3 of r), the straight part r long or
+/// more. Then that direction and the two semicircles' centres.
+///
+/// A slot's rim. Planes through the centroid alone (as for an ellipse) leave a block face from
+/// the tip of a round end to the middle of a side: with a long straight part, step 5 places the
+/// block corners by the mean of that run, near the round end, and the nodes on the wall across
+/// the middle plane; the blocks at the round end could fold (1 of 309 random slots at seeds
+/// 1-6; -0.57 after the block smoothing). The planes normal to the length through the two
+/// centres give each round end two quarter arcs, as a circle's axial planes do (docs/models.md).
+static bool stadium(const std::vector<Vec3>& p, const Vec3& c, const Vec3& u, const Vec3& v, Vec3& along,
+                    std::array<Vec3, 2>& centres) {
+  for (int k = 0; k < 2; ++k) {
+    const Vec3 d = k == 0 ? u : v, w = k == 0 ? v : u;
+    double lo = 1e300, hi = -1e300, wlo = 1e300, whi = -1e300;
+    for (const Vec3& q : p) {
+      lo = std::min(lo, dot(q - c, d)), hi = std::max(hi, dot(q - c, d));
+      wlo = std::min(wlo, dot(q - c, w)), whi = std::max(whi, dot(q - c, w));
+    }
+    const double r = (whi - wlo) / 2, mid = (whi + wlo) / 2;
+    if (!(r > 0) || hi - lo - 2 * r < r) continue;
+    const Vec3 A = c + d * (lo + r) + w * mid, B = c + d * (hi - r) + w * mid;
+    bool ok = true;
+    for (const Vec3& q : p) {
+      const double s = dot(q - c, d);
+      const double off = s < lo + r ? norm(q - A) - r : s > hi - r ? norm(q - B) - r : std::abs(dot(q - c, w) - mid) - r;
+      ok = ok && std::abs(off) <= 1e-3 * r;
+    }
+    if (!ok) continue;
+    along = d;
+    centres = {A, B};
+    return true;
+  }
+  return false;
+}
+
 /// Whether the open curve k is an arc of a circle (its points on the circle through its ends
 /// and middle point, within 1e-3 of the radius, turning one way) that turns over kWideArcDeg:
 /// then its circle's centre, unit axis (turning positively about it), radius, turning in
@@ -535,6 +572,7 @@ std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
     Vec3 centre, dir;
     double radius = 0;
     Vec3 first;  // a point of the first circle
+    std::vector<Vec3> loop;  // the first curve's points (of a loop that is not a circle)
     std::vector<int> curves;
     double arc_deg = 0;  // of arcs: the first one's turning (its circle's radial direction
     Vec3 middle{};       // at half of it is `middle`); of circles 0
@@ -602,7 +640,7 @@ std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
         break;
       }
     }
-    if (!joined) axes.push_back({centre, n, rmax, p.front(), {static_cast<int>(c)}, 0, {}, round});
+    if (!joined) axes.push_back({centre, n, rmax, p.front(), round ? std::vector<Vec3>{} : p, {static_cast<int>(c)}, 0, {}, round});
   }
   for (const Axis& a : axes) {
     if (a.arc_deg > 0) {  // an arc: one plane, through its middle
@@ -627,6 +665,15 @@ std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
       return std::find(b.eight_sector_curves.begin(), b.eight_sector_curves.end(), c) != b.eight_sector_curves.end();
     });
     if ((b.circle_sectors == 8 || listed) && a.round) normals.push_back(normalized(u + v)), normals.push_back(normalized(u - v));
+    Vec3 along;
+    std::array<Vec3, 2> ends;
+    if (!a.round && stadium(a.loop, a.centre, u, v, along, ends)) {  // a slot: the plane along it, one across each end
+      const Vec3 across = normalized(cross(a.dir, along));
+      out.push_back({{a.centre, a.centre + a.dir * a.radius, a.centre + along * a.radius}, across, a.curves, {}});
+      for (const Vec3& e : ends)
+        out.push_back({{e, e + a.dir * a.radius, e + across * a.radius}, along, a.curves, {}});
+      continue;
+    }
     for (const Vec3& normal : normals) {
       const Vec3 inplane = normalized(cross(normal, a.dir));
       out.push_back({{a.centre, a.centre + a.dir * a.radius, a.centre + inplane * a.radius}, normal, a.curves, {}});
