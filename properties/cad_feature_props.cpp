@@ -125,6 +125,24 @@ std::string hole_over_vee_geo() {
   return g.str();
 }
 
+/// A box (x 2.5-5, y 2-4, z 1-3) with its four vertical edges rounded (radius 10-35 % of the
+/// shorter side): its sides and fillets one surface, its rims rounded rectangles
+/// (corpus/cad/rounded_box.geo).
+std::string rounded_box_geo() {
+  const Vec3 size{draw(2500, 5000), draw(2000, 4000), draw(1000, 3000)};
+  const double r = draw(100, 350) * std::min(size.x, size.y);
+  RC_TAG(size.x >= size.y ? "longer along x" : "longer along y");
+  RC_TAG(r < 0.2 * std::min(size.x, size.y) ? "radius: under 20 % of the shorter side" : "radius: 20 % or more");
+  std::ostringstream g;
+  g << std::setprecision(17) << "SetFactory(\"OpenCASCADE\");\n"
+    << "Box(1) = {0, 0, 0, " << size.x << ", " << size.y << ", " << size.z << "};\n"
+    << "e() = Curve In BoundingBox{-0.1, -0.1, -0.1, " << size.x + 0.1 << ", " << size.y + 0.1 << ", " << size.z + 0.1
+    << "};\nv() = {};\nFor i In {0:#e()-1}\n  bb() = BoundingBox Curve{e(i)};\n"
+    << "  If (Fabs(bb(0) - bb(3)) < 1e-6 && Fabs(bb(1) - bb(4)) < 1e-6)\n    v() += e(i);\n  EndIf\nEndFor\n"
+    << "r() = Fillet{1}{v()}{" << r << "};\n";
+  return g.str();
+}
+
 }  // namespace
 
 TEST(GenerateCadFamilies, RandomBoxesWithASlotWithRoundEndsGiveValidFundamentalBlocks) {
@@ -157,6 +175,24 @@ TEST(GenerateCadFamilies, RandomHalfCylindersWithABossGiveValidFundamentalBlocks
         const fs::path dir = folders.next();
         const BRep model = export_and_read(dir, boss_geo(), 6, 8, 0, 4);
         assert_valid_fundamental_blocks(model, 38);
+        fs::remove_all(dir);
+      },
+      {.default_cases = kFeatureCases});
+}
+
+TEST(GenerateCadFamilies, RandomRoundedBoxesGiveTheCylindersBlocksAlongTheirSides) {
+  // Top, bottom, and the sides with their fillets (3 surfaces), the two rims (2 curves), no
+  // vertex, genus 0: the cylinder's 10 blocks, fundamental on the STEP file, with the two
+  // planes through the centroid parallel to the box's sides (normal to the rims' longest
+  // straight run; corpus/cad/rounded_box.geo).
+  CaseFolders folders("funsheet_rounded_boxes");
+  test::check_covered(
+      [&] {
+        const fs::path dir = folders.next();
+        const BRep model = export_and_read(dir, rounded_box_geo(), 3, 2, 0, 0);
+        for (const BRep::AxialPlane& a : model.axial_planes)
+          RC_ASSERT(std::abs(std::abs(a.normal.x) - 1) < 1e-9 || std::abs(std::abs(a.normal.y) - 1) < 1e-9);
+        assert_valid_fundamental_blocks(model, 10);
         fs::remove_all(dir);
       },
       {.default_cases = kFeatureCases});

@@ -379,7 +379,7 @@ TEST(GenerateCad, CorpusPartsGiveTheirBlocksFundamentalWithRespectToTheCad) {
     int blocks;
   };
   for (const Part& p : {Part{"cylinder", 10}, Part{"plate_hole", 24}, Part{"l_bracket", 39}, Part{"filleted_box", 6},
-                        Part{"blind_hole", 58}, Part{"hole_near_side", 24}, Part{"arch", 16},
+                        Part{"rounded_box", 10}, Part{"blind_hole", 58}, Part{"hole_near_side", 24}, Part{"arch", 16},
                         // the blind hole's tube leaving through a curved bottom, two bottom
                         // planes, and a bottom and a groove's ceiling (ruled_extension.cpp; the
                         // groove's Hausdorff distance was 1.1e-3 of the diagonal over three

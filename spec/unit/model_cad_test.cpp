@@ -295,6 +295,26 @@ TEST(ModelCad, ASlotGetsAPlaneAlongItAndOneAcrossEachRoundEnd) {
   EXPECT_EQ(read_model(cad("rounded_pocket.step")).axial_planes.size(), 2u);
 }
 
+TEST(ModelCad, ARoundedBoxsPlanesAreParallelToItsSides) {
+  // corpus/cad/rounded_box.geo: sides and fillets one surface, so no planar surface is normal
+  // to the rims' plane; the rims' longest straight run (a long side, along x) gives the planes
+  // x = 2 and y = 1.5 through the centroid, each holding both rims, imprinted.
+  const BRep b = read_model(cad("rounded_box.step"));
+  EXPECT_EQ(b.surfaces.size(), 3u);
+  EXPECT_EQ(b.curves.size(), 2u);
+  EXPECT_EQ(b.imprint_problem, "");
+  ASSERT_EQ(b.axial_planes.size(), 2u);
+  EXPECT_NEAR(std::abs(b.axial_planes[0].normal.x), 1, 1e-9);
+  EXPECT_NEAR(b.axial_planes[0].through[0].x, 2, 1e-9);
+  EXPECT_NEAR(std::abs(b.axial_planes[1].normal.y), 1, 1e-9);
+  EXPECT_NEAR(b.axial_planes[1].through[0].y, 1.5, 1e-9);
+  for (const BRep::AxialPlane& a : b.axial_planes) {
+    EXPECT_EQ(a.curves.size(), 2u);
+    EXPECT_GT(a.points.size(), 4u);
+    for (Index p : a.points) EXPECT_NEAR(dot(a.normal, b.points[p] - a.through[0]), 0, 1e-9);
+  }
+}
+
 TEST(ModelCad, BadCadInputIsOneLineNamingTheFile) {
   const fs::path dir = fs::temp_directory_path() / ("funsheet_cad_" + std::to_string(::getpid()));
   fs::create_directories(dir);

@@ -426,6 +426,38 @@ static Vec3 area_centroid(const std::vector<Vec3>& p, const Vec3& n, const Vec3&
   return std::abs(area) > 0 ? sum / area : c0;
 }
 
+/// The unit direction (normal to axis) of the longest straight run of the closed polyline p
+/// (consecutive segments within 10^-6 rad of one direction), when it is 5 % of p's length or
+/// more; else zero. A rounded rectangle's long side: the planes through its centroid are then
+/// parallel to its sides, and each of the 4 runs between them holds one rounded corner
+/// (ops/bends.hpp places the block node in it). A rounded box's sides and fillets are one
+/// surface, so no planar surface gives that direction; the first point's did, at random
+/// (0.62 refined for a 4 x 3 x 2 box with 0.6 fillets, its rim's block nodes off the corners).
+static Vec3 longest_straight_run(const std::vector<Vec3>& p, const Vec3& axis) {
+  const std::size_t n = p.size();
+  if (n < 3) return {0, 0, 0};
+  double total = 0;
+  for (std::size_t i = 0; i < n; ++i) total += norm(p[(i + 1) % n] - p[i]);
+  Vec3 best{0, 0, 0};
+  double best_len = 0.05 * total;
+  for (std::size_t i = 0; i < n; ++i) {  // a run starting at segment i (the one before turns)
+    const Vec3 d = p[(i + 1) % n] - p[i], before = p[i] - p[(i + n - 1) % n];
+    if (!(norm(d) > 0) || (norm(before) > 0 && norm(cross(normalized(before), normalized(d))) < 1e-6 &&
+                           dot(before, d) > 0))
+      continue;
+    double len = 0;
+    std::size_t k = i;
+    do {
+      len += norm(p[(k + 1) % n] - p[k]);
+      k = (k + 1) % n;
+    } while (k != i && norm(p[(k + 1) % n] - p[k]) > 0 &&
+             norm(cross(normalized(d), normalized(p[(k + 1) % n] - p[k]))) < 1e-6 && dot(d, p[(k + 1) % n] - p[k]) > 0);
+    if (len > best_len) best_len = len, best = d;
+  }
+  if (!(norm(best) > 0)) return best;
+  return normalized(best - axis * dot(best, axis));
+}
+
 /// Whether the closed planar loop p (normal n, region centroid c) is a stadium, long along one
 /// of u, v (unit, in its plane): two straight sides along it, a radius r apart from the centre
 /// line, joined by semicircles of radius r (within 1e-3 of r), the straight part r long or
@@ -655,6 +687,7 @@ std::vector<BRep::AxialPlane> find_axial_planes(const BRep& b) {
         u = normalized(S.normal - a.dir * dot(S.normal, a.dir));
         break;
       }
+    if (!(norm(u) > 0) && !a.round) u = longest_straight_run(a.loop, a.dir);
     if (!(norm(u) > 0)) u = normalized((a.first - a.centre) - a.dir * dot(a.first - a.centre, a.dir));
     const Vec3 v = normalized(cross(a.dir, u));
     // Two planes, or four about a circle's axis (BRep::circle_sectors, docs/models.md): a block
