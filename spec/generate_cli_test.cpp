@@ -558,6 +558,26 @@ TEST(GenerateCad, SlotWithRoundEndsGetsAPlaneAcrossEachEnd) {
   fs::remove_all(out);
 }
 
+// A loop of fillets round a box's top (corpus/cad/top_filleted_box.geo): its sides, fillets
+// and top were one surface with creases inside (the sides' vertical edges), its 6 blocks valid
+// but 1,731 of 98,124 refined hexes inverted after 6.5 minutes. As 10 surfaces (ModelCad.
+// FacesJoinedTangentially...): ok, the blocks and the refined mesh fundamental on the STEP
+// file, valid as placed. (16 blocks: measured. Refined min 0.08: the greedy makes the top's
+// corners V3A, with the tangent lines Type 1, and there the fillets' mitre leaves the corner
+// along the top's plane, so a block corner's three edges there are nearly coplanar.)
+TEST(GenerateCad, AFilletLoopRoundTheTopGivesValidFundamentalBlocks) {
+  const std::string step = corpus("cad/top_filleted_box.step");
+  fs::path out = scratch("cad_top_filleted_box");
+  const nlohmann::json j = generate_report(step, out, "");
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["blocks"], 16);
+  EXPECT_EQ(j["refined"]["inverted"], 0);
+  EXPECT_EQ(j["refined"]["placed"]["inverted"], 0);
+  for (const char* mesh : {"blocks.vtk", "mesh.vtk"}) expect_fundamental_on(out / mesh, step);
+  fs::remove_all(out);
+}
+
 // The rounded pocket (corpus/cad/rounded_pocket.geo: the blind hole's 58 blocks, derived
 // there). Step 5 merges the rim's nodes between two axial planes into one block node; their
 // mean lay on a long side, beside a corner, so one block edge rounded two corners (180

@@ -315,6 +315,31 @@ TEST(ModelCad, ARoundedBoxsPlanesAreParallelToItsSides) {
   }
 }
 
+TEST(ModelCad, FacesJoinedTangentiallyButCreasedBetweenThemStaySurfacesOfTheirOwn) {
+  // corpus/cad/top_filleted_box.geo: the sides join the top through the fillets, tangent, but
+  // meet one another at sharp vertical edges: 10 surfaces, 20 curves, 12 vertices, derived
+  // there (before: 2 surfaces, the sides, fillets and top one surface with 4 creases inside,
+  // and 1 curve; generate then ran 6.5 minutes to 1,731 inverted refined hexes). The 8 curves
+  // at 180 degrees are the tangent lines, the 4 at about 125 the fillets' mitres, the 8 at 90
+  // the box's edges below the fillets.
+  const BRep b = read_model(cad("top_filleted_box.step"));
+  EXPECT_EQ(b.surfaces.size(), 10u);
+  EXPECT_EQ(b.curves.size(), 20u);
+  EXPECT_EQ(b.vertices.size(), 12u);
+  int tangent = 0, mitre = 0, right = 0;
+  for (const BRep::Curve& c : b.curves) {
+    if (std::abs(c.dihedral_deg - 180) < 1) ++tangent;
+    else if (std::abs(c.dihedral_deg - 90) < 1e-6) ++right;
+    else if (c.dihedral_deg > 120 && c.dihedral_deg < 130) ++mitre;
+  }
+  EXPECT_EQ(tangent, 8);
+  EXPECT_EQ(right, 8);
+  EXPECT_EQ(mitre, 4);
+  // The filleted box (one fillet, its two faces not creased between them) keeps its fillet
+  // and faces one surface: 5 surfaces.
+  EXPECT_EQ(read_model(cad("filleted_box.step")).surfaces.size(), 5u);
+}
+
 TEST(ModelCad, BadCadInputIsOneLineNamingTheFile) {
   const fs::path dir = fs::temp_directory_path() / ("funsheet_cad_" + std::to_string(::getpid()));
   fs::create_directories(dir);

@@ -10,7 +10,9 @@
 // Rules where the CAD and the paper's model differ:
 //  - faces that meet tangentially (the dihedral within CadOptions::tangent_angle_deg of 180°
 //    at every sample along their common edges, e.g. a fillet's edges) are one surface: no
-//    curve of the paper's model lies between them;
+//    curve of the paper's model lies between them; unless two faces so joined meet at a sharp
+//    edge (a box whose top edges are filleted: its sides, joined through the fillets and the
+//    top, meet at the vertical edges): then each of them is a surface of its own;
 //  - a CAD vertex where only two faces meet (the seam vertex of a circle) is no vertex: the
 //    circle is a closed curve without vertices;
 //  - exactly one volume is required; several volumes, a face not on the volume's boundary

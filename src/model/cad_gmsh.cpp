@@ -778,8 +778,22 @@ std::vector<int> tangent_surface_tags(const Facets& facets, const gmsh_c::DimTag
     edges.angles[edge] = angles;
     if (tangent) same.join(face_index.at(f[0]), face_index.at(f[1]));
   }
+  // A group joined through tangent edges that holds two faces meeting at a sharp edge (a box
+  // whose top edges are filleted: the sides join the top through the fillets, and meet one
+  // another at the vertical edges) would be a surface with a crease inside, which no curve
+  // bounds: its faces stay surfaces of their own.
+  std::set<int> creased;
+  for (const auto& [edge, f] : edges.faces) {
+    const std::vector<double>& a = edges.angles[edge];
+    const bool tangent = !a.empty() && std::all_of(a.begin(), a.end(), [&](double x) { return x < opt.tangent_angle_deg; });
+    const int r = same.find(face_index.at(f[0]));
+    if (!tangent && r == same.find(face_index.at(f[1]))) creased.insert(r);
+  }
   std::vector<int> tags(polygons.size());
-  for (std::size_t t = 0; t < polygons.size(); ++t) tags[t] = same.find(face_index.at(facets.polygon_face[t]));
+  for (std::size_t t = 0; t < polygons.size(); ++t) {
+    const int i = face_index.at(facets.polygon_face[t]);
+    tags[t] = creased.count(same.find(i)) ? i : same.find(i);
+  }
   return tags;
 }
 
