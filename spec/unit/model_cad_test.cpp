@@ -340,6 +340,33 @@ TEST(ModelCad, FacesJoinedTangentiallyButCreasedBetweenThemStaySurfacesOfTheirOw
   EXPECT_EQ(read_model(cad("filleted_box.step")).surfaces.size(), 5u);
 }
 
+TEST(ModelCad, ARoundedCubeIsOneSurfaceAndProjectsOntoIt) {
+  // corpus/cad/rounded_cube.geo: every face tangent to its neighbours, one surface. Points
+  // round a corner (where the corner patch has edges without a curve, on which Gmsh's closest
+  // point threw "curve is null", so that generate refused the part in every link) project onto
+  // the rounded box: distance to it, from its signed distance function, below 1e-6.
+  const BRep b = read_model(cad("rounded_cube.step"));
+  ASSERT_EQ(b.surfaces.size(), 1u);
+  EXPECT_TRUE(b.curves.empty());
+  EXPECT_TRUE(b.vertices.empty());
+  ASSERT_TRUE(b.cad);
+  const auto rounded_box_distance = [](const Vec3& x) {  // |sdf| of [0,4]x[0,3]x[0,2], r 0.5
+    const double q[3] = {std::abs(x.x - 2) - 1.5, std::abs(x.y - 1.5) - 1, std::abs(x.z - 1) - 0.5};
+    const double out = std::sqrt(std::pow(std::max(q[0], 0.0), 2) + std::pow(std::max(q[1], 0.0), 2) +
+                                 std::pow(std::max(q[2], 0.0), 2));
+    return std::abs(out + std::min(std::max({q[0], q[1], q[2]}), 0.0) - 0.5);
+  };
+  int n = 0;
+  for (double a : {-0.3, 0.0, 0.1, 0.2, 0.4, 0.7})
+    for (double c : {-0.2, 0.05, 0.3})
+      for (const Vec3& p : {Vec3{a, c, 2.1}, Vec3{c, a, 1.9}, Vec3{a, 0.2, c}, Vec3{4 - a, 3 - c, 2 - a}}) {
+        const Vec3 q = b.cad->closest_on_surface(0, p);
+        EXPECT_LT(rounded_box_distance(q), 1e-6) << p.x << " " << p.y << " " << p.z;
+        ++n;
+      }
+  EXPECT_EQ(n, 72);
+}
+
 TEST(ModelCad, BadCadInputIsOneLineNamingTheFile) {
   const fs::path dir = fs::temp_directory_path() / ("funsheet_cad_" + std::to_string(::getpid()));
   fs::create_directories(dir);

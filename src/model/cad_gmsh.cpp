@@ -166,7 +166,12 @@ class GmshGeometry final : public CadGeometry {
     Vec3 best = p;
     double d = -1;
     for (int tag : tags) {
-      const std::vector<double> q = gmsh_c::get_closest_point(dim, tag, {p.x, p.y, p.z});
+      std::vector<double> q;
+      try {
+        q = gmsh_c::get_closest_point(dim, tag, {p.x, p.y, p.z});
+      } catch (const Error&) {  // a degenerate edge (no curve: "curve is null"), e.g. where a
+        continue;               // blend's corner patch closes; its point is its neighbours' end
+      }
       if (q.size() < 3) continue;
       const Vec3 c{q[0], q[1], q[2]};
       const double dc = norm(c - p);
