@@ -770,6 +770,7 @@ std::vector<int> tangent_surface_tags(const Facets& facets, const gmsh_c::DimTag
       Index a = polygons[t][k], b = polygons[t][(k + 1) % 3];
       tri_at[{std::min(a, b), std::max(a, b)}].push_back(t);
     }
+  std::vector<std::array<int, 2>> sharp;  // the face indices at each edge that is not tangent
   for (auto [d, edge] : gmsh_c::get_entities(1)) {
     std::vector<int> up, down;
     gmsh_c::get_adjacencies(1, edge, up, down);
@@ -781,19 +782,18 @@ std::vector<int> tangent_surface_tags(const Facets& facets, const gmsh_c::DimTag
     bool tangent = !angles.empty();
     for (double a : angles) tangent = tangent && a < opt.tangent_angle_deg;
     edges.angles[edge] = angles;
-    if (tangent) same.join(face_index.at(f[0]), face_index.at(f[1]));
+    if (tangent)
+      same.join(face_index.at(f[0]), face_index.at(f[1]));
+    else
+      sharp.push_back({face_index.at(f[0]), face_index.at(f[1])});
   }
   // A group joined through tangent edges that holds two faces meeting at a sharp edge (a box
   // whose top edges are filleted: the sides join the top through the fillets, and meet one
   // another at the vertical edges) would be a surface with a crease inside, which no curve
   // bounds: its faces stay surfaces of their own.
   std::set<int> creased;
-  for (const auto& [edge, f] : edges.faces) {
-    const std::vector<double>& a = edges.angles[edge];
-    const bool tangent = !a.empty() && std::all_of(a.begin(), a.end(), [&](double x) { return x < opt.tangent_angle_deg; });
-    const int r = same.find(face_index.at(f[0]));
-    if (!tangent && r == same.find(face_index.at(f[1]))) creased.insert(r);
-  }
+  for (const auto& [a, b] : sharp)
+    if (same.find(a) == same.find(b)) creased.insert(same.find(a));
   std::vector<int> tags(polygons.size());
   for (std::size_t t = 0; t < polygons.size(); ++t) {
     const int i = face_index.at(facets.polygon_face[t]);
