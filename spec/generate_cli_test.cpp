@@ -547,9 +547,8 @@ TEST(GenerateChain, Step6RefinesOnceTheLinkWhoseBlocksAreOk) {
 TEST(GenerateCad, SlotWithRoundEndsGetsAPlaneAcrossEachEnd) {
   const std::string step = corpus("cad/slot.step");
   fs::path out = scratch("cad_slot");
-  CmdResult r = run_funsheet("generate " + step + " -o " + out.string() + " --quiet --refine 2 --hausdorff-tolerance 0");
-  ASSERT_EQ(r.code, 0) << r.err;
-  nlohmann::json j = nlohmann::json::parse(slurp(out / "report.json"));
+  const nlohmann::json j = generate_report(step, out, "--refine 2 --hausdorff-tolerance 0");
+  ASSERT_FALSE(j.empty());
   EXPECT_EQ(j["status"], "ok");
   EXPECT_EQ(j["fun_sheets"]["planned"], 3);
   EXPECT_EQ(j["blocks"], 80);

@@ -356,15 +356,12 @@ TEST(ModelCad, ARoundedCubeIsOneSurfaceAndProjectsOntoIt) {
                                  std::pow(std::max(q[2], 0.0), 2));
     return std::abs(out + std::min(std::max({q[0], q[1], q[2]}), 0.0) - 0.5);
   };
-  int n = 0;
   for (double a : {-0.3, 0.0, 0.1, 0.2, 0.4, 0.7})
     for (double c : {-0.2, 0.05, 0.3})
       for (const Vec3& p : {Vec3{a, c, 2.1}, Vec3{c, a, 1.9}, Vec3{a, 0.2, c}, Vec3{4 - a, 3 - c, 2 - a}}) {
         const Vec3 q = b.cad->closest_on_surface(0, p);
         EXPECT_LT(rounded_box_distance(q), 1e-6) << p.x << " " << p.y << " " << p.z;
-        ++n;
       }
-  EXPECT_EQ(n, 72);
 }
 
 TEST(ModelCad, BadCadInputIsOneLineNamingTheFile) {

@@ -458,7 +458,7 @@ static Vec3 longest_straight_run(const std::vector<Vec3>& p, const Vec3& axis) {
   return normalized(best - axis * dot(best, axis));
 }
 
-/// Whether the closed planar loop p (normal n, region centroid c) is a stadium, long along one
+/// Whether the closed planar loop p (its region's centroid c) is a stadium, long along one
 /// of u, v (unit, in its plane): two straight sides along it, a radius r apart from the centre
 /// line, joined by semicircles of radius r (within 1e-3 of r), the straight part r long or
 /// more. Then that direction and the two semicircles' centres.

@@ -169,8 +169,9 @@ class GmshGeometry final : public CadGeometry {
       std::vector<double> q;
       try {
         q = gmsh_c::get_closest_point(dim, tag, {p.x, p.y, p.z});
-      } catch (const Error&) {  // a degenerate edge (no curve: "curve is null"), e.g. where a
-        continue;               // blend's corner patch closes; its point is its neighbours' end
+      } catch (const Error&) {  // an edge without a curve ("curve is null"), e.g. where a
+        if (dim != 1) throw;    // blend's corner patch closes: its point is its neighbours' end
+        continue;
       }
       if (q.size() < 3) continue;
       const Vec3 c{q[0], q[1], q[2]};
